@@ -1,0 +1,87 @@
+/* Skeletons and BVH containers: creation, copies, look-ups. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "slopewalk/slopewalk_offline.h"
+
+const char *sw_channel_type_name(sw_channel_type type) {
+    static const char *const names[] = {"Xposition", "Yposition", "Zposition",
+                                        "Xrotation", "Yrotation", "Zrotation"};
+    if ((unsigned)type >= SW_CHANNEL_TYPE_COUNT_) return "?";
+    return names[type];
+}
+
+int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name) {
+    if (!skeleton || !name) return -1;
+    for (int i = 0; i < skeleton->joint_count; i++)
+        if (strcmp(skeleton->joints[i].name, name) == 0) return i;
+    return -1;
+}
+
+int sw_joint_rotation_order(const sw_joint *joint, sw_rotation_order *out_order) {
+    if (!joint) return 0;
+    int axes[3], n = 0;
+    for (int c = 0; c < joint->channel_count; c++) {
+        sw_channel_type t = joint->channels[c];
+        if (t < SW_CHANNEL_XROTATION || t > SW_CHANNEL_ZROTATION) continue;
+        if (n == 3) return 0;
+        axes[n++] = (int)(t - SW_CHANNEL_XROTATION);
+    }
+    if (n != 3 || axes[0] == axes[1] || axes[1] == axes[2] || axes[0] == axes[2]) return 0;
+    for (int o = 0; o < SW_ORDER_COUNT_; o++) {
+        int oa[3];
+        sw_rotation_order_axes((sw_rotation_order)o, oa);
+        if (oa[0] == axes[0] && oa[1] == axes[1] && oa[2] == axes[2]) {
+            if (out_order) *out_order = (sw_rotation_order)o;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+sw_result sw_skeleton_copy(const sw_skeleton *src, sw_skeleton *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!src || src->joint_count <= 0 || src->joint_count > SW_BVH_MAX_JOINTS || !src->joints)
+        return SW_ERROR_INVALID_ARGUMENT;
+    out->joints = malloc((size_t)src->joint_count * sizeof *out->joints);
+    if (!out->joints) return SW_ERROR_OUT_OF_MEMORY;
+    memcpy(out->joints, src->joints, (size_t)src->joint_count * sizeof *out->joints);
+    out->joint_count = src->joint_count;
+    out->channel_count = src->channel_count;
+    return SW_OK;
+}
+
+void sw_skeleton_free(sw_skeleton *skeleton) {
+    if (!skeleton) return;
+    free(skeleton->joints);
+    memset(skeleton, 0, sizeof *skeleton);
+}
+
+sw_result sw_bvh_create(const sw_skeleton *skeleton, int frame_count, double frame_time, sw_bvh *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!skeleton || frame_count < 0 || frame_count > SW_BVH_MAX_FRAMES ||
+        skeleton->channel_count < 0 || skeleton->channel_count > SW_BVH_MAX_CHANNELS ||
+        !(frame_time > 0.0) || frame_time > 1e6)
+        return SW_ERROR_INVALID_ARGUMENT;
+    size_t values = (size_t)frame_count * (size_t)skeleton->channel_count; /* both capped: no overflow */
+    if (values > SW_BVH_MAX_VALUES) return SW_ERROR_INVALID_ARGUMENT;
+    sw_result r = sw_skeleton_copy(skeleton, &out->skeleton);
+    if (r != SW_OK) return r;
+    out->values = calloc(values ? values : 1, sizeof *out->values);
+    if (!out->values) {
+        sw_skeleton_free(&out->skeleton);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    out->frame_count = frame_count;
+    out->frame_time = frame_time;
+    return SW_OK;
+}
+
+void sw_bvh_free(sw_bvh *bvh) {
+    if (!bvh) return;
+    sw_skeleton_free(&bvh->skeleton);
+    free(bvh->values);
+    memset(bvh, 0, sizeof *bvh);
+}

@@ -1,0 +1,39 @@
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+# Where the tests find the real captures beside the project (read-only, never copied in).
+# SW_CMU_DIR in the environment overrides it at run time.
+set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
+
+# Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
+# links them all and runs the one named on its command line; one CTest entry per suite.
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot cli)
+set(SW_SUITE_SOURCES)
+foreach(suite ${SW_SUITES})
+  list(APPEND SW_SUITE_SOURCES check_${suite}.c)
+endforeach()
+
+add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
+sw_target_defaults(sw_tests)
+target_link_libraries(sw_tests PRIVATE slopewalk_offline PkgConfig::CHECK)
+# Check's float assertions promote to long double inside its macros; tests also use POSIX
+# (mkdtemp, popen) and M_PI.
+target_compile_options(sw_tests PRIVATE -Wno-double-promotion)
+target_compile_definitions(sw_tests PRIVATE _DEFAULT_SOURCE)
+target_compile_definitions(sw_tests PRIVATE
+  SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
+add_dependencies(sw_tests slopewalk_cli)
+
+foreach(suite ${SW_SUITES})
+  add_test(NAME ${suite} COMMAND sw_tests ${suite})
+  # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
+  set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
+endforeach()
+
+# Benchmarks print figures; they are programs, never timed tests.
+add_executable(bench_bvh bench_bvh.c)
+sw_target_defaults(bench_bvh)
+target_link_libraries(bench_bvh PRIVATE slopewalk_offline)
+target_compile_definitions(bench_bvh PRIVATE _DEFAULT_SOURCE)
+target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")

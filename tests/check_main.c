@@ -1,0 +1,51 @@
+/* One runner for every suite: `sw_tests NAME` runs suite NAME (CTest has one entry per
+ * suite); `sw_tests` alone runs them all. */
+#include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+Suite *sw_rotation_suite(void);
+Suite *sw_bvh_suite(void);
+Suite *sw_bvh_cmu_suite(void);
+Suite *sw_bvh_write_suite(void);
+Suite *sw_fk_suite(void);
+Suite *sw_manifest_suite(void);
+Suite *sw_gen_suite(void);
+Suite *sw_cycle_suite(void);
+Suite *sw_prepare_suite(void);
+Suite *sw_dtw_suite(void);
+Suite *sw_pca_suite(void);
+Suite *sw_cli_suite(void);
+Suite *sw_model_suite(void);
+Suite *sw_svg_plot_suite(void);
+int sw_test_write_model_fixture(const char *path);
+
+static const struct {
+    const char *name;
+    Suite *(*make)(void);
+} suites[] = {
+    {"rotation", sw_rotation_suite}, {"bvh", sw_bvh_suite}, {"bvh_cmu", sw_bvh_cmu_suite},
+    {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
+    {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
+    {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"cli", sw_cli_suite},
+};
+
+int main(int argc, char **argv) {
+    if (argc == 3 && strcmp(argv[1], "--write-model-fixture") == 0) return sw_test_write_model_fixture(argv[2]);
+    SRunner *runner = NULL;
+    size_t count = sizeof suites / sizeof suites[0];
+    for (size_t i = 0; i < count; i++) {
+        if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
+        if (!runner) runner = srunner_create(suites[i].make());
+        else srunner_add_suite(runner, suites[i].make());
+    }
+    if (!runner) {
+        fprintf(stderr, "sw_tests: no suite named '%s'\n", argc > 1 ? argv[1] : "");
+        return 2;
+    }
+    srunner_run_all(runner, CK_NORMAL);
+    int failed = srunner_ntests_failed(runner);
+    srunner_free(runner);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

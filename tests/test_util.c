@@ -1,0 +1,55 @@
+#include "test_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+const char *const sw_test_cmu_walks[] = {"35_01", "35_02", "35_03", "35_28", "37_01",
+                                          "38_01", "38_02", "39_07", "39_08", "39_10", NULL};
+const char *const sw_test_cmu_all[] = {"35_01", "35_02", "35_03", "35_28", "37_01", "38_01",
+                                        "38_02", "39_07", "39_08", "39_10", "36_01", "35_17",
+                                        "131_01_max", NULL};
+
+const char *sw_test_cmu_dir(void) {
+    const char *dir = getenv("SW_CMU_DIR");
+    if (!dir || !*dir) dir = SW_CMU_DIR_DEFAULT;
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) return NULL;
+    return dir;
+}
+
+const char *sw_test_cmu_path(const char *file, char *buf, size_t size) {
+    const char *dir = sw_test_cmu_dir();
+    if (!dir) return NULL;
+    snprintf(buf, size, "%s/%s.bvh", dir, file);
+    return buf;
+}
+
+void sw_test_skip(const char *what, const char *why) {
+    fprintf(stderr, "SKIP %s: %s\n", what, why);
+}
+
+const char *sw_test_temp_dir(char *buf, size_t size) {
+    snprintf(buf, size, "/tmp/sw_test_XXXXXX");
+    return mkdtemp(buf);
+}
+
+int sw_test_run_cli(const char *args, char *out, size_t size) {
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", SW_CLI_PATH, args);
+    FILE *p = popen(cmd, "r");
+    if (!p) return -1;
+    size_t n = 0;
+    if (size) {
+        n = fread(out, 1, size - 1, p);
+        out[n] = '\0';
+    }
+    char sink[4096];
+    while (fread(sink, 1, sizeof sink, p) > 0) {
+    }
+    int status = pclose(p);
+    if (status == -1 || !WIFEXITED(status)) return -1;
+    return WEXITSTATUS(status);
+}

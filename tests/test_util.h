@@ -1,0 +1,34 @@
+/* Helpers shared by the Check suites. */
+#ifndef SW_TEST_UTIL_H
+#define SW_TEST_UTIL_H
+
+#include <check.h>
+#include <stddef.h>
+
+#include "slopewalk/slopewalk_offline.h"
+
+/* The folder of real CMU captures (SW_CMU_DIR in the environment, else ../shared/data/cmu
+ * beside the project), or NULL when it is absent. */
+const char *sw_test_cmu_dir(void);
+
+/* Full path of a file in the CMU folder into buf; returns buf, or NULL when the folder is
+ * absent. */
+const char *sw_test_cmu_path(const char *file, char *buf, size_t size);
+
+/* Prints "SKIP <what>: <why>" once per process to stderr. Check has no skip state, so a test
+ * that cannot run prints this and returns, and the message is what the log shows. */
+void sw_test_skip(const char *what, const char *why);
+
+/* The names of the CMU walk files (NULL-terminated) and of every .bvh file there. */
+extern const char *const sw_test_cmu_walks[];
+extern const char *const sw_test_cmu_all[];
+
+/* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
+const char *sw_test_temp_dir(char *buf, size_t size);
+
+/* Runs the slopewalk tool with the given argument string (passed to /bin/sh), capturing its
+ * stdout and stderr together into out (NUL-terminated, cut to size). Returns its exit status,
+ * or -1 when it could not be run. */
+int sw_test_run_cli(const char *args, char *out, size_t size);
+
+#endif
