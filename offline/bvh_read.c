@@ -1,0 +1,663 @@
+/*
+ * The BVH reader: one pass over a NUL-terminated copy of the text.
+ *
+ * Layout: a byte check (binary data), a small tokenizer, the hierarchy grammar (iterative,
+ * with an explicit stack, so nesting depth is bounded by the joint cap and never by the C
+ * stack), then the motion section, parsed line by line with the exact number parser.
+ * Line and column are computed only when an error is reported, by counting line breaks
+ * (LF, CRLF or a bare CR) up to the offending byte, so the hot path carries no counters.
+ */
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bvh_number.h"
+#include "error.h"
+#include "fs.h"
+#include "slopewalk/slopewalk_offline.h"
+
+/* Everything one read needs; lives on the caller's stack. */
+typedef struct reader {
+    const char *text; /* NUL-terminated */
+    size_t size; /* bytes before the NUL */
+    const char *name; /* for messages */
+    const char *p; /* the cursor */
+    sw_error *err;
+    sw_joint *joints;
+    int joint_count, joint_capacity;
+    int channel_count;
+} reader;
+
+/* Token text for a message: at most 40 bytes of the token at t, quoted by the caller. */
+typedef struct token_text {
+    char s[48];
+} token_text;
+
+static int is_space(unsigned char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+static int is_blank(unsigned char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+static int is_newline(unsigned char c) { return c == '\n' || c == '\r'; }
+
+static const char *token_end(const char *t) {
+    while (!sw__is_token_end((unsigned char)*t)) t++;
+    return t;
+}
+
+static token_text quote(const char *t) {
+    token_text q;
+    size_t n = (size_t)(token_end(t) - t);
+    if (n == 0) {
+        snprintf(q.s, sizeof q.s, "the end of the file");
+    } else if (n > 40) {
+        snprintf(q.s, sizeof q.s, "'%.37s...'", t);
+    } else {
+        snprintf(q.s, sizeof q.s, "'%.*s'", (int)n, t);
+    }
+    return q;
+}
+
+/* 1-based line and column of byte `at`; line breaks are LF, CRLF and bare CR. */
+static void locate(const reader *r, const char *at, int *line, int *column) {
+    long l = 1, c = 1;
+    for (const char *s = r->text; s < at; s++) {
+        if (*s == '\n' || (*s == '\r' && s[1] != '\n')) {
+            l++;
+            c = 1;
+        } else if (*s != '\r') {
+            c++;
+        }
+    }
+    *line = l > INT32_MAX ? INT32_MAX : (int)l;
+    *column = c > INT32_MAX ? INT32_MAX : (int)c;
+}
+
+/* Fills r->err at position `at` (NULL: no position) and returns `result`. */
+static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) SW_PRINTF(4, 5);
+static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) {
+    if (!r->err) return result;
+    int line = 0, column = 0;
+    if (at) locate(r, at, &line, &column);
+    char message[SW_ERROR_MESSAGE_MAX];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(message, sizeof message, format, args);
+    va_end(args);
+    sw__error_set(r->err, result, r->name, line, column, "%s", message);
+    return result;
+}
+
+/* ---- tokenizer ------------------------------------------------------------------------ */
+
+/* Moves past white space and returns the next token's start (at the NUL at the end). */
+static const char *next_token(reader *r) {
+    while (is_space((unsigned char)*r->p)) r->p++;
+    return r->p;
+}
+
+/* Consumes the token at r->p (after next_token). */
+static void take_token(reader *r) { r->p = token_end(r->p); }
+
+/* Case-insensitive comparison of the token at t with an ASCII keyword. */
+static int token_is(const char *t, const char *keyword) {
+    size_t n = strlen(keyword);
+    for (size_t i = 0; i < n; i++) {
+        unsigned char a = (unsigned char)t[i], b = (unsigned char)keyword[i];
+        if (a >= 'A' && a <= 'Z') a = (unsigned char)(a - 'A' + 'a');
+        if (b >= 'A' && b <= 'Z') b = (unsigned char)(b - 'A' + 'a');
+        if (a != b) return 0; /* also stops at the token's end, since keywords hold no NUL */
+    }
+    return sw__is_token_end((unsigned char)t[n]);
+}
+
+static int channel_from_token(const char *t) {
+    static const char *const names[6] = {"Xposition", "Yposition", "Zposition",
+                                         "Xrotation", "Yrotation", "Zrotation"};
+    for (int i = 0; i < 6; i++)
+        if (token_is(t, names[i])) return i;
+    return -1;
+}
+
+/* A whole number token in [0, cap]; returns 1 and *out, 0 for a non-integer, 2 for > cap. */
+static int parse_count(const char *t, long long cap, long long *out) {
+    const char *s = t;
+    if (*s == '+') s++;
+    if (*s < '0' || *s > '9') return 0;
+    long long v = 0;
+    int over = 0;
+    for (; *s >= '0' && *s <= '9'; s++) {
+        if (v > (cap - (*s - '0')) / 10)
+            over = 1;
+        else
+            v = v * 10 + (*s - '0');
+    }
+    if (!sw__is_token_end((unsigned char)*s)) return 0;
+    *out = v;
+    return over ? 2 : 1;
+}
+
+/* Reads one number token (after white space) for `what`, e.g. "OFFSET of joint 'hip'". */
+static sw_result read_number(reader *r, const char *what, double *out) {
+    const char *t = next_token(r);
+    const char *end;
+    sw__number_status s = sw__number_parse(t, &end, out);
+    if (s == SW__NUMBER_OK) {
+        r->p = end;
+        return SW_OK;
+    }
+    if (s == SW__NUMBER_NOT_FINITE)
+        return fail(r, SW_ERROR_BAD_NUMBER, t, "%s: %s is too large for a double", what, quote(t).s);
+    return fail(r, SW_ERROR_BAD_NUMBER, t, "%s: expected a number, found %s", what, quote(t).s);
+}
+
+/* ---- hierarchy ------------------------------------------------------------------------ */
+
+/* Per open joint while the hierarchy is parsed. */
+typedef struct open_joint {
+    int index; /* joint index, or -1 for an End Site */
+    int has_offset, has_channels, has_children;
+} open_joint;
+
+/* Appends a joint named by the token at r->p, checking caps and duplicates. */
+static sw_result add_joint(reader *r, int parent, const char *keyword) {
+    const char *t = next_token(r);
+    size_t n = (size_t)(token_end(t) - t);
+    if (n == 0 || *t == '{' || *t == '}')
+        return fail(r, SW_ERROR_SYNTAX, t, "%s needs a joint name before the '{', found %s", keyword,
+                    quote(t).s);
+    if (n >= SW_NAME_MAX)
+        return fail(r, SW_ERROR_LIMIT_EXCEEDED, t, "the joint name %s has %zu bytes, more than the cap of %d",
+                    quote(t).s, n, SW_NAME_MAX - 1);
+    if (memchr(t, '{', n) || memchr(t, '}', n))
+        return fail(r, SW_ERROR_SYNTAX, t,
+                    "the joint name %s holds a brace; put white space between a name and a brace",
+                    quote(t).s);
+    if (r->joint_count >= SW_BVH_MAX_JOINTS)
+        return fail(r, SW_ERROR_LIMIT_EXCEEDED, t, "the file has more than %d joints, the reader's cap",
+                    SW_BVH_MAX_JOINTS);
+    for (int i = 0; i < r->joint_count; i++)
+        if (strlen(r->joints[i].name) == n && memcmp(r->joints[i].name, t, n) == 0)
+            return fail(r, SW_ERROR_DUPLICATE_NAME, t,
+                        "a second joint is named %s; joint names must be unique", quote(t).s);
+    if (r->joint_count == r->joint_capacity) {
+        int cap = r->joint_capacity ? r->joint_capacity * 2 : 64;
+        if (cap > SW_BVH_MAX_JOINTS) cap = SW_BVH_MAX_JOINTS;
+        sw_joint *grown = realloc(r->joints, (size_t)cap * sizeof *grown);
+        if (!grown) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for %d joints", cap);
+        r->joints = grown;
+        r->joint_capacity = cap;
+    }
+    sw_joint *j = &r->joints[r->joint_count++];
+    memset(j, 0, sizeof *j);
+    memcpy(j->name, t, n);
+    j->parent = parent;
+    j->first_channel = r->channel_count;
+    take_token(r);
+    return SW_OK;
+}
+
+/* Expects the token '{' after `what`. */
+static sw_result expect_open_brace(reader *r, const char *what) {
+    const char *t = next_token(r);
+    if (!token_is(t, "{"))
+        return fail(r, SW_ERROR_SYNTAX, t, "expected '{' after %s, found %s", what, quote(t).s);
+    take_token(r);
+    return SW_OK;
+}
+
+/* Reads the 3 numbers of an OFFSET; owner names it in messages (< 2 * SW_NAME_MAX bytes). */
+static sw_result read_offset(reader *r, const char *owner, double out[3]) {
+    char what[2 * SW_NAME_MAX + 64];
+    snprintf(what, sizeof what, "the OFFSET of %s takes 3 numbers", owner);
+    for (int i = 0; i < 3; i++) {
+        sw_result res = read_number(r, what, &out[i]);
+        if (res != SW_OK) return res;
+    }
+    return SW_OK;
+}
+
+static sw_result read_channels(reader *r, sw_joint *j) {
+    const char *t = next_token(r);
+    long long n = 0;
+    int k = parse_count(t, 1000000, &n);
+    if (k == 0 || n > 6)
+        return fail(r, SW_ERROR_BAD_CHANNEL, t,
+                    "CHANNELS of joint '%s' must start with a count from 0 to 6, found %s", j->name,
+                    quote(t).s);
+    take_token(r);
+    int seen = 0;
+    for (int c = 0; c < (int)n; c++) {
+        t = next_token(r);
+        int type = channel_from_token(t);
+        if (type < 0) {
+            if (*t == '\0' || token_is(t, "JOINT") || token_is(t, "End") || token_is(t, "}") ||
+                token_is(t, "OFFSET") || token_is(t, "CHANNELS") || token_is(t, "MOTION"))
+                return fail(r, SW_ERROR_BAD_CHANNEL, t,
+                            "CHANNELS of joint '%s' declares %lld channels but names %d", j->name, n, c);
+            return fail(r, SW_ERROR_BAD_CHANNEL, t,
+                        "unknown channel %s in joint '%s'; expected Xposition, Yposition, Zposition, "
+                        "Xrotation, Yrotation or Zrotation",
+                        quote(t).s, j->name);
+        }
+        if (seen & (1 << type))
+            return fail(r, SW_ERROR_BAD_CHANNEL, t, "channel %s appears twice in joint '%s'", quote(t).s,
+                        j->name);
+        seen |= 1 << type;
+        j->channels[c] = (sw_channel_type)type;
+        take_token(r);
+    }
+    t = next_token(r);
+    if (channel_from_token(t) >= 0)
+        return fail(r, SW_ERROR_BAD_CHANNEL, t,
+                    "CHANNELS of joint '%s' declares %lld channels but names more", j->name, n);
+    j->channel_count = (int)n;
+    j->first_channel = r->channel_count;
+    r->channel_count += (int)n;
+    return SW_OK;
+}
+
+/* Checks that an open joint got its OFFSET and CHANNELS before a child or its '}'. */
+static sw_result check_header(reader *r, const open_joint *o, const char *at) {
+    if (o->index < 0) return SW_OK;
+    const char *name = r->joints[o->index].name;
+    if (!o->has_offset)
+        return fail(r, SW_ERROR_SYNTAX, at, "joint '%s' has no OFFSET before %s", name, quote(at).s);
+    if (!o->has_channels)
+        return fail(r, SW_ERROR_SYNTAX, at,
+                    "joint '%s' has no CHANNELS line before %s (write CHANNELS 0 for a joint without "
+                    "channels)",
+                    name, quote(at).s);
+    return SW_OK;
+}
+
+static sw_result read_hierarchy(reader *r) {
+    /* One level per open joint plus one for an End Site; add_joint enforces the joint cap
+     * before anything is pushed, so depth never exceeds max_depth. */
+    static const int max_depth = SW_BVH_MAX_JOINTS + 1;
+    open_joint *stack = malloc((size_t)max_depth * sizeof *stack);
+    if (!stack) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for the joint stack");
+    int depth = 0;
+    sw_result res = SW_OK;
+
+    const char *t = next_token(r);
+    if (!token_is(t, "ROOT")) {
+        res = fail(r, SW_ERROR_SYNTAX, t, "expected ROOT after HIERARCHY, found %s", quote(t).s);
+        goto done;
+    }
+    take_token(r);
+    if ((res = add_joint(r, -1, "ROOT")) != SW_OK) goto done;
+    if ((res = expect_open_brace(r, "ROOT")) != SW_OK) goto done;
+    stack[depth++] = (open_joint){0, 0, 0, 0};
+
+    while (depth > 0) {
+        open_joint *o = &stack[depth - 1];
+        t = next_token(r);
+        if (o->index < 0) { /* End Site: OFFSET then '}' */
+            if (token_is(t, "OFFSET") && !o->has_offset) {
+                take_token(r);
+                sw_joint *parent = &r->joints[stack[depth - 2].index];
+                char owner[SW_NAME_MAX + 32];
+                snprintf(owner, sizeof owner, "the End Site of '%s'", parent->name);
+                if ((res = read_offset(r, owner, parent->end_site)) != SW_OK) goto done;
+                parent->has_end_site = 1;
+                o->has_offset = 1;
+            } else if (token_is(t, "}") && o->has_offset) {
+                take_token(r);
+                depth--;
+            } else {
+                res = fail(r, SW_ERROR_SYNTAX, t, "an End Site holds just an OFFSET and '}', found %s",
+                           quote(t).s);
+                goto done;
+            }
+            continue;
+        }
+        sw_joint *j = &r->joints[o->index];
+        if (token_is(t, "OFFSET")) {
+            if (o->has_offset || o->has_children) {
+                res = fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second OFFSET or one after its children",
+                           j->name);
+                goto done;
+            }
+            take_token(r);
+            char owner[SW_NAME_MAX + 16];
+            snprintf(owner, sizeof owner, "joint '%s'", j->name);
+            if ((res = read_offset(r, owner, j->offset)) != SW_OK) goto done;
+            o->has_offset = 1;
+        } else if (token_is(t, "CHANNELS")) {
+            if (o->has_channels || o->has_children) {
+                res = fail(r, SW_ERROR_SYNTAX, t,
+                           "joint '%s' has a second CHANNELS line or one after its children", j->name);
+                goto done;
+            }
+            take_token(r);
+            if ((res = read_channels(r, j)) != SW_OK) goto done;
+            o->has_channels = 1;
+        } else if (token_is(t, "JOINT")) {
+            if ((res = check_header(r, o, t)) != SW_OK) goto done;
+            o->has_children = 1;
+            take_token(r);
+            int parent = o->index;
+            if ((res = add_joint(r, parent, "JOINT")) != SW_OK) goto done;
+            if ((res = expect_open_brace(r, "the JOINT name")) != SW_OK) goto done;
+            stack[depth++] = (open_joint){r->joint_count - 1, 0, 0, 0};
+        } else if (token_is(t, "End")) {
+            if ((res = check_header(r, o, t)) != SW_OK) goto done;
+            if (j->has_end_site) {
+                res = fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second End Site", j->name);
+                goto done;
+            }
+            take_token(r);
+            const char *site = next_token(r);
+            if (!token_is(site, "Site")) {
+                res = fail(r, SW_ERROR_SYNTAX, site, "expected 'Site' after 'End', found %s", quote(site).s);
+                goto done;
+            }
+            take_token(r);
+            if ((res = expect_open_brace(r, "End Site")) != SW_OK) goto done;
+            o->has_children = 1;
+            stack[depth++] = (open_joint){-1, 0, 0, 0};
+        } else if (token_is(t, "}")) {
+            if ((res = check_header(r, o, t)) != SW_OK) goto done;
+            take_token(r);
+            depth--;
+        } else if (*t == '\0' || token_is(t, "MOTION") || token_is(t, "ROOT")) {
+            res = fail(r, SW_ERROR_SYNTAX, t, "a '}' is missing: joint '%s' is still open at %s", j->name,
+                       quote(t).s);
+            goto done;
+        } else if (channel_from_token(t) >= 0) {
+            res = fail(r, SW_ERROR_BAD_CHANNEL, t, "channel name %s outside a CHANNELS line in joint '%s'",
+                       quote(t).s, j->name);
+            goto done;
+        } else {
+            res = fail(r, SW_ERROR_SYNTAX, t,
+                       "unknown keyword %s in joint '%s'; expected OFFSET, CHANNELS, JOINT, End Site "
+                       "or '}'",
+                       quote(t).s, j->name);
+            goto done;
+        }
+    }
+done:
+    free(stack);
+    return res;
+}
+
+/* ---- motion --------------------------------------------------------------------------- */
+
+/* Reads a keyword that may be written "Word:" or "Word :"; t is at the token. */
+static int take_colon_keyword(reader *r, const char *word_colon, const char *word) {
+    const char *t = next_token(r);
+    if (token_is(t, word_colon)) {
+        take_token(r);
+        return 1;
+    }
+    if (token_is(t, word)) {
+        const char *save = r->p;
+        take_token(r);
+        if (token_is(next_token(r), ":")) {
+            take_token(r);
+            return 1;
+        }
+        r->p = save;
+    }
+    return 0;
+}
+
+/* Counts the number tokens left on the line at p (for a "too many numbers" message). */
+static int count_rest_of_line(const char *p) {
+    int n = 0;
+    for (;;) {
+        while (is_blank((unsigned char)*p)) p++;
+        if (*p == '\0' || is_newline((unsigned char)*p)) return n;
+        n++;
+        p = token_end(p);
+    }
+}
+
+static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_bvh *out) {
+    const char *t = next_token(r);
+    if (!token_is(t, "MOTION"))
+        return fail(r, SW_ERROR_SYNTAX, t, "expected MOTION after the hierarchy, found %s", quote(t).s);
+    take_token(r);
+    t = next_token(r);
+    if (!take_colon_keyword(r, "Frames:", "Frames"))
+        return fail(r, SW_ERROR_SYNTAX, t, "expected 'Frames:' after MOTION, found %s", quote(t).s);
+    t = next_token(r);
+    const char *frames_at = t;
+    long long frames = 0;
+    int k = parse_count(t, (long long)1 << 40, &frames);
+    if (k == 0)
+        return fail(r, SW_ERROR_BAD_NUMBER, t, "'Frames:' needs a whole number of frames, found %s",
+                    quote(t).s);
+    if (k == 2 || frames > SW_BVH_MAX_FRAMES)
+        return fail(r, SW_ERROR_LIMIT_EXCEEDED, t, "'Frames:' declares %s frames, over the cap of %d",
+                    quote(t).s, SW_BVH_MAX_FRAMES);
+    take_token(r);
+
+    t = next_token(r);
+    if (!token_is(t, "Frame"))
+        return fail(r, SW_ERROR_SYNTAX, t, "expected 'Frame Time:' after the frame count, found %s",
+                    quote(t).s);
+    take_token(r);
+    t = next_token(r);
+    if (!take_colon_keyword(r, "Time:", "Time"))
+        return fail(r, SW_ERROR_SYNTAX, t, "expected 'Time:' after 'Frame', found %s", quote(t).s);
+    t = next_token(r);
+    double frame_time = 0.0;
+    sw_result res = read_number(r, "'Frame Time:' needs the seconds per frame", &frame_time);
+    if (res != SW_OK) return res;
+    if (!(frame_time > 0.0) || frame_time > 1e6)
+        return fail(r, SW_ERROR_BAD_FRAME_TIME, t,
+                    "the frame time %s is not a duration: it must be above 0 and at most 1e6 seconds",
+                    quote(t).s);
+
+    /* Caps first, then an allocation no larger than the rest of the text can fill: every value
+     * takes a digit and a separator, so F frames of C values need >= 2*F*C - 1 bytes. A file
+     * that declares more frames than that is short, whatever it holds. */
+    const size_t channels = (size_t)r->channel_count;
+    if (channels && (size_t)frames > SW_BVH_MAX_VALUES / channels)
+        return fail(r, SW_ERROR_LIMIT_EXCEEDED, frames_at,
+                    "%lld frames x %zu channels is over the cap of %zu values", frames, channels,
+                    (size_t)SW_BVH_MAX_VALUES);
+    size_t rest = r->size - (size_t)(r->p - r->text);
+    size_t alloc_frames = (size_t)frames;
+    /* +1: room for a frame that starts within the bound but cannot complete, so that its
+     * error is reported as for any other short line. */
+    if (channels && alloc_frames > (rest + 1) / (2 * channels) + 1)
+        alloc_frames = (rest + 1) / (2 * channels) + 1;
+    size_t alloc_values = alloc_frames * channels;
+    double *values = malloc((alloc_values ? alloc_values : 1) * sizeof *values);
+    if (!values) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for %zu values", alloc_values);
+
+    const int C = r->channel_count;
+    const char *p = r->p;
+    /* The rest of the Frame Time line must be blank. */
+    while (is_blank((unsigned char)*p)) p++;
+    if (*p != '\0' && !is_newline((unsigned char)*p)) {
+        free(values);
+        return fail(r, SW_ERROR_SYNTAX, p,
+                    "unexpected %s after the frame time; frames start on the next line", quote(p).s);
+    }
+    long long f = 0;
+    int cut = 0; /* the text ended inside a frame line */
+    if (C == 0) {
+        /* Frame lines of a skeleton without channels are empty: nothing to count. */
+        while (is_space((unsigned char)*p)) p++;
+        if (*p != '\0') {
+            free(values);
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
+                        "a frame line holds %s, but the hierarchy declares no channels", quote(p).s);
+        }
+        f = frames;
+    }
+    double *v = values;
+    for (; f < frames; f++) {
+        while (is_space((unsigned char)*p)) p++; /* line breaks and blank lines between frames */
+        if (*p == '\0') break;
+        if ((size_t)f >= alloc_frames) { /* cannot happen (the bound above); guards the buffer */
+            free(values);
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld cannot be complete", f + 1);
+        }
+        for (int c = 0; c < C; c++) {
+            while (is_blank((unsigned char)*p)) p++;
+            if (*p == '\0' || is_newline((unsigned char)*p)) {
+                if (*p == '\0' && options->allow_missing_frames) {
+                    cut = 1; /* a cut-off last line: drop it */
+                    break;
+                }
+                free(values);
+                return fail(r, SW_ERROR_FRAME_MISMATCH, p,
+                            "frame %lld has %d numbers, the hierarchy declares %d", f + 1, c, C);
+            }
+            const char *end;
+            sw__number_status s = sw__number_parse(p, &end, v);
+            if (s != SW__NUMBER_OK) {
+                free(values);
+                return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1,
+                            quote(p).s,
+                            s == SW__NUMBER_NOT_FINITE ? "is too large for a double" : "is not a number");
+            }
+            v++;
+            p = end;
+        }
+        if (cut) break;
+        while (is_blank((unsigned char)*p)) p++;
+        if (*p != '\0' && !is_newline((unsigned char)*p)) {
+            free(values);
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld has %d numbers, the hierarchy declares %d",
+                        f + 1, C + count_rest_of_line(p), C);
+        }
+    }
+    if (f < frames) {
+        if (!options->allow_missing_frames) {
+            free(values);
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
+                        "the file ends after %lld frame lines, 'Frames:' declares %lld", f, frames);
+        }
+    } else {
+        while (is_space((unsigned char)*p)) p++;
+        if (*p != '\0') {
+            free(values);
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
+                        "more frame lines than the %lld that 'Frames:' declares", frames);
+        }
+    }
+    out->frame_count = (int)f;
+    out->frame_time = frame_time;
+    out->values = values;
+    return SW_OK;
+}
+
+/* ---- entry points --------------------------------------------------------------------- */
+
+/* The first byte that never occurs in a text file: NUL, or a control byte but \t\n\v\f\r. */
+static const char *find_binary(const char *text, size_t size) {
+    const unsigned char *s = (const unsigned char *)text;
+    for (size_t i = 0; i < size; i++) {
+        unsigned char c = s[i];
+        if (c < 0x20 ? !(c >= '\t' && c <= '\r') : c == 0x7f) return text + i;
+    }
+    return NULL;
+}
+
+/* Parses text[0..size) (with text[size] == NUL) into *out. */
+static sw_result parse(const char *text, size_t size, const char *name, const sw_bvh_read_options *options,
+                       sw_bvh *out, sw_error *err) {
+    reader r = {0};
+    r.text = text;
+    r.size = size;
+    r.name = name;
+    r.p = text;
+    r.err = err;
+
+    const char *bad = find_binary(text, size);
+    if (bad)
+        return fail(&r, SW_ERROR_BINARY_DATA, bad,
+                    "byte 0x%02x is not text; this looks like a binary file, not a BVH",
+                    (unsigned)(unsigned char)*bad);
+    if (size >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) r.p += 3; /* a UTF-8 byte-order mark */
+    const char *t = next_token(&r);
+    if (*t == '\0') return fail(&r, SW_ERROR_EMPTY_INPUT, NULL, "the input is empty or only white space");
+    if (!token_is(t, "HIERARCHY"))
+        return fail(&r, SW_ERROR_NOT_BVH, t, "not a BVH file: it starts with %s, not HIERARCHY", quote(t).s);
+    take_token(&r);
+
+    sw_result res = read_hierarchy(&r);
+    if (res == SW_OK) {
+        t = next_token(&r);
+        if (token_is(t, "ROOT"))
+            res = fail(&r, SW_ERROR_SYNTAX, t, "a second ROOT; slopewalk reads one skeleton per file");
+        else if (token_is(t, "}"))
+            res = fail(&r, SW_ERROR_SYNTAX, t, "a '}' without a matching '{'");
+    }
+    if (res == SW_OK) res = read_motion(&r, options, out);
+    if (res != SW_OK) {
+        free(r.joints);
+        memset(out, 0, sizeof *out);
+        return res;
+    }
+    /* Trim the joint array to its size (a failed shrink keeps the larger block). */
+    sw_joint *trimmed = realloc(r.joints, (size_t)r.joint_count * sizeof *trimmed);
+    out->skeleton.joints = trimmed ? trimmed : r.joints;
+    out->skeleton.joint_count = r.joint_count;
+    out->skeleton.channel_count = r.channel_count;
+    return SW_OK;
+}
+
+static size_t size_cap(const sw_bvh_read_options *options) {
+    size_t cap = options->max_file_size;
+    return cap == 0 || cap > SW_BVH_MAX_FILE_SIZE ? SW_BVH_MAX_FILE_SIZE : cap;
+}
+
+sw_result sw_bvh_read_memory(const void *data, size_t size, const char *name,
+                             const sw_bvh_read_options *options, sw_bvh *out, sw_error *err) {
+    static const sw_bvh_read_options defaults = {0};
+    if (!name) name = "<memory>";
+    sw__error_clear(err);
+    if (!out) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the output pointer is NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    memset(out, 0, sizeof *out);
+    if (!data && size) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the data pointer is NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    if (!options) options = &defaults;
+    size_t cap = size_cap(options);
+    if (size > cap) {
+        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0,
+                      "the input has %zu bytes, more than the cap of %zu bytes", size, cap);
+        return SW_ERROR_FILE_TOO_LARGE;
+    }
+    /* A private NUL-terminated copy: the scanner relies on the terminator. */
+    char *text = malloc(size + 1);
+    if (!text) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    if (size) memcpy(text, data, size);
+    text[size] = '\0';
+    sw_result res = parse(text, size, name, options, out, err);
+    free(text);
+    return res;
+}
+
+sw_result sw_bvh_read_file(const char *path, const sw_bvh_read_options *options, sw_bvh *out, sw_error *err) {
+    static const sw_bvh_read_options defaults = {0};
+    sw__error_clear(err);
+    if (!out || !path) {
+        if (out) memset(out, 0, sizeof *out);
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, path ? path : "", 0, 0,
+                      "the path or the output is NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    memset(out, 0, sizeof *out);
+    if (!options) options = &defaults;
+    char *text = NULL;
+    size_t size = 0;
+    sw_result res = sw__read_file(path, size_cap(options), &text, &size, err);
+    if (res != SW_OK) return res;
+    res = parse(text, size, path, options, out, err);
+    free(text);
+    return res;
+}
