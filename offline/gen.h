@@ -1,0 +1,75 @@
+/* Private: what the generator's files share. The standard character's geometry (so that the
+ * walk synthesis solves its legs on the same bones the skeleton file states) and the
+ * resolved, validated form of a sw_gen_desc. */
+#ifndef SW_OFFLINE_GEN_H
+#define SW_OFFLINE_GEN_H
+
+#include "slopewalk/slopewalk_offline.h"
+
+/* Joint indices of the standard character, in file order (parents first). */
+enum {
+    SW__J_HIPS = 0,
+    SW__J_SPINE,
+    SW__J_CHEST,
+    SW__J_NECK,
+    SW__J_HEAD,
+    SW__J_LSHOULDER,
+    SW__J_LARM,
+    SW__J_LFOREARM,
+    SW__J_LHAND,
+    SW__J_RSHOULDER,
+    SW__J_RARM,
+    SW__J_RFOREARM,
+    SW__J_RHAND,
+    SW__J_LUPLEG,
+    SW__J_LLEG,
+    SW__J_LFOOT,
+    SW__J_LTOE,
+    SW__J_RUPLEG,
+    SW__J_RLEG,
+    SW__J_RFOOT,
+    SW__J_RTOE,
+    SW__J_COUNT
+};
+
+/* Geometry in cm (an adult of about 1.75 m). The hip joints stand 92 cm above the floor,
+ * the root (pelvis centre) 96 cm. */
+#define SW__GEN_HIP_HALF_WIDTH 9.0   /* hip joint: +-X from the root */
+#define SW__GEN_HIP_DROP 4.0         /* hip joint: below the root */
+#define SW__GEN_THIGH 43.0           /* hip to knee */
+#define SW__GEN_SHIN 42.0            /* knee to ankle */
+#define SW__GEN_ANKLE_HEIGHT 7.0     /* ankle above the sole */
+#define SW__GEN_HEEL_BACK 5.0        /* heel sole point behind the ankle */
+#define SW__GEN_TOE_FORWARD 13.0     /* toe (ball) joint in front of the ankle */
+#define SW__GEN_TOE_UP 2.0           /* toe joint above the sole */
+#define SW__GEN_TOE_TIP 6.0          /* toe tip (End Site) in front of the toe joint */
+#define SW__GEN_STAND_HEIGHT                                                                  \
+    (SW__GEN_HIP_DROP + SW__GEN_THIGH + SW__GEN_SHIN + SW__GEN_ANKLE_HEIGHT) /* 96 cm */
+
+/* The sole points of a foot, for contact: the heel (in the Foot joint's frame), the ball and
+ * the toe tip (both in the Toe joint's frame; the tip is the Toe End Site). */
+#define SW__GEN_SOLE_HEEL_FOOT {0.0, -SW__GEN_ANKLE_HEIGHT, -SW__GEN_HEEL_BACK}
+#define SW__GEN_SOLE_BALL_TOE {0.0, -SW__GEN_TOE_UP, 0.0}
+#define SW__GEN_SOLE_TIP_TOE {0.0, -SW__GEN_TOE_UP, SW__GEN_TOE_TIP}
+
+/* A desc with the defaults filled in. slopes points into the desc or at the default table. */
+typedef struct sw__gen_resolved {
+    uint64_t seed;
+    int people;
+    int slope_count;
+    const double *slopes;
+    double duration_s;
+    double fps;
+    int extra_people;
+    int write_contacts;
+    int frame_count;
+} sw__gen_resolved;
+
+#define SW__GEN_MAX_EXTRA_PEOPLE 64
+
+/* Fills the defaults and checks every field (counts within the caps, slopes finite, in
+ * [-30, 30] and distinct, fps in [10, 1000], duration in [1, 600] s). On failure returns
+ * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
+sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
+
+#endif

@@ -1,0 +1,182 @@
+/* The generator's desc (defaults and validation) and the set writer: every person at every
+ * slope as BVH files, manifests, and the true contacts beside each file. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "fs.h"
+#include "gen.h"
+
+static const double default_slopes[] = {0.0, 5.0, 10.0, 15.0, 20.0};
+
+sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err) {
+    memset(out, 0, sizeof *out);
+    if (!desc) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "desc: NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+#define BAD(...)                                                                              \
+    do {                                                                                      \
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, __VA_ARGS__);                 \
+        return SW_ERROR_INVALID_ARGUMENT;                                                     \
+    } while (0)
+    out->seed = desc->seed ? desc->seed : 1;
+    out->people = desc->people ? desc->people : 6;
+    if (out->people < 1 || out->people > SW_GEN_MAX_PEOPLE)
+        BAD("people: %d is outside 1..%d", desc->people, SW_GEN_MAX_PEOPLE);
+    if (desc->slope_count < 0 || desc->slope_count > SW_GEN_MAX_SLOPES)
+        BAD("slope_count: %d is outside 0..%d", desc->slope_count, SW_GEN_MAX_SLOPES);
+    if (desc->slope_count == 0) {
+        out->slope_count = (int)(sizeof default_slopes / sizeof default_slopes[0]);
+        out->slopes = default_slopes;
+    } else {
+        if (!desc->slopes_deg) BAD("slopes_deg: NULL with slope_count %d", desc->slope_count);
+        out->slope_count = desc->slope_count;
+        out->slopes = desc->slopes_deg;
+    }
+    for (int i = 0; i < out->slope_count; i++) {
+        double s = out->slopes[i];
+        if (!isfinite(s) || s < -30.0 || s > 30.0)
+            BAD("slopes_deg[%d]: %g is not a slope in [-30, 30] degrees", i, s);
+        for (int j = 0; j < i; j++)
+            if (out->slopes[j] == s) BAD("slopes_deg[%d]: %g is listed twice", i, s);
+    }
+    out->duration_s = desc->duration_s != 0.0 ? desc->duration_s : 20.0;
+    if (!isfinite(out->duration_s) || out->duration_s < 1.0 || out->duration_s > 600.0)
+        BAD("duration_s: %g is outside 1..600 seconds", desc->duration_s);
+    out->fps = desc->fps != 0.0 ? desc->fps : 120.0;
+    if (!isfinite(out->fps) || out->fps < 10.0 || out->fps > 1000.0)
+        BAD("fps: %g is outside 10..1000 frames per second", desc->fps);
+    if (desc->extra_people < 0 || desc->extra_people > SW__GEN_MAX_EXTRA_PEOPLE)
+        BAD("extra_people: %d is outside 0..%d", desc->extra_people, SW__GEN_MAX_EXTRA_PEOPLE);
+    out->extra_people = desc->extra_people;
+    out->write_contacts = desc->write_contacts != 0;
+    out->frame_count = (int)floor(out->duration_s * out->fps + 0.5); /* <= 600000 */
+#undef BAD
+    return SW_OK;
+}
+
+/* "5", "-10", "12.5": integral slopes without a decimal point, others with the shortest
+ * %g form that reads back the same. */
+static void slope_text(double s, char *buf, size_t size) {
+    if (s == floor(s)) {
+        snprintf(buf, size, "%d", (int)s);
+        return;
+    }
+    for (int digits = 1; digits <= 17; digits++) {
+        snprintf(buf, size, "%.*g", digits, s);
+        if (strtod(buf, NULL) == s) return;
+    }
+}
+
+/* Writes <path>.contacts: a comment line, then one frame index per line. */
+static sw_result write_contacts(const char *bvh_path, const sw_gen_contacts *c, double fps,
+                                sw_error *err) {
+    char path[4096];
+    if (snprintf(path, sizeof path, "%s.contacts", bvh_path) >= (int)sizeof path) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, bvh_path, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
+        return SW_ERROR_IO;
+    }
+    fprintf(f, "# true right-foot contact (heel strike) frames, 0-based, at %g fps (synthetic walk)\n", fps);
+    for (int i = 0; i < c->count; i++) fprintf(f, "%d\n", c->frames[i]);
+    int bad = ferror(f);
+    if (fclose(f) != 0) bad = 1;
+    if (bad) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
+        return SW_ERROR_IO;
+    }
+    return SW_OK;
+}
+
+/* Generates one walk and writes its file (and contacts); adds its manifest row. */
+static sw_result write_one(const sw_gen_desc *desc, const sw__gen_resolved *rd, int person,
+                           const char *name_prefix, int subject, double slope, const char *out_dir,
+                           FILE *manifest, FILE *progress, sw_error *err) {
+    char st[32], name[96], path[4096];
+    slope_text(slope, st, sizeof st);
+    snprintf(name, sizeof name, "%s%d_%s.bvh", name_prefix, subject, st);
+    if (!sw__path_join(path, sizeof path, out_dir, name)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the output path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    sw_bvh bvh;
+    sw_gen_contacts contacts;
+    sw_result r = sw_gen_walk(desc, person, slope, &bvh, rd->write_contacts ? &contacts : NULL);
+    if (r != SW_OK) {
+        sw__error_set(err, r, path, 0, 0, "cannot generate the walk: %s", sw_result_string(r));
+        return r;
+    }
+    r = sw_bvh_write_file(&bvh, path, NULL, err);
+    sw_bvh_free(&bvh);
+    if (r == SW_OK && rd->write_contacts) r = write_contacts(path, &contacts, rd->fps, err);
+    if (rd->write_contacts) sw_gen_contacts_free(&contacts);
+    if (r != SW_OK) return r;
+    fprintf(manifest, "%s%d\t%s\t%s\n", name_prefix, subject, st, name);
+    if (progress) fprintf(progress, "wrote %s\n", path);
+    return SW_OK;
+}
+
+/* Opens a manifest and writes its two header lines. */
+static FILE *manifest_open(const char *out_dir, const char *file, const sw__gen_resolved *rd,
+                           const char *what, char *path, size_t size, sw_error *err) {
+    if (!sw__path_join(path, size, out_dir, file)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the output path is too long");
+        return NULL;
+    }
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
+        return NULL;
+    }
+    fprintf(f, "# %s: synthetic treadmill walks made by slopewalk %s's built-in generator, seed %llu "
+               "(not captured data; see docs/generator.md)\n",
+            what, sw_version_string(), (unsigned long long)rd->seed);
+    fprintf(f, "subject\tslope_deg\tpath\n");
+    return f;
+}
+
+static sw_result manifest_close(FILE *f, const char *path, sw_result r, sw_error *err) {
+    int bad = ferror(f);
+    if (fclose(f) != 0) bad = 1;
+    if (r == SW_OK && bad) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
+        return SW_ERROR_IO;
+    }
+    return r;
+}
+
+sw_result sw_gen_write_set(const sw_gen_desc *desc, const char *out_dir, FILE *progress, sw_error *err) {
+    sw__error_clear(err);
+    sw__gen_resolved rd;
+    sw_result r = sw__gen_resolve(desc, &rd, err);
+    if (r != SW_OK) return r;
+    if (!out_dir || !*out_dir) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "out_dir: no output directory given");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    r = sw__mkdir_p(out_dir, err);
+    if (r != SW_OK) return r;
+
+    char path[4096];
+    FILE *m = manifest_open(out_dir, "manifest.tsv", &rd, "the set", path, sizeof path, err);
+    if (!m) return err ? err->result : SW_ERROR_IO;
+    for (int p = 0; r == SW_OK && p < rd.people; p++)
+        for (int s = 0; r == SW_OK && s < rd.slope_count; s++)
+            r = write_one(desc, &rd, p, "p", p + 1, rd.slopes[s], out_dir, m, progress, err);
+    r = manifest_close(m, path, r, err);
+    if (r != SW_OK || rd.extra_people == 0) return r;
+
+    /* extra people: person indices past the set, so nobody in the set is among them */
+    m = manifest_open(out_dir, "extra.tsv", &rd, "people outside the set", path, sizeof path, err);
+    if (!m) return err ? err->result : SW_ERROR_IO;
+    for (int x = 0; r == SW_OK && x < rd.extra_people; x++)
+        r = write_one(desc, &rd, rd.people + x, "x", x + 1, 0.0, out_dir, m, progress, err);
+    return manifest_close(m, path, r, err);
+}
