@@ -1,0 +1,85 @@
+/* Strict parsing of command-line values: the whole text must be the number, within range. */
+#include <errno.h>
+#include <inttypes.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+int sw_arg_int(const char *cmd, const char *option, const char *text, long min, long max, int *out) {
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (errno != 0 || end == text || *end != '\0' || v < min || v > max) {
+        fprintf(stderr, "slopewalk %s: %s expects a whole number from %ld to %ld, not '%s'\n", cmd,
+                option, min, max, text);
+        return 0;
+    }
+    *out = (int)v;
+    return 1;
+}
+
+int sw_arg_double(const char *cmd, const char *option, const char *text, double min, double max,
+                  double *out) {
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (errno != 0 || end == text || *end != '\0' || !isfinite(v) || v < min || v > max) {
+        fprintf(stderr, "slopewalk %s: %s expects a number from %g to %g, not '%s'\n", cmd, option,
+                min, max, text);
+        return 0;
+    }
+    *out = v;
+    return 1;
+}
+
+int sw_arg_u64(const char *cmd, const char *option, const char *text, uint64_t *out) {
+    char *end = NULL;
+    errno = 0;
+    unsigned long long v = strtoull(text, &end, 10);
+    if (errno != 0 || end == text || *end != '\0' || text[0] == '-') {
+        fprintf(stderr, "slopewalk %s: %s expects a whole number from 0 to %" PRIu64 ", not '%s'\n",
+                cmd, option, UINT64_MAX, text);
+        return 0;
+    }
+    *out = (uint64_t)v;
+    return 1;
+}
+
+int sw_arg_double_list(const char *cmd, const char *option, const char *text, double min,
+                       double max_value, double *out, int max, int *out_count) {
+    char buf[1024];
+    if (strlen(text) >= sizeof buf) {
+        fprintf(stderr, "slopewalk %s: %s: the list is too long\n", cmd, option);
+        return 0;
+    }
+    strcpy(buf, text);
+    int n = 0;
+    char *start = buf;
+    for (;;) {
+        char *comma = strchr(start, ',');
+        if (comma) *comma = '\0';
+        if (n == max) {
+            fprintf(stderr, "slopewalk %s: %s takes at most %d values\n", cmd, option, max);
+            return 0;
+        }
+        if (!sw_arg_double(cmd, option, start, min, max_value, &out[n])) return 0;
+        n++;
+        if (!comma) break;
+        start = comma + 1;
+    }
+    *out_count = n;
+    return 1;
+}
+
+const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i) {
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "slopewalk %s: %s needs a value (see slopewalk %s --help)\n", cmd, argv[*i],
+                cmd);
+        return NULL;
+    }
+    *i += 1;
+    return argv[*i];
+}

@@ -1,0 +1,30 @@
+/* The slopewalk command-line tool: one file per command, this header between them. */
+#ifndef SW_CLI_H
+#define SW_CLI_H
+
+#include "slopewalk/slopewalk_offline.h"
+
+/* Exit statuses: 0 success, 1 bad input or a failed job, 2 a usage error. */
+enum { SW_EXIT_OK = 0, SW_EXIT_FAILURE = 1, SW_EXIT_USAGE = 2 };
+
+/* Each command gets the arguments after its name (argv[0] is the command name). */
+int sw_cmd_info(int argc, char **argv);
+int sw_cmd_gen(int argc, char **argv);
+int sw_cmd_summary(int argc, char **argv);
+int sw_cmd_fit(int argc, char **argv);
+int sw_cmd_inspect(int argc, char **argv);
+int sw_cmd_synth(int argc, char **argv);
+
+/* Argument helpers: they print "slopewalk CMD: ..." on stderr and return 0 on a bad value. */
+int sw_arg_int(const char *cmd, const char *option, const char *text, long min, long max, int *out);
+int sw_arg_double(const char *cmd, const char *option, const char *text, double min, double max,
+                  double *out);
+int sw_arg_u64(const char *cmd, const char *option, const char *text, uint64_t *out);
+/* A comma-separated list of at most max numbers in [min, max_value]. */
+int sw_arg_double_list(const char *cmd, const char *option, const char *text, double min,
+                       double max_value, double *out, int max, int *out_count);
+/* The value of an option that takes one: argv[*i + 1], advancing *i; NULL (with a message)
+ * when it is missing. */
+const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i);
+
+#endif

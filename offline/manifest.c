@@ -1,0 +1,147 @@
+/* Manifests: the TSV that says which file is which person at which parameter value. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "fs.h"
+
+void sw_manifest_free(sw_manifest *manifest) {
+    if (!manifest) return;
+    for (int i = 0; i < manifest->row_count; i++) free(manifest->rows[i].path);
+    free(manifest->rows);
+    memset(manifest, 0, sizeof *manifest);
+}
+
+/* Splits a line (no line ending) at tabs into at most max fields; returns the field count
+ * (max + 1 when there are more). */
+static int split_tabs(char *line, char **fields, int max) {
+    int n = 0;
+    for (char *p = line;;) {
+        if (n == max) return max + 1;
+        fields[n++] = p;
+        char *tab = strchr(p, '\t');
+        if (!tab) return n;
+        *tab = '\0';
+        p = tab + 1;
+    }
+}
+
+/* A path relative to the manifest is taken from the manifest's directory. */
+static char *resolve(const char *manifest_path, const char *path) {
+    const char *slash = strrchr(manifest_path, '/');
+    size_t dir = (path[0] == '/' || !slash) ? 0 : (size_t)(slash - manifest_path + 1);
+    size_t n = strlen(path);
+    char *out = malloc(dir + n + 1);
+    if (!out) return NULL;
+    memcpy(out, manifest_path, dir);
+    memcpy(out + dir, path, n + 1);
+    return out;
+}
+
+static int text_ok(const char *s) {
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20) return 0;
+    return 1;
+}
+
+/* Fills *err, then frees the file's text (detail may point into it) and the rows. */
+static sw_result fail(sw_manifest *out, sw_error *err, sw_result r, const char *file, int line,
+                      const char *what, const char *detail, char *data) {
+    sw__error_set(err, r, file, line, 0, "%s%s", what, detail ? detail : "");
+    free(data);
+    sw_manifest_free(out);
+    return r;
+}
+
+sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!path) return SW_ERROR_INVALID_ARGUMENT;
+    char *data;
+    size_t size;
+    sw_result r = sw__read_file(path, (size_t)SW_MANIFEST_MAX_ROWS * SW_MANIFEST_MAX_LINE, &data, &size, err);
+    if (r != SW_OK) return r;
+    if (memchr(data, '\0', size)) {
+        return fail(out, err, SW_ERROR_BINARY_DATA, path, 0, "the manifest holds a NUL byte; it must be text", NULL, data);
+    }
+
+    int capacity = 0, have_header = 0, line_no = 0;
+    char *next = data;
+    while (next && *next) {
+        char *line = next;
+        line_no++;
+        char *nl = strchr(line, '\n');
+        next = nl ? nl + 1 : NULL;
+        if (nl) *nl = '\0';
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\r') line[--len] = '\0';
+        if (len >= SW_MANIFEST_MAX_LINE) {
+            return fail(out, err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, "the line is longer than 8191 bytes", NULL, data);
+        }
+        if (len == 0 || line[0] == '#') continue;
+        char *f[3];
+        int n = split_tabs(line, f, 3);
+        if (n != 3) {
+            char detail[96];
+            snprintf(detail, sizeof detail, " (found %s%d)", n > 3 ? "more than " : "", n > 3 ? 3 : n);
+            return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
+                        "expected 3 tab-separated columns: subject, parameter value, path", detail, data);
+        }
+        if (!have_header) {
+            if (strcmp(f[0], "subject") != 0 || strcmp(f[2], "path") != 0 || !f[1][0] ||
+                strlen(f[1]) >= SW_NAME_MAX || !text_ok(f[1])) {
+                return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
+                            "the header must be subject<TAB>PARAMETER<TAB>path, e.g. subject\tslope_deg\tpath",
+                            NULL, data);
+            }
+            snprintf(out->parameter, sizeof out->parameter, "%s", f[1]);
+            have_header = 1;
+            continue;
+        }
+        if (!f[0][0] || strlen(f[0]) >= SW_NAME_MAX || !text_ok(f[0]) || !f[2][0] || !text_ok(f[2])) {
+            return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
+                        "the subject (1 to 63 characters) and the path must be non-empty text", NULL, data);
+        }
+        char *end;
+        errno = 0;
+        double v = strtod(f[1], &end);
+        if (end == f[1] || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+            return fail(out, err, SW_ERROR_BAD_NUMBER, path, line_no, "the parameter value is not a finite number: ", f[1], data);
+        }
+        for (int i = 0; i < out->row_count; i++) {
+            if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
+                char detail[128];
+                snprintf(detail, sizeof detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
+                return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, line_no, "a second row for ", detail, data);
+            }
+        }
+        if (out->row_count == SW_MANIFEST_MAX_ROWS) {
+            return fail(out, err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, "more than 100000 rows", NULL, data);
+        }
+        if (out->row_count == capacity) {
+            int grown = capacity ? capacity * 2 : 32;
+            sw_manifest_row *rows = realloc(out->rows, (size_t)grown * sizeof *rows);
+            if (!rows) {
+                return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
+            }
+            out->rows = rows;
+            capacity = grown;
+        }
+        sw_manifest_row *row = &out->rows[out->row_count];
+        snprintf(row->subject, sizeof row->subject, "%s", f[0]);
+        row->value = v;
+        row->line = line_no;
+        row->path = resolve(path, f[2]);
+        if (!row->path) {
+            return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
+        }
+        out->row_count++;
+    }
+    free(data);
+    if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);
+    if (out->row_count == 0) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest lists no files", NULL, NULL);
+    return SW_OK;
+}

@@ -1,0 +1,143 @@
+/* The slopewalk tool as a user runs it: exit statuses and messages. */
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_util.h"
+
+Suite *sw_cli_suite(void);
+
+static char out[1 << 16];
+
+START_TEST(usage_and_help) {
+    ck_assert_int_eq(sw_test_run_cli("--help", out, sizeof out), 0);
+    ck_assert_ptr_nonnull(strstr(out, "info"));
+    ck_assert_int_eq(sw_test_run_cli("", out, sizeof out), 2);
+    ck_assert_int_eq(sw_test_run_cli("frobnicate", out, sizeof out), 2);
+    ck_assert_ptr_nonnull(strstr(out, "unknown command 'frobnicate'"));
+    ck_assert_int_eq(sw_test_run_cli("info", out, sizeof out), 2);
+    ck_assert_int_eq(sw_test_run_cli("info --bogus x.bvh", out, sizeof out), 2);
+    ck_assert_int_eq(sw_test_run_cli("gen --help", out, sizeof out), 0);
+    ck_assert_ptr_nonnull(strstr(out, "--extra-people"));
+    ck_assert_int_eq(sw_test_run_cli("--version", out, sizeof out), 0);
+}
+END_TEST
+
+/* Bad command-line values are usage errors (2) that name the option. */
+static const struct {
+    const char *args, *says;
+} bad_args[] = {
+    {"gen -o /tmp/x --people 0", "--people"},
+    {"gen -o /tmp/x --people 7x", "--people"},
+    {"gen -o /tmp/x --slopes 5,abc", "--slopes"},
+    {"gen -o /tmp/x --slopes 5,,10", "--slopes"},
+    {"gen -o /tmp/x --slopes 45", "--slopes"},
+    {"gen -o /tmp/x --fps -1", "--fps"},
+    {"gen -o /tmp/x --fps nan", "--fps"},
+    {"gen -o /tmp/x --duration 1e999", "--duration"},
+    {"gen -o /tmp/x --seed -3", "--seed"},
+    {"gen -o /tmp/x --seed", "--seed"},
+    {"gen --people 2", "-o DIR"},
+};
+
+START_TEST(bad_arguments_are_usage_errors) {
+    ck_assert_int_eq(sw_test_run_cli(bad_args[_i].args, out, sizeof out), 2);
+    ck_assert_msg(strstr(out, bad_args[_i].says), "'%s' printed: %s", bad_args[_i].args, out);
+}
+END_TEST
+
+/* Every malformed fixture: status 1 and "FILE:LINE" first on the message. */
+START_TEST(malformed_files_exit_1_with_file_and_line) {
+    DIR *d = opendir(SW_TEST_DATA_DIR "/bad");
+    ck_assert_ptr_nonnull(d);
+    int seen = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        size_t n = strlen(e->d_name);
+        if (n < 5 || strcmp(e->d_name + n - 4, ".bvh") != 0) continue;
+        char args[2048], prefix[1024];
+        snprintf(args, sizeof args, "info '%s/bad/%s'", SW_TEST_DATA_DIR, e->d_name);
+        snprintf(prefix, sizeof prefix, "%s/bad/%s:", SW_TEST_DATA_DIR, e->d_name);
+        int status = sw_test_run_cli(args, out, sizeof out);
+        ck_assert_msg(status == 1, "%s: status %d, printed: %s", e->d_name, status, out);
+        ck_assert_msg(strncmp(out, prefix, strlen(prefix)) == 0, "%s printed: %s", e->d_name, out);
+        seen++;
+    }
+    closedir(d);
+    ck_assert_int_ge(seen, 15); /* the list of bad cases */
+}
+END_TEST
+
+START_TEST(missing_file_exits_1) {
+    ck_assert_int_eq(sw_test_run_cli("info /nonexistent/walk.bvh", out, sizeof out), 1);
+    ck_assert_ptr_nonnull(strstr(out, "/nonexistent/walk.bvh: cannot open the file"));
+}
+END_TEST
+
+START_TEST(info_on_a_real_capture) {
+    char path[1024];
+    if (!sw_test_cmu_path("35_01", path, sizeof path)) {
+        sw_test_skip("info on 35_01", "../shared/data/cmu is absent");
+        return;
+    }
+    char args[1100];
+    snprintf(args, sizeof args, "info '%s'", path);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
+    ck_assert_ptr_nonnull(strstr(out, "joints:     43\n"));
+    ck_assert_ptr_nonnull(strstr(out, "channels:   132\n"));
+    ck_assert_ptr_nonnull(strstr(out, "frames:     359\n"));
+    ck_assert_ptr_nonnull(strstr(out, "frame time: 0.00833333 s"));
+    ck_assert_ptr_nonnull(strstr(out, "duration:   2.9917 s"));          /* 359 x 0.00833333 */
+    ck_assert_ptr_nonnull(strstr(out, "pos XYZ, rot ZYX"));              /* the root */
+    ck_assert_ptr_nonnull(strstr(out, "rShin"));
+}
+END_TEST
+
+START_TEST(gen_then_summary) {
+    char dir[64], args[512];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(args, sizeof args, "gen --quiet --people 2 --slopes 0,10 --duration 3 --contacts -o %s/set", dir);
+    ck_assert_msg(sw_test_run_cli(args, out, sizeof out) == 0, "gen printed: %s", out);
+    snprintf(args, sizeof args, "summary %s/set/manifest.tsv", dir);
+    ck_assert_msg(sw_test_run_cli(args, out, sizeof out) == 0, "summary printed: %s", out);
+    ck_assert_ptr_nonnull(strstr(out, "4 files (4 read, 0 failed), 2 subjects, 2 values of slope_deg"));
+    /* 3 s at 120 fps, 21 joints and 66 channels on every line */
+    ck_assert_ptr_nonnull(strstr(out, "      21       66        360     120"));
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(args), 0);
+}
+END_TEST
+
+START_TEST(summary_reports_broken_manifest_line) {
+    char dir[64], path[128], args[512];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/manifest.tsv", dir);
+    FILE *f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("# a comment\nsubject\tslope_deg\tpath\np1\t0\ta.bvh\np1\tsteep\tb.bvh\n", f);
+    fclose(f);
+    snprintf(args, sizeof args, "summary %s", path);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
+    char expected[256];
+    snprintf(expected, sizeof expected, "%s:4: the parameter value is not a finite number: steep", path);
+    ck_assert_msg(strstr(out, expected), "printed: %s", out);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(args), 0);
+}
+END_TEST
+
+Suite *sw_cli_suite(void) {
+    Suite *s = suite_create("cli");
+    TCase *tc = tcase_create("cli");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, usage_and_help);
+    tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));
+    tcase_add_test(tc, malformed_files_exit_1_with_file_and_line);
+    tcase_add_test(tc, missing_file_exits_1);
+    tcase_add_test(tc, info_on_a_real_capture);
+    tcase_add_test(tc, gen_then_summary);
+    tcase_add_test(tc, summary_reports_broken_manifest_line);
+    suite_add_tcase(s, tc);
+    return s;
+}

@@ -1,0 +1,113 @@
+/* Manifests: the good shapes and every kind of bad row. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "test_util.h"
+
+Suite *sw_manifest_suite(void);
+
+static void write_text(const char *path, const char *text, size_t n) {
+    FILE *f = fopen(path, "wb");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_uint_eq(fwrite(text, 1, n, f), n);
+    fclose(f);
+}
+
+START_TEST(reads_rows_comments_crlf_and_parameter_name) {
+    char dir[64], path[128];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/m.tsv", dir);
+    const char text[] = "# generated\r\nsubject\tmud_depth_cm\tpath\r\n\r\np1\t0\twalks/p1_0.bvh\r\n"
+                        "# another comment\np1\t2.5e1\t/abs/p1_25.bvh\np2\t-3\tp2.bvh";
+    write_text(path, text, sizeof text - 1);
+    sw_manifest m;
+    sw_error err;
+    ck_assert_int_eq(sw_manifest_read(path, &m, &err), SW_OK);
+    ck_assert_str_eq(m.parameter, "mud_depth_cm");
+    ck_assert_int_eq(m.row_count, 3);
+    ck_assert_str_eq(m.rows[0].subject, "p1");
+    ck_assert_double_eq(m.rows[0].value, 0.0);
+    char expected[160];
+    snprintf(expected, sizeof expected, "%s/walks/p1_0.bvh", dir);
+    ck_assert_str_eq(m.rows[0].path, expected);
+    ck_assert_int_eq(m.rows[0].line, 4);
+    ck_assert_double_eq(m.rows[1].value, 25.0);
+    ck_assert_str_eq(m.rows[1].path, "/abs/p1_25.bvh"); /* absolute paths are kept */
+    ck_assert_int_eq(m.rows[2].line, 7);
+    ck_assert_double_eq(m.rows[2].value, -3.0);
+    sw_manifest_free(&m);
+    sw_manifest_free(&m); /* freeing twice is harmless */
+    remove(path);
+    rmdir(dir);
+}
+END_TEST
+
+static const struct {
+    const char *name, *text;
+    sw_result result;
+    int line;
+    const char *says;
+} bad[] = {
+    {"empty", "", SW_ERROR_EMPTY_INPUT, 0, "no header"},
+    {"only comments", "# nothing\n\n", SW_ERROR_EMPTY_INPUT, 0, "no header"},
+    {"header only", "subject\tslope_deg\tpath\n", SW_ERROR_EMPTY_INPUT, 0, "lists no files"},
+    {"wrong header", "name\tslope\tfile\np1\t0\ta.bvh\n", SW_ERROR_SYNTAX, 1, "header"},
+    {"spaces not tabs", "subject slope_deg path\n", SW_ERROR_SYNTAX, 1, "3 tab-separated"},
+    {"two columns", "subject\tslope_deg\tpath\np1\t0\n", SW_ERROR_SYNTAX, 2, "found 2"},
+    {"four columns", "subject\tslope_deg\tpath\np1\t0\ta\tb\n", SW_ERROR_SYNTAX, 2, "more than 3"},
+    {"bad number", "subject\tslope_deg\tpath\np1\t5deg\ta.bvh\n", SW_ERROR_BAD_NUMBER, 2, "5deg"},
+    {"nan", "subject\tslope_deg\tpath\np1\tnan\ta.bvh\n", SW_ERROR_BAD_NUMBER, 2, "nan"},
+    {"overflow", "subject\tslope_deg\tpath\np1\t1e999\ta.bvh\n", SW_ERROR_BAD_NUMBER, 2, "1e999"},
+    {"empty subject", "subject\tslope_deg\tpath\n\t0\ta.bvh\n", SW_ERROR_SYNTAX, 2, "subject"},
+    {"empty path", "subject\tslope_deg\tpath\np1\t0\t\n", SW_ERROR_SYNTAX, 2, "path"},
+    {"duplicate", "subject\tslope_deg\tpath\np1\t0\ta.bvh\np1\t0.0\tb.bvh\n", SW_ERROR_DUPLICATE_NAME, 3,
+     "p1 at 0 (first on line 2)"},
+    {"control byte", "subject\tslope_deg\tpath\np\0011\t0\ta.bvh\n", SW_ERROR_SYNTAX, 2, "text"},
+};
+
+START_TEST(bad_manifests) {
+    char dir[64], path[128];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/m.tsv", dir);
+    write_text(path, bad[_i].text, strlen(bad[_i].text));
+    sw_manifest m;
+    sw_error err;
+    sw_result r = sw_manifest_read(path, &m, &err);
+    ck_assert_msg(r == bad[_i].result, "%s: got %s", bad[_i].name, sw_result_string(r));
+    ck_assert_int_eq(err.result, bad[_i].result);
+    ck_assert_int_eq(err.line, bad[_i].line);
+    ck_assert_str_eq(err.file, path);
+    ck_assert_msg(strstr(err.message, bad[_i].says), "%s: message '%s'", bad[_i].name, err.message);
+    ck_assert_int_eq(m.row_count, 0);
+    ck_assert_ptr_null(m.rows);
+    remove(path);
+    rmdir(dir);
+}
+END_TEST
+
+START_TEST(nul_byte_and_missing_file) {
+    char dir[64], path[128];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/m.tsv", dir);
+    write_text(path, "subject\tslope_deg\tpath\np1\t0\ta\0.bvh\n", 33);
+    sw_manifest m;
+    sw_error err;
+    ck_assert_int_eq(sw_manifest_read(path, &m, &err), SW_ERROR_BINARY_DATA);
+    remove(path);
+    ck_assert_int_eq(sw_manifest_read(path, &m, &err), SW_ERROR_IO);
+    ck_assert_ptr_nonnull(strstr(err.message, "cannot open"));
+    rmdir(dir);
+}
+END_TEST
+
+Suite *sw_manifest_suite(void) {
+    Suite *s = suite_create("manifest");
+    TCase *tc = tcase_create("manifest");
+    tcase_add_test(tc, reads_rows_comments_crlf_and_parameter_name);
+    tcase_add_loop_test(tc, bad_manifests, 0, (int)(sizeof bad / sizeof bad[0]));
+    tcase_add_test(tc, nul_byte_and_missing_file);
+    suite_add_tcase(s, tc);
+    return s;
+}
