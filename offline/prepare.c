@@ -1,0 +1,307 @@
+/*
+ * Channel preparation: Euler angles in double for all six orders (and back), unwrapping and
+ * branch alignment of angle channels, and the removal of the heading and of the root's
+ * travel from one gait cycle. See docs/cycles.md.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+#define PI 3.14159265358979323846
+#define RAD (PI / 180.0)
+#define DEG (180.0 / PI)
+
+/* Axis indices of each order, first listed first (as in src/rotation.c). */
+static const int order_axes[SW_ORDER_COUNT_][3] = {
+    {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
+};
+
+typedef struct m3 {
+    double a[3][3];
+} m3;
+
+static m3 m3_mul(const m3 *x, const m3 *y) {
+    m3 r;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            r.a[i][j] = x->a[i][0] * y->a[0][j] + x->a[i][1] * y->a[1][j] + x->a[i][2] * y->a[2][j];
+    return r;
+}
+
+/* Right-handed rotation by `angle` radians about axis 0 (X), 1 (Y) or 2 (Z). */
+static m3 m3_axis(int axis, double angle) {
+    double c = cos(angle), s = sin(angle);
+    m3 r;
+    memset(&r, 0, sizeof r);
+    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    r.a[axis][axis] = 1.0;
+    r.a[i][i] = c;
+    r.a[i][j] = -s;
+    r.a[j][i] = s;
+    r.a[j][j] = c;
+    return r;
+}
+
+static void m3_apply(const m3 *m, const double v[3], double out[3]) {
+    double r[3];
+    for (int i = 0; i < 3; i++) r[i] = m->a[i][0] * v[0] + m->a[i][1] * v[1] + m->a[i][2] * v[2];
+    memcpy(out, r, sizeof r);
+}
+
+void sw_euler_to_rotation(const double xyz_deg[3], sw_rotation_order order, double out_m[3][3]) {
+    if ((unsigned)order >= SW_ORDER_COUNT_) order = SW_ORDER_ZXY;
+    const int *ax = order_axes[order];
+    m3 a = m3_axis(ax[0], xyz_deg[ax[0]] * RAD), b = m3_axis(ax[1], xyz_deg[ax[1]] * RAD),
+       c = m3_axis(ax[2], xyz_deg[ax[2]] * RAD);
+    m3 ab = m3_mul(&a, &b), r = m3_mul(&ab, &c);
+    memcpy(out_m, r.a, sizeof r.a);
+}
+
+/* v shifted by a multiple of 360 to lie within 180 of near */
+static double nearest_turn(double v, double near) { return v + 360.0 * round((near - v) / 360.0); }
+
+void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const double *near_xyz_deg,
+                          double out_xyz_deg[3]) {
+    if ((unsigned)order >= SW_ORDER_COUNT_) order = SW_ORDER_ZXY;
+    const int i = order_axes[order][0], j = order_axes[order][1], k = order_axes[order][2];
+    /* R = Ri(a) Rj(b) Rk(c). With e = +1 for the cyclic orders (XYZ, YZX, ZXY), -1 otherwise:
+     * R[i][k] = e sin b, R[i][i] = cos b cos c, R[i][j] = -e cos b sin c. */
+    const double e = (j == (i + 1) % 3) ? 1.0 : -1.0;
+    double cb = sqrt(m[i][i] * m[i][i] + m[i][j] * m[i][j]);
+    double b = atan2(e * m[i][k], cb), a, c;
+    /* c from its own entries unless truly locked (middle angle +-90 to rounding), where only
+     * a +- c is defined: then c is kept at near's value (0 without near) */
+    if (cb > 1e-12) c = atan2(-e * m[i][j], m[i][i]);
+    else c = near_xyz_deg ? near_xyz_deg[k] * RAD : 0.0;
+    /* a from M = R Rk(-c) Rj(-b) = Ri(a): solving it last absorbs the rounding of b and c, so
+     * the angles give back the rotation to rounding also near the lock, where the textbook
+     * formula for a divides two tiny numbers */
+    {
+        m3 r, uc = m3_axis(k, -c), ub = m3_axis(j, -b);
+        memcpy(r.a, m, sizeof r.a);
+        m3 t = m3_mul(&r, &uc), mm = m3_mul(&t, &ub);
+        int p1 = (i + 1) % 3, p2 = (i + 2) % 3;
+        a = atan2(mm.a[p2][p1], mm.a[p1][p1]);
+    }
+    double sol[2][3];
+    sol[0][i] = a * DEG;
+    sol[0][j] = b * DEG;
+    sol[0][k] = c * DEG;
+    /* the other angle set of the same rotation: (a + 180, 180 - b, c + 180) */
+    sol[1][i] = a * DEG + 180.0;
+    sol[1][j] = 180.0 - b * DEG;
+    sol[1][k] = c * DEG + 180.0;
+    if (!near_xyz_deg) {
+        memcpy(out_xyz_deg, sol[0], sizeof sol[0]);
+        return;
+    }
+    double best = INFINITY;
+    for (int s = 0; s < 2; s++) {
+        double cand[3], d = 0.0;
+        for (int q = 0; q < 3; q++) {
+            cand[q] = nearest_turn(sol[s][q], near_xyz_deg[q]);
+            d += (cand[q] - near_xyz_deg[q]) * (cand[q] - near_xyz_deg[q]);
+        }
+        if (d < best) {
+            best = d;
+            memcpy(out_xyz_deg, cand, sizeof cand);
+        }
+    }
+}
+
+void sw_angles_unwrap(double *values, int count, int stride) {
+    if (!values || count < 2 || stride < 1) return;
+    for (int f = 1; f < count; f++) {
+        double *v = &values[(size_t)f * (size_t)stride];
+        *v = nearest_turn(*v, values[(size_t)(f - 1) * (size_t)stride]);
+    }
+}
+
+/* ------------------------------------------------------------------------------------------
+ * Double-precision forward kinematics of one joint (for the treadmill heading)
+ * ---------------------------------------------------------------------------------------- */
+
+static int is_rotation(sw_channel_type t) { return t >= SW_CHANNEL_XROTATION && t <= SW_CHANNEL_ZROTATION; }
+
+static void joint_world_position(const sw_skeleton *s, const double *frame, int joint, double out[3]) {
+    int chain[SW_BVH_MAX_JOINTS], n = 0;
+    for (int j = joint; j >= 0 && n < SW_BVH_MAX_JOINTS; j = s->joints[j].parent) chain[n++] = j;
+    m3 rot;
+    memset(&rot, 0, sizeof rot);
+    rot.a[0][0] = rot.a[1][1] = rot.a[2][2] = 1.0;
+    double pos[3] = {0, 0, 0};
+    for (int q = n - 1; q >= 0; q--) {
+        const sw_joint *jt = &s->joints[chain[q]];
+        double t[3] = {jt->offset[0], jt->offset[1], jt->offset[2]}, wt[3];
+        m3 local;
+        memset(&local, 0, sizeof local);
+        local.a[0][0] = local.a[1][1] = local.a[2][2] = 1.0;
+        for (int c = 0; c < jt->channel_count; c++) {
+            double v = frame[jt->first_channel + c];
+            if (is_rotation(jt->channels[c])) {
+                m3 r = m3_axis((int)(jt->channels[c] - SW_CHANNEL_XROTATION), v * RAD);
+                local = m3_mul(&local, &r);
+            } else if ((unsigned)jt->channels[c] <= SW_CHANNEL_ZPOSITION) {
+                t[jt->channels[c]] += v;
+            }
+        }
+        m3_apply(&rot, t, wt);
+        for (int k = 0; k < 3; k++) pos[k] += wt[k];
+        rot = m3_mul(&rot, &local);
+    }
+    memcpy(out, pos, sizeof pos);
+}
+
+/* ------------------------------------------------------------------------------------------
+ * sw_cycle_prepare
+ * ---------------------------------------------------------------------------------------- */
+
+static int skeleton_shape_valid(const sw_skeleton *s) {
+    if (!s || !s->joints || s->joint_count <= 0 || s->joint_count > SW_BVH_MAX_JOINTS) return 0;
+    int channels = 0;
+    for (int j = 0; j < s->joint_count; j++) {
+        const sw_joint *joint = &s->joints[j];
+        if ((j == 0) != (joint->parent < 0) || joint->parent >= j) return 0;
+        if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
+            return 0;
+        for (int c = 0; c < joint->channel_count; c++)
+            if ((unsigned)joint->channels[c] >= SW_CHANNEL_TYPE_COUNT_) return 0;
+        channels += joint->channel_count;
+    }
+    return channels == s->channel_count;
+}
+
+sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
+                           double frame_time, const double *reference,
+                           const sw_cycle_options *options, double *frames_out,
+                           sw_cycle_travel *out_travel, sw_error *err) {
+    static const sw_cycle_options defaults;
+    const sw_cycle_options *o = options ? options : &defaults;
+    const char *clip = o->name ? o->name : "<bvh>";
+    sw__error_clear(err);
+    if (out_travel) memset(out_travel, 0, sizeof *out_travel);
+    if (!frames_in || !frames_out || !out_travel || !skeleton_shape_valid(skeleton) || frame_count < 2 ||
+        frame_count > SW_BVH_MAX_FRAMES || !(frame_time > 0.0) || !isfinite(frame_time)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                      "preparing a cycle needs a valid skeleton, input and output frames, at least 2 "
+                      "frames and a positive frame time");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    const sw_joint *root = &skeleton->joints[0];
+    int pos[3] = {-1, -1, -1}, rot[3] = {-1, -1, -1};
+    for (int c = 0; c < root->channel_count; c++) {
+        int t = (int)root->channels[c];
+        int *slot = t <= SW_CHANNEL_ZPOSITION ? &pos[t] : &rot[t - SW_CHANNEL_XROTATION];
+        *slot = *slot < 0 ? root->first_channel + c : -2; /* -2: repeated */
+    }
+    sw_rotation_order order;
+    if (pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || !sw_joint_rotation_order(root, &order)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                      "root joint '%s' needs one position and one rotation channel of each axis", root->name);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
+    if (nc == 0 || n > SW_BVH_MAX_VALUES / nc) return SW_ERROR_INVALID_ARGUMENT;
+    for (size_t q = 0; q < n * nc; q++)
+        if (!isfinite(frames_in[q])) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                          "frame %zu channel %zu is not a finite number", q / nc, q % nc);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+    int rf = o->right_foot ? sw_skeleton_find_joint(skeleton, o->right_foot) : sw_skeleton_find_foot(skeleton, 1);
+
+    /* 1. The heading, from the input before anything is written (frames_out may alias it). */
+    const double *first = frames_in, *last = frames_in + (n - 1) * nc;
+    double duration = (double)(frame_count - 1) * frame_time;
+    double root_v[2] = {(last[pos[0]] - first[pos[0]]) / duration, (last[pos[2]] - first[pos[2]]) / duration};
+    double foot_v[2] = {0.0, 0.0};
+    if (rf > 0) {
+        /* the right foot is flat on the ground 12-30 % into a cycle that starts at its contact:
+         * at rest overground, riding the belt backward on a treadmill */
+        int fa = (int)lround(0.12 * (frame_count - 1)), fb = (int)lround(0.30 * (frame_count - 1));
+        if (fb > fa) {
+            double pa[3], pb[3];
+            joint_world_position(skeleton, frames_in + (size_t)fa * nc, rf, pa);
+            joint_world_position(skeleton, frames_in + (size_t)fb * nc, rf, pb);
+            double dt = (fb - fa) * frame_time;
+            foot_v[0] = (pb[0] - pa[0]) / dt;
+            foot_v[1] = (pb[2] - pa[2]) / dt;
+        }
+    }
+    double root_speed = hypot(root_v[0], root_v[1]), foot_speed = hypot(foot_v[0], foot_v[1]);
+    int treadmill = foot_speed > root_speed;
+    double hx = treadmill ? -foot_v[0] : root_v[0], hz = treadmill ? -foot_v[1] : root_v[1];
+    double heading = (hx == 0.0 && hz == 0.0) ? 0.0 : atan2(hx, hz); /* about +Y from +Z to +X */
+    double ch = cos(heading), sh = sin(heading);
+    /* ground speed along the heading: the walk's own speed however the capture was made */
+    double ground = (root_v[0] - foot_v[0]) * sh + (root_v[1] - foot_v[1]) * ch;
+
+    if (frames_out != frames_in) memmove(frames_out, frames_in, n * nc * sizeof *frames_out);
+
+    /* Turning by -heading about +Y: x' = cos(h) x - sin(h) z, z' = sin(h) x + cos(h) z. */
+    m3 unturn = m3_axis(1, -heading);
+    double prev[3];
+    for (size_t f = 0; f < n; f++) {
+        double *v = frames_out + f * nc;
+        double x = v[pos[0]], z = v[pos[2]];
+        v[pos[0]] = ch * x - sh * z;
+        v[pos[2]] = sh * x + ch * z;
+        double ang[3] = {v[rot[0]], v[rot[1]], v[rot[2]]}, r[3][3], out[3];
+        sw_euler_to_rotation(ang, order, r);
+        m3 rm;
+        memcpy(rm.a, r, sizeof r);
+        m3 turned = m3_mul(&unturn, &rm);
+        /* the nearest angle set to the previous frame's keeps the root continuous; the first
+         * frame stays nearest its own input */
+        sw_rotation_to_euler((const double(*)[3])turned.a, order, f ? prev : ang, out);
+        for (int k = 0; k < 3; k++) v[rot[k]] = prev[k] = out[k];
+    }
+
+    /* 2. Travel: the mean velocity times time, then the mean position, on x and z. */
+    double vel[2], off[2] = {0.0, 0.0};
+    const double *o0 = frames_out, *o1 = frames_out + (n - 1) * nc;
+    vel[0] = (o1[pos[0]] - o0[pos[0]]) / duration;
+    vel[1] = (o1[pos[2]] - o0[pos[2]]) / duration;
+    for (size_t f = 0; f < n; f++) {
+        double t = (double)f * frame_time;
+        frames_out[f * nc + (size_t)pos[0]] -= vel[0] * t;
+        frames_out[f * nc + (size_t)pos[2]] -= vel[1] * t;
+        off[0] += frames_out[f * nc + (size_t)pos[0]];
+        off[1] += frames_out[f * nc + (size_t)pos[2]];
+    }
+    off[0] /= (double)n;
+    off[1] /= (double)n;
+    for (size_t f = 0; f < n; f++) {
+        frames_out[f * nc + (size_t)pos[0]] -= off[0];
+        frames_out[f * nc + (size_t)pos[2]] -= off[1];
+    }
+
+    /* 3. Every rotation channel continuous and on the reference's branch. */
+    for (int j = 0; j < skeleton->joint_count; j++) {
+        const sw_joint *jt = &skeleton->joints[j];
+        for (int c = 0; c < jt->channel_count; c++) {
+            if (!is_rotation(jt->channels[c])) continue;
+            size_t ch_i = (size_t)(jt->first_channel + c);
+            sw_angles_unwrap(frames_out + ch_i, frame_count, (int)nc);
+            double mean = 0.0;
+            for (size_t f = 0; f < n; f++) mean += frames_out[f * nc + ch_i];
+            mean /= (double)n;
+            double target = reference ? reference[ch_i] : 0.0;
+            double shift = 360.0 * round((target - mean) / 360.0);
+            if (shift != 0.0)
+                for (size_t f = 0; f < n; f++) frames_out[f * nc + ch_i] += shift;
+        }
+    }
+
+    out_travel->heading_deg = heading * DEG;
+    out_travel->velocity[0] = vel[0];
+    out_travel->velocity[2] = vel[1];
+    out_travel->offset[0] = off[0];
+    out_travel->offset[2] = off[1];
+    out_travel->ground_speed = ground;
+    out_travel->duration_s = duration;
+    out_travel->treadmill = treadmill;
+    return SW_OK;
+}
