@@ -1,0 +1,22 @@
+/* Private: the loaded model, one allocation laid out by model_load.c. */
+#ifndef SW_MODEL_INTERNAL_H
+#define SW_MODEL_INTERNAL_H
+
+#include "slopewalk/slopewalk.h"
+
+struct sw_model {
+    sw_allocator allocator;      /* the one that allocated this block */
+    sw_model_info info;
+    char parameter[64];
+    sw_model_joint *joints;      /* joint_count */
+    float *reference;            /* M x C */
+    float *mean;                 /* M x C */
+    float *weights;              /* C */
+    float *ranges;               /* C x 2 */
+    int side_count;
+    sw_model_side sides[2];      /* in file order: uphill first */
+    float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k; or NULL */
+    int has_side[2];
+};
+
+#endif

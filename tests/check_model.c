@@ -1,0 +1,549 @@
+/* Model files: writer and loader agree, every corruption gets its own code, the committed
+ * version-1 fixture loads with exact values. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/model_format.h"
+#include "test_util.h"
+
+Suite *sw_model_suite(void);
+
+/* A small model whose every value is a formula, so a test can check any value it loads:
+ * 3 joints (root with 6 channels, two with 3), C = 12, M = 8, two sides with 2 and 1
+ * components. */
+enum { TJ = 3, TC = 12, TM = 8 };
+
+typedef struct test_model {
+    sw_joint joints[TJ];
+    sw_skeleton skeleton;
+    double reference[TM * TC], mean[TM * TC], weights[TC], ranges[2 * TC];
+    int pca_index[3];
+    double r[3], intercept[3], slope[3], components[3 * TM * TC];
+    sw_model_data data;
+} test_model;
+
+static double formula(int which, int i) { return sin(0.37 * i + which) * (10.0 + which); }
+
+static void make_test_model(test_model *t, int downhill) {
+    memset(t, 0, sizeof *t);
+    const char *names[TJ] = {"Hips", "mixamorig:Spine", "RightUpLeg"};
+    for (int j = 0; j < TJ; j++) {
+        sw_joint *joint = &t->joints[j];
+        strcpy(joint->name, names[j]);
+        joint->parent = j - 1;
+        joint->channel_count = j == 0 ? 6 : 3;
+        joint->first_channel = j == 0 ? 0 : 3 + 3 * j;
+        for (int k = 0; k < joint->channel_count; k++)
+            joint->channels[k] = (sw_channel_type)(j == 0 ? k : 5 - k);
+        for (int k = 0; k < 3; k++) joint->offset[k] = formula(7, 3 * j + k);
+        joint->has_end_site = j == 2;
+        joint->end_site[1] = j == 2 ? -42.5 : 0.0;
+    }
+    t->skeleton = (sw_skeleton){TJ, TC, t->joints};
+    for (int i = 0; i < TM * TC; i++) {
+        t->reference[i] = formula(1, i);
+        t->mean[i] = formula(2, i);
+    }
+    for (int c = 0; c < TC; c++) {
+        t->weights[c] = c >= 9 ? 1.0 : 0.0;
+        t->ranges[2 * c] = -90.0 - c;
+        t->ranges[2 * c + 1] = 90.0 + c;
+    }
+    for (int q = 0; q < 3; q++) {
+        t->pca_index[q] = q == 2 ? 0 : 2 * q + 1;
+        t->r[q] = 0.75 + 0.1 * q;
+        t->intercept[q] = formula(3, q);
+        t->slope[q] = formula(4, q) / 10.0;
+    }
+    for (int i = 0; i < 3 * TM * TC; i++) t->components[i] = formula(5, i) / 100.0;
+    sw_model_data *d = &t->data;
+    d->skeleton = &t->skeleton;
+    d->frame_count = TM;
+    d->people_count = 6;
+    d->sample_count = 30;
+    d->parameter = "slope_deg";
+    d->parameter_min = downhill ? -10.0 : 0.0;
+    d->parameter_max = 20.0;
+    d->reference_duration = 1.125;
+    d->dtw_band = 0.25;
+    d->dtw_slope_factor = 2.0;
+    d->dtw_max_run = 3;
+    d->reference = t->reference;
+    d->mean = t->mean;
+    d->weights = t->weights;
+    d->ranges = t->ranges;
+    d->side_count = downhill ? 2 : 1;
+    d->sides[0] = (sw_model_side_data){0, 2, t->pca_index, t->r, t->intercept, t->slope, t->components, 1.1, 0.004};
+    d->sides[1] = (sw_model_side_data){1,           1,           t->pca_index + 2, t->r + 2, t->intercept + 2,
+                                       t->slope + 2, t->components + 2 * TM * TC, 1.1, -0.002};
+}
+
+static unsigned char *write_test_model(int downhill, size_t *size) {
+    test_model t;
+    make_test_model(&t, downhill);
+    unsigned char *bytes;
+    sw_error err;
+    ck_assert_msg(sw_model_write_memory(&t.data, &bytes, size, &err) == SW_OK, "%s", err.message);
+    return bytes;
+}
+
+/* Every value the loader returns equals the written double rounded to float (or the double
+ * itself for the f64 fields): exact comparisons. */
+static void check_loaded(const sw_model *model, int downhill, size_t file_size) {
+    test_model t;
+    make_test_model(&t, downhill);
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    ck_assert_int_eq(info.format_version, 1);
+    ck_assert_uint_eq(info.file_size, file_size);
+    ck_assert_int_eq(info.channel_count, TC);
+    ck_assert_int_eq(info.frame_count, TM);
+    ck_assert_int_eq(info.joint_count, TJ);
+    ck_assert_int_eq(info.people_count, 6);
+    ck_assert_int_eq(info.sample_count, 30);
+    ck_assert_int_eq(info.side_count, downhill ? 2 : 1);
+    ck_assert_str_eq(info.parameter, "slope_deg");
+    ck_assert_double_eq(info.parameter_min, downhill ? -10.0 : 0.0);
+    ck_assert_double_eq(info.parameter_max, 20.0);
+    ck_assert_double_eq(info.reference_duration, 1.125);
+    ck_assert_double_eq(info.dtw_band, 0.25);
+    ck_assert_double_eq(info.dtw_slope_factor, 2.0);
+    ck_assert_int_eq(info.dtw_max_run, 3);
+    for (int j = 0; j < TJ; j++) {
+        sw_model_joint mj;
+        ck_assert(sw_model_get_joint(model, j, &mj));
+        ck_assert_str_eq(mj.name, t.joints[j].name);
+        ck_assert_int_eq(mj.parent, t.joints[j].parent);
+        ck_assert_int_eq(mj.channel_count, t.joints[j].channel_count);
+        ck_assert_int_eq(mj.first_channel, t.joints[j].first_channel);
+        for (int k = 0; k < mj.channel_count; k++) ck_assert_int_eq(mj.channels[k], (int)t.joints[j].channels[k]);
+        for (int k = 0; k < 3; k++) ck_assert_double_eq(mj.offset[k], t.joints[j].offset[k]);
+        ck_assert_int_eq(mj.has_end_site, t.joints[j].has_end_site);
+        ck_assert_double_eq(mj.end_site[1], t.joints[j].end_site[1]);
+    }
+    sw_model_joint none;
+    ck_assert(!sw_model_get_joint(model, TJ, &none));
+    for (int i = 0; i < TM * TC; i++) {
+        ck_assert_float_eq(sw_model_reference(model)[i], (float)t.reference[i]);
+        ck_assert_float_eq(sw_model_mean(model)[i], (float)t.mean[i]);
+    }
+    for (int c = 0; c < TC; c++) {
+        ck_assert_float_eq(sw_model_weights(model)[c], (float)t.weights[c]);
+        ck_assert_float_eq(sw_model_channel_ranges(model)[2 * c + 1], (float)t.ranges[2 * c + 1]);
+    }
+    for (int s = 0; s < (downhill ? 2 : 1); s++) {
+        sw_model_side side;
+        ck_assert(sw_model_get_side(model, s, &side));
+        const sw_model_side_data *want = &t.data.sides[s];
+        ck_assert_int_eq(side.side, s);
+        ck_assert_int_eq(side.component_count, want->component_count);
+        ck_assert_double_eq(side.cycle_intercept, want->cycle_intercept);
+        ck_assert_double_eq(side.cycle_slope, want->cycle_slope);
+        for (int q = 0; q < side.component_count; q++) {
+            ck_assert_int_eq(side.pca_index[q], want->pca_index[q]);
+            ck_assert_double_eq(side.r[q], want->r[q]);
+            ck_assert_double_eq(side.intercept[q], want->intercept[q]);
+            ck_assert_double_eq(side.slope[q], want->slope[q]);
+        }
+        for (int i = 0; i < side.component_count * TM * TC; i++)
+            ck_assert_float_eq(side.components[i], (float)want->components[i]);
+    }
+    sw_model_side absent;
+    ck_assert_int_eq(sw_model_get_side(model, downhill ? 2 : 1, &absent), 0);
+}
+
+START_TEST(round_trip_and_determinism) {
+    size_t size, size2;
+    unsigned char *a = write_test_model(_i, &size), *b = write_test_model(_i, &size2);
+    ck_assert_uint_eq(size, size2);
+    ck_assert_int_eq(memcmp(a, b, size), 0);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(a, size, NULL, &model), SW_OK);
+    check_loaded(model, _i, size);
+    sw_model_destroy(model);
+    free(a);
+    free(b);
+}
+END_TEST
+
+/* The committed version-1 fixture loads, forever, with the exact values of the formulas. */
+START_TEST(committed_v1_fixture_loads) {
+    sw_model *model;
+    const char *path = SW_TEST_DATA_DIR "/model_v1.swm";
+    ck_assert_int_eq(sw_model_load_file(path, NULL, &model), SW_OK);
+    FILE *f = fopen(path, "rb");
+    ck_assert_ptr_nonnull(f);
+    fseek(f, 0, SEEK_END);
+    size_t size = (size_t)ftell(f);
+    fclose(f);
+    check_loaded(model, 1, size);
+    sw_model_destroy(model);
+}
+END_TEST
+
+/* While the writer writes version 1, it writes the fixture's very bytes. */
+START_TEST(writer_reproduces_the_fixture) {
+    size_t size;
+    unsigned char *bytes = write_test_model(1, &size);
+    FILE *f = fopen(SW_TEST_DATA_DIR "/model_v1.swm", "rb");
+    ck_assert_ptr_nonnull(f);
+    unsigned char *fixture = malloc(size + 1);
+    size_t got = fread(fixture, 1, size + 1, f);
+    fclose(f);
+    ck_assert_uint_eq(got, size);
+    ck_assert_int_eq(memcmp(fixture, bytes, size), 0);
+    free(fixture);
+    free(bytes);
+}
+END_TEST
+
+/* Corruptions of the header: each field in turn. */
+static const struct {
+    const char *what;
+    size_t offset;
+    uint32_t value;
+    sw_result expected;
+} header_cases[] = {
+    {"magic", 0, 0x4D4F4443u, SW_ERROR_BAD_MAGIC},
+    {"magic line ending", 4, 0x0A1A0A0Au, SW_ERROR_BAD_MAGIC},
+    {"version 0", 8, 0, SW_ERROR_VERSION_TOO_OLD},
+    {"version 2", 8, 2, SW_ERROR_VERSION_TOO_NEW},
+    {"version huge", 8, 0xFFFFFFFFu, SW_ERROR_VERSION_TOO_NEW},
+    {"header size", 12, 48, SW_ERROR_BAD_HEADER},
+    {"header size 0", 12, 0, SW_ERROR_BAD_HEADER},
+    {"unknown flag", 16, 2, SW_ERROR_BAD_HEADER},
+    {"flag without downhill side", 16, 1, SW_ERROR_BAD_HEADER},
+    {"no sections", 20, 0, SW_ERROR_BAD_HEADER},
+    {"too many sections", 20, 65, SW_ERROR_BAD_HEADER},
+    {"one section fewer", 20, 6, SW_ERROR_BAD_SECTION},
+    {"payload size low word up", 24, 0xFFFFFFF0u, SW_ERROR_TRUNCATED},
+    {"payload size high word", 28, 1, SW_ERROR_TRUNCATED},
+    {"crc", 32, 0x12345678u, SW_ERROR_CHECKSUM_MISMATCH},
+    {"reserved", 36, 1, SW_ERROR_BAD_HEADER},
+};
+
+START_TEST(every_header_field_wrong) {
+    size_t size;
+    unsigned char *bytes = write_test_model(0, &size);
+    sw__wr_u32(bytes + header_cases[_i].offset, header_cases[_i].value);
+    sw_model *model = (sw_model *)bytes;
+    sw_result r = sw_model_load_memory(bytes, size, NULL, &model);
+    ck_assert_msg(r == header_cases[_i].expected, "%s: got %s", header_cases[_i].what, sw_result_string(r));
+    ck_assert_ptr_null(model);
+    free(bytes);
+}
+END_TEST
+
+START_TEST(payload_size_too_small_is_trailing_bytes) {
+    size_t size;
+    unsigned char *bytes = write_test_model(0, &size);
+    unsigned char *longer = calloc(size + 4, 1);
+    memcpy(longer, bytes, size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(longer, size + 4, NULL, &model), SW_ERROR_BAD_HEADER);
+    free(longer);
+    free(bytes);
+}
+END_TEST
+
+START_TEST(truncation_everywhere) {
+    size_t size;
+    unsigned char *bytes = write_test_model(1, &size);
+    for (size_t n = 0; n < size; n++) {
+        /* a copy of exactly n bytes, so ASan sees any read past the end */
+        unsigned char *cut = malloc(n ? n : 1);
+        memcpy(cut, bytes, n);
+        sw_model *model;
+        sw_result r = sw_model_load_memory(cut, n, NULL, &model);
+        ck_assert_msg(r == SW_ERROR_TRUNCATED, "cut at %zu: %s", n, sw_result_string(r));
+        free(cut);
+    }
+    free(bytes);
+}
+END_TEST
+
+START_TEST(flipped_bytes_fail_the_crc) {
+    size_t size;
+    unsigned char *bytes = write_test_model(1, &size);
+    for (size_t i = SW_MODEL_HEADER_SIZE; i < size; i += 7) {
+        bytes[i] ^= 0x10;
+        sw_model *model;
+        ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_ERROR_CHECKSUM_MISMATCH);
+        bytes[i] ^= 0x10;
+    }
+    free(bytes);
+}
+END_TEST
+
+/* Offsets inside the payload of the fixed fields, for corruptions behind a valid CRC. */
+static size_t meta_body(void) { return SW_MODEL_HEADER_SIZE + 8; }
+static size_t skel_body(const unsigned char *b) {
+    return meta_body() + ((sw__rd_u32(b + meta_body() - 4) + 3u) & ~3u) + 8;
+}
+
+static void fix_crc(unsigned char *b, size_t size) {
+    sw__wr_u32(b + 32, sw_crc32(0, b + SW_MODEL_HEADER_SIZE, size - SW_MODEL_HEADER_SIZE));
+}
+
+typedef enum { SET_U32, SET_F64, SET_BYTE } edit_kind;
+
+static const struct {
+    const char *what;
+    int in_skel;
+    size_t offset;
+    edit_kind kind;
+    double value;
+    sw_result expected;
+} payload_cases[] = {
+    {"channels over the cap", 0, 0, SET_U32, 1e6, SW_ERROR_LIMIT_EXCEEDED},
+    {"channels that overflow 32 bits in M x C", 0, 0, SET_U32, 4294967295.0, SW_ERROR_LIMIT_EXCEEDED},
+    {"channels 0", 0, 0, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED},
+    {"channels one fewer", 0, 0, SET_U32, TC - 1, SW_ERROR_BAD_SECTION},
+    {"frames 3", 0, 4, SET_U32, 3, SW_ERROR_LIMIT_EXCEEDED},
+    {"frames one more", 0, 4, SET_U32, TM + 1, SW_ERROR_BAD_SECTION},
+    {"joints over the cap", 0, 8, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED},
+    {"joints one more", 0, 8, SET_U32, TJ + 1, SW_ERROR_BAD_SECTION},
+    {"people above samples", 0, 12, SET_U32, 31, SW_ERROR_LIMIT_EXCEEDED},
+    {"side count 3", 0, 20, SET_U32, 3, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"side count 2 with one side", 0, 20, SET_U32, 2, SW_ERROR_MISSING_SECTION},
+    {"parameter min NaN", 0, 24, SET_F64, NAN, SW_ERROR_NON_FINITE},
+    {"parameter max infinite", 0, 32, SET_F64, INFINITY, SW_ERROR_NON_FINITE},
+    {"parameter range inverted", 0, 24, SET_F64, 50.0, SW_ERROR_BAD_SECTION},
+    {"reference duration 0", 0, 40, SET_F64, 0.0, SW_ERROR_BAD_SECTION},
+    {"DTW band above 1", 0, 48, SET_F64, 1.5, SW_ERROR_BAD_SECTION},
+    {"DTW slope factor below 1", 0, 56, SET_F64, 0.5, SW_ERROR_BAD_SECTION},
+    {"DTW slope factor NaN", 0, 56, SET_F64, NAN, SW_ERROR_NON_FINITE},
+    {"DTW run limit huge", 0, 64, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED},
+    {"name length 0", 0, 68, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED},
+    {"name length 64", 0, 68, SET_U32, 64, SW_ERROR_LIMIT_EXCEEDED},
+    {"name with a space", 0, SW_META_FIXED_SIZE, SET_BYTE, ' ', SW_ERROR_BAD_SECTION},
+    {"root with a parent", 1, 1 + 4, SET_U32, 0, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"joint name length 0", 1, 0, SET_BYTE, 0, SW_ERROR_BAD_SECTION},
+    {"joint name length 255", 1, 0, SET_BYTE, 255, SW_ERROR_BAD_SECTION},
+    {"root offset NaN", 1, 1 + 4 + 4, SET_F64, NAN, SW_ERROR_NON_FINITE},
+    {"root channel count 7", 1, 1 + 4 + 4 + 24, SET_BYTE, 7, SW_ERROR_LIMIT_EXCEEDED},
+    {"root channel type 6", 1, 1 + 4 + 4 + 24 + 1, SET_BYTE, 6, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"root end-site flag 2", 1, 1 + 4 + 4 + 24 + 1 + 6, SET_BYTE, 2, SW_ERROR_BAD_SECTION},
+};
+
+START_TEST(payload_corruptions_behind_a_valid_crc) {
+    size_t size;
+    unsigned char *b = write_test_model(0, &size);
+    size_t at = (payload_cases[_i].in_skel ? skel_body(b) : meta_body()) + payload_cases[_i].offset;
+    switch (payload_cases[_i].kind) {
+    case SET_U32: sw__wr_u32(b + at, (uint32_t)payload_cases[_i].value); break;
+    case SET_F64: sw__wr_f64(b + at, payload_cases[_i].value); break;
+    case SET_BYTE: b[at] = (unsigned char)payload_cases[_i].value; break;
+    }
+    fix_crc(b, size);
+    sw_model *model;
+    sw_result r = sw_model_load_memory(b, size, NULL, &model);
+    ck_assert_msg(r == payload_cases[_i].expected, "%s: got %s", payload_cases[_i].what, sw_result_string(r));
+    ck_assert_ptr_null(model);
+    free(b);
+}
+END_TEST
+
+/* Finds a section's body by tag in a written model. */
+static size_t find_section(const unsigned char *b, size_t size, uint32_t tag) {
+    size_t at = SW_MODEL_HEADER_SIZE;
+    while (at + 8 <= size) {
+        uint32_t t = sw__rd_u32(b + at), n = sw__rd_u32(b + at + 4);
+        if (t == tag) return at + 8;
+        at += 8 + ((n + 3u) & ~3u);
+    }
+    ck_abort_msg("no such section");
+    return 0;
+}
+
+START_TEST(section_level_corruptions) {
+    size_t size;
+    unsigned char *b = write_test_model(1, &size);
+    sw_model *model;
+    /* a NaN inside the mean */
+    size_t mean = find_section(b, size, SW_TAG_MEAN);
+    unsigned char *c = malloc(size);
+    memcpy(c, b, size);
+    sw__wr_f32(c + mean + 4 * 5, NAN);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_NON_FINITE);
+    /* an infinite component value */
+    memcpy(c, b, size);
+    size_t side = find_section(c, size, SW_TAG_SIDE);
+    sw__wr_f32(c + side + SW_SIDE_FIXED_SIZE + 2 * SW_SIDE_PER_COMPONENT + 4 * 3, INFINITY);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_NON_FINITE);
+    /* a component count that overflows K x M x C */
+    memcpy(c, b, size);
+    sw__wr_u32(c + side + 4, 0xFFFFFFFFu);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_LIMIT_EXCEEDED);
+    /* a PCA index past the samples */
+    memcpy(c, b, size);
+    sw__wr_u32(c + side + SW_SIDE_FIXED_SIZE, 30);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
+    /* r out of [-1, 1] */
+    memcpy(c, b, size);
+    sw__wr_f64(c + side + SW_SIDE_FIXED_SIZE + 4, 1.5);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    /* side number 2 */
+    memcpy(c, b, size);
+    sw__wr_u32(c + side, 2);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
+    /* the same side twice */
+    memcpy(c, b, size);
+    size_t second = side + ((sw__rd_u32(c + side - 4) + 3u) & ~3u) + 8;
+    sw__wr_u32(c + second, 0);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    /* a section size past the payload */
+    memcpy(c, b, size);
+    sw__wr_u32(c + mean - 4, 0x7FFFFFF0u);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    /* a required section renamed: unknown sections are skipped, so it is missing */
+    memcpy(c, b, size);
+    sw__wr_u32(c + mean - 8, SW_TAG('X', 'X', 'X', 'X'));
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_MISSING_SECTION);
+    /* all DTW weights zero */
+    memcpy(c, b, size);
+    size_t w = find_section(c, size, SW_TAG_WGHT);
+    memset(c + w, 0, 4 * TC);
+    fix_crc(c, size);
+    ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    free(c);
+    free(b);
+}
+END_TEST
+
+START_TEST(random_corruption_never_crashes) {
+    /* Random bytes changed behind a valid CRC: whatever the result, no crash and no read out
+     * of bounds (the ASan run checks), and a success still gives a usable model. */
+    size_t size;
+    unsigned char *b = write_test_model(1, &size);
+    unsigned char *c = malloc(size);
+    uint64_t state = 88172645463325252ull;
+    for (int trial = 0; trial < 3000; trial++) {
+        memcpy(c, b, size);
+        int edits = 1 + trial % 4;
+        for (int e = 0; e < edits; e++) {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            size_t at = SW_MODEL_HEADER_SIZE + (size_t)(state % (size - SW_MODEL_HEADER_SIZE));
+            c[at] = (unsigned char)(state >> 32);
+        }
+        fix_crc(c, size);
+        sw_model *model;
+        if (sw_model_load_memory(c, size, NULL, &model) == SW_OK) {
+            sw_model_info info;
+            sw_model_get_info(model, &info);
+            ck_assert_int_eq(info.channel_count, TC);
+            sw_model_destroy(model);
+        }
+    }
+    free(c);
+    free(b);
+}
+END_TEST
+
+static int alloc_calls, free_calls;
+static void *count_alloc(size_t size, void *user) {
+    (void)user;
+    alloc_calls++;
+    return malloc(size);
+}
+static void count_free(void *p, void *user) {
+    (void)user;
+    free_calls++;
+    free(p);
+}
+
+START_TEST(one_allocation_through_the_allocator) {
+    size_t size;
+    unsigned char *b = write_test_model(1, &size);
+    sw_model_desc desc = {{count_alloc, count_free, NULL}};
+    alloc_calls = free_calls = 0;
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(b, size, &desc, &model), SW_OK);
+    ck_assert_int_eq(alloc_calls, 1);
+    sw_model_destroy(model);
+    ck_assert_int_eq(free_calls, 1);
+    /* half an allocator is an argument error */
+    sw_model_desc half = {{count_alloc, NULL, NULL}};
+    ck_assert_int_eq(sw_model_load_memory(b, size, &half, &model), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_model_load_memory(NULL, size, NULL, &model), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_model_load_file("/nonexistent.swm", NULL, &model), SW_ERROR_IO);
+    sw_model_destroy(NULL);
+    free(b);
+}
+END_TEST
+
+START_TEST(writer_refuses_what_the_loader_would) {
+    test_model t;
+    make_test_model(&t, 0);
+    unsigned char *bytes;
+    size_t size;
+    sw_error err;
+    t.mean[3] = NAN;
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(err.message, "non-finite"));
+    make_test_model(&t, 0);
+    strcpy(t.joints[1].name, "has space");
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    make_test_model(&t, 0);
+    t.data.parameter = "";
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    make_test_model(&t, 0);
+    t.r[0] = 1.01;
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    make_test_model(&t, 0);
+    ck_assert_int_eq(sw_model_write_file(&t.data, "/nonexistent/dir/m.swm", &err), SW_ERROR_IO);
+}
+END_TEST
+
+START_TEST(crc32_known_value) {
+    /* the standard check value of CRC-32/ISO-HDLC */
+    ck_assert_uint_eq(sw_crc32(0, "123456789", 9), 0xCBF43926u);
+    ck_assert_uint_eq(sw_crc32(sw_crc32(0, "1234", 4), "56789", 5), 0xCBF43926u);
+    ck_assert_uint_eq(sw_crc32(0, "", 0), 0u);
+}
+END_TEST
+
+Suite *sw_model_suite(void) {
+    Suite *s = suite_create("model");
+    TCase *tc = tcase_create("model");
+    tcase_set_timeout(tc, 120);
+    tcase_add_loop_test(tc, round_trip_and_determinism, 0, 2);
+    tcase_add_test(tc, committed_v1_fixture_loads);
+    tcase_add_test(tc, writer_reproduces_the_fixture);
+    tcase_add_loop_test(tc, every_header_field_wrong, 0, (int)(sizeof header_cases / sizeof header_cases[0]));
+    tcase_add_test(tc, payload_size_too_small_is_trailing_bytes);
+    tcase_add_test(tc, truncation_everywhere);
+    tcase_add_test(tc, flipped_bytes_fail_the_crc);
+    tcase_add_loop_test(tc, payload_corruptions_behind_a_valid_crc, 0,
+                        (int)(sizeof payload_cases / sizeof payload_cases[0]));
+    tcase_add_test(tc, section_level_corruptions);
+    tcase_add_test(tc, random_corruption_never_crashes);
+    tcase_add_test(tc, one_allocation_through_the_allocator);
+    tcase_add_test(tc, writer_refuses_what_the_loader_would);
+    tcase_add_test(tc, crc32_known_value);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+/* `sw_tests --write-model-fixture PATH` writes the version-1 fixture (used once, when the
+ * format was released; the file is committed and must never change). */
+int sw_test_write_model_fixture(const char *path);
+int sw_test_write_model_fixture(const char *path) {
+    test_model t;
+    make_test_model(&t, 1);
+    sw_error err;
+    return sw_model_write_file(&t.data, path, &err) == SW_OK ? 0 : 1;
+}
