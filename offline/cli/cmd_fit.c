@@ -1,0 +1,102 @@
+/* slopewalk fit MANIFEST -o MODEL: the offline fit and the model file. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static void help(FILE *out) {
+    fprintf(out,
+            "usage: slopewalk fit MANIFEST.tsv -o MODEL.swm [options]\n\n"
+            "Fits the slope model (docs/fit.md): one gait cycle per clip, DTW onto a reference\n"
+            "level walk, PCA, the components whose people-averaged scores correlate with the\n"
+            "parameter, a line per component and a line of cycle duration; writes the model.\n\n"
+            "  -o, --output MODEL   the model file to write                           required\n"
+            "  --report DIR         also write report.json, SVG figures and index.html\n"
+            "  --skeleton FILE      the common character (default: the first file's skeleton)\n"
+            "  --right-foot JOINT   the right foot joint (default: found by name)\n"
+            "  --left-foot JOINT    the left foot joint (default: found by name)\n"
+            "  --weights LIST       DTW weights JOINT=W,JOINT=W (default: the leg joints, 1 each)\n"
+            "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
+            "  --components N       PCA components kept, 1..64                         default %d\n"
+            "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
+            "  --band F             DTW band, fraction of the cycle, (0, 1]             default 0.2\n"
+            "  --quiet              no progress on stderr\n",
+            SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
+}
+
+int sw_cmd_fit(int argc, char **argv) {
+    sw_fit_options o = {0};
+    o.progress = stderr;
+    const char *manifest = NULL, *model_path = NULL, *report = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help(stdout);
+            return SW_EXIT_OK;
+        } else if (strcmp(a, "--quiet") == 0) {
+            o.progress = NULL;
+        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            if (!(model_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--report") == 0) {
+            if (!(report = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--skeleton") == 0) {
+            if (!(o.skeleton_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--right-foot") == 0) {
+            if (!(o.right_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--left-foot") == 0) {
+            if (!(o.left_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--weights") == 0) {
+            if (!(o.weights = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--frames") == 0) {
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_int("fit", a, v, 8, SW_MODEL_MAX_FRAMES, &o.frames))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--components") == 0) {
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) ||
+                !sw_arg_int("fit", a, v, 1, SW_MODEL_MAX_COMPONENTS, &o.components))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--min-corr") == 0) {
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o.min_corr))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--band") == 0) {
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o.dtw_band))
+                return SW_EXIT_USAGE;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "slopewalk fit: unknown option '%s' (see slopewalk fit --help)\n", a);
+            return SW_EXIT_USAGE;
+        } else if (manifest) {
+            fprintf(stderr, "slopewalk fit: one manifest at a time ('%s' and '%s')\n", manifest, a);
+            return SW_EXIT_USAGE;
+        } else {
+            manifest = a;
+        }
+    }
+    if (!manifest || !model_path) {
+        fprintf(stderr, "slopewalk fit: %s is required (see slopewalk fit --help)\n", manifest ? "-o MODEL" : "MANIFEST");
+        return SW_EXIT_USAGE;
+    }
+    sw_fit fit;
+    sw_error err;
+    if (sw_fit_run(manifest, &o, &fit, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    int status = SW_EXIT_OK;
+    if (sw_model_write_file(&data, model_path, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        status = SW_EXIT_FAILURE;
+    } else if (o.progress) {
+        fprintf(o.progress, "wrote %s\n", model_path);
+    }
+    if (status == SW_EXIT_OK && report) {
+        if (sw_report_write(&fit, report, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+            status = SW_EXIT_FAILURE;
+        } else if (o.progress) {
+            fprintf(o.progress, "wrote the report into %s (open %s/index.html)\n", report, report);
+        }
+    }
+    sw_fit_free(&fit);
+    return status;
+}

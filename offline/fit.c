@@ -1,0 +1,492 @@
+/* The fit: from a manifest of walks to the slope components and lines (docs/fit.md).
+ * Each step is a module of its own; this file only runs them in order and keeps the
+ * results the model, the report and the tool need. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "fit_stats.h"
+
+#define PROGRESS(fit_options, ...)                                            \
+    do {                                                                      \
+        if ((fit_options)->progress) fprintf((fit_options)->progress, __VA_ARGS__); \
+    } while (0)
+
+void sw_fit_free(sw_fit *fit) {
+    if (!fit) return;
+    sw_manifest_free(&fit->manifest);
+    free(fit->people);
+    free(fit->samples);
+    sw_skeleton_free(&fit->skeleton);
+    free(fit->reference);
+    free(fit->weights);
+    free(fit->aligned);
+    free(fit->time_maps);
+    free(fit->ranges);
+    sw_pca_free(&fit->pca);
+    for (int s = 0; s < 2; s++) {
+        free(fit->sides[s].average_scores);
+        free(fit->sides[s].r);
+        free(fit->sides[s].intercept);
+        free(fit->sides[s].slope);
+        free(fit->sides[s].selected);
+        free(fit->sides[s].selected_components);
+        free(fit->sides[s].selected_r);
+        free(fit->sides[s].selected_intercept);
+        free(fit->sides[s].selected_slope);
+    }
+    memset(fit, 0, sizeof *fit);
+}
+
+static sw_result fail(sw_fit *fit, sw_error *err, sw_result r, const char *file, const char *message) {
+    sw__error_set(err, r, file, 0, 0, "%s", message);
+    sw_fit_free(fit);
+    return r;
+}
+
+/* The first difference between two skeletons' topologies, or 0 when they match. */
+static int skeleton_differs(const sw_skeleton *a, const sw_skeleton *b, char *why, size_t size) {
+    int n = a->joint_count < b->joint_count ? a->joint_count : b->joint_count;
+    for (int j = 0; j < n; j++) {
+        const sw_joint *x = &a->joints[j], *y = &b->joints[j];
+        if (strcmp(x->name, y->name) != 0) {
+            snprintf(why, size, "joint %d is '%s' where the common skeleton has '%s'", j, y->name, x->name);
+            return 1;
+        }
+        if (x->parent != y->parent) {
+            snprintf(why, size, "joint '%s' has parent '%s' where the common skeleton has '%s'", y->name,
+                     y->parent >= 0 ? b->joints[y->parent].name : "-", x->parent >= 0 ? a->joints[x->parent].name : "-");
+            return 1;
+        }
+        if (x->channel_count != y->channel_count ||
+            memcmp(x->channels, y->channels, (size_t)x->channel_count * sizeof x->channels[0]) != 0) {
+            snprintf(why, size, "joint '%s' has another channel layout than the common skeleton", y->name);
+            return 1;
+        }
+    }
+    if (a->joint_count != b->joint_count) {
+        snprintf(why, size, "it has %d joints, the common skeleton %d", b->joint_count, a->joint_count);
+        return 1;
+    }
+    return 0;
+}
+
+/* Length of the leg: the bones from the root down to the foot (the root's own offset and the
+ * foot's end site excluded), so the root's travel can be scaled between characters. */
+static double leg_length(const sw_skeleton *s, int foot) {
+    double length = 0;
+    for (int j = foot; j > 0; j = s->joints[j].parent) {
+        const double *o = s->joints[j].offset;
+        length += sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
+    }
+    return length;
+}
+
+/* "JOINT=W,JOINT=W": W on the named joints' rotation channels, 0 elsewhere. */
+static sw_result parse_weights(const sw_skeleton *s, const char *spec, double *out, sw_error *err) {
+    memset(out, 0, (size_t)s->channel_count * sizeof *out);
+    char buf[4096];
+    if (strlen(spec) >= sizeof buf) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "--weights", 0, 0, "the weights list is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    strcpy(buf, spec);
+    int any = 0;
+    for (char *item = buf; item && *item;) {
+        char *comma = strchr(item, ',');
+        if (comma) *comma = '\0';
+        char *eq = strrchr(item, '=');
+        char *end = NULL;
+        double w = eq ? strtod(eq + 1, &end) : (double)NAN;
+        if (!eq || end == eq + 1 || *end != '\0' || !isfinite(w) || w < 0) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "--weights", 0, 0,
+                          "'%s' is not JOINT=WEIGHT with a weight >= 0", item);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+        *eq = '\0';
+        int j = sw_skeleton_find_joint(s, item);
+        if (j < 0) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "--weights", 0, 0, "the skeleton has no joint '%s'", item);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+        const sw_joint *joint = &s->joints[j];
+        for (int c = 0; c < joint->channel_count; c++)
+            if (joint->channels[c] >= SW_CHANNEL_XROTATION) {
+                out[joint->first_channel + c] = w;
+                any |= w > 0;
+            }
+        item = comma ? comma + 1 : NULL;
+    }
+    if (!any) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "--weights", 0, 0, "every weight is 0: DTW needs at least one");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    return SW_OK;
+}
+
+static int person_index(sw_fit *fit, const char *subject) {
+    for (int p = 0; p < fit->person_count; p++)
+        if (strcmp(fit->people[p], subject) == 0) return p;
+    return -1;
+}
+
+/* Checks the manifest's design: >= 2 people, >= 2 values, a level walk for each person. */
+static sw_result check_design(sw_fit *fit, const char *manifest_path, sw_error *err) {
+    const sw_manifest *m = &fit->manifest;
+    fit->people = calloc((size_t)m->row_count, sizeof *fit->people);
+    if (!fit->people) return SW_ERROR_OUT_OF_MEMORY;
+    int values = 0;
+    for (int i = 0; i < m->row_count; i++) {
+        if (person_index(fit, m->rows[i].subject) < 0)
+            snprintf(fit->people[fit->person_count++], SW_NAME_MAX, "%s", m->rows[i].subject);
+        int seen = 0;
+        for (int k = 0; k < i; k++) seen |= m->rows[k].value == m->rows[i].value;
+        values += !seen;
+    }
+    char count[32];
+    if (fit->person_count < 2) {
+        snprintf(count, sizeof count, "%d", fit->person_count);
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
+                      "the manifest lists %s person; the fit needs at least 2 to tell people from %s", count,
+                      m->parameter);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    if (values < 2) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
+                      "the manifest has only one value of %s; the fit needs at least 2", m->parameter);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    for (int p = 0; p < fit->person_count; p++) {
+        int level = 0;
+        for (int i = 0; i < m->row_count; i++) level |= strcmp(m->rows[i].subject, fit->people[p]) == 0 && m->rows[i].value == 0.0;
+        if (!level) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
+                          "%s has no level walk (%s = 0); every person needs one, it is what the others are compared with",
+                          fit->people[p], m->parameter);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    return SW_OK;
+}
+
+/* One clip to one prepared cycle (cycle_out: the cycle's frames, malloc'ed). */
+static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, int right_foot, double common_leg,
+                             double **cycle_out, int *frames_out, sw_error *err) {
+    const sw_manifest_row *row = &fit->manifest.rows[index];
+    sw_fit_sample *sample = &fit->samples[index];
+    sw_bvh bvh;
+    sw_result r = sw_bvh_read_file(row->path, NULL, &bvh, err);
+    if (r != SW_OK) return r;
+    char why[256];
+    if (skeleton_differs(&fit->skeleton, &bvh.skeleton, why, sizeof why)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, row->path, 0, 0, "the skeleton differs: %s", why);
+        sw_bvh_free(&bvh);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    /* One common character: its bone lengths, this walk's angles; the root's translation
+     * scaled by the ratio of leg lengths so that strides and heights fit the character. */
+    double scale = common_leg / leg_length(&bvh.skeleton, right_foot);
+    const sw_joint *root = &fit->skeleton.joints[0];
+    for (int f = 0; f < bvh.frame_count; f++)
+        for (int c = 0; c < root->channel_count; c++)
+            if (root->channels[c] <= SW_CHANNEL_ZPOSITION) bvh.values[(size_t)f * (size_t)fit->channels + (size_t)c] *= scale;
+    sw_skeleton_free(&bvh.skeleton);
+    sw_skeleton_copy(&fit->skeleton, &bvh.skeleton);
+
+    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path};
+    sw_gait gait;
+    r = sw_gait_find(&bvh, &co, &gait, err);
+    if (r != SW_OK) {
+        sw_bvh_free(&bvh);
+        return r;
+    }
+    int chosen = 0;
+    r = sw_gait_representative(&bvh, &gait, fit->weights, &chosen, err);
+    if (r != SW_OK) {
+        sw_gait_free(&gait);
+        sw_bvh_free(&bvh);
+        return r;
+    }
+    sample->person = person_index(fit, row->subject);
+    sample->value = row->value;
+    sample->path = row->path;
+    sample->cycle_count = gait.contact_count - 1;
+    sample->first_frame = gait.contacts[chosen];
+    sample->last_frame = gait.contacts[chosen + 1];
+    sample->duration = (sample->last_frame - sample->first_frame) * bvh.frame_time;
+    sw_gait_free(&gait);
+
+    int frames = sample->last_frame - sample->first_frame + 1;
+    size_t n = (size_t)frames * (size_t)fit->channels;
+    double *cycle = malloc(n * sizeof *cycle);
+    if (!cycle) {
+        sw_bvh_free(&bvh);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    memcpy(cycle, bvh.values + (size_t)sample->first_frame * (size_t)fit->channels, n * sizeof *cycle);
+    r = sw_cycle_prepare(&fit->skeleton, cycle, frames, bvh.frame_time, NULL, &co, cycle, &sample->travel, err);
+    sw_bvh_free(&bvh);
+    if (r != SW_OK) {
+        free(cycle);
+        return r;
+    }
+    PROGRESS(o, "[%d/%d] %s: %d cycle%s, using %d-%d (%.3f s)\n", index + 1, fit->sample_count, row->path,
+             sample->cycle_count, sample->cycle_count == 1 ? "" : "s", sample->first_frame, sample->last_frame,
+             sample->duration);
+    *cycle_out = cycle;
+    *frames_out = frames;
+    return SW_OK;
+}
+
+/* Shifts every rotation channel of a prepared cycle by a multiple of 360 so its mean lies
+ * within 180 of the reference's mean (sw_cycle_prepare did this against 0). */
+static void to_reference_branch(const sw_skeleton *s, double *cycle, int frames, const double *reference_means) {
+    for (int j = 0; j < s->joint_count; j++) {
+        const sw_joint *joint = &s->joints[j];
+        for (int k = 0; k < joint->channel_count; k++) {
+            if (joint->channels[k] < SW_CHANNEL_XROTATION) continue;
+            int c = joint->first_channel + k;
+            double mean = 0;
+            for (int f = 0; f < frames; f++) mean += cycle[(size_t)f * (size_t)s->channel_count + (size_t)c];
+            mean /= frames;
+            double shift = 360.0 * floor((reference_means[c] - mean + 180.0) / 360.0);
+            if (shift != 0)
+                for (int f = 0; f < frames; f++) cycle[(size_t)f * (size_t)s->channel_count + (size_t)c] += shift;
+        }
+    }
+}
+
+/* The medoid of the level samples by DTW cost: the level walk most like the others. */
+static sw_result choose_reference(sw_fit *fit, double **cycles, const int *frames, const sw_dtw_options *dopt,
+                                  sw_error *err) {
+    int best = -1;
+    double best_cost = INFINITY;
+    for (int i = 0; i < fit->sample_count; i++) {
+        if (fit->samples[i].value != 0.0) continue;
+        double cost = 0;
+        for (int k = 0; k < fit->sample_count; k++) {
+            if (k == i || fit->samples[k].value != 0.0) continue;
+            sw_dtw_result d;
+            sw_result r = sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], fit->channels, fit->weights, dopt, &d, err);
+            if (r != SW_OK) return r;
+            cost += d.cost;
+            sw_dtw_result_free(&d);
+        }
+        if (cost < best_cost) {
+            best_cost = cost;
+            best = i;
+        }
+    }
+    fit->reference_sample = best;
+    return SW_OK;
+}
+
+static sw_result fit_sides(sw_fit *fit, const char *manifest_path, sw_error *err) {
+    int has_down = 0, has_up = 0;
+    for (int i = 0; i < fit->sample_count; i++) {
+        has_down |= fit->samples[i].value < 0;
+        has_up |= fit->samples[i].value > 0;
+    }
+    fit->side_count = has_down && has_up ? 2 : 1;
+    for (int s = 0; s < fit->side_count; s++) {
+        sw_fit_side *side = &fit->sides[s];
+        side->side = s == 1 || (!has_up && has_down) ? 1 : 0;
+        int sign = side->side ? -1 : 1;
+        sw_result r = sw__fit_side(fit, side, sign, err);
+        if (r != SW_OK) {
+            if (err) snprintf(err->file, sizeof err->file, "%s", manifest_path);
+            return r;
+        }
+    }
+    return SW_OK;
+}
+
+sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, sw_fit *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!manifest_path) return SW_ERROR_INVALID_ARGUMENT;
+    sw_fit_options o = options ? *options : (sw_fit_options){0};
+    if (o.frames == 0) o.frames = SW_FIT_DEFAULT_FRAMES;
+    if (o.components == 0) o.components = SW_PCA_DEFAULT_COMPONENTS;
+    if (o.min_corr == 0) o.min_corr = SW_FIT_DEFAULT_MIN_CORR;
+    if (o.frames < 8 || o.frames > SW_MODEL_MAX_FRAMES || o.components < 1 || o.components > SW_MODEL_MAX_COMPONENTS ||
+        !(o.min_corr > 0 && o.min_corr <= 1) || !(o.dtw_band >= 0 && o.dtw_band <= 1) || o.dtw_max_run < 0 ||
+        !(o.dtw_slope_factor == 0 || (o.dtw_slope_factor >= 1 && o.dtw_slope_factor <= 1000)))
+        return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
+                    "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "
+                    "slope factor [1, 1000])");
+    sw_fit *fit = out;
+    fit->frames = o.frames;
+    fit->min_corr = o.min_corr;
+
+    PROGRESS(&o, "reading the manifest %s\n", manifest_path);
+    sw_result r = sw_manifest_read(manifest_path, &fit->manifest, err);
+    if (r != SW_OK) return r;
+    snprintf(fit->parameter, sizeof fit->parameter, "%s", fit->manifest.parameter);
+    r = check_design(fit, manifest_path, err);
+    if (r != SW_OK) {
+        sw_fit_free(fit);
+        return r;
+    }
+    fit->sample_count = fit->manifest.row_count;
+    fit->samples = calloc((size_t)fit->sample_count, sizeof *fit->samples);
+    if (!fit->samples) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+
+    /* The common character: --skeleton, or the first file. */
+    {
+        const char *path = o.skeleton_path ? o.skeleton_path : fit->manifest.rows[0].path;
+        sw_bvh first;
+        r = sw_bvh_read_file(path, NULL, &first, err);
+        if (r != SW_OK) {
+            sw_fit_free(fit);
+            return r;
+        }
+        fit->skeleton = first.skeleton;
+        first.skeleton = (sw_skeleton){0};
+        sw_bvh_free(&first);
+    }
+    fit->channels = fit->skeleton.channel_count;
+    int right = o.right_foot ? sw_skeleton_find_joint(&fit->skeleton, o.right_foot) : sw_skeleton_find_foot(&fit->skeleton, 1);
+    int left = o.left_foot ? sw_skeleton_find_joint(&fit->skeleton, o.left_foot) : sw_skeleton_find_foot(&fit->skeleton, 0);
+    if (right <= 0 || left <= 0)
+        return fail(fit, err, SW_ERROR_INVALID_ARGUMENT, o.skeleton_path ? o.skeleton_path : fit->manifest.rows[0].path,
+                    right <= 0 ? "no right foot joint found by name (or --right-foot names no joint); name it with --right-foot JOINT"
+                               : "no left foot joint found by name (or --left-foot names no joint); name it with --left-foot JOINT");
+    fit->weights = malloc((size_t)fit->channels * sizeof *fit->weights);
+    if (!fit->weights) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    r = o.weights ? parse_weights(&fit->skeleton, o.weights, fit->weights, err)
+                  : sw_leg_weights(&fit->skeleton, right, left, fit->weights);
+    if (r != SW_OK) {
+        sw_fit_free(fit);
+        return r;
+    }
+    double common_leg = leg_length(&fit->skeleton, right);
+
+    /* 1-2. One prepared cycle per clip. */
+    double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);
+    int *frames = calloc((size_t)fit->sample_count, sizeof *frames);
+    if (!cycles || !frames) {
+        free(cycles);
+        free(frames);
+        return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    }
+    for (int i = 0; i < fit->sample_count && r == SW_OK; i++)
+        r = load_sample(fit, &o, i, right, common_leg, &cycles[i], &frames[i], err);
+
+    /* 3. The reference (the medoid level walk), every sample on its branch, DTW. */
+    /* The DTW defaults resolved here, so the model stores what was used and the runtime's
+     * binding repeats exactly this alignment. */
+    sw_dtw_options dopt = {o.dtw_band > 0 ? o.dtw_band : 0.2, o.dtw_slope_factor > 0 ? o.dtw_slope_factor : 2.0,
+                           o.dtw_max_run, SW_DTW_MERGE_DEFAULT};
+    fit->dtw = dopt;
+    size_t mc = (size_t)fit->frames * (size_t)fit->channels;
+    if (r == SW_OK) {
+        PROGRESS(&o, "choosing the reference level walk\n");
+        r = choose_reference(fit, cycles, frames, &dopt, err);
+    }
+    if (r == SW_OK) {
+        fit->reference = malloc(mc * sizeof *fit->reference);
+        fit->aligned = malloc((size_t)fit->sample_count * mc * sizeof *fit->aligned);
+        fit->time_maps = malloc((size_t)fit->sample_count * (size_t)fit->frames * sizeof *fit->time_maps);
+        double *means = calloc((size_t)fit->channels, sizeof *means);
+        if (!fit->reference || !fit->aligned || !fit->time_maps || !means) {
+            r = SW_ERROR_OUT_OF_MEMORY;
+        } else {
+            int ref = fit->reference_sample;
+            r = sw_resample_cycle(cycles[ref], frames[ref], fit->channels, fit->frames, fit->reference);
+            for (int f = 0; f < fit->frames; f++)
+                for (int c = 0; c < fit->channels; c++) means[c] += fit->reference[(size_t)f * (size_t)fit->channels + (size_t)c] / fit->frames;
+            PROGRESS(&o, "aligning %d samples to %s (DTW, %d frames)\n", fit->sample_count, fit->samples[ref].path, fit->frames);
+            for (int i = 0; i < fit->sample_count && r == SW_OK; i++) {
+                to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
+                sw_dtw_result d;
+                r = sw_dtw_align(fit->reference, fit->frames, cycles[i], frames[i], fit->channels, fit->weights, &dopt, &d, err);
+                if (r != SW_OK) break;
+                memcpy(fit->aligned + (size_t)i * mc, d.aligned, mc * sizeof *d.aligned);
+                memcpy(fit->time_maps + (size_t)i * (size_t)fit->frames, d.time_map, (size_t)fit->frames * sizeof *d.time_map);
+                fit->samples[i].dtw_cost = d.cost;
+                sw_dtw_result_free(&d);
+            }
+        }
+        free(means);
+    }
+    for (int i = 0; i < fit->sample_count; i++) free(cycles[i]);
+    free(cycles);
+    free(frames);
+    if (r != SW_OK) {
+        if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, r, manifest_path, 0, 0, "out of memory");
+        sw_fit_free(fit);
+        return r;
+    }
+
+    /* Channel ranges over every aligned sample, for the runtime's optional limits. */
+    fit->ranges = malloc(2 * (size_t)fit->channels * sizeof *fit->ranges);
+    if (!fit->ranges) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    for (int c = 0; c < fit->channels; c++) {
+        fit->ranges[2 * c] = INFINITY;
+        fit->ranges[2 * c + 1] = -INFINITY;
+    }
+    for (size_t i = 0; i < (size_t)fit->sample_count * (size_t)fit->frames; i++)
+        for (int c = 0; c < fit->channels; c++) {
+            double v = fit->aligned[i * (size_t)fit->channels + (size_t)c];
+            if (v < fit->ranges[2 * c]) fit->ranges[2 * c] = v;
+            if (v > fit->ranges[2 * c + 1]) fit->ranges[2 * c + 1] = v;
+        }
+
+    /* 4. PCA. */
+    PROGRESS(&o, "PCA of %d samples x %zu values\n", fit->sample_count, mc);
+    r = sw_pca_fit(fit->aligned, fit->sample_count, (int)mc, o.components, &fit->pca, err);
+    if (r != SW_OK) {
+        sw_fit_free(fit);
+        return r;
+    }
+
+    /* 5-7. Slope components, lines and cycle time, per side. */
+    fit->parameter_min = INFINITY;
+    fit->parameter_max = -INFINITY;
+    for (int i = 0; i < fit->sample_count; i++) {
+        if (fit->samples[i].value < fit->parameter_min) fit->parameter_min = fit->samples[i].value;
+        if (fit->samples[i].value > fit->parameter_max) fit->parameter_max = fit->samples[i].value;
+    }
+    r = fit_sides(fit, manifest_path, err);
+    if (r != SW_OK) {
+        sw_fit_free(fit);
+        return r;
+    }
+    for (int s = 0; s < fit->side_count; s++) {
+        const sw_fit_side *side = &fit->sides[s];
+        PROGRESS(&o, "%s: %d of %d components with |r| >= %.2f; cycle %.3f s %+.4f s/unit\n",
+                 side->side ? "downhill" : "uphill", side->selected_count, fit->pca.component_count, fit->min_corr,
+                 side->cycle_intercept, side->cycle_slope);
+    }
+    return SW_OK;
+}
+
+void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
+    memset(out, 0, sizeof *out);
+    if (!fit) return;
+    out->skeleton = &fit->skeleton;
+    out->frame_count = fit->frames;
+    out->people_count = fit->person_count;
+    out->sample_count = fit->sample_count;
+    out->parameter = fit->parameter;
+    out->parameter_min = fit->parameter_min;
+    out->parameter_max = fit->parameter_max;
+    out->reference_duration = fit->samples[fit->reference_sample].duration;
+    out->dtw_band = fit->dtw.band;
+    out->dtw_slope_factor = fit->dtw.slope_factor;
+    out->dtw_max_run = fit->dtw.max_run;
+    out->reference = fit->reference;
+    out->mean = fit->pca.mean;
+    out->weights = fit->weights;
+    out->ranges = fit->ranges;
+    out->side_count = fit->side_count;
+    for (int s = 0; s < fit->side_count; s++) {
+        const sw_fit_side *side = &fit->sides[s];
+        out->sides[s] = (sw_model_side_data){side->side,           side->selected_count,     side->selected,
+                                             side->selected_r,     side->selected_intercept, side->selected_slope,
+                                             side->selected_components, side->cycle_intercept, side->cycle_slope};
+    }
+}

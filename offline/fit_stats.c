@@ -1,0 +1,146 @@
+/* The fit's statistics: people-averaged scores, Pearson's r, least-squares lines, selection. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "fit_stats.h"
+
+double sw__pearson(const double *x, const double *y, int n) {
+    double mx = 0, my = 0;
+    for (int i = 0; i < n; i++) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= n;
+    my /= n;
+    double sxy = 0, sxx = 0, syy = 0;
+    for (int i = 0; i < n; i++) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    if (!(sxx > 0) || !(syy > 0)) return 0.0;
+    double r = sxy / sqrt(sxx * syy);
+    return r > 1 ? 1 : r < -1 ? -1 : r;
+}
+
+void sw__line_fit(const double *x, const double *y, int n, double *out_a, double *out_b) {
+    double mx = 0, my = 0;
+    for (int i = 0; i < n; i++) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= n;
+    my /= n;
+    double sxy = 0, sxx = 0;
+    for (int i = 0; i < n; i++) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+    }
+    double b = sxx > 0 ? sxy / sxx : 0.0;
+    *out_a = my - b * mx;
+    *out_b = b;
+}
+
+static int cmp_double(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
+    const int k_count = fit->pca.component_count, n = fit->sample_count;
+    const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
+    side->value_count = 0;
+    for (int i = 0; i < n; i++) {
+        double v = fit->samples[i].value;
+        if (v * sign < 0) continue;
+        int seen = 0;
+        for (int q = 0; q < side->value_count; q++) seen |= side->values[q] == v;
+        if (!seen) {
+            if (side->value_count == SW_FIT_MAX_SIDE_VALUES) {
+                sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, "", 0, 0, "more than %d parameter values on one side",
+                              SW_FIT_MAX_SIDE_VALUES);
+                return SW_ERROR_LIMIT_EXCEEDED;
+            }
+            side->values[side->value_count++] = v;
+        }
+    }
+    qsort(side->values, (size_t)side->value_count, sizeof side->values[0], cmp_double);
+    const int vc = side->value_count;
+
+    side->average_scores = calloc((size_t)vc * (size_t)(k_count ? k_count : 1), sizeof *side->average_scores);
+    side->r = calloc((size_t)(k_count ? k_count : 1), sizeof *side->r);
+    side->intercept = calloc((size_t)(k_count ? k_count : 1), sizeof *side->intercept);
+    side->slope = calloc((size_t)(k_count ? k_count : 1), sizeof *side->slope);
+    side->selected = calloc((size_t)(k_count ? k_count : 1), sizeof *side->selected);
+    double *column = calloc((size_t)vc, sizeof *column), *x = calloc((size_t)n, sizeof *x),
+           *y = calloc((size_t)n, sizeof *y);
+    if (!side->average_scores || !side->r || !side->intercept || !side->slope || !side->selected || !column || !x || !y) {
+        free(column);
+        free(x);
+        free(y);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "", 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+
+    /* The average over people per value removes the people's own variation (METHOD.md 3). */
+    for (int q = 0; q < vc; q++) {
+        int count = 0;
+        for (int i = 0; i < n; i++) {
+            if (fit->samples[i].value != side->values[q]) continue;
+            for (int k = 0; k < k_count; k++)
+                side->average_scores[(size_t)q * (size_t)k_count + (size_t)k] += fit->pca.scores[(size_t)i * (size_t)k_count + (size_t)k];
+            count++;
+        }
+        for (int k = 0; k < k_count; k++) side->average_scores[(size_t)q * (size_t)k_count + (size_t)k] /= count;
+    }
+    int best = -1;
+    for (int k = 0; k < k_count; k++) {
+        for (int q = 0; q < vc; q++) column[q] = side->average_scores[(size_t)q * (size_t)k_count + (size_t)k];
+        side->r[k] = sw__pearson(side->values, column, vc);
+        sw__line_fit(side->values, column, vc, &side->intercept[k], &side->slope[k]);
+        if (fabs(side->r[k]) >= fit->min_corr) side->selected[side->selected_count++] = k;
+        if (best < 0 || fabs(side->r[k]) > fabs(side->r[best])) best = k;
+    }
+    free(column);
+
+    /* Cycle duration against the parameter, over every sample of the side. */
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        if (fit->samples[i].value * sign < 0) continue;
+        x[m] = fit->samples[i].value;
+        y[m] = fit->samples[i].duration;
+        m++;
+    }
+    sw__line_fit(x, y, m, &side->cycle_intercept, &side->cycle_slope);
+    side->cycle_r = sw__pearson(x, y, m);
+    free(x);
+    free(y);
+
+    if (side->selected_count == 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0,
+                      "no component has |r| >= %.2f against %s on the %s side; the best is component %d with r = %.3f "
+                      "(lower --min-corr, or add people or values)",
+                      fit->min_corr, fit->parameter, side->side ? "downhill" : "uphill", best + 1,
+                      best >= 0 ? side->r[best] : 0.0);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    const int ks = side->selected_count;
+    side->selected_components = malloc((size_t)ks * mc * sizeof *side->selected_components);
+    side->selected_r = malloc((size_t)ks * sizeof *side->selected_r);
+    side->selected_intercept = malloc((size_t)ks * sizeof *side->selected_intercept);
+    side->selected_slope = malloc((size_t)ks * sizeof *side->selected_slope);
+    if (!side->selected_components || !side->selected_r || !side->selected_intercept || !side->selected_slope) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "", 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    for (int q = 0; q < ks; q++) {
+        int k = side->selected[q];
+        memcpy(side->selected_components + (size_t)q * mc, fit->pca.components + (size_t)k * mc, mc * sizeof(double));
+        side->selected_r[q] = side->r[k];
+        side->selected_intercept[q] = side->intercept[k];
+        side->selected_slope[q] = side->slope[k];
+    }
+    return SW_OK;
+}
