@@ -1,0 +1,233 @@
+/* A walking character: per frame, the phase advances by dt / T(slope) and the pose is the own
+ * level walk plus slope x D at the reference time the own frame stands for. No allocation and
+ * no locks after create. */
+#include <math.h>
+#include <string.h>
+
+#include <cglm/cglm.h>
+
+#include "walk_internal.h"
+
+sw_allocator sw__allocator_or_default(sw_allocator a);
+
+static size_t align16(size_t n) { return (n + 15u) & ~(size_t)15u; }
+
+/* The side a slope uses (downhill below 0), or NULL when the model lacks it. */
+static const sw_model_side *side_of(const sw_model *model, float slope) {
+    int want = slope < 0.0f ? 1 : 0;
+    for (int i = 0; i < model->side_count; i++)
+        if (model->sides[i].side == want) return &model->sides[i];
+    return NULL;
+}
+
+/* T(slope) / T_own = T_line(slope) / T_line(0), kept within [1/4, 4] so an extrapolated line
+ * can never stop or reverse the cycle. */
+static double duration_ratio(const sw_model *model, float slope) {
+    const sw_model_side *side = side_of(model, slope);
+    if (!side || slope == 0.0f) return 1.0;
+    double ratio = (side->cycle_intercept + side->cycle_slope * (double)slope) / side->cycle_intercept;
+    return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
+}
+
+sw_result sw_character_create(const sw_model *model, const sw_character_desc *desc, sw_character **out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!model || !desc || (!desc->walk) == (!desc->cycle)) return SW_ERROR_INVALID_ARGUMENT;
+    if (desc->walk && desc->walk->model != model) return SW_ERROR_INVALID_ARGUMENT;
+    if (!isfinite(desc->smoothing_time) || desc->smoothing_time < 0.0f || desc->smoothing_time > 60.0f ||
+        !isfinite(desc->extrapolation) || (desc->extrapolation != 0.0f && desc->extrapolation < 1.0f) ||
+        desc->extrapolation > 100.0f || !isfinite(desc->limit_margin) || desc->limit_margin < 0.0f ||
+        !isfinite(desc->start_phase) || desc->start_phase < 0.0f || desc->start_phase >= 1.0f ||
+        !isfinite(desc->start_slope) || !desc->allocator.alloc != !desc->allocator.free)
+        return SW_ERROR_INVALID_ARGUMENT;
+    sw_walk_desc wd = {desc->cycle, desc->frame_count, desc->frame_rate, desc->ground_speed, desc->allocator};
+    if (desc->cycle) {
+        sw_result r = sw__walk_check_desc(model, &wd);
+        if (r != SW_OK) return r;
+    }
+    const int C = model->info.channel_count;
+    sw_allocator a = sw__allocator_or_default(desc->allocator);
+    size_t own_walk = desc->cycle ? sw__walk_size(model, desc->frame_count) : 0;
+    size_t size = align16(sizeof(sw_character)) + (desc->limits ? align16(2 * (size_t)C * sizeof(float)) : 0) + own_walk;
+    unsigned char *block = a.alloc(size, a.user);
+    if (!block) return SW_ERROR_OUT_OF_MEMORY;
+    memset(block, 0, size);
+    sw_character *ch = (sw_character *)(void *)block;
+    size_t at = align16(sizeof(sw_character));
+    if (desc->limits) {
+        ch->lo = (float *)(void *)(block + at);
+        ch->hi = ch->lo + C;
+        at += align16(2 * (size_t)C * sizeof(float));
+    }
+    if (desc->cycle) {
+        sw_walk *walk = (sw_walk *)(void *)(block + at);
+        walk->allocator = a;
+        sw_result r = sw__walk_bind(model, &wd, walk, walk);
+        if (r != SW_OK) {
+            a.free(block, a.user);
+            return r;
+        }
+        ch->walk = walk;
+    } else {
+        ch->walk = desc->walk;
+    }
+    ch->allocator = a;
+    ch->model = model;
+    ch->smoothing_time = desc->smoothing_time;
+    ch->limits = desc->limits;
+    double factor = desc->extrapolation > 0.0f ? (double)desc->extrapolation : 1.5;
+    const sw_model_info *info = &model->info;
+    ch->slope_max = model->has_side[0] && info->parameter_max > 0 ? (float)(factor * info->parameter_max) : 0.0f;
+    ch->slope_min = model->has_side[1] && info->parameter_min < 0 ? (float)(factor * info->parameter_min) : 0.0f;
+    if (desc->limits) {
+        float margin = desc->limit_margin > 0.0f ? desc->limit_margin : 10.0f;
+        for (int c = 0; c < C; c++) {
+            float lo = fminf(model->ranges[2 * c], ch->walk->own_range[2 * c]);
+            float hi = fmaxf(model->ranges[2 * c + 1], ch->walk->own_range[2 * c + 1]);
+            ch->lo[c] = lo - margin;
+            ch->hi[c] = hi + margin;
+        }
+    }
+    ch->phase = desc->start_phase;
+    float start = desc->start_slope;
+    ch->clamped = start > ch->slope_max || start < ch->slope_min;
+    ch->requested = start;
+    ch->slope = fminf(fmaxf(start, ch->slope_min), ch->slope_max);
+    *out = ch;
+    return SW_OK;
+}
+
+void sw_character_destroy(sw_character *ch) {
+    if (ch) ch->allocator.free(ch, ch->allocator.user);
+}
+
+void sw_character_update(sw_character *ch, float dt, float slope) {
+    if (!ch) return;
+    if (isfinite(slope)) ch->requested = slope;
+    float target = ch->requested;
+    ch->clamped = target > ch->slope_max || target < ch->slope_min;
+    target = fminf(fmaxf(target, ch->slope_min), ch->slope_max);
+    if (!(dt > 0.0f) || !isfinite(dt)) return;
+    if (ch->smoothing_time > 0.0f) {
+        /* Critically damped spring toward the target, integrated exactly for a constant
+         * target over dt (the Pade form of exp(-w dt), Game Programming Gems 4, 1.10): no
+         * overshoot, stable for any dt. */
+        float omega = 2.0f / ch->smoothing_time, x = omega * dt;
+        float decay = 1.0f / (1.0f + x + 0.48f * x * x + 0.235f * x * x * x);
+        float change = ch->slope - target;
+        float temp = (ch->slope_velocity + omega * change) * dt;
+        ch->slope_velocity = (ch->slope_velocity - omega * temp) * decay;
+        ch->slope = target + (change + temp) * decay;
+        if (!isfinite(ch->slope)) { /* cannot happen for finite inputs; never let it out */
+            ch->slope = target;
+            ch->slope_velocity = 0.0f;
+        }
+    } else {
+        ch->slope = target;
+    }
+    double period = ch->walk->duration * duration_ratio(ch->model, ch->slope);
+    ch->phase += (double)dt / period;
+    ch->phase -= floor(ch->phase);
+    if (!(ch->phase >= 0.0 && ch->phase < 1.0)) ch->phase = 0.0;
+}
+
+/* The reference time (0..M-1) that own frame time t (0..N-1) stands for: tau^-1(t), starting
+ * from the precomputed index of floor(t). */
+static double reference_time(const sw_walk *w, double t, int i) {
+    int m = w->ref_at[i];
+    const double *tau = w->tau;
+    while (m + 1 < w->ref_frames - 1 && tau[m + 1] <= t) m++;
+    double span = tau[m + 1] - tau[m];
+    double r = (double)m + (t - tau[m]) / span;
+    return r < 0.0 ? 0.0 : r > (double)(w->ref_frames - 1) ? (double)(w->ref_frames - 1) : r;
+}
+
+void sw_character_pose(const sw_character *ch, float *out) {
+    if (!ch || !out) return;
+    const sw_walk *w = ch->walk;
+    const int C = w->channels, N = w->frames;
+    double t = ch->phase * (double)(N - 1);
+    int i = (int)t;
+    if (i > N - 2) i = N - 2;
+    float f = (float)(t - (double)i);
+    const float *a = w->own + (size_t)i * (size_t)C, *b = a + C;
+    float slope = ch->slope;
+    const float *dir = slope > 0.0f ? ch->model->direction[0] : slope < 0.0f ? ch->model->direction[1] : NULL;
+    if (!dir) {
+        for (int c = 0; c < C; c++) out[c] = a[c] + f * (b[c] - a[c]);
+    } else {
+        double r = reference_time(w, t, i);
+        int m = (int)r;
+        if (m > w->ref_frames - 2) m = w->ref_frames - 2;
+        float g = (float)(r - (double)m);
+        const float *da = dir + (size_t)m * (size_t)C, *db = da + C;
+        for (int c = 0; c < C; c++) {
+            float own = a[c] + f * (b[c] - a[c]);
+            float delta = da[c] + g * (db[c] - da[c]);
+            out[c] = own + slope * delta;
+        }
+    }
+    if (ch->limits)
+        for (int c = 0; c < C; c++) out[c] = fminf(fmaxf(out[c], ch->lo[c]), ch->hi[c]);
+}
+
+void sw_character_pose_quat(const sw_character *ch, float *scratch, versor *out_rotations, vec3 out_root_position) {
+    if (!ch || !scratch || !out_rotations || !out_root_position) return;
+    sw_character_pose(ch, scratch);
+    const sw_model *model = ch->model;
+    glm_vec3_zero(out_root_position);
+    for (int j = 0; j < model->info.joint_count; j++) {
+        const sw_model_joint *joint = &model->joints[j];
+        /* R = R1 * R2 * R3 in listed order, as the forward kinematics composes it. */
+        glm_quat_identity(out_rotations[j]);
+        for (int k = 0; k < joint->channel_count; k++) {
+            float v = scratch[joint->first_channel + k];
+            int type = joint->channels[k];
+            if (type < 3) {
+                if (j == 0) out_root_position[type] = v;
+                continue;
+            }
+            float half = glm_rad(v) * 0.5f;
+            versor q = {0.0f, 0.0f, 0.0f, cosf(half)};
+            q[type - 3] = sinf(half);
+            glm_quat_mul(out_rotations[j], q, out_rotations[j]);
+        }
+    }
+}
+
+void sw_character_get_state(const sw_character *ch, sw_character_state *out) {
+    if (!out) return;
+    if (!ch) {
+        memset(out, 0, sizeof *out);
+        return;
+    }
+    double ratio = duration_ratio(ch->model, ch->slope);
+    out->phase = (float)ch->phase;
+    out->slope = ch->slope;
+    out->cycle_duration = (float)(ch->walk->duration * ratio);
+    out->root_speed = (float)((double)ch->walk->ground_speed / ratio);
+    out->clamped = ch->clamped;
+}
+
+sw_result sw_pose_job_validate(const sw_pose_job *job) {
+    if (!job || job->count < 0 || (job->count > 0 && !job->characters)) return SW_ERROR_INVALID_ARGUMENT;
+    if (!isfinite(job->dt)) return SW_ERROR_INVALID_ARGUMENT;
+    if (job->count == 0) return SW_OK;
+    const sw_model *model = job->characters[0] ? job->characters[0]->model : NULL;
+    if (!model) return SW_ERROR_INVALID_ARGUMENT;
+    if (job->out_channels && job->stride < model->info.channel_count) return SW_ERROR_INVALID_ARGUMENT;
+    for (int i = 0; i < job->count; i++)
+        if (!job->characters[i] || job->characters[i]->model != model) return SW_ERROR_INVALID_ARGUMENT;
+    return SW_OK;
+}
+
+sw_result sw_pose_job_run(const sw_pose_job *job) {
+    sw_result r = sw_pose_job_validate(job);
+    if (r != SW_OK) return r;
+    for (int i = 0; i < job->count; i++) {
+        sw_character *ch = job->characters[i];
+        sw_character_update(ch, job->dt, job->slopes ? job->slopes[i] : ch->requested);
+        if (job->out_channels) sw_character_pose(ch, job->out_channels + (size_t)i * (size_t)job->stride);
+    }
+    return SW_OK;
+}
