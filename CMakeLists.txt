@@ -18,7 +18,6 @@ find_package(PkgConfig REQUIRED)
 # cglm is header-only for us (we never call its compiled library), so only its include path is
 # taken. Its .pc file leaves libm out; every target links m itself.
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
-find_library(MATH_LIBRARY m)
 
 # Warnings: everything we can keep clean, as errors in CI.
 set(SW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes
@@ -35,16 +34,17 @@ endif()
 function(sw_target_defaults target)
   target_compile_options(${target} PRIVATE ${SW_WARNINGS})
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_include_directories(${target} SYSTEM PUBLIC ${CGLM_INCLUDE_DIRS})
-  if(MATH_LIBRARY)
-    target_link_libraries(${target} PUBLIC ${MATH_LIBRARY})
-  endif()
+  target_include_directories(${target} SYSTEM PUBLIC $<BUILD_INTERFACE:${CGLM_INCLUDE_DIRS}>)
+  target_link_libraries(${target} PUBLIC m) # by name, so exported targets stay relocatable
 endfunction()
 
 # --- the runtime: libc, libm and cglm's headers only -------------------------------------
-add_library(slopewalk
+# Built twice, shared (slopewalk::slopewalk) and static (slopewalk::slopewalk_static), for
+# engines that link either way. The offline side links the static one: it also uses the
+# runtime's private shared pieces (the DTW core, the model format).
+set(SW_RUNTIME_SOURCES
   src/result.c
   src/rotation.c
   src/crc32.c
@@ -52,8 +52,16 @@ add_library(slopewalk
   src/dtw_core.c
   src/walk.c
   src/character.c)
-sw_target_defaults(slopewalk)
-target_include_directories(slopewalk PRIVATE src)
+add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
+add_library(slopewalk_static STATIC ${SW_RUNTIME_SOURCES})
+set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(slopewalk_static PROPERTIES OUTPUT_NAME slopewalk POSITION_INDEPENDENT_CODE ON)
+foreach(t slopewalk slopewalk_static)
+  sw_target_defaults(${t})
+  target_include_directories(${t} PRIVATE src)
+endforeach()
+add_library(slopewalk::slopewalk ALIAS slopewalk)
+add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 add_library(slopewalk_offline
@@ -81,7 +89,8 @@ add_library(slopewalk_offline
   offline/pca.c)
 sw_target_defaults(slopewalk_offline)
 target_include_directories(slopewalk_offline PRIVATE offline)
-target_link_libraries(slopewalk_offline PUBLIC slopewalk)
+set_target_properties(slopewalk_offline PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(slopewalk_offline PUBLIC slopewalk_static)
 
 # --- the command-line tool -----------------------------------------------------------------
 add_executable(slopewalk_cli
@@ -98,10 +107,31 @@ sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)
 target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline)
 
-install(TARGETS slopewalk slopewalk_offline slopewalk_cli)
-install(DIRECTORY include/slopewalk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# --- install: the runtime (shared and static), its header, a CMake package and a pkg-config
+# file; the offline library and the tool beside it as separate targets -------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS slopewalk slopewalk_static slopewalk_offline EXPORT slopewalkTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS slopewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/slopewalk/slopewalk.h include/slopewalk/slopewalk_offline.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk)
+install(EXPORT slopewalkTargets NAMESPACE slopewalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
+configure_package_config_file(cmake/slopewalkConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
+file(RELATIVE_PATH SW_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(cmake/slopewalk.pc.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalk.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slopewalk.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(SW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SW_BUILD_DEMO)
+  add_subdirectory(demo)
 endif()
