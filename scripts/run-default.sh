@@ -1,14 +1,29 @@
 #!/usr/bin/env bash
-# The main job on the built-in default data: set up and build, generate the default synthetic
-# walk set, read every file back and print a summary.
+# The main job on the built-in default data: set up and build; generate the default synthetic
+# walk set; read it back; fit the model with its report; inspect the model; synthesize slope
+# walks for a person in the set and one out of it; render the paper's figures headless.
 #   scripts/run-default.sh [OUTPUT_DIR]    (default: build/default-set)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
 out=${1:-build/default-set}
 tool=build/slopewalk
+model=build/default.swm
 
-echo "== generating the default set into $out"
-"$tool" gen --contacts -o "$out"
-echo "== reading it back"
-"$tool" summary "$out/manifest.tsv"
+echo "== 1. generating the default set into $out (synthetic treadmill walks, docs/generator.md)"
+"$tool" gen --quiet --contacts --extra-people 1 -o "$out"
+echo "== 2. reading it back"
+"$tool" summary "$out/manifest.tsv" | tail -n 3
+echo "== 3. fitting the model (report in build/report)"
+"$tool" fit "$out/manifest.tsv" -o "$model" --report build/report
+echo "== 4. the model"
+"$tool" inspect "$model"
+echo "== 5. synthesis through the runtime"
+"$tool" synth "$model" "$out/p1_0.bvh" --slope 20 -o build/p1_synth_20.bvh
+"$tool" synth "$model" "$out/x1_0.bvh" --slope 20 -o build/x1_synth_20.bvh
+"$tool" synth "$model" "$out/x1_0.bvh" --slope 30 -o build/x1_synth_30.bvh
+if [ -x build/demo/slopewalk-render ]; then
+  echo "== 6. rendering the figures headless (build/figures)"
+  build/demo/slopewalk-render --model "$model" --in-set "$out/p1_0.bvh" --out-of-set "$out/x1_0.bvh" -o build/figures
+fi
+echo "done: open build/report/index.html for the fit's figures"
