@@ -46,22 +46,10 @@ int sw_skeleton_find_foot(const sw_skeleton *skeleton, int right) {
  * Leg weights
  * ---------------------------------------------------------------------------------------- */
 
-static int skeleton_shape_valid(const sw_skeleton *s) {
-    if (!s || !s->joints || s->joint_count <= 0 || s->joint_count > SW_BVH_MAX_JOINTS) return 0;
-    int channels = 0;
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        if ((j == 0) != (joint->parent < 0) || joint->parent >= j) return 0;
-        if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
-            return 0;
-        channels += joint->channel_count;
-    }
-    return channels == s->channel_count;
-}
 
 sw_result sw_leg_weights(const sw_skeleton *skeleton, int right_foot, int left_foot,
                          double *out_weights) {
-    if (!out_weights || !skeleton_shape_valid(skeleton) || right_foot <= 0 || left_foot <= 0 ||
+    if (!out_weights || !sw_skeleton_valid(skeleton) || right_foot <= 0 || left_foot <= 0 ||
         right_foot >= skeleton->joint_count || left_foot >= skeleton->joint_count)
         return SW_ERROR_INVALID_ARGUMENT;
     const sw_joint *j = skeleton->joints;
@@ -278,7 +266,7 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
         return SW_ERROR_INVALID_ARGUMENT;
     }
     memset(out, 0, sizeof *out);
-    if (!bvh || !skeleton_shape_valid(&bvh->skeleton) || bvh->frame_count < 2 || !bvh->values ||
+    if (!bvh || !sw_skeleton_valid(&bvh->skeleton) || bvh->frame_count < 2 || !bvh->values ||
         !(bvh->frame_time > 0.0)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
                       "not a clip with a valid skeleton, at least 2 frames and a frame time");
@@ -384,7 +372,7 @@ sw_result sw_gait_representative(const sw_bvh *bvh, const sw_gait *gait, const d
                                  int *out_cycle, sw_error *err) {
     sw__error_clear(err);
     if (out_cycle) *out_cycle = 0;
-    if (!bvh || !gait || !out_cycle || !skeleton_shape_valid(&bvh->skeleton) || !bvh->values ||
+    if (!bvh || !gait || !out_cycle || !sw_skeleton_valid(&bvh->skeleton) || !bvh->values ||
         (gait->contact_count > 0 && !gait->contacts)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "no clip, gait or output given");
         return SW_ERROR_INVALID_ARGUMENT;

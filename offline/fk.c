@@ -28,20 +28,6 @@ static void local_transform(const sw_joint *joint, const double *frame, vec3 out
     }
 }
 
-static int skeleton_valid(const sw_skeleton *s) {
-    if (!s || !s->joints || s->joint_count <= 0 || s->joint_count > SW_BVH_MAX_JOINTS) return 0;
-    int channels = 0;
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        if ((j == 0) != (joint->parent < 0) || joint->parent >= j) return 0;
-        if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
-            return 0;
-        for (int c = 0; c < joint->channel_count; c++)
-            if ((unsigned)joint->channels[c] >= SW_CHANNEL_TYPE_COUNT_) return 0;
-        channels += joint->channel_count;
-    }
-    return channels == s->channel_count;
-}
 
 /* Parents precede children (checked), so one pass from the root outwards suffices. */
 static void fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out) {
@@ -72,7 +58,7 @@ static void fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_
 }
 
 sw_result sw_fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out) {
-    if (!frame || !out || !skeleton_valid(skeleton)) return SW_ERROR_INVALID_ARGUMENT;
+    if (!frame || !out || !sw_skeleton_valid(skeleton)) return SW_ERROR_INVALID_ARGUMENT;
     fk_frame(skeleton, frame, out);
     return SW_OK;
 }
@@ -80,7 +66,7 @@ sw_result sw_fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint
 sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     *out = NULL;
-    if (!bvh || !skeleton_valid(&bvh->skeleton) || bvh->frame_count < 0 ||
+    if (!bvh || !sw_skeleton_valid(&bvh->skeleton) || bvh->frame_count < 0 ||
         bvh->frame_count > SW_BVH_MAX_FRAMES || (bvh->frame_count > 0 && !bvh->values))
         return SW_ERROR_INVALID_ARGUMENT;
     size_t joints = (size_t)bvh->skeleton.joint_count, channels = (size_t)bvh->skeleton.channel_count;

@@ -19,6 +19,7 @@
 
 #include "error.h"
 #include "gen.h"
+#include "mat3.h"
 #include "rng.h"
 
 #define PI 3.14159265358979323846
@@ -29,52 +30,6 @@
  * Small vector and rotation helpers (row-major 3x3, column vectors)
  * ---------------------------------------------------------------------------------------- */
 
-/* A rotation matrix as a struct, so that const-correct pointers to it are plain C. */
-typedef struct m3 {
-    double a[3][3];
-} m3;
-
-static m3 m3_mul(const m3 *x, const m3 *y) {
-    m3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            r.a[i][j] = x->a[i][0] * y->a[0][j] + x->a[i][1] * y->a[1][j] + x->a[i][2] * y->a[2][j];
-    return r;
-}
-
-/* x^T * y */
-static m3 m3_tmul(const m3 *x, const m3 *y) {
-    m3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            r.a[i][j] = x->a[0][i] * y->a[0][j] + x->a[1][i] * y->a[1][j] + x->a[2][i] * y->a[2][j];
-    return r;
-}
-
-/* out = m * v (or m^T * v when transpose) */
-static void m3_apply(const m3 *m, int transpose, const double v[3], double out[3]) {
-    double r[3];
-    for (int i = 0; i < 3; i++)
-        r[i] = transpose ? m->a[0][i] * v[0] + m->a[1][i] * v[1] + m->a[2][i] * v[2]
-                         : m->a[i][0] * v[0] + m->a[i][1] * v[1] + m->a[i][2] * v[2];
-    memcpy(out, r, sizeof r);
-}
-
-/* Right-handed rotation by `angle` radians about axis 0 (X), 1 (Y) or 2 (Z). */
-static m3 m3_axis(int axis, double angle) {
-    double c = cos(angle), s = sin(angle);
-    m3 r;
-    memset(&r, 0, sizeof r);
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    r.a[axis][axis] = 1.0;
-    r.a[i][i] = c;
-    r.a[i][j] = -s;
-    r.a[j][i] = s;
-    r.a[j][j] = c;
-    return r;
-}
-
-/* R = Rz(z) * Rx(x) * Ry(y): the ZXY channel order (Y turns a vector first). Radians. */
 static m3 m3_zxy(double z, double x, double y) {
     m3 a = m3_axis(2, z), b = m3_axis(0, x), c = m3_axis(1, y);
     m3 ab = m3_mul(&a, &b);

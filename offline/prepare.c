@@ -8,51 +8,16 @@
 #include <string.h>
 
 #include "error.h"
+#include "mat3.h"
 
 #define PI 3.14159265358979323846
 #define RAD (PI / 180.0)
 #define DEG (180.0 / PI)
 
-/* Axis indices of each order, first listed first (as in src/rotation.c). */
-static const int order_axes[SW_ORDER_COUNT_][3] = {
-    {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
-};
-
-typedef struct m3 {
-    double a[3][3];
-} m3;
-
-static m3 m3_mul(const m3 *x, const m3 *y) {
-    m3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            r.a[i][j] = x->a[i][0] * y->a[0][j] + x->a[i][1] * y->a[1][j] + x->a[i][2] * y->a[2][j];
-    return r;
-}
-
-/* Right-handed rotation by `angle` radians about axis 0 (X), 1 (Y) or 2 (Z). */
-static m3 m3_axis(int axis, double angle) {
-    double c = cos(angle), s = sin(angle);
-    m3 r;
-    memset(&r, 0, sizeof r);
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    r.a[axis][axis] = 1.0;
-    r.a[i][i] = c;
-    r.a[i][j] = -s;
-    r.a[j][i] = s;
-    r.a[j][j] = c;
-    return r;
-}
-
-static void m3_apply(const m3 *m, const double v[3], double out[3]) {
-    double r[3];
-    for (int i = 0; i < 3; i++) r[i] = m->a[i][0] * v[0] + m->a[i][1] * v[1] + m->a[i][2] * v[2];
-    memcpy(out, r, sizeof r);
-}
-
 void sw_euler_to_rotation(const double xyz_deg[3], sw_rotation_order order, double out_m[3][3]) {
     if ((unsigned)order >= SW_ORDER_COUNT_) order = SW_ORDER_ZXY;
-    const int *ax = order_axes[order];
+    int ax[3];
+    sw_rotation_order_axes(order, ax);
     m3 a = m3_axis(ax[0], xyz_deg[ax[0]] * RAD), b = m3_axis(ax[1], xyz_deg[ax[1]] * RAD),
        c = m3_axis(ax[2], xyz_deg[ax[2]] * RAD);
     m3 ab = m3_mul(&a, &b), r = m3_mul(&ab, &c);
@@ -65,7 +30,9 @@ static double nearest_turn(double v, double near) { return v + 360.0 * round((ne
 void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const double *near_xyz_deg,
                           double out_xyz_deg[3]) {
     if ((unsigned)order >= SW_ORDER_COUNT_) order = SW_ORDER_ZXY;
-    const int i = order_axes[order][0], j = order_axes[order][1], k = order_axes[order][2];
+    int axes[3];
+    sw_rotation_order_axes(order, axes);
+    const int i = axes[0], j = axes[1], k = axes[2];
     /* R = Ri(a) Rj(b) Rk(c). With e = +1 for the cyclic orders (XYZ, YZX, ZXY), -1 otherwise:
      * R[i][k] = e sin b, R[i][i] = cos b cos c, R[i][j] = -e cos b sin c. */
     const double e = (j == (i + 1) % 3) ? 1.0 : -1.0;
@@ -147,7 +114,7 @@ static void joint_world_position(const sw_skeleton *s, const double *frame, int 
                 t[jt->channels[c]] += v;
             }
         }
-        m3_apply(&rot, t, wt);
+        m3_apply(&rot, 0, t, wt);
         for (int k = 0; k < 3; k++) pos[k] += wt[k];
         rot = m3_mul(&rot, &local);
     }
@@ -158,20 +125,6 @@ static void joint_world_position(const sw_skeleton *s, const double *frame, int 
  * sw_cycle_prepare
  * ---------------------------------------------------------------------------------------- */
 
-static int skeleton_shape_valid(const sw_skeleton *s) {
-    if (!s || !s->joints || s->joint_count <= 0 || s->joint_count > SW_BVH_MAX_JOINTS) return 0;
-    int channels = 0;
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        if ((j == 0) != (joint->parent < 0) || joint->parent >= j) return 0;
-        if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
-            return 0;
-        for (int c = 0; c < joint->channel_count; c++)
-            if ((unsigned)joint->channels[c] >= SW_CHANNEL_TYPE_COUNT_) return 0;
-        channels += joint->channel_count;
-    }
-    return channels == s->channel_count;
-}
 
 sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
                            double frame_time, const double *reference,
@@ -182,7 +135,7 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
     const char *clip = o->name ? o->name : "<bvh>";
     sw__error_clear(err);
     if (out_travel) memset(out_travel, 0, sizeof *out_travel);
-    if (!frames_in || !frames_out || !out_travel || !skeleton_shape_valid(skeleton) || frame_count < 2 ||
+    if (!frames_in || !frames_out || !out_travel || !sw_skeleton_valid(skeleton) || frame_count < 2 ||
         frame_count > SW_BVH_MAX_FRAMES || !(frame_time > 0.0) || !isfinite(frame_time)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
                       "preparing a cycle needs a valid skeleton, input and output frames, at least 2 "

@@ -11,6 +11,20 @@ const char *sw_channel_type_name(sw_channel_type type) {
     return names[type];
 }
 
+int sw_skeleton_valid(const sw_skeleton *s) {
+    if (!s || !s->joints || s->joint_count <= 0 || s->joint_count > SW_BVH_MAX_JOINTS) return 0;
+    int channels = 0;
+    for (int j = 0; j < s->joint_count; j++) {
+        const sw_joint *joint = &s->joints[j];
+        if ((j == 0) != (joint->parent < 0) || joint->parent >= j) return 0;
+        if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels) return 0;
+        for (int c = 0; c < joint->channel_count; c++)
+            if ((unsigned)joint->channels[c] >= SW_CHANNEL_TYPE_COUNT_) return 0;
+        channels += joint->channel_count;
+    }
+    return channels == s->channel_count;
+}
+
 int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name) {
     if (!skeleton || !name) return -1;
     for (int i = 0; i < skeleton->joint_count; i++)

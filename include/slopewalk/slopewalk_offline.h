@@ -105,6 +105,11 @@ typedef struct sw_bvh {
     double *values;     /* frame_count x channel_count, frame-major: values[f * channel_count + c] */
 } sw_bvh;
 
+/* 1 when the skeleton is well formed: 1..SW_BVH_MAX_JOINTS joints, exactly one root at index 0,
+ * parents before children, 0..6 valid channels per joint laid out in joint order and adding up
+ * to channel_count; else 0. */
+int sw_skeleton_valid(const sw_skeleton *skeleton);
+
 /* Index of the joint with this exact name (case-sensitive), or -1. */
 int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name);
 
