@@ -308,6 +308,16 @@ sw_result sw_bvh_write_stream(const sw_bvh *bvh, FILE *stream, const sw_bvh_writ
     return write_valid(bvh, stream, digits, err);
 }
 
+/* sw__write_file's callback: the validated BVH at the chosen precision. */
+struct write_job {
+    const sw_bvh *bvh;
+    int digits;
+};
+static sw_result write_job_run(FILE *f, const void *context, sw_error *err) {
+    const struct write_job *job = context;
+    return write_valid(job->bvh, f, job->digits, err);
+}
+
 sw_result sw_bvh_write_file(const sw_bvh *bvh, const char *path, const sw_bvh_write_options *options,
                             sw_error *err) {
     sw__error_clear(err);
@@ -320,20 +330,6 @@ sw_result sw_bvh_write_file(const sw_bvh *bvh, const char *path, const sw_bvh_wr
     if (!digits) return SW_ERROR_INVALID_ARGUMENT;
     sw_result res = validate(bvh, err);
     if (res != SW_OK) return res;
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    res = write_valid(bvh, f, digits, err);
-    int closed = fclose(f) == 0;
-    if (res == SW_OK && !closed) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "closing the file failed: %s", strerror(errno));
-        res = SW_ERROR_IO;
-    }
-    if (res != SW_OK) {
-        if (err) snprintf(err->file, sizeof err->file, "%s", path);
-        sw__remove_partial_output(path);
-    }
-    return res;
+    struct write_job job = {bvh, digits};
+    return sw__write_file(path, write_job_run, &job, err);
 }

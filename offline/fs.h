@@ -3,6 +3,7 @@
 #define SW_OFFLINE_FS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "slopewalk/slopewalk_offline.h"
 
@@ -20,6 +21,11 @@ sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size
  * or pipe the caller named (/dev/full, /dev/stdout) is never unlinked, which remove() would do
  * for root. */
 void sw__remove_partial_output(const char *path);
+
+/* Writes a file through a stream writer: creates `path`, calls write(f, context, err), closes it,
+ * and on any failure fills *err with the path and removes the partial output (as above). */
+typedef sw_result (*sw__stream_writer)(FILE *f, const void *context, sw_error *err);
+sw_result sw__write_file(const char *path, sw__stream_writer write, const void *context, sw_error *err);
 
 /* Joins dir and name with one '/' into buf; returns 0 when it does not fit. */
 int sw__path_join(char *buf, size_t size, const char *dir, const char *name);

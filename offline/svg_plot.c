@@ -754,25 +754,14 @@ sw_result sw_plot_write_svg_stream(const sw_plot *plot, FILE *f, sw_error *err) 
     return SW_OK;
 }
 
+static sw_result write_plot(FILE *f, const void *context, sw_error *err) {
+    return sw_plot_write_svg_stream(context, f, err);
+}
+
 sw_result sw_plot_write_svg(const sw_plot *plot, const char *path, sw_error *err) {
     sw__error_clear(err);
     if (!path) return fail(err, SW_ERROR_INVALID_ARGUMENT, "the path is NULL");
     sw_result res = validate(plot, err);
     if (res != SW_OK) return res;
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    res = sw_plot_write_svg_stream(plot, f, err);
-    int closed = fclose(f) == 0;
-    if (res == SW_OK && !closed) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "closing the file failed: %s", strerror(errno));
-        res = SW_ERROR_IO;
-    }
-    if (res != SW_OK) {
-        if (err) snprintf(err->file, sizeof err->file, "%s", path);
-        sw__remove_partial_output(path);
-    }
-    return res;
+    return sw__write_file(path, write_plot, plot, err);
 }
