@@ -11,12 +11,9 @@
 static int differs_from_model(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {
     sw_model_info info;
     sw_model_get_info(model, &info);
-    if (s->joint_count != info.joint_count || s->channel_count != info.channel_count) {
-        snprintf(why, size, "it has %d joints and %d channels, the model %d and %d", s->joint_count, s->channel_count,
-                 info.joint_count, info.channel_count);
-        return 1;
-    }
-    for (int j = 0; j < s->joint_count; j++) {
+    /* joint by joint first, so the message names the first joint that differs */
+    int joints = s->joint_count < info.joint_count ? s->joint_count : info.joint_count;
+    for (int j = 0; j < joints; j++) {
         sw_model_joint mj;
         sw_model_get_joint(model, j, &mj);
         const sw_joint *joint = &s->joints[j];
@@ -28,6 +25,11 @@ static int differs_from_model(const sw_model *model, const sw_skeleton *s, char 
                      joint->name, mj.name);
             return 1;
         }
+    }
+    if (s->joint_count != info.joint_count || s->channel_count != info.channel_count) {
+        snprintf(why, size, "it has %d joints and %d channels, the model %d and %d", s->joint_count, s->channel_count,
+                 info.joint_count, info.channel_count);
+        return 1;
     }
     return 0;
 }

@@ -244,7 +244,7 @@ sw_result sw_gen_walk(const sw_gen_desc *desc, int person, double slope_deg, sw_
 
 /*
  * Writes the whole set into directory out_dir (created if missing): p<N>_<slope>.bvh for
- * every person and slope, extra_<N>_0.bvh for the extra people, manifest.tsv (header
+ * every person and slope, x<N>_0.bvh for the extra people, manifest.tsv (header
  * `subject<TAB>slope_deg<TAB>path`, paths relative to the manifest; extra people are listed
  * in a separate extra.tsv) and, when asked, <file>.contacts beside each file (one frame
  * index per line). progress (optional) gets one line per file.
