@@ -1,0 +1,110 @@
+/* slopewalk eval MANIFEST: leave one person out, the method against three baselines
+ * (docs/evaluation.md). */
+#include <stdio.h>
+#include <string.h>
+
+#include "../derive.h"
+#include "../eval.h"
+#include "cli.h"
+
+static void help(FILE *out) {
+    fprintf(out,
+            "usage: slopewalk eval MANIFEST.tsv [options]\n\n"
+            "Leaves each person out in turn, fits the others, predicts the person's walk at each of\n"
+            "their captured slopes from their level walk through the runtime, and compares it with the\n"
+            "captured walk; the same for three baselines (the level walk unchanged, the people's mean\n"
+            "slope-minus-level difference, the method with every component) and for the steepest\n"
+            "slope left out of the fit too (extrapolation). See docs/evaluation.md.\n\n"
+            "  --holdout PERSON     leave out only this person\n"
+            "  --json               print JSON instead of the table\n"
+            "  --markdown           print the per-slope means as Markdown tables\n"
+            "  --no-extrapolation   skip the extrapolation part\n"
+            "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
+            "  --components N       PCA components kept, 1..64                         default %d\n"
+            "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
+            "  --quiet              no progress on stderr\n",
+            SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
+}
+
+/* The hidden entry point of scripts/eval-tables.sh and the tests: writes the CMU-derived set. */
+static int derive_cmu(int argc, char **argv, int i) {
+    if (i != 1 || argc != 4) {
+        fprintf(stderr, "slopewalk eval: --derive-cmu takes CMU_DIR OUTDIR and nothing else\n");
+        return SW_EXIT_USAGE;
+    }
+    sw_derive_desc d = {0};
+    d.cmu_dir = argv[i + 1];
+    sw_error err;
+    if (sw_derive_write_set(&d, argv[i + 2], stderr, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    return SW_EXIT_OK;
+}
+
+int sw_cmd_eval(int argc, char **argv) {
+    sw_eval_options o = {0};
+    o.progress = stderr;
+    const char *manifest = NULL;
+    int json = 0, markdown = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help(stdout);
+            return SW_EXIT_OK;
+        } else if (strcmp(a, "--derive-cmu") == 0) {
+            return derive_cmu(argc, argv, i);
+        } else if (strcmp(a, "--quiet") == 0) {
+            o.progress = NULL;
+        } else if (strcmp(a, "--json") == 0) {
+            json = 1;
+        } else if (strcmp(a, "--markdown") == 0) {
+            markdown = 1;
+        } else if (strcmp(a, "--no-extrapolation") == 0) {
+            o.no_extrapolation = 1;
+        } else if (strcmp(a, "--holdout") == 0) {
+            if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--frames") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
+                !sw_arg_int("eval", a, v, 8, SW_MODEL_MAX_FRAMES, &o.fit.frames))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--components") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
+                !sw_arg_int("eval", a, v, 1, SW_MODEL_MAX_COMPONENTS, &o.fit.components))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--min-corr") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_double("eval", a, v, 1e-9, 1.0, &o.fit.min_corr))
+                return SW_EXIT_USAGE;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "slopewalk eval: unknown option '%s' (see slopewalk eval --help)\n", a);
+            return SW_EXIT_USAGE;
+        } else if (!manifest) {
+            manifest = a;
+        } else {
+            fprintf(stderr, "slopewalk eval: unexpected argument '%s'\n", a);
+            return SW_EXIT_USAGE;
+        }
+    }
+    if (!manifest) {
+        fprintf(stderr, "slopewalk eval: MANIFEST is required (see slopewalk eval --help)\n");
+        return SW_EXIT_USAGE;
+    }
+    if (json && markdown) {
+        fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
+        return SW_EXIT_USAGE;
+    }
+    sw_eval_report report;
+    sw_error err;
+    if (sw_eval_run(manifest, &o, &report, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    int ok = json ? sw_eval_print_json(&report, stdout)
+                  : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
+    sw_eval_report_free(&report);
+    if (!ok || fflush(stdout) != 0) {
+        fprintf(stderr, "slopewalk eval: cannot write the output\n");
+        return SW_EXIT_FAILURE;
+    }
+    return SW_EXIT_OK;
+}

@@ -1,0 +1,229 @@
+/* Slope walks derived from real level walks (docs/evaluation.md, "The CMU-derived set"): the
+ * evaluation's stand-in for a captured slope set on the CMU skeleton. */
+#include "derive.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "fs.h"
+
+const sw_derive_source sw_derive_cmu_sources[] = {
+    {"35", 4, {"35_01", "35_02", "35_03", "35_28"}},
+    {"37", 1, {"37_01"}},
+    {"38", 2, {"38_01", "38_02"}},
+    {"39", 3, {"39_07", "39_08", "39_10"}},
+};
+const int sw_derive_cmu_source_count = (int)(sizeof sw_derive_cmu_sources / sizeof sw_derive_cmu_sources[0]);
+
+static const double default_slopes[] = {0.0, 5.0, 10.0, 15.0, 20.0};
+
+void sw_derive_gains_of(const char *subject, sw_derive_gains *out) {
+    uint64_t h = 1469598103934665603u; /* FNV-1a */
+    for (const char *p = subject ? subject : ""; *p; p++) h = (h ^ (unsigned char)*p) * 1099511628211u;
+    double g[5];
+    for (int i = 0; i < 5; i++) g[i] = 0.7 + 0.6 * (double)((h >> (8 * i)) & 0xff) / 255.0;
+    *out = (sw_derive_gains){g[0], g[1], g[2], g[3], g[4]};
+}
+
+/* Phase in [0, 1) of frame f between a leg's contacts; outside them the nearest cycle's
+ * length continues the count. */
+static double phase_of(int f, const int *contacts, int count) {
+    int i = 0;
+    while (i + 2 < count && f >= contacts[i + 1]) i++;
+    double period = contacts[i + 1] - contacts[i];
+    double p = (f - contacts[i]) / period;
+    return p - floor(p);
+}
+
+/* Shapes over a leg's own phase: a bump around its contact (+-15 % of the cycle) and one over
+ * its swing (60-100 %), each 0 to 1, smooth at their edges. */
+static double contact_bump(double phase) {
+    double d = phase < 0.5 ? phase : 1.0 - phase;
+    const double pi = 3.14159265358979323846;
+    return d < 0.15 ? pow(cos(pi * d / 0.3), 2) : 0.0;
+}
+
+static double swing_bump(double phase) {
+    const double pi = 3.14159265358979323846;
+    return phase >= 0.6 ? pow(sin(pi * (phase - 0.6) / 0.4), 2) : 0.0;
+}
+
+static int x_rotation_channel(const sw_skeleton *s, const char *joint) {
+    int j = sw_skeleton_find_joint(s, joint);
+    if (j < 0) return -1;
+    for (int c = 0; c < s->joints[j].channel_count; c++)
+        if (s->joints[j].channels[c] == SW_CHANNEL_XROTATION) return s->joints[j].first_channel + c;
+    return -1;
+}
+
+sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!level || !subject || !isfinite(slope_deg) || fabs(slope_deg) > 45) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, subject ? subject : "", 0, 0,
+                      "derive: needs a level walk, a subject and a slope within +-45 degrees");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    const sw_skeleton *s = &level->skeleton;
+    /* Signs on the CMU skeleton (checked on its walks, docs/evaluation.md): flexion is -X at
+     * the thigh, +X at the shin; dorsiflexion -X at the foot; forward lean +X at the abdomen. */
+    static const char *const names[7] = {"rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot", "abdomen"};
+    int ch[7];
+    for (int k = 0; k < 7; k++)
+        if ((ch[k] = x_rotation_channel(s, names[k])) < 0) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, subject, 0, 0,
+                          "derive: the transform is defined on the CMU skeleton, and this one has no '%s' "
+                          "with an Xrotation channel",
+                          names[k]);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+    sw_gait gait;
+    sw_cycle_options co = {NULL, NULL, 0, subject};
+    sw_result r = sw_gait_find(level, &co, &gait, err);
+    if (r != SW_OK) return r;
+
+    const int C = s->channel_count, N = level->frame_count, w0 = gait.first_frame;
+    double *v = malloc((size_t)N * (size_t)C * sizeof *v);
+    if (!v) {
+        sw_gait_free(&gait);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    memcpy(v, level->values, (size_t)N * (size_t)C * sizeof *v);
+    sw_derive_gains g;
+    sw_derive_gains_of(subject, &g);
+    const double th = slope_deg;
+    for (int f = w0; f < N; f++) {
+        double *row = v + (size_t)f * (size_t)C;
+        for (int leg = 0; leg < 2; leg++) {
+            double p = phase_of(f, gait.contacts, gait.contact_count);
+            if (leg == 1) /* the left leg's own phase, or half a cycle after the right one */
+                p = gait.left_contact_count >= 2 ? phase_of(f, gait.left_contacts, gait.left_contact_count)
+                                                 : fmod(p + 0.5, 1.0);
+            double c = contact_bump(p), sw = swing_bump(p);
+            row[ch[3 * leg + 0]] -= th * g.hip * (SW_DERIVE_HIP_BASE + SW_DERIVE_HIP_CONTACT * c + SW_DERIVE_HIP_SWING * sw);
+            row[ch[3 * leg + 1]] +=
+                th * g.knee * (SW_DERIVE_KNEE_BASE + SW_DERIVE_KNEE_CONTACT * c + SW_DERIVE_KNEE_SWING * sw);
+            row[ch[3 * leg + 2]] -= th * g.ankle * (SW_DERIVE_ANKLE_BASE + SW_DERIVE_ANKLE_SWING * sw);
+        }
+        row[ch[6]] += th * g.trunk * SW_DERIVE_TRUNK;
+    }
+    sw_gait_free(&gait);
+
+    /* Longer cycles: the walking part resampled by the stretch (the root's positions too, so
+     * the stride is kept and the speed falls). Angles are interpolated the short way round. */
+    double stretch = 1.0 + SW_DERIVE_CYCLE * g.cycle * th;
+    int walk = N - w0, walk_out = 1 + (int)lround((walk - 1) * stretch);
+    r = sw_bvh_create(s, w0 + walk_out, level->frame_time, out);
+    if (r != SW_OK) {
+        free(v);
+        sw__error_set(err, r, subject, 0, 0, "derive: out of memory");
+        return r;
+    }
+    memcpy(out->values, v, (size_t)w0 * (size_t)C * sizeof *v);
+    for (int i = 0; i < walk_out; i++) {
+        double t = i / stretch;
+        if (t > walk - 1) t = walk - 1;
+        int a = (int)floor(t), b = a + 1 < walk ? a + 1 : a;
+        double u = t - a;
+        const double *ra = v + (size_t)(w0 + a) * (size_t)C, *rb = v + (size_t)(w0 + b) * (size_t)C;
+        double *o = out->values + (size_t)(w0 + i) * (size_t)C;
+        for (int j = 0; j < s->joint_count; j++) {
+            const sw_joint *joint = &s->joints[j];
+            for (int k = 0; k < joint->channel_count; k++) {
+                int c = joint->first_channel + k;
+                double d = rb[c] - ra[c];
+                if (joint->channels[k] >= SW_CHANNEL_XROTATION) d -= 360.0 * floor(d / 360.0 + 0.5);
+                o[c] = u == 0.0 ? ra[c] : ra[c] + u * d; /* exact frames stay exact (and -0 stays -0) */
+            }
+        }
+    }
+    free(v);
+    return SW_OK;
+}
+
+static sw_result write_set(const sw_derive_desc *d, const double *slopes, int slope_count,
+                           const sw_derive_source *sources, int source_count, const char *out_dir, FILE *progress,
+                           FILE *manifest, sw_error *err) {
+    char path[4096], name[128];
+    for (int p = 0; p < source_count; p++) {
+        const sw_derive_source *src = &sources[p];
+        int k = 0;
+        for (int i = 0; i < slope_count; i++) {
+            const char *clip = src->clips[slopes[i] == 0.0 ? 0 : (++k) % src->clip_count];
+            snprintf(name, sizeof name, "%s.bvh", clip);
+            if (!sw__path_join(path, sizeof path, d->cmu_dir, name)) {
+                sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, d->cmu_dir, 0, 0, "the path is too long");
+                return SW_ERROR_INVALID_ARGUMENT;
+            }
+            sw_bvh in, walk;
+            sw_result r = sw_bvh_read_file(path, NULL, &in, err);
+            if (r != SW_OK) return r;
+            r = sw_derive_walk(&in, src->subject, slopes[i], &walk, err);
+            sw_bvh_free(&in);
+            if (r != SW_OK) return r;
+            snprintf(name, sizeof name, "s%s_%g.bvh", src->subject, slopes[i]);
+            if (!sw__path_join(path, sizeof path, out_dir, name)) {
+                sw_bvh_free(&walk);
+                sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
+                return SW_ERROR_INVALID_ARGUMENT;
+            }
+            r = sw_bvh_write_file(&walk, path, NULL, err);
+            int frames = walk.frame_count;
+            sw_bvh_free(&walk);
+            if (r != SW_OK) return r;
+            fprintf(manifest, "# %s at %g deg: derived from %s.bvh\n%s\t%g\t%s\n", src->subject, slopes[i], clip,
+                    src->subject, slopes[i], name);
+            if (progress) fprintf(progress, "wrote %s (%d frames, from %s.bvh)\n", path, frames, clip);
+        }
+    }
+    return SW_OK;
+}
+
+sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, FILE *progress, sw_error *err) {
+    sw__error_clear(err);
+    if (!desc || !desc->cmu_dir || !out_dir) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "derive: needs the CMU folder and an output folder");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    const double *slopes = desc->slope_count ? desc->slopes : default_slopes;
+    int slope_count = desc->slope_count ? desc->slope_count : (int)(sizeof default_slopes / sizeof default_slopes[0]);
+    const sw_derive_source *sources = desc->source_count ? desc->sources : sw_derive_cmu_sources;
+    int source_count = desc->source_count ? desc->source_count : sw_derive_cmu_source_count;
+    int level = 0, ok = slopes && sources && slope_count > 0 && source_count > 0;
+    for (int i = 0; ok && i < slope_count; i++) {
+        ok = isfinite(slopes[i]) && fabs(slopes[i]) <= 45;
+        level |= slopes[i] == 0.0;
+    }
+    for (int p = 0; ok && p < source_count; p++)
+        ok = sources[p].subject && sources[p].clip_count >= 1 && sources[p].clip_count <= SW_DERIVE_MAX_CLIPS;
+    if (!ok || !level) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0,
+                      "derive: slopes within +-45 degrees including 0, and people with 1 to %d clips each",
+                      SW_DERIVE_MAX_CLIPS);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    sw_result r = sw__mkdir_p(out_dir, err);
+    if (r != SW_OK) return r;
+    char path[4096];
+    if (!sw__path_join(path, sizeof path, out_dir, "manifest.tsv")) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    FILE *manifest = fopen(path, "w");
+    if (!manifest) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the manifest");
+        return SW_ERROR_IO;
+    }
+    fprintf(manifest, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
+                      "subject\tslope_deg\tpath\n");
+    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest, err);
+    if (fclose(manifest) != 0 && r == SW_OK) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the manifest");
+        r = SW_ERROR_IO;
+    }
+    return r;
+}

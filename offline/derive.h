@@ -1,0 +1,77 @@
+/* Private (for now): slope walks derived from real level walks by a documented transform
+ * (docs/evaluation.md), so that the evaluation can run on real captures on the CMU skeleton,
+ * for which no slope set was captured. The transform is a stand-in for captured slope walks,
+ * not a claim about how people walk uphill. */
+#ifndef SW_OFFLINE_DERIVE_H
+#define SW_OFFLINE_DERIVE_H
+
+#include <stdio.h>
+
+#include "slopewalk/slopewalk_offline.h"
+
+/* Per-degree sizes of the transform at gain 1 (degrees of joint angle per degree of slope, and
+ * relative cycle lengthening per degree). See docs/evaluation.md for the shapes. */
+#define SW_DERIVE_HIP_BASE 0.45     /* hip flexion, all through the cycle */
+#define SW_DERIVE_HIP_CONTACT 0.35  /* + around that leg's contact */
+#define SW_DERIVE_HIP_SWING 0.35    /* + in that leg's swing */
+#define SW_DERIVE_KNEE_BASE 0.15
+#define SW_DERIVE_KNEE_CONTACT 0.45
+#define SW_DERIVE_KNEE_SWING 0.60
+#define SW_DERIVE_ANKLE_BASE 0.25   /* dorsiflexion */
+#define SW_DERIVE_ANKLE_SWING 0.20
+#define SW_DERIVE_TRUNK 0.30        /* forward lean at the abdomen */
+#define SW_DERIVE_CYCLE 0.006       /* cycle duration x (1 + 0.006 x gain x slope) */
+
+/* How strongly one person responds, per part: each gain in [0.7, 1.3], a pure function of the
+ * subject's name (FNV-1a hash), so every person differs and the set is reproducible. */
+typedef struct sw_derive_gains {
+    double hip, knee, ankle, trunk, cycle;
+} sw_derive_gains;
+void sw_derive_gains_of(const char *subject, sw_derive_gains *out);
+
+/*
+ * Derives a walk at slope_deg (degrees, uphill > 0; 0 gives the input's values) from a level
+ * walk on the CMU skeleton (joints rThigh, rShin, rFoot, lThigh, lShin, lFoot, abdomen, with
+ * an Xrotation channel each): slope-proportional, phase-dependent offsets on hip and knee
+ * flexion, ankle dorsiflexion and trunk lean, with the gains of `subject`, then the walking
+ * part's time stretched by 1 + SW_DERIVE_CYCLE x gain x slope (the frames before walking
+ * starts, the T-pose, are kept as they are). out: a new BVH on the input's skeleton.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a skeleton without those joints, |slope| > 45),
+ * those of sw_gait_find (the phases come from the clip's own contacts), SW_ERROR_OUT_OF_MEMORY.
+ */
+sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out,
+                         sw_error *err);
+
+#define SW_DERIVE_MAX_CLIPS 8
+
+/* One person of the derived set: the level walk is clips[0]; the k-th non-zero slope (k = 1,
+ * 2, ...) is derived from clips[k % clip_count], so where a person has several captures the
+ * slope walks come from other real cycles than the level walk. */
+typedef struct sw_derive_source {
+    const char *subject;
+    int clip_count;
+    const char *clips[SW_DERIVE_MAX_CLIPS]; /* file names without ".bvh" */
+} sw_derive_source;
+
+/* What to write; a zeroed struct (besides cmu_dir) asks for the defaults. */
+typedef struct sw_derive_desc {
+    const char *cmu_dir;             /* the folder with the CMU files; required */
+    int slope_count;                 /* 0: 0, 5, 10, 15, 20 */
+    const double *slopes;
+    int source_count;                /* 0: the four CMU walkers 35, 37, 38, 39 (docs/evaluation.md) */
+    const sw_derive_source *sources;
+} sw_derive_desc;
+
+/* The default people: 35 (35_01, 35_02, 35_03, 35_28), 37 (37_01), 38 (38_01, 38_02),
+ * 39 (39_07, 39_08, 39_10). */
+extern const sw_derive_source sw_derive_cmu_sources[];
+extern const int sw_derive_cmu_source_count;
+
+/* Writes the derived set into out_dir (created if missing): s<SUBJECT>_<SLOPE>.bvh per person
+ * and slope, and manifest.tsv (`subject<TAB>slope_deg<TAB>path`, with a comment line naming
+ * each file's source clip). progress (optional): one line per file.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (no cmu_dir, bad slopes or sources, no level slope 0),
+ * those of sw_bvh_read_file, sw_derive_walk and sw_bvh_write_file, SW_ERROR_IO. */
+sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, FILE *progress, sw_error *err);
+
+#endif

@@ -1,0 +1,711 @@
+/* The evaluation (docs/evaluation.md): leave one person out, predict their slope walks from
+ * their level walk through the runtime, compare with what was captured, against baselines. */
+#define _XOPEN_SOURCE 700 /* realpath, mkdtemp */
+#include "eval.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "error.h"
+
+const char *sw_eval_kind_name(sw_eval_kind kind) {
+    static const char *const names[SW_EVAL_KIND_COUNT] = {"method", "unchanged", "mean_delta", "all_components"};
+    return kind >= 0 && kind < SW_EVAL_KIND_COUNT ? names[kind] : "?";
+}
+
+void sw_eval_report_free(sw_eval_report *report) {
+    if (!report) return;
+    free(report->interpolation.rows);
+    free(report->interpolation.summary);
+    free(report->extrapolation.rows);
+    free(report->extrapolation.summary);
+    memset(report, 0, sizeof *report);
+}
+
+/* ---- the state of one run ---------------------------------------------------------------- */
+
+typedef struct eval_run {
+    const sw_eval_options *options;
+    sw_manifest manifest;
+    char dir[4096];        /* the temporary directory of the subset manifests */
+    char subset[4200];     /* its manifest */
+    char **absolute;       /* every row's path, absolute */
+    sw_error *err;
+} eval_run;
+
+static sw_result set_error(sw_error *err, sw_result r, const char *file, const char *message) {
+    sw__error_set(err, r, file ? file : "", 0, 0, "%s", message);
+    return r;
+}
+
+/* Writes the manifest without `person`'s rows and, when `drop_value` is set, without the rows
+ * at that value. Paths are absolute, so the subset may live anywhere. */
+static sw_result write_subset(eval_run *run, const char *person, int drop, double drop_value) {
+    FILE *f = fopen(run->subset, "w");
+    if (!f) return set_error(run->err, SW_ERROR_IO, run->subset, "cannot write the subset manifest");
+    fprintf(f, "subject\t%s\tpath\n", run->manifest.parameter);
+    for (int i = 0; i < run->manifest.row_count; i++) {
+        const sw_manifest_row *row = &run->manifest.rows[i];
+        if (strcmp(row->subject, person) == 0 || (drop && row->value == drop_value)) continue;
+        fprintf(f, "%s\t%.17g\t%s\n", row->subject, row->value, run->absolute[i]);
+    }
+    if (fclose(f) != 0) return set_error(run->err, SW_ERROR_IO, run->subset, "cannot write the subset manifest");
+    return SW_OK;
+}
+
+/* ---- models from a fit ------------------------------------------------------------------- */
+
+static sw_result load_model(const sw_model_data *data, sw_model **out, sw_error *err) {
+    unsigned char *bytes = NULL;
+    size_t size = 0;
+    sw_result r = sw_model_write_memory(data, &bytes, &size, err);
+    if (r != SW_OK) return r;
+    r = sw_model_load_memory(bytes, size, NULL, out);
+    free(bytes);
+    if (r != SW_OK) sw__error_set(err, r, "eval", 0, 0, "the runtime refused a model: %s", sw_result_string(r));
+    return r;
+}
+
+/* Baseline 3: the fit's model with every PCA component on each side, each with its line. */
+static sw_result load_all_components(const sw_fit *fit, sw_model **out, sw_error *err) {
+    int K = fit->pca.component_count;
+    int *index = malloc((size_t)K * sizeof *index);
+    double *r = malloc(2 * (size_t)K * sizeof *r);
+    if (!index || !r) {
+        free(index);
+        free(r);
+        return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+    }
+    sw_model_data data;
+    sw_fit_model_data(fit, &data);
+    for (int k = 0; k < K; k++) index[k] = k;
+    for (int s = 0; s < fit->side_count; s++) {
+        const sw_fit_side *side = &fit->sides[s];
+        for (int k = 0; k < K; k++) /* r is only stored; a NaN r (a flat average) becomes 0 */
+            r[s * K + k] = isfinite(side->r[k]) ? fmax(-1.0, fmin(1.0, side->r[k])) : 0.0;
+        data.sides[s].component_count = K;
+        data.sides[s].pca_index = index;
+        data.sides[s].r = r + s * K;
+        data.sides[s].intercept = side->intercept;
+        data.sides[s].slope = side->slope;
+        data.sides[s].components = fit->pca.components;
+    }
+    sw_result res = load_model(&data, out, err);
+    free(index);
+    free(r);
+    return res;
+}
+
+/* Baseline 2 at `value`: the training people's mean (slope - level) difference in the aligned
+ * space and their mean ratio of cycle durations, at that value when the training set has it,
+ * else from the least-squares line through 0 of those means over the values on its side. */
+static sw_result load_mean_delta(const sw_fit *fit, double value, sw_model **out, sw_error *err) {
+    const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
+    double *delta = calloc(mc, sizeof *delta), *sum = calloc(mc, sizeof *sum);
+    double values[SW_FIT_MAX_SIDE_VALUES];
+    int value_count = 0;
+    if (!delta || !sum) {
+        free(delta);
+        free(sum);
+        return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+    }
+    for (int i = 0; i < fit->sample_count; i++) {
+        double v = fit->samples[i].value;
+        int seen = 0;
+        for (int k = 0; k < value_count; k++) seen |= values[k] == v;
+        if (!seen && v != 0.0 && (v > 0) == (value > 0) && value_count < SW_FIT_MAX_SIDE_VALUES) values[value_count++] = v;
+    }
+    int exact = 0;
+    for (int k = 0; k < value_count; k++) exact |= values[k] == value;
+    double ratio_sum = 0, weight_sum = 0;
+    for (int k = 0; k < value_count; k++) {
+        if (exact && values[k] != value) continue;
+        /* the mean over the people who have both walks */
+        memset(sum, 0, mc * sizeof *sum);
+        double ratio = 0;
+        int people = 0;
+        for (int i = 0; i < fit->sample_count; i++) {
+            if (fit->samples[i].value != values[k]) continue;
+            for (int l = 0; l < fit->sample_count; l++) {
+                if (fit->samples[l].value != 0.0 || fit->samples[l].person != fit->samples[i].person) continue;
+                const double *a = fit->aligned + (size_t)i * mc, *b = fit->aligned + (size_t)l * mc;
+                for (size_t e = 0; e < mc; e++) sum[e] += a[e] - b[e];
+                ratio += fit->samples[i].duration / fit->samples[l].duration;
+                people++;
+            }
+        }
+        if (people == 0) continue;
+        /* exact: the mean itself; else the line through 0, sum_v v D_v / sum_v v^2 per unit */
+        double w = exact ? 1.0 / people : values[k] / people;
+        for (size_t e = 0; e < mc; e++) delta[e] += w * sum[e];
+        ratio_sum += exact ? ratio / people - 1.0 : values[k] * (ratio / people - 1.0);
+        weight_sum += exact ? 1.0 : values[k] * values[k];
+    }
+    free(sum);
+    if (weight_sum == 0) {
+        free(delta);
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "no training walk on this side of level");
+    }
+    /* as a per-unit direction: delta(value) = value x slope x e, e of unit length */
+    double scale = exact ? 1.0 / value : 1.0 / weight_sum, norm = 0;
+    for (size_t e = 0; e < mc; e++) {
+        delta[e] *= scale;
+        norm += delta[e] * delta[e];
+    }
+    norm = sqrt(norm);
+    if (norm > 0)
+        for (size_t e = 0; e < mc; e++) delta[e] /= norm;
+    else
+        delta[0] = 1.0;
+    double per_unit_ratio = ratio_sum * scale;
+
+    sw_model_data data;
+    sw_fit_model_data(fit, &data);
+    int index = 0;
+    double r = 1.0, intercept = 0.0;
+    data.side_count = 1;
+    data.parameter_min = fmin(0.0, value);
+    data.parameter_max = fmax(0.0, value);
+    data.sides[0] = (sw_model_side_data){value < 0 ? 1 : 0, 1, &index, &r, &intercept, &norm, delta, 1.0,
+                                         per_unit_ratio};
+    sw_result res = load_model(&data, out, err);
+    free(delta);
+    return res;
+}
+
+/* ---- cycles on the reference's timing ---------------------------------------------------- */
+
+struct sw_eval_fold {
+    const sw_fit *fit;
+    double *reference_means; /* C */
+    int *rotation;           /* C: 1 on rotation channels */
+    double *legs;            /* C: sw_leg_weights of the common character */
+    double *captured;        /* M x C: the captured cycle, aligned */
+    double *predicted;       /* M x C scratch */
+    sw_model *method, *all;  /* the fit's model, and with every component (baseline 3) */
+};
+typedef sw_eval_fold fold_context;
+
+/* Frames first..last of a clip, prepared (heading, travel, branch of the reference) and aligned
+ * onto the fit's reference with the fit's weights and DTW options. */
+static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
+                             double *out, sw_error *err) {
+    const sw_fit *fit = fc->fit;
+    const int C = bvh->skeleton.channel_count, n = last - first + 1;
+    double *cycle = malloc((size_t)n * (size_t)C * sizeof *cycle);
+    if (!cycle) return set_error(err, SW_ERROR_OUT_OF_MEMORY, name, "out of memory");
+    memcpy(cycle, bvh->values + (size_t)first * (size_t)C, (size_t)n * (size_t)C * sizeof *cycle);
+    sw_cycle_options co = {NULL, NULL, 0, name};
+    sw_cycle_travel travel;
+    sw_result r =
+        sw_cycle_prepare(&bvh->skeleton, cycle, n, bvh->frame_time, fc->reference_means, &co, cycle, &travel, err);
+    if (r == SW_OK) {
+        sw_dtw_result d;
+        r = sw_dtw_align(fit->reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
+        if (r == SW_OK) memcpy(out, d.aligned, (size_t)fit->frames * (size_t)C * sizeof *out);
+        sw_dtw_result_free(&d);
+    }
+    free(cycle);
+    return r;
+}
+
+static double wrap180(double d) { return d - 360.0 * floor(d / 360.0 + 0.5); }
+
+static void compare(const fold_context *fc, const double *a, const double *b, double t_predicted, double t_captured,
+                    sw_eval_errors *out) {
+    const int C = fc->fit->channels;
+    double all = 0, legs = 0;
+    long n_all = 0, n_legs = 0;
+    for (int m = 0; m < fc->fit->frames; m++)
+        for (int c = 0; c < C; c++) {
+            if (!fc->rotation[c]) continue;
+            double d = wrap180(a[(size_t)m * (size_t)C + (size_t)c] - b[(size_t)m * (size_t)C + (size_t)c]);
+            all += d * d;
+            n_all++;
+            if (fc->legs[c] > 0) {
+                legs += d * d;
+                n_legs++;
+            }
+        }
+    out->rms_all_deg = n_all ? sqrt(all / (double)n_all) : 0.0;
+    out->rms_legs_deg = n_legs ? sqrt(legs / (double)n_legs) : 0.0;
+    out->cycle_err_pct = 100.0 * fabs(t_predicted - t_captured) / t_captured;
+}
+
+/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
+static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, double value,
+                         const char *name, double *out_aligned, double *out_duration, sw_error *err) {
+    sw_synth_options so = {0};
+    so.slope = value;
+    so.cycles = 2;
+    so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
+    so.name = name;
+    sw_bvh walk;
+    sw_synth_result res;
+    sw_result r = sw_synth(model, level, &so, &walk, &res, err);
+    if (r != SW_OK) return r;
+    /* the character starts at the right contact (phase 0); phase 1 is T(value) later */
+    int last = (int)lround(res.cycle_duration / level->frame_time);
+    if (last > walk.frame_count - 1) last = walk.frame_count - 1;
+    r = align_cycle(fc, &walk, 0, last, name, out_aligned, err);
+    *out_duration = res.cycle_duration;
+    sw_bvh_free(&walk);
+    return r;
+}
+
+/* The captured walk's representative cycle (as the fit takes it), aligned; and its duration. */
+static sw_result captured(const fold_context *fc, const char *path, double *out_aligned, double *out_duration,
+                          sw_error *err) {
+    sw_bvh bvh;
+    sw_result r = sw_bvh_read_file(path, NULL, &bvh, err);
+    if (r != SW_OK) return r;
+    sw_cycle_options co = {NULL, NULL, 0, path};
+    sw_gait gait;
+    r = sw_gait_find(&bvh, &co, &gait, err);
+    int chosen = 0;
+    if (r == SW_OK) {
+        r = sw_gait_representative(&bvh, &gait, NULL, &chosen, err);
+        if (r == SW_OK) {
+            int first = gait.contacts[chosen], last = gait.contacts[chosen + 1];
+            *out_duration = (last - first) * bvh.frame_time;
+            r = align_cycle(fc, &bvh, first, last, path, out_aligned, err);
+        }
+        sw_gait_free(&gait);
+    }
+    sw_bvh_free(&bvh);
+    return r;
+}
+
+/* ---- folds ------------------------------------------------------------------------------- */
+
+static sw_result append_row(sw_eval_table *t, const sw_eval_row *row) {
+    sw_eval_row *rows = realloc(t->rows, (size_t)(t->row_count + 1) * sizeof *rows);
+    if (!rows) return SW_ERROR_OUT_OF_MEMORY;
+    t->rows = rows;
+    t->rows[t->row_count++] = *row;
+    return SW_OK;
+}
+
+void sw_eval_fold_free(sw_eval_fold *fc) {
+    if (!fc) return;
+    free(fc->reference_means);
+    free(fc->rotation);
+    free(fc->legs);
+    free(fc->captured);
+    free(fc->predicted);
+    sw_model_destroy(fc->method);
+    sw_model_destroy(fc->all);
+    free(fc);
+}
+
+sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!fit || !fit->reference) return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "no fit");
+    sw_fit_options fo = options ? *options : (sw_fit_options){0};
+    sw_eval_fold *fc = calloc(1, sizeof *fc);
+    if (!fc) return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+    fc->fit = fit;
+    const int C = fit->channels;
+    const size_t mc = (size_t)fit->frames * (size_t)C;
+    fc->reference_means = calloc((size_t)C, sizeof *fc->reference_means);
+    fc->rotation = calloc((size_t)C, sizeof *fc->rotation);
+    fc->legs = calloc((size_t)C, sizeof *fc->legs);
+    fc->captured = malloc(mc * sizeof *fc->captured);
+    fc->predicted = malloc(mc * sizeof *fc->predicted);
+    if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted) {
+        sw_eval_fold_free(fc);
+        return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+    }
+    for (int m = 0; m < fit->frames; m++)
+        for (int c = 0; c < C; c++) fc->reference_means[c] += fit->reference[(size_t)m * (size_t)C + (size_t)c] / fit->frames;
+    const sw_skeleton *s = &fit->skeleton;
+    for (int j = 0; j < s->joint_count; j++)
+        for (int k = 0; k < s->joints[j].channel_count; k++)
+            fc->rotation[s->joints[j].first_channel + k] = s->joints[j].channels[k] >= SW_CHANNEL_XROTATION;
+    int right = fo.right_foot ? sw_skeleton_find_joint(s, fo.right_foot) : sw_skeleton_find_foot(s, 1);
+    int left = fo.left_foot ? sw_skeleton_find_joint(s, fo.left_foot) : sw_skeleton_find_foot(s, 0);
+    sw_result r = sw_leg_weights(s, right, left, fc->legs);
+    if (r != SW_OK) r = set_error(err, r, "eval", "no leg channels: the feet of the common character are not found");
+    sw_model_data data;
+    sw_fit_model_data(fit, &data);
+    if (r == SW_OK) r = load_model(&data, &fc->method, err);
+    if (r == SW_OK) r = load_all_components(fit, &fc->all, err);
+    if (r != SW_OK) {
+        sw_eval_fold_free(fc);
+        return r;
+    }
+    *out = fc;
+    return SW_OK;
+}
+
+sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, const char *captured_path,
+                               double value, sw_eval_row *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a level walk, a captured walk and a value other than 0");
+    const char *name = level_name ? level_name : "<level walk>";
+    memset(out, 0, sizeof *out);
+    out->value = value;
+    out->count = 1;
+    double t_captured = 0, t = 0;
+    sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
+    for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
+        sw_model *mean = NULL;
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, &t, err);
+        else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
+            r = predict(fc, mean, level, value, name, fc->predicted, &t, err);
+        sw_model_destroy(mean);
+        if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+    }
+    return r;
+}
+
+/* Fits without `person` (and without `drop_value` when drop), then predicts each of the
+ * person's captured non-zero values (only drop_value when drop) with the four predictors. */
+static sw_result run_fold(eval_run *run, const char *person, int drop, double drop_value, sw_eval_table *table,
+                          int *out_selected, int *out_components) {
+    sw_error *err = run->err;
+    FILE *progress = run->options->progress;
+    sw_result r = write_subset(run, person, drop, drop_value);
+    if (r != SW_OK) return r;
+    sw_fit_options fo = run->options->fit;
+    fo.progress = NULL;
+    sw_fit fit;
+    r = sw_fit_run(run->subset, &fo, &fit, err);
+    if (r != SW_OK) {
+        char why[SW_ERROR_MESSAGE_MAX];
+        snprintf(why, sizeof why, "%s", err ? err->message : "");
+        sw__error_set(err, r, "eval", 0, 0, "the fit without %s%s failed: %.200s", person,
+                      drop ? " and the steepest value" : "", why);
+        return r;
+    }
+    int selected = 0;
+    for (int s = 0; s < fit.side_count; s++) selected += fit.sides[s].selected_count;
+    *out_selected = selected;
+    *out_components = fit.pca.component_count;
+    if (progress)
+        fprintf(progress, "eval: without %s%s: %d walks of %d people, %d of %d components selected\n", person,
+                drop ? " and the steepest value" : "", fit.sample_count, fit.person_count, selected,
+                fit.pca.component_count);
+    const char *level_path = NULL;
+    for (int i = 0; i < run->manifest.row_count; i++)
+        if (strcmp(run->manifest.rows[i].subject, person) == 0 && run->manifest.rows[i].value == 0.0)
+            level_path = run->manifest.rows[i].path;
+    sw_eval_fold *fold = NULL;
+    sw_bvh level = {0};
+    r = sw_eval_fold_create(&fit, &fo, &fold, err);
+    if (r == SW_OK) r = sw_bvh_read_file(level_path, NULL, &level, err);
+    for (int i = 0; r == SW_OK && i < run->manifest.row_count; i++) {
+        const sw_manifest_row *row = &run->manifest.rows[i];
+        if (strcmp(row->subject, person) != 0 || row->value == 0.0 || (drop && row->value != drop_value)) continue;
+        sw_eval_row out;
+        r = sw_eval_fold_predict(fold, &level, level_path, row->path, row->value, &out, err);
+        if (r != SW_OK) break;
+        snprintf(out.person, sizeof out.person, "%s", person);
+        if (append_row(table, &out) != SW_OK) r = set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+        if (progress)
+            fprintf(progress, "eval: %s at %g: legs %.2f deg (unchanged %.2f), cycle %.1f %% (unchanged %.1f %%)\n",
+                    person, row->value, out.errors[0].rms_legs_deg, out.errors[1].rms_legs_deg, out.errors[0].cycle_err_pct,
+                    out.errors[1].cycle_err_pct);
+    }
+    sw_bvh_free(&level);
+    sw_eval_fold_free(fold);
+    sw_fit_free(&fit);
+    return r;
+}
+
+/* The mean of every figure over the rows at each value, values ascending. */
+static sw_result summarize(sw_eval_table *t) {
+    t->summary = calloc((size_t)(t->row_count ? t->row_count : 1), sizeof *t->summary);
+    if (!t->summary) return SW_ERROR_OUT_OF_MEMORY;
+    for (int i = 0; i < t->row_count; i++) {
+        const sw_eval_row *row = &t->rows[i];
+        int s = 0;
+        while (s < t->summary_count && t->summary[s].value != row->value) s++;
+        if (s == t->summary_count) {
+            /* insert keeping the values ascending */
+            int at = 0;
+            while (at < t->summary_count && t->summary[at].value < row->value) at++;
+            memmove(t->summary + at + 1, t->summary + at, (size_t)(t->summary_count - at) * sizeof *t->summary);
+            memset(&t->summary[at], 0, sizeof t->summary[at]);
+            t->summary[at].value = row->value;
+            t->summary_count++;
+            s = at;
+        }
+        sw_eval_row *sum = &t->summary[s];
+        sum->count++;
+        for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
+            sum->errors[k].rms_all_deg += row->errors[k].rms_all_deg;
+            sum->errors[k].rms_legs_deg += row->errors[k].rms_legs_deg;
+            sum->errors[k].cycle_err_pct += row->errors[k].cycle_err_pct;
+        }
+    }
+    for (int s = 0; s < t->summary_count; s++)
+        for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
+            t->summary[s].errors[k].rms_all_deg /= t->summary[s].count;
+            t->summary[s].errors[k].rms_legs_deg /= t->summary[s].count;
+            t->summary[s].errors[k].cycle_err_pct /= t->summary[s].count;
+        }
+    return SW_OK;
+}
+
+/* Absolute paths of the manifest's rows (they are relative to the working directory when the
+ * manifest was named by a relative path). */
+static sw_result absolute_paths(eval_run *run, const char *manifest_path) {
+    run->absolute = calloc((size_t)run->manifest.row_count, sizeof *run->absolute);
+    if (!run->absolute) return set_error(run->err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    for (int i = 0; i < run->manifest.row_count; i++) {
+        const char *path = run->manifest.rows[i].path;
+        if (!(run->absolute[i] = realpath(path, NULL))) {
+            sw__error_set(run->err, SW_ERROR_IO, manifest_path, run->manifest.rows[i].line, 0,
+                          "cannot find the file %s", path);
+            return SW_ERROR_IO;
+        }
+        if (strpbrk(run->absolute[i], "\t\r\n")) {
+            sw__error_set(run->err, SW_ERROR_INVALID_ARGUMENT, manifest_path, run->manifest.rows[i].line, 0,
+                          "the path %s holds a tab or a line break, which a manifest cannot carry", path);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    return SW_OK;
+}
+
+/* The design the folds need: >= 3 people (a fit needs 2 once one is out), a level walk each. */
+static sw_result check_design(eval_run *run, const char *manifest_path, char (*people)[SW_NAME_MAX], int *out_count) {
+    const sw_manifest *m = &run->manifest;
+    int count = 0;
+    for (int i = 0; i < m->row_count; i++) {
+        int seen = 0;
+        for (int p = 0; p < count; p++) seen |= strcmp(people[p], m->rows[i].subject) == 0;
+        if (!seen) snprintf(people[count++], SW_NAME_MAX, "%s", m->rows[i].subject);
+    }
+    *out_count = count;
+    if (count < 3) {
+        sw__error_set(run->err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
+                      "the manifest lists %d people; leaving one out needs at least 3", count);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    for (int p = 0; p < count; p++) {
+        int level = 0;
+        for (int i = 0; i < m->row_count; i++) level |= strcmp(m->rows[i].subject, people[p]) == 0 && m->rows[i].value == 0.0;
+        if (!level) {
+            sw__error_set(run->err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
+                          "%s has no level walk (%s = 0), which every prediction starts from", people[p], m->parameter);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    return SW_OK;
+}
+
+/* The value the extrapolation leaves out: the largest uphill value, else the most negative;
+ * 0 when its side has fewer than 2 non-zero values (nothing left to fit a line on). */
+static double steepest_value(const sw_manifest *m) {
+    double up = 0, down = 0;
+    int up_values = 0, down_values = 0;
+    for (int i = 0; i < m->row_count; i++) {
+        double v = m->rows[i].value;
+        int seen = 0;
+        for (int k = 0; k < i; k++) seen |= m->rows[k].value == v;
+        if (seen || v == 0.0) continue;
+        if (v > 0) {
+            up_values++;
+            up = fmax(up, v);
+        } else {
+            down_values++;
+            down = fmin(down, v);
+        }
+    }
+    if (up_values >= 2) return up;
+    if (up_values == 0 && down_values >= 2) return down;
+    return 0.0;
+}
+
+sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options, sw_eval_report *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!manifest_path) return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "no manifest");
+    sw_eval_options o = options ? *options : (sw_eval_options){0};
+    eval_run run = {0};
+    run.options = &o;
+    run.err = err;
+    sw_result r = sw_manifest_read(manifest_path, &run.manifest, err);
+    if (r != SW_OK) return r;
+    snprintf(out->parameter, sizeof out->parameter, "%s", run.manifest.parameter);
+    char(*people)[SW_NAME_MAX] = calloc((size_t)run.manifest.row_count, sizeof *people);
+    int person_count = 0;
+    if (!people) r = set_error(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    if (r == SW_OK) r = check_design(&run, manifest_path, people, &person_count);
+    if (r == SW_OK && o.holdout) {
+        int known = 0;
+        for (int p = 0; p < person_count; p++) known |= strcmp(people[p], o.holdout) == 0;
+        if (!known) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0, "the manifest has no person '%s'",
+                          o.holdout);
+            r = SW_ERROR_INVALID_ARGUMENT;
+        }
+    }
+    if (r == SW_OK) r = absolute_paths(&run, manifest_path);
+    if (r == SW_OK) {
+        const char *tmp = getenv("TMPDIR");
+        snprintf(run.dir, sizeof run.dir, "%s/sw_eval_XXXXXX", tmp && *tmp ? tmp : "/tmp");
+        if (!mkdtemp(run.dir)) {
+            r = set_error(err, SW_ERROR_IO, run.dir, "cannot create a temporary directory");
+            run.dir[0] = '\0';
+        } else {
+            snprintf(run.subset, sizeof run.subset, "%s/manifest.tsv", run.dir);
+        }
+    }
+    double steep = steepest_value(&run.manifest);
+    out->has_extrapolation = !o.no_extrapolation && steep != 0.0;
+    out->extrapolation_value = out->has_extrapolation ? steep : 0.0;
+    out->selected_min = 1 << 30;
+    for (int p = 0; r == SW_OK && p < person_count; p++) {
+        if (o.holdout && strcmp(people[p], o.holdout) != 0) continue;
+        int selected = 0, components = 0;
+        r = run_fold(&run, people[p], 0, 0.0, &out->interpolation, &selected, &components);
+        if (r != SW_OK) break;
+        out->fold_count++;
+        out->component_count = components;
+        if (selected < out->selected_min) out->selected_min = selected;
+        if (selected > out->selected_max) out->selected_max = selected;
+        if (out->has_extrapolation) r = run_fold(&run, people[p], 1, steep, &out->extrapolation, &selected, &components);
+    }
+    if (out->fold_count == 0) out->selected_min = 0;
+    if (r == SW_OK && (summarize(&out->interpolation) != SW_OK || summarize(&out->extrapolation) != SW_OK))
+        r = set_error(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    if (run.dir[0]) {
+        remove(run.subset);
+        rmdir(run.dir);
+    }
+    for (int i = 0; run.absolute && i < run.manifest.row_count; i++) free(run.absolute[i]);
+    free(run.absolute);
+    free(people);
+    sw_manifest_free(&run.manifest);
+    if (r != SW_OK) sw_eval_report_free(out);
+    return r;
+}
+
+/* ---- output ------------------------------------------------------------------------------ */
+
+static void text_rows(FILE *f, const sw_eval_row *rows, int count, int summary, const char *note) {
+    for (int i = 0; i < count; i++) {
+        const sw_eval_row *row = &rows[i];
+        char who[SW_NAME_MAX + 16];
+        if (summary) snprintf(who, sizeof who, "mean of %d", row->count);
+        else snprintf(who, sizeof who, "%s", row->person);
+        fprintf(f, "%8g%-3s %-10.10s", row->value, note, who);
+        for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
+            fprintf(f, " | %6.2f %6.2f %6.1f", row->errors[k].rms_all_deg, row->errors[k].rms_legs_deg,
+                    row->errors[k].cycle_err_pct);
+        fputc('\n', f);
+    }
+}
+
+int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
+    fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected.\n", r->fold_count,
+            r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max, r->component_count);
+    fprintf(f, "Errors against the captured walk, both cycles DTW-aligned onto the fit's reference:\n"
+               "RMS joint-angle error in degrees over every rotation channel (all) and the legs, and the\n"
+               "cycle-duration error in percent. Lower is better.\n\n");
+    fprintf(f, "%11s %-10s", r->parameter, "person");
+    for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) fprintf(f, " | %-20.20s", sw_eval_kind_name((sw_eval_kind)k));
+    fprintf(f, "\n%11s %-10s", "", "");
+    for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) fprintf(f, " | %6s %6s %6s", "all", "legs", "cyc%");
+    fputc('\n', f);
+    text_rows(f, r->interpolation.rows, r->interpolation.row_count, 0, "");
+    fputc('\n', f);
+    text_rows(f, r->interpolation.summary, r->interpolation.summary_count, 1, "");
+    if (r->has_extrapolation) {
+        fprintf(f, "\nExtrapolation (x): %g left out of the fit as well and predicted from the line:\n",
+                r->extrapolation_value);
+        text_rows(f, r->extrapolation.rows, r->extrapolation.row_count, 0, " x");
+        text_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1, " x");
+    }
+    return !ferror(f);
+}
+
+static void markdown_row(FILE *f, const sw_eval_row *row, const char *label) {
+    fprintf(f, "| %s |", label);
+    for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
+        fprintf(f, " %.2f / %.2f / %.1f |", row->errors[k].rms_all_deg, row->errors[k].rms_legs_deg,
+                row->errors[k].cycle_err_pct);
+    fputc('\n', f);
+}
+
+int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
+    fprintf(f, "| %s | method | unchanged | mean delta | all components |\n|---|---|---|---|---|\n", r->parameter);
+    char label[96];
+    for (int i = 0; i < r->interpolation.summary_count; i++) {
+        snprintf(label, sizeof label, "%g", r->interpolation.summary[i].value);
+        markdown_row(f, &r->interpolation.summary[i], label);
+    }
+    for (int i = 0; r->has_extrapolation && i < r->extrapolation.summary_count; i++) {
+        snprintf(label, sizeof label, "%g, extrapolated", r->extrapolation.summary[i].value);
+        markdown_row(f, &r->extrapolation.summary[i], label);
+    }
+    fprintf(f, "\nRMS joint-angle error over all rotation channels / over the legs (degrees) / cycle-duration\n"
+               "error (%%), mean over %d left-out people; %d-%d of %d components selected.\n",
+            r->fold_count, r->selected_min, r->selected_max, r->component_count);
+    return !ferror(f);
+}
+
+static void json_string(FILE *f, const char *s) {
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+        else if (c < 0x20) fprintf(f, "\\u%04x", c);
+        else fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) {
+    fputc('[', f);
+    for (int i = 0; i < count; i++) {
+        const sw_eval_row *row = &rows[i];
+        fprintf(f, "%s\n    {", i ? "," : "");
+        if (summary) fprintf(f, "\"count\": %d", row->count);
+        else {
+            fprintf(f, "\"person\": ");
+            json_string(f, row->person);
+        }
+        fprintf(f, ", \"slope\": %.17g", row->value);
+        for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
+            fprintf(f, ", \"%s\": {\"rms_all_deg\": %.6g, \"rms_legs_deg\": %.6g, \"cycle_err_pct\": %.6g}",
+                    sw_eval_kind_name((sw_eval_kind)k), row->errors[k].rms_all_deg, row->errors[k].rms_legs_deg,
+                    row->errors[k].cycle_err_pct);
+        fputc('}', f);
+    }
+    fprintf(f, "%s]", count ? "\n  " : "");
+}
+
+int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
+    fprintf(f, "{\n  \"parameter\": ");
+    json_string(f, r->parameter);
+    fprintf(f, ",\n  \"alignment\": \"each cycle DTW-aligned onto the fit's reference with the fit's weights\",\n"
+               "  \"folds\": %d,\n  \"components\": %d,\n  \"selected_min\": %d,\n  \"selected_max\": %d,\n"
+               "  \"rows\": ",
+            r->fold_count, r->component_count, r->selected_min, r->selected_max);
+    json_rows(f, r->interpolation.rows, r->interpolation.row_count, 0);
+    fprintf(f, ",\n  \"summary\": ");
+    json_rows(f, r->interpolation.summary, r->interpolation.summary_count, 1);
+    fprintf(f, ",\n  \"extrapolation\": ");
+    if (!r->has_extrapolation) fprintf(f, "null");
+    else {
+        fprintf(f, "{\"slope\": %.17g, \"rows\": ", r->extrapolation_value);
+        json_rows(f, r->extrapolation.rows, r->extrapolation.row_count, 0);
+        fprintf(f, ", \"summary\": ");
+        json_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1);
+        fputc('}', f);
+    }
+    fprintf(f, "\n}\n");
+    return !ferror(f);
+}

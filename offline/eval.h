@@ -1,0 +1,101 @@
+/* Private (for now): the evaluation, leave one person out (docs/evaluation.md). */
+#ifndef SW_OFFLINE_EVAL_H
+#define SW_OFFLINE_EVAL_H
+
+#include <stdio.h>
+
+#include "slopewalk/slopewalk_offline.h"
+
+/* What predicts a person's slope walk from their level walk. */
+typedef enum sw_eval_kind {
+    SW_EVAL_METHOD = 0,     /* the fitted model, selected components (the paper) */
+    SW_EVAL_UNCHANGED,      /* baseline 1: the level walk itself, its own cycle duration */
+    SW_EVAL_MEAN_DELTA,     /* baseline 2: + the training people's mean (slope - level) aligned
+                               difference, and their mean cycle-duration ratio */
+    SW_EVAL_ALL_COMPONENTS, /* baseline 3: the method with every PCA component kept */
+    SW_EVAL_KIND_COUNT
+} sw_eval_kind;
+
+/* "method", "unchanged", "mean_delta", "all_components" (the JSON keys). */
+const char *sw_eval_kind_name(sw_eval_kind kind);
+
+/* Errors of one prediction against the captured walk, both cycles DTW-aligned onto the fit's
+ * reference with the fit's weights and band. */
+typedef struct sw_eval_errors {
+    double rms_all_deg;   /* RMS over the M reference frames and every rotation channel */
+    double rms_legs_deg;  /* the same over the leg channels (sw_leg_weights > 0) */
+    double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
+} sw_eval_errors;
+
+/* One left-out person at one value, or (summary) the mean over the people at one value. */
+typedef struct sw_eval_row {
+    char person[SW_NAME_MAX]; /* "" in a summary */
+    double value;
+    int count;                /* rows averaged: 1 for a person's row */
+    sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+} sw_eval_row;
+
+typedef struct sw_eval_table {
+    int row_count;
+    sw_eval_row *rows;        /* person-major, values ascending */
+    int summary_count;
+    sw_eval_row *summary;     /* one per value, ascending */
+} sw_eval_table;
+
+/* What one fit predicts with: the fit's model, the all-components model, the reference's
+ * timing and the channel sets. Reads the fit, which must outlive it. */
+typedef struct sw_eval_fold sw_eval_fold;
+/* options: the fit's foot names (NULL: found by name). Errors: SW_ERROR_INVALID_ARGUMENT (no fit,
+ * no feet), those of sw_model_write_memory and sw_model_load_memory, SW_ERROR_OUT_OF_MEMORY. */
+sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err);
+void sw_eval_fold_free(sw_eval_fold *fold);
+
+/* Predicts a person's walk at `value` (not 0) from their level walk with the method and the
+ * three baselines, through sw_synth, and compares each with the captured walk in the file
+ * captured_path. out: person "" (the caller names it), value, count 1, the errors.
+ * Errors: SW_ERROR_INVALID_ARGUMENT, those of sw_bvh_read_file, sw_gait_find, sw_synth,
+ * sw_dtw_align; *err names the file. */
+sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
+                               const char *captured_path, double value, sw_eval_row *out, sw_error *err);
+
+typedef struct sw_eval_options {
+    const char *holdout;      /* leave out only this person; NULL: every person in turn */
+    int no_extrapolation;     /* 1: skip the extrapolation part */
+    sw_fit_options fit;       /* for every fit (progress is ignored) */
+    FILE *progress;           /* one line per fold and prediction; NULL: silent */
+} sw_eval_options;
+
+typedef struct sw_eval_report {
+    char parameter[SW_NAME_MAX];
+    int fold_count;                 /* people left out */
+    int selected_min, selected_max; /* selected components over the interpolation folds */
+    int component_count;            /* PCA components of the fits (all_components uses them) */
+    sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
+    int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
+    double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
+    sw_eval_table extrapolation;
+} sw_eval_report;
+
+/*
+ * Leave one person out: for every person in turn (or options->holdout), fits the manifest's
+ * other people (a subset manifest in a temporary directory, absolute paths), and from the
+ * person's level walk synthesizes, through the runtime (sw_synth), the walk at each of the
+ * person's captured non-zero values with the method and the three baselines, and compares it
+ * with the captured walk. Then the same with the steepest value (the largest uphill value,
+ * else the most negative) also left out of the fit, predicted by extrapolation.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (fewer than 3 people, an unknown holdout, a person
+ * without a level walk), those of sw_manifest_read, sw_fit_run, sw_synth and sw_bvh_read_file
+ * (with the file in *err), SW_ERROR_IO (the temporary directory), SW_ERROR_OUT_OF_MEMORY.
+ * Allocates *out (sw_eval_report_free).
+ */
+sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options, sw_eval_report *out,
+                      sw_error *err);
+void sw_eval_report_free(sw_eval_report *report);
+
+/* The report as a table a person reads (text), as Markdown tables, or as JSON (docs/evaluation.md
+ * has the keys). Return 0 when the stream fails. */
+int sw_eval_print_text(const sw_eval_report *report, FILE *out);
+int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
+int sw_eval_print_json(const sw_eval_report *report, FILE *out);
+
+#endif

@@ -1,0 +1,209 @@
+/* The evaluation (offline/eval.c, docs/evaluation.md) on a small generated set: the method
+ * beats the unchanged level walk by a stated margin, the JSON has its keys, --holdout and bad
+ * arguments behave. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../offline/eval.h"
+#include "test_util.h"
+
+Suite *sw_eval_suite(void);
+
+static char dir[64], manifest[128];
+static sw_eval_report report;
+static int fixture_ok;
+static char out[1 << 17];
+
+/* One generated set (4 people x 0, 10, 20 deg x 8 s) and one full evaluation, shared. */
+static void setup(void) {
+    static const double slopes[] = {0.0, 10.0, 20.0};
+    sw_gen_desc d = {0};
+    d.people = 4;
+    d.slope_count = 3;
+    d.slopes_deg = slopes;
+    d.duration_s = 8;
+    sw_error err;
+    if (!sw_test_temp_dir(dir, sizeof dir)) return;
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    if (sw_gen_write_set(&d, dir, NULL, &err) != SW_OK) return;
+    fixture_ok = sw_eval_run(manifest, NULL, &report, &err) == SW_OK;
+    if (!fixture_ok) sw_error_print(&err, stderr);
+}
+
+static void teardown(void) {
+    sw_eval_report_free(&report);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (dir[0] && system(cmd) != 0) fprintf(stderr, "cannot remove %s\n", dir);
+}
+
+START_TEST(every_person_and_slope_is_evaluated) {
+    ck_assert(fixture_ok);
+    ck_assert_str_eq(report.parameter, "slope_deg");
+    ck_assert_int_eq(report.fold_count, 4);
+    ck_assert_int_eq(report.interpolation.row_count, 8); /* 4 people x (10, 20) */
+    ck_assert_int_eq(report.interpolation.summary_count, 2);
+    ck_assert_double_eq(report.interpolation.summary[0].value, 10);
+    ck_assert_double_eq(report.interpolation.summary[1].value, 20);
+    ck_assert_int_eq(report.interpolation.summary[1].count, 4);
+    ck_assert(report.has_extrapolation);
+    ck_assert_double_eq(report.extrapolation_value, 20);
+    ck_assert_int_eq(report.extrapolation.row_count, 4);
+    for (int i = 0; i < report.interpolation.row_count; i++)
+        for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
+            const sw_eval_errors *e = &report.interpolation.rows[i].errors[k];
+            ck_assert(isfinite(e->rms_all_deg) && e->rms_all_deg >= 0);
+            ck_assert(isfinite(e->rms_legs_deg) && e->rms_legs_deg >= 0);
+            ck_assert(isfinite(e->cycle_err_pct) && e->cycle_err_pct >= 0);
+        }
+}
+END_TEST
+
+/* The margin: for every left-out person and slope, the method's joint-angle errors (legs and
+ * all channels) are at most half those of the unchanged level walk. Measured: the worst ratio
+ * is 0.39 (legs, p1 at 10 deg); the unchanged error is the slope's whole effect (about 0.42 deg
+ * of leg angle per degree), the method's what is individual in a person's response plus the
+ * cycle-to-cycle noise of the generator, so half leaves room for that noise without letting a
+ * method that learnt nothing pass. Cycle time is checked on the per-slope means (one person's
+ * own slope response can be further from the line than level is: p3 at 10 deg, 4.3 % vs 3.6 %). */
+START_TEST(method_beats_the_unchanged_walk_at_every_slope) {
+    ck_assert(fixture_ok);
+    for (int i = 0; i < report.interpolation.row_count; i++) {
+        const sw_eval_row *row = &report.interpolation.rows[i];
+        const sw_eval_errors *m = &row->errors[SW_EVAL_METHOD], *u = &row->errors[SW_EVAL_UNCHANGED];
+        ck_assert_msg(m->rms_legs_deg <= 0.5 * u->rms_legs_deg, "%s at %g: legs %.2f vs %.2f", row->person, row->value,
+                      m->rms_legs_deg, u->rms_legs_deg);
+        ck_assert_msg(m->rms_all_deg <= 0.5 * u->rms_all_deg, "%s at %g: all %.2f vs %.2f", row->person, row->value,
+                      m->rms_all_deg, u->rms_all_deg);
+    }
+    for (int s = 0; s < report.interpolation.summary_count; s++) {
+        const sw_eval_row *row = &report.interpolation.summary[s];
+        ck_assert_msg(row->errors[SW_EVAL_METHOD].cycle_err_pct <= 0.5 * row->errors[SW_EVAL_UNCHANGED].cycle_err_pct,
+                      "at %g: cycle %.2f %% vs %.2f %%", row->value, row->errors[SW_EVAL_METHOD].cycle_err_pct,
+                      row->errors[SW_EVAL_UNCHANGED].cycle_err_pct);
+    }
+    /* Extrapolated to 20 from 0-10: measured 2.21 vs 8.31 deg (legs), the same margin holds. */
+    const sw_eval_row *x = &report.extrapolation.summary[0];
+    ck_assert(x->errors[SW_EVAL_METHOD].rms_legs_deg <= 0.5 * x->errors[SW_EVAL_UNCHANGED].rms_legs_deg);
+}
+END_TEST
+
+/* The unchanged baseline is the level cycle itself, so its cycle error is the captured
+ * slope walk's lengthening: about 0.8 % per degree in the generator (docs/generator.md). */
+START_TEST(unchanged_cycle_error_is_the_lengthening) {
+    ck_assert(fixture_ok);
+    double at10 = report.interpolation.summary[0].errors[SW_EVAL_UNCHANGED].cycle_err_pct;
+    double at20 = report.interpolation.summary[1].errors[SW_EVAL_UNCHANGED].cycle_err_pct;
+    ck_assert_msg(at10 > 3 && at10 < 12 && at20 > at10, "%.2f %% at 10, %.2f %% at 20", at10, at20);
+}
+END_TEST
+
+START_TEST(json_has_its_keys) {
+    char args[512];
+    snprintf(args, sizeof args, "eval --quiet --json '%s'", manifest);
+    ck_assert_msg(sw_test_run_cli(args, out, sizeof out) == 0, "printed: %s", out);
+    static const char *const keys[] = {"\"rows\": [", "\"summary\": [", "\"extrapolation\": {", "\"person\": \"p1\"",
+                                       "\"slope\": 10", "\"method\": {", "\"unchanged\": {", "\"mean_delta\": {",
+                                       "\"all_components\": {", "\"rms_all_deg\": ", "\"rms_legs_deg\": ",
+                                       "\"cycle_err_pct\": "};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) ck_assert_msg(strstr(out, keys[k]), "no %s in %s", keys[k], out);
+    ck_assert_ptr_null(strstr(out, "nan"));
+    int people = 0;
+    for (const char *p = out; (p = strstr(p, "\"person\"")); p++) people++;
+    ck_assert_int_eq(people, 8 + 4); /* the rows, then the extrapolation's rows */
+    ck_assert_int_eq(out[0], '{');
+}
+END_TEST
+
+START_TEST(holdout_evaluates_one_person) {
+    ck_assert(fixture_ok);
+    sw_eval_options o = {0};
+    o.holdout = "p2";
+    sw_eval_report one;
+    sw_error err;
+    ck_assert_int_eq(sw_eval_run(manifest, &o, &one, &err), SW_OK);
+    ck_assert_int_eq(one.fold_count, 1);
+    ck_assert_int_eq(one.interpolation.row_count, 2);
+    /* the same fold as in the full run, so the same figures */
+    int found = 0;
+    for (int i = 0; i < report.interpolation.row_count; i++) {
+        const sw_eval_row *row = &report.interpolation.rows[i];
+        if (strcmp(row->person, "p2") != 0) continue;
+        const sw_eval_row *same = &one.interpolation.rows[found++];
+        ck_assert_str_eq(same->person, "p2");
+        ck_assert_double_eq(same->value, row->value);
+        ck_assert_double_eq_tol(same->errors[SW_EVAL_METHOD].rms_legs_deg, row->errors[SW_EVAL_METHOD].rms_legs_deg, 1e-12);
+    }
+    ck_assert_int_eq(found, 2);
+    sw_eval_report_free(&one);
+
+    char args[512];
+    snprintf(args, sizeof args, "eval --quiet --no-extrapolation --holdout p3 '%s'", manifest);
+    ck_assert_msg(sw_test_run_cli(args, out, sizeof out) == 0, "printed: %s", out);
+    ck_assert_ptr_nonnull(strstr(out, "1 fold,"));
+    ck_assert_ptr_nonnull(strstr(out, " p3 "));
+    ck_assert_ptr_null(strstr(out, " p1 "));
+    ck_assert_ptr_null(strstr(out, "Extrapolation"));
+    snprintf(args, sizeof args, "eval --quiet --holdout nobody '%s'", manifest);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
+    ck_assert_msg(strstr(out, "no person 'nobody'"), "printed: %s", out);
+}
+END_TEST
+
+static const struct {
+    const char *args, *says;
+} bad_args[] = {
+    {"eval", "MANIFEST is required"},
+    {"eval --bogus m.tsv", "unknown option '--bogus'"},
+    {"eval m.tsv --holdout", "--holdout needs a value"},
+    {"eval m.tsv --frames 3", "--frames"},
+    {"eval m.tsv --min-corr 2", "--min-corr"},
+    {"eval m.tsv --json --markdown", "exclude each other"},
+    {"eval a.tsv b.tsv", "unexpected argument 'b.tsv'"},
+    {"eval --derive-cmu onlyone", "--derive-cmu takes CMU_DIR OUTDIR"},
+};
+
+START_TEST(bad_arguments_are_usage_errors) {
+    ck_assert_int_eq(sw_test_run_cli(bad_args[_i].args, out, sizeof out), 2);
+    ck_assert_msg(strstr(out, bad_args[_i].says), "'%s' printed: %s", bad_args[_i].args, out);
+}
+END_TEST
+
+START_TEST(bad_input_is_a_failure) {
+    ck_assert_int_eq(sw_test_run_cli("eval --quiet /nonexistent/manifest.tsv", out, sizeof out), 1);
+    ck_assert_ptr_nonnull(strstr(out, "/nonexistent/manifest.tsv"));
+    ck_assert_int_eq(sw_test_run_cli("eval --help", out, sizeof out), 0);
+    ck_assert_ptr_nonnull(strstr(out, "--holdout PERSON"));
+    ck_assert_ptr_null(strstr(out, "--derive-cmu")); /* the hidden entry point stays hidden */
+    /* two people: leaving one out leaves one, which cannot be fitted */
+    char two[128];
+    snprintf(two, sizeof two, "%s/two.tsv", dir);
+    FILE *f = fopen(two, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("subject\tslope_deg\tpath\np1\t0\tp1_0.bvh\np1\t10\tp1_10.bvh\np2\t0\tp2_0.bvh\np2\t10\tp2_10.bvh\n", f);
+    fclose(f);
+    sw_eval_report r;
+    sw_error err;
+    ck_assert_int_eq(sw_eval_run(two, NULL, &r, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(err.message, "needs at least 3"));
+    ck_assert_int_eq(r.fold_count, 0);
+}
+END_TEST
+
+Suite *sw_eval_suite(void) {
+    Suite *s = suite_create("eval");
+    TCase *tc = tcase_create("eval");
+    tcase_add_unchecked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, every_person_and_slope_is_evaluated);
+    tcase_add_test(tc, method_beats_the_unchanged_walk_at_every_slope);
+    tcase_add_test(tc, unchanged_cycle_error_is_the_lengthening);
+    tcase_add_test(tc, json_has_its_keys);
+    tcase_add_test(tc, holdout_evaluates_one_person);
+    tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));
+    tcase_add_test(tc, bad_input_is_a_failure);
+    suite_add_tcase(s, tc);
+    return s;
+}
