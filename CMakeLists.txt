@@ -60,6 +60,9 @@ foreach(t slopewalk slopewalk_static)
   sw_target_defaults(${t})
   target_include_directories(${t} PRIVATE src)
 endforeach()
+# The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
+# fewer ns per character-frame in bench_runtime.
+set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 add_library(slopewalk::slopewalk ALIAS slopewalk)
 add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 
@@ -82,6 +85,8 @@ add_library(slopewalk_offline
   offline/report.c
   offline/level_cycle.c
   offline/synth.c
+  offline/derive.c
+  offline/eval.c
   offline/svg_plot.c
   offline/cycle.c
   offline/prepare.c
@@ -101,7 +106,8 @@ add_executable(slopewalk_cli
   offline/cli/cmd_summary.c
   offline/cli/cmd_fit.c
   offline/cli/cmd_inspect.c
-  offline/cli/cmd_synth.c)
+  offline/cli/cmd_synth.c
+  offline/cli/cmd_eval.c)
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)

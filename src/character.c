@@ -107,6 +107,7 @@ void sw_character_update(sw_character *ch, float dt, float slope) {
     float target = ch->requested;
     ch->clamped = target > ch->slope_max || target < ch->slope_min;
     target = fminf(fmaxf(target, ch->slope_min), ch->slope_max);
+    if (ch->smoothing_time <= 0.0f) ch->slope = target; /* unsmoothed: applies even when paused */
     if (!(dt > 0.0f) || !isfinite(dt)) return;
     if (ch->smoothing_time > 0.0f) {
         /* Critically damped spring toward the target, integrated exactly for a constant
@@ -122,8 +123,6 @@ void sw_character_update(sw_character *ch, float dt, float slope) {
             ch->slope = target;
             ch->slope_velocity = 0.0f;
         }
-    } else {
-        ch->slope = target;
     }
     double period = ch->walk->duration * duration_ratio(ch->model, ch->slope);
     ch->phase += (double)dt / period;
@@ -202,7 +201,9 @@ void sw_character_get_state(const sw_character *ch, sw_character_state *out) {
         return;
     }
     double ratio = duration_ratio(ch->model, ch->slope);
-    out->phase = (float)ch->phase;
+    /* Within 3e-8 of 1 the double phase rounds up to 1.0f: keep the float in [0, 1). */
+    float phase = (float)ch->phase;
+    out->phase = phase < 1.0f ? phase : nextafterf(1.0f, 0.0f);
     out->slope = ch->slope;
     out->cycle_duration = (float)(ch->walk->duration * ratio);
     out->root_speed = (float)((double)ch->walk->ground_speed / ratio);

@@ -6,7 +6,7 @@ set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -36,4 +36,19 @@ add_executable(bench_bvh bench_bvh.c)
 sw_target_defaults(bench_bvh)
 target_link_libraries(bench_bvh PRIVATE slopewalk_offline)
 target_compile_definitions(bench_bvh PRIVATE _DEFAULT_SOURCE)
+
+foreach(bench bench_fit bench_runtime)
+  add_executable(${bench} ${bench}.c)
+  sw_target_defaults(${bench})
+  target_link_libraries(${bench} PRIVATE slopewalk_offline)
+  target_compile_definitions(${bench} PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
+endforeach()
 target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
+
+# An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
+# under the sanitizers: the consumer is built without them.
+if(NOT SW_SANITIZE)
+  add_test(NAME install_consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+endif()

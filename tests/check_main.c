@@ -19,6 +19,11 @@ Suite *sw_pca_suite(void);
 Suite *sw_cli_suite(void);
 Suite *sw_model_suite(void);
 Suite *sw_svg_plot_suite(void);
+Suite *sw_fit_suite(void);
+Suite *sw_synth_suite(void);
+Suite *sw_character_suite(void);
+Suite *sw_eval_suite(void);
+Suite *sw_cmu_pipeline_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 static const struct {
@@ -28,7 +33,9 @@ static const struct {
     {"rotation", sw_rotation_suite}, {"bvh", sw_bvh_suite}, {"bvh_cmu", sw_bvh_cmu_suite},
     {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
     {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
-    {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"cli", sw_cli_suite},
+    {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
+    {"synth", sw_synth_suite}, {"character", sw_character_suite},
+    {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
 };
 
 int main(int argc, char **argv) {

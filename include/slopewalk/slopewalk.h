@@ -269,7 +269,8 @@ typedef struct sw_walk_desc {
  * allocator), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle), SW_ERROR_OUT_OF_MEMORY.
  * Allocation: one block for the walk (about 4 N C + 12 M + 4 N + 8 C bytes) plus one scratch
  * block for the alignment (about 12 M N + 8 (M + N) C bytes) freed before return; both
- * through the desc's allocator. Time: one DTW of M x N cells (~0.1 ms for 40 x 130).
+ * through the desc's allocator. Time: one DTW of M x N cells (about 0.2 ms for 40 x 132 with
+ * 66 channels on one core; bench_runtime measures it).
  * Thread-safe (the model is only read).
  */
 sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_walk **out);
@@ -298,7 +299,8 @@ void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
  *   (default 1.5: the paper showed 30 degrees from a 0-20 set), then the slope is clamped;
  * - below 0 the downhill lines are used when the model has them, else the slope is clamped
  *   to 0 (level): uphill walking is not downhill walking reversed;
- * - a NaN or infinite slope keeps the last valid one; dt <= 0 or non-finite does not advance;
+ * - a NaN or infinite slope keeps the last valid one; dt <= 0 or non-finite does not advance
+ *   the phase (nor the smoothing filter; without smoothing a new slope applies at once);
  * - nothing non-finite ever reaches the output.
  * Smoothing: with smoothing_time > 0 the slope passes a critically damped second-order filter
  * (no overshoot) with that time constant, so a step in the terrain gives no pop. The phase is
@@ -321,8 +323,8 @@ typedef struct sw_character_desc {
     int frame_count;
     float frame_rate;
     float ground_speed;
-    float smoothing_time;  /* seconds; 0: no smoothing */
-    float extrapolation;   /* factor of the largest fitted slope; 0: 1.5; >= 1 */
+    float smoothing_time;  /* seconds, [0, 60]; 0: no smoothing */
+    float extrapolation;   /* factor of the largest fitted slope; 0: 1.5; else in [1, 100] */
     int limits;            /* 1: clamp channels as described above */
     float limit_margin;    /* degrees (and units for position channels); 0: 10 */
     float start_phase;     /* [0, 1); 0 starts at the right-foot contact */
@@ -374,7 +376,7 @@ typedef struct sw_pose_job {
     int stride;                      /* floats per character in out_channels, >= C */
 } sw_pose_job;
 
-/* Checks a job: non-NULL arrays, count >= 0, stride >= C, characters of one model.
+/* Checks a job: non-NULL arrays, count >= 0, a finite dt, stride >= C, characters of one model.
  * Returns SW_OK or SW_ERROR_INVALID_ARGUMENT. Allocates nothing. */
 sw_result sw_pose_job_validate(const sw_pose_job *job);
 /* Validates, then updates and poses every character. Split the arrays across threads to run

@@ -1,0 +1,431 @@
+/* bench_runtime: what the runtime costs per character and frame.
+ *
+ *     bench_runtime [MODEL.swm]
+ *
+ * Without an argument it generates the default set (6 people x 0, 5, 10, 15, 20 degrees x
+ * 20 s), fits it in process and loads the model from memory; with one it loads that model
+ * (which must be on the generator's standard character). It binds person 0's level cycle and
+ * measures, best of several repetitions (CLOCK_MONOTONIC):
+ * - ns per character-frame of sw_character_update + sw_character_pose (channels) and of
+ *   update + sw_character_pose_quat, for 1, 100 and 10,000 characters sharing one walk, for 100
+ *   characters each binding its own walk, and through sw_pose_job_run;
+ * - the same work done the straightforward way (below), in the same run, as a ratio;
+ * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
+ *   (the blocks' sizes, counted by the desc's allocator).
+ * Goal: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
+ * straightforward. A checksum of every output is printed so nothing is optimised away. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <dirent.h>
+
+#include "slopewalk/slopewalk_offline.h"
+
+static double now_s(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void fail(const char *what, sw_result r, const sw_error *err) {
+    fprintf(stderr, "bench_runtime: %s: %s%s%s\n", what, sw_result_string(r), err ? ": " : "", err ? err->message : "");
+    exit(EXIT_FAILURE);
+}
+
+static void remove_dir(const char *dir) {
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    char path[1024];
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path);
+    }
+    closedir(d);
+    rmdir(dir);
+}
+
+static sw_model *default_model(void) {
+    char dir[] = "/tmp/sw_bench_runtime_XXXXXX", manifest[512];
+    if (!mkdtemp(dir)) fail("mkdtemp", SW_ERROR_IO, NULL);
+    sw_gen_desc gen = {0}; /* the default set */
+    sw_error err;
+    double t0 = now_s();
+    sw_result r = sw_gen_write_set(&gen, dir, NULL, &err);
+    if (r != SW_OK) fail("sw_gen_write_set", r, &err);
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    sw_fit fit;
+    r = sw_fit_run(manifest, NULL, &fit, &err);
+    if (r != SW_OK) fail("sw_fit_run", r, &err);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    unsigned char *bytes = NULL;
+    size_t size = 0;
+    r = sw_model_write_memory(&data, &bytes, &size, &err);
+    if (r != SW_OK) fail("sw_model_write_memory", r, &err);
+    sw_model *model = NULL;
+    r = sw_model_load_memory(bytes, size, NULL, &model);
+    if (r != SW_OK) fail("sw_model_load_memory", r, NULL);
+    printf("model: the default set generated and fitted in process in %.1f s (%zu bytes)\n", now_s() - t0, size);
+    free(bytes);
+    sw_fit_free(&fit);
+    remove_dir(dir);
+    return model;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * The straightforward implementation: what one writes from METHOD.md without thinking about
+ * cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
+ * time found by a linear scan of tau from its start; for every channel the sum over the
+ * selected components of slope_k x slope x e_k(r), each e_k interpolated between reference
+ * frames.
+ * ------------------------------------------------------------------------------------- */
+
+typedef struct naive_character {
+    double phase;
+    float slope;
+    const float *own;  /* N x C: the level cycle (shared, or a copy of its own) */
+    const double *tau; /* M: its time map */
+} naive_character;
+
+typedef struct naive_model {
+    int C, M, N;
+    double duration;       /* T_own */
+    sw_model_side side;    /* uphill */
+} naive_model;
+
+static void naive_update(const naive_model *nm, naive_character *ch, float dt, float slope) {
+    ch->slope = slope;
+    double ratio = (nm->side.cycle_intercept + nm->side.cycle_slope * (double)slope) / nm->side.cycle_intercept;
+    ch->phase += (double)dt / (nm->duration * ratio);
+    ch->phase -= floor(ch->phase);
+}
+
+static void naive_pose(const naive_model *nm, const naive_character *ch, float *out) {
+    const int C = nm->C, M = nm->M, N = nm->N;
+    double t = ch->phase * (N - 1);
+    int i = (int)t;
+    if (i > N - 2) i = N - 2;
+    double f = t - i;
+    int m = 0;
+    while (m < M - 2 && ch->tau[m + 1] <= t) m++;
+    double r = m + (t - ch->tau[m]) / (ch->tau[m + 1] - ch->tau[m]);
+    if (r > M - 1) r = M - 1;
+    double g = r - m;
+    for (int c = 0; c < C; c++) {
+        double a = ch->own[i * C + c], b = ch->own[(i + 1) * C + c];
+        double own = a + f * (b - a);
+        double delta = 0.0;
+        for (int k = 0; k < nm->side.component_count; k++) {
+            const float *e = nm->side.components + (size_t)k * M * C;
+            double e0 = e[m * C + c], e1 = e[(m + 1) * C + c];
+            delta += nm->side.slope[k] * (double)ch->slope * (e0 + g * (e1 - e0));
+        }
+        out[c] = (float)(own + delta);
+    }
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Timing
+ * ------------------------------------------------------------------------------------- */
+
+enum { REPS = 15, WORK = 200000 }; /* character-frames per repetition */
+
+typedef enum mode { MODE_CHANNELS, MODE_QUAT, MODE_JOB, MODE_NAIVE } mode;
+
+typedef struct crowd {
+    int count, C, J;
+    sw_character **chars;
+    naive_character *naive;
+    float *naive_data;  /* the straightforward characters' own copies (own walks), or NULL */
+    float *slopes;
+    float *out;        /* count x C */
+    versor *rotations; /* count x J */
+    vec3 *roots;       /* count */
+    float *scratch;    /* C */
+} crowd;
+
+static double checksum;
+
+/* ns per character-frame of one repetition: `frames` frames of every character. */
+static double run_once(crowd *cr, const naive_model *nm, mode how) {
+    const int frames = WORK / cr->count > 1 ? WORK / cr->count : 1;
+    const float dt = 1.0f / 60.0f;
+    double t0 = now_s();
+    for (int f = 0; f < frames; f++) {
+        if (how == MODE_JOB) {
+            sw_pose_job job = {cr->chars, cr->slopes, dt, cr->count, cr->out, cr->C};
+            if (sw_pose_job_run(&job) != SW_OK) fail("sw_pose_job_run", SW_ERROR_INVALID_ARGUMENT, NULL);
+        } else {
+            for (int i = 0; i < cr->count; i++) {
+                float *out = cr->out + (size_t)i * (size_t)cr->C;
+                switch (how) {
+                case MODE_CHANNELS:
+                    sw_character_update(cr->chars[i], dt, cr->slopes[i]);
+                    sw_character_pose(cr->chars[i], out);
+                    break;
+                case MODE_QUAT:
+                    sw_character_update(cr->chars[i], dt, cr->slopes[i]);
+                    sw_character_pose_quat(cr->chars[i], cr->scratch, cr->rotations + (size_t)i * (size_t)cr->J,
+                                           cr->roots[i]);
+                    break;
+                default:
+                    naive_update(nm, &cr->naive[i], dt, cr->slopes[i]);
+                    naive_pose(nm, &cr->naive[i], out);
+                    break;
+                }
+            }
+        }
+        /* One value per frame keeps every frame's work observable. */
+        checksum += how == MODE_QUAT ? (double)cr->rotations[(size_t)(f % cr->count) * (size_t)cr->J][f & 3]
+                                     : (double)cr->out[(size_t)(f % cr->count) * (size_t)cr->C + (size_t)(f % cr->C)];
+    }
+    double ns = (now_s() - t0) * 1e9 / ((double)frames * cr->count);
+    for (size_t i = 0; i < (size_t)cr->count * (size_t)cr->C; i++) checksum += (double)cr->out[i];
+    return ns;
+}
+
+/* Best of REPS for every mode, the modes interleaved within each repetition so that a busy
+ * machine slows them alike and the ratio stays fair. */
+static void run_all(crowd *cr, const naive_model *nm, double best[4]) {
+    for (int k = 0; k < 4; k++) best[k] = INFINITY;
+    for (int rep = 0; rep < REPS; rep++)
+        for (int k = 0; k < 4; k++) best[k] = fmin(best[k], run_once(cr, nm, (mode)k));
+}
+
+typedef struct counting {
+    size_t size[2]; /* the first two blocks asked for: the object, then the binding's scratch */
+    long allocs;
+} counting;
+
+static void *count_alloc(size_t size, void *user) {
+    counting *c = user;
+    if (c->allocs < 2) c->size[c->allocs] = size;
+    c->allocs++;
+    return malloc(size);
+}
+
+static void count_free(void *ptr, void *user) {
+    (void)user;
+    free(ptr);
+}
+
+static void crowd_make(crowd *cr, const sw_model *model, const sw_walk *walk, const sw_level_cycle *cycle, int count,
+                       int own_walks) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    cr->count = count;
+    cr->C = info.channel_count;
+    cr->J = info.joint_count;
+    /* The straightforward characters read the shared walk's data, or with own walks each its
+     * own copy (the cycle, then the time map as doubles), so both sides touch as much memory. */
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    const size_t nc = (size_t)cycle->frame_count * (size_t)cr->C, m = (size_t)info.frame_count;
+    const size_t pad = (nc + 1) & ~(size_t)1, each = pad + 2 * m; /* floats: N x C, then M doubles */
+    cr->naive_data = own_walks ? malloc((size_t)count * each * sizeof(float)) : NULL;
+    if (own_walks && !cr->naive_data) fail("malloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    cr->chars = calloc((size_t)count, sizeof *cr->chars);
+    cr->naive = calloc((size_t)count, sizeof *cr->naive);
+    cr->slopes = calloc((size_t)count, sizeof *cr->slopes);
+    cr->out = calloc((size_t)count * (size_t)cr->C, sizeof *cr->out);
+    cr->rotations = calloc((size_t)count * (size_t)cr->J, sizeof *cr->rotations);
+    cr->roots = calloc((size_t)count, sizeof *cr->roots);
+    cr->scratch = calloc((size_t)cr->C, sizeof *cr->scratch);
+    if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots || !cr->scratch)
+        fail("calloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    for (int i = 0; i < count; i++) {
+        sw_character_desc cd = {0};
+        if (own_walks) {
+            cd.cycle = cycle->values;
+            cd.frame_count = cycle->frame_count;
+            cd.frame_rate = (float)cycle->frame_rate;
+        } else {
+            cd.walk = walk;
+        }
+        cd.start_phase = (float)((i * 0.6180339887) - floor(i * 0.6180339887));
+        /* Uphill slopes in (0, 20]: every character takes the full path (0 skips D). */
+        cr->slopes[i] = 1.0f + 19.0f * (float)((i * 37) % 100) / 100.0f;
+        cd.start_slope = cr->slopes[i];
+        sw_result r = sw_character_create(model, &cd, &cr->chars[i]);
+        if (r != SW_OK) fail("sw_character_create", r, NULL);
+        cr->naive[i] = (naive_character){cd.start_phase, cd.start_slope, cycle->values, wi.time_map};
+        if (own_walks) {
+            float *own = cr->naive_data + (size_t)i * each;
+            double *tau = (double *)(void *)(own + pad); /* pad and each are even: aligned for double */
+            memcpy(own, cycle->values, nc * sizeof *own);
+            memcpy(tau, wi.time_map, m * sizeof *tau);
+            cr->naive[i].own = own;
+            cr->naive[i].tau = tau;
+        }
+    }
+}
+
+static void crowd_free(crowd *cr) {
+    for (int i = 0; i < cr->count; i++) sw_character_destroy(cr->chars[i]);
+    free(cr->chars);
+    free(cr->naive);
+    free(cr->naive_data);
+    free(cr->slopes);
+    free(cr->out);
+    free(cr->rotations);
+    free(cr->roots);
+    free(cr->scratch);
+}
+
+/* The straightforward pose against the runtime's, to show both compute the same thing. */
+static double naive_agreement(const sw_model *model, const sw_walk *walk, const float *own, const naive_model *nm) {
+    float *a = malloc((size_t)nm->C * sizeof *a), *b = malloc((size_t)nm->C * sizeof *b);
+    double worst = 0.0;
+    for (int j = 0; j < 97; j++) {
+        sw_character_desc cd = {0};
+        cd.walk = walk;
+        cd.start_phase = (float)j / 97.0f;
+        cd.start_slope = 17.0f;
+        sw_character *ch;
+        if (sw_character_create(model, &cd, &ch) != SW_OK) fail("sw_character_create", SW_ERROR_INVALID_ARGUMENT, NULL);
+        sw_walk_info wi;
+        sw_walk_get_info(walk, &wi);
+        naive_character n = {cd.start_phase, cd.start_slope, own, wi.time_map};
+        sw_character_pose(ch, a);
+        naive_pose(nm, &n, b);
+        for (int c = 0; c < nm->C; c++) worst = fmax(worst, fabs((double)a[c] - (double)b[c]));
+        sw_character_destroy(ch);
+    }
+    free(a);
+    free(b);
+    return worst;
+}
+
+int main(int argc, char **argv) {
+    if (argc > 2) {
+        fprintf(stderr, "usage: bench_runtime [MODEL.swm]\n");
+        return 2;
+    }
+    sw_model *model = NULL;
+    if (argc == 2) {
+        sw_result r = sw_model_load_file(argv[1], NULL, &model);
+        if (r != SW_OK) fail(argv[1], r, NULL);
+        printf("model: %s\n", argv[1]);
+    } else {
+        model = default_model();
+    }
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+
+    /* Person 0's level walk of the default generator: the bound cycle. */
+    sw_gen_desc gen = {0};
+    gen.duration_s = 6.0;
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(&gen, 0, 0.0, &bvh, NULL);
+    if (r != SW_OK) fail("sw_gen_walk", r, NULL);
+    if (bvh.skeleton.channel_count != info.channel_count) {
+        fprintf(stderr, "bench_runtime: the model has %d channels, the generator's character %d\n",
+                info.channel_count, bvh.skeleton.channel_count);
+        return EXIT_FAILURE;
+    }
+    sw_level_cycle cycle;
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err);
+    if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
+    sw_bvh_free(&bvh);
+    sw_model_side side;
+    if (!sw_model_get_side(model, 0, &side)) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
+    printf("model: C = %d channels, J = %d joints, M = %d reference frames, K = %d uphill components, %g..%g\n",
+           info.channel_count, info.joint_count, info.frame_count, side.component_count, info.parameter_min,
+           info.parameter_max);
+    printf("cycle: N = %d frames at %g Hz\n", cycle.frame_count, cycle.frame_rate);
+
+    /* Binding: best and median of 200. */
+    counting walk_bytes = {{0, 0}, 0};
+    sw_walk_desc wd = {cycle.values, cycle.frame_count, (float)cycle.frame_rate, 0.0f,
+                       {count_alloc, count_free, &walk_bytes}};
+    enum { BINDS = 200 };
+    double bind[BINDS];
+    sw_walk *walk = NULL;
+    for (int i = 0; i < BINDS; i++) {
+        walk_bytes = (counting){{0, 0}, 0};
+        double t0 = now_s();
+        r = sw_walk_create(model, &wd, &walk);
+        bind[i] = (now_s() - t0) * 1e6;
+        if (r != SW_OK) fail("sw_walk_create", r, NULL);
+        sw_walk_info wi;
+        sw_walk_get_info(walk, &wi);
+        checksum += wi.dtw_cost;
+        if (i + 1 < BINDS) sw_walk_destroy(walk);
+    }
+    for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
+        for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
+            double t = bind[j];
+            bind[j] = bind[j - 1];
+            bind[j - 1] = t;
+        }
+    printf("bind (sw_walk_create, N = %d onto M = %d): best %.1f us, median %.1f us\n", cycle.frame_count,
+           info.frame_count, bind[0], bind[BINDS / 2]);
+
+    /* Memory: the blocks' sizes as the runtime asks its allocator for them. */
+    counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0};
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &ch_bytes};
+    sw_character *probe;
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    cd.limits = 1;
+    counting lim_bytes = {{0, 0}, 0};
+    cd.allocator = (sw_allocator){count_alloc, count_free, &lim_bytes};
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    sw_character_desc od = {0};
+    od.cycle = cycle.values;
+    od.frame_count = cycle.frame_count;
+    od.frame_rate = (float)cycle.frame_rate;
+    od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
+    if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
+           "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
+           ch_bytes.size[0], lim_bytes.size[0], walk_bytes.size[0], walk_bytes.size[1], own_bytes.size[0]);
+
+    /* The straightforward implementation's view of the same walk. */
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    naive_model nm = {info.channel_count, info.frame_count, cycle.frame_count, wi.duration, side};
+    printf("straightforward vs runtime: max |difference| %.2g deg (the same method)\n",
+           naive_agreement(model, walk, cycle.values, &nm));
+
+    printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
+    printf("%-28s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "job", "straightforward", "ratio");
+    const struct {
+        const char *name;
+        int count, own;
+    } cases[] = {{"1, shared walk", 1, 0}, {"100, shared walk", 100, 0}, {"10000, shared walk", 10000, 0},
+                 {"100, own walks", 100, 1}};
+    double worst_channels = 0.0, worst_ratio = INFINITY;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        crowd cr;
+        crowd_make(&cr, model, walk, &cycle, cases[k].count, cases[k].own);
+        double best[4];
+        run_all(&cr, &nm, best);
+        double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
+        printf("%-28s %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat, job, naive,
+               naive / channels);
+        worst_channels = fmax(worst_channels, channels);
+        worst_ratio = fmin(worst_ratio, naive / channels);
+        crowd_free(&cr);
+    }
+    printf("\ngoal: <= 150 ns per character-frame with channel output (%d channels): worst %.1f ns, %s\n",
+           info.channel_count, worst_channels, worst_channels <= 150.0 ? "met" : "NOT met");
+    printf("goal: >= 3x faster than straightforward: worst %.1fx, %s\n", worst_ratio,
+           worst_ratio >= 3.0 ? "met" : "NOT met");
+    printf("checksum %.6e\n", checksum);
+
+    sw_walk_destroy(walk);
+    sw_level_cycle_free(&cycle);
+    sw_model_destroy(model);
+    return EXIT_SUCCESS;
+}

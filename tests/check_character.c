@@ -1,0 +1,1504 @@
+/* The runtime's walks and characters (src/walk.c, src/character.c) against models fitted in
+ * process from small generated sets: the level walk comes back exactly, the per-frame pose
+ * agrees with an independent double-precision computation of METHOD.md 4-5, the timing
+ * follows the cycle line, the slope policy of slopewalk.h holds, no frame allocates, threads
+ * and the batch job give the same bits as single calls. */
+#include <dirent.h>
+#include <float.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "test_util.h"
+
+Suite *sw_character_suite(void);
+
+/* ---------------------------------------------------------------------------------------
+ * The fixture: built once per process (an unchecked fixture runs in the parent before Check
+ * forks each test), read-only afterwards.
+ * ------------------------------------------------------------------------------------- */
+
+enum { PEOPLE = 3, EXTRA = 1 };
+
+static const double up_slopes[] = {0.0, 10.0, 20.0};
+static const double two_slopes[] = {-10.0, 0.0, 10.0, 20.0};
+
+typedef struct cycle_data {
+    int frames;       /* N */
+    double rate;      /* frames per second */
+    float *values;    /* N x C */
+} cycle_data;
+
+static struct fixture {
+    int ready;
+    sw_gen_desc gen;          /* the uphill set's desc (its people also make the cycles) */
+    sw_model *up, *two;       /* slopes 0..20 (one side) and -10..20 (two sides) */
+    sw_model_info up_info, two_info;
+    int C, J;
+    cycle_data own;           /* person 0's level cycle (in the set) */
+    cycle_data extra_level;   /* the extra person's level cycle (not in the set) */
+    cycle_data extra_true20;  /* the same extra person's generated 20-degree cycle */
+    sw_walk *up_walk, *two_walk; /* person 0's cycle bound to each model */
+    int leg[256];             /* the leg rotation channels (DTW weight > 0 in the fit) */
+    int leg_count;
+} fx;
+
+static void remove_dir(const char *dir) {
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    char path[1024];
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path);
+    }
+    closedir(d);
+    rmdir(dir);
+}
+
+static void die(const char *what, sw_result r, const sw_error *err) {
+    fprintf(stderr, "check_character fixture: %s failed: %s (%s)\n", what, sw_result_string(r),
+            err ? err->message : "");
+    exit(EXIT_FAILURE);
+}
+
+/* Generates the set, fits it, writes the model to memory and loads it back. */
+static sw_model *build_model(const double *slopes, int count) {
+    sw_gen_desc d = fx.gen;
+    d.slope_count = count;
+    d.slopes_deg = slopes;
+    char dir[256], manifest[512];
+    if (!sw_test_temp_dir(dir, sizeof dir)) die("mkdtemp", SW_ERROR_IO, NULL);
+    sw_error err;
+    sw_result r = sw_gen_write_set(&d, dir, NULL, &err);
+    if (r != SW_OK) die("sw_gen_write_set", r, &err);
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    sw_fit fit;
+    r = sw_fit_run(manifest, NULL, &fit, &err);
+    if (r != SW_OK) die("sw_fit_run", r, &err);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    unsigned char *bytes = NULL;
+    size_t size = 0;
+    r = sw_model_write_memory(&data, &bytes, &size, &err);
+    if (r != SW_OK) die("sw_model_write_memory", r, &err);
+    sw_model *model = NULL;
+    r = sw_model_load_memory(bytes, size, NULL, &model);
+    if (r != SW_OK) die("sw_model_load_memory", r, NULL);
+    if (fx.leg_count == 0)
+        for (int c = 0; c < fit.channels && fx.leg_count < 256; c++)
+            if (fit.weights[c] > 0.0) fx.leg[fx.leg_count++] = c;
+    free(bytes);
+    sw_fit_free(&fit);
+    remove_dir(dir);
+    return model;
+}
+
+/* A generated walk's prepared level cycle (what an engine would hand to the runtime). */
+static void make_cycle(int person, double slope, cycle_data *out) {
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(&fx.gen, person, slope, &bvh, NULL);
+    if (r != SW_OK) die("sw_gen_walk", r, NULL);
+    sw_level_cycle cycle;
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err);
+    if (r != SW_OK) die("sw_level_cycle_from_bvh", r, &err);
+    size_t n = (size_t)cycle.frame_count * (size_t)bvh.skeleton.channel_count;
+    out->frames = cycle.frame_count;
+    out->rate = cycle.frame_rate;
+    out->values = malloc(n * sizeof *out->values);
+    if (!out->values) die("malloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    memcpy(out->values, cycle.values, n * sizeof *out->values);
+    sw_level_cycle_free(&cycle);
+    sw_bvh_free(&bvh);
+}
+
+static sw_walk *make_walk(const sw_model *model, const cycle_data *cycle) {
+    sw_walk_desc wd = {cycle->values, cycle->frames, (float)cycle->rate, 120.0f, {0}};
+    sw_walk *walk = NULL;
+    sw_result r = sw_walk_create(model, &wd, &walk);
+    if (r != SW_OK) die("sw_walk_create", r, NULL);
+    return walk;
+}
+
+static void fixture_setup(void) {
+    if (fx.ready) return;
+    fx.gen = (sw_gen_desc){0};
+    fx.gen.seed = 2013;
+    fx.gen.people = PEOPLE;
+    fx.gen.duration_s = 6.0;
+    fx.gen.extra_people = EXTRA;
+    fx.up = build_model(up_slopes, 3);
+    fx.two = build_model(two_slopes, 4);
+    sw_model_get_info(fx.up, &fx.up_info);
+    sw_model_get_info(fx.two, &fx.two_info);
+    fx.C = fx.up_info.channel_count;
+    fx.J = fx.up_info.joint_count;
+    make_cycle(0, 0.0, &fx.own);
+    make_cycle(PEOPLE, 0.0, &fx.extra_level);
+    make_cycle(PEOPLE, 20.0, &fx.extra_true20);
+    fx.up_walk = make_walk(fx.up, &fx.own);
+    fx.two_walk = make_walk(fx.two, &fx.own);
+    fx.ready = 1;
+}
+
+static void fixture_teardown(void) {
+    /* Kept for the whole process: every test case reuses it. */
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Helpers
+ * ------------------------------------------------------------------------------------- */
+
+static sw_character *make_character(const sw_model *model, const sw_walk *walk, float start_phase,
+                                    float start_slope) {
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.start_phase = start_phase;
+    cd.start_slope = start_slope;
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_OK);
+    ck_assert_ptr_nonnull(ch);
+    return ch;
+}
+
+static double max_abs_diff(const float *a, const float *b, int n) {
+    double m = 0.0;
+    for (int i = 0; i < n; i++) {
+        double d = fabs((double)a[i] - (double)b[i]);
+        if (d > m) m = d;
+    }
+    return m;
+}
+
+/* The model's side for a slope's sign (side 1 below 0), or 0 when absent. */
+static int get_side(const sw_model *model, double slope, sw_model_side *out) {
+    return sw_model_get_side(model, slope < 0.0 ? 1 : 0, out);
+}
+
+/* T(slope) = T_own * T_line(slope) / T_line(0) (METHOD.md 5), straight from the side's line. */
+static double expected_period(const sw_model *model, const sw_walk *walk, double slope) {
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    sw_model_side side;
+    if (slope == 0.0 || !get_side(model, slope, &side)) return wi.duration;
+    return wi.duration * (side.cycle_intercept + side.cycle_slope * slope) / side.cycle_intercept;
+}
+
+/* The independent computation of METHOD.md 4-5 in double from the public data: the own
+ * cycle linearly interpolated at t = p (N - 1), plus slope x sum_k slope_k e_k at the
+ * reference time tau^-1(t) (sw_time_map_invert), linearly interpolated between reference
+ * frames. No clamping of the slope, no limits. */
+static void reference_pose(const sw_model *model, const sw_walk *walk, const cycle_data *cycle, double phase,
+                           double slope, double *out) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    const int C = info.channel_count, M = info.frame_count, N = cycle->frames;
+    double t = phase * (N - 1);
+    int i = (int)floor(t);
+    if (i > N - 2) i = N - 2;
+    double f = t - i;
+    for (int c = 0; c < C; c++) {
+        double a = cycle->values[(size_t)i * C + c], b = cycle->values[(size_t)(i + 1) * C + c];
+        out[c] = a + f * (b - a);
+    }
+    sw_model_side side;
+    if (slope == 0.0 || !get_side(model, slope, &side)) return;
+    double r = sw_time_map_invert(wi.time_map, M, t);
+    int m = (int)floor(r);
+    if (m > M - 2) m = M - 2;
+    double g = r - m;
+    for (int c = 0; c < C; c++) {
+        double da = 0.0, db = 0.0;
+        for (int k = 0; k < side.component_count; k++) {
+            const float *e = side.components + (size_t)k * M * C;
+            da += side.slope[k] * e[(size_t)m * C + c];
+            db += side.slope[k] * e[(size_t)(m + 1) * C + c];
+        }
+        out[c] += slope * (da + g * (db - da));
+    }
+}
+
+/* ---------------------------------------------------------------------------------------
+ * 1. Level walking gives the character's own walk back
+ * ------------------------------------------------------------------------------------- */
+
+START_TEST(test_level_is_own_walk) {
+    const int C = fx.C, N = fx.own.frames;
+    float dt = (float)(1.0 / fx.own.rate);
+    float *pose = malloc((size_t)C * sizeof *pose);
+    const sw_walk *walks[2] = {fx.up_walk, fx.two_walk};
+    const sw_model *models[2] = {fx.up, fx.two};
+    for (int w = 0; w < 2; w++) {
+        sw_character *ch = make_character(models[w], walks[w], 0.0f, 0.0f);
+        double worst = 0.0, worst_phase = 0.0;
+        for (int k = 0; k <= N - 1; k++) {
+            sw_character_state st;
+            sw_character_get_state(ch, &st);
+            /* The phase advances by dt / T_own = 1/(N-1) per frame; float state (6e-8) and the
+             * float dt (relative 3e-8, summed over N frames) stay far below 1e-6. */
+            double want = (double)k / (N - 1);
+            if (k == N - 1) want = st.phase > 0.5f ? 1.0 : 0.0; /* wrapped to the start */
+            double dp = fabs(st.phase - want);
+            if (dp > worst_phase) worst_phase = dp;
+            if (k <= N - 2) {
+                /* Pose k is frame k: the interpolation weight is 0 (or 1 at the next frame)
+                 * up to the phase error, 1e-6 x (N-1) frames x at most a few degrees per frame,
+                 * plus float rounding of values under 360: far below 1e-4. */
+                sw_character_pose(ch, pose);
+                double d = max_abs_diff(pose, fx.own.values + (size_t)k * C, C);
+                if (d > worst) worst = d;
+            }
+            sw_character_update(ch, dt, 0.0f);
+        }
+        ck_assert_msg(worst < 1e-4, "model %d: level pose differs from its own frame by %g", w, worst);
+        ck_assert_msg(worst_phase < 1e-6, "model %d: phase off by %g", w, worst_phase);
+        sw_character_destroy(ch);
+    }
+    free(pose);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 2. The runtime agrees with an independent computation of the method
+ * ------------------------------------------------------------------------------------- */
+
+/* Largest difference over all channels between the runtime and reference_pose at: 1000
+ * phases set through start_phase, every own frame exactly, and 600 frames of a running
+ * character with irregular dt (its phase read back from the state). */
+static double agreement(const sw_model *model, const sw_walk *walk, float slope) {
+    const int C = fx.C, N = fx.own.frames;
+    float *pose = malloc((size_t)C * sizeof *pose);
+    double *want = malloc((size_t)C * sizeof *want);
+    double worst = 0.0;
+    for (int j = 0; j < 1000 + N - 1; j++) {
+        float p = j < 1000 ? (float)((j + 0.37) / 1000.0) : (float)((double)(j - 1000) / (N - 1));
+        sw_character *ch = make_character(model, walk, p, slope);
+        sw_character_pose(ch, pose);
+        reference_pose(model, walk, &fx.own, (double)p, slope, want);
+        for (int c = 0; c < C; c++) worst = fmax(worst, fabs(pose[c] - want[c]));
+        sw_character_destroy(ch);
+    }
+    sw_character *ch = make_character(model, walk, 0.0f, slope);
+    for (int j = 0; j < 600; j++) {
+        double u = fmod(j * 0.6180339887, 1.0);
+        sw_character_update(ch, (float)(0.004 + 0.013 * u), slope);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        ck_assert_float_eq(st.slope, slope);
+        sw_character_pose(ch, pose);
+        /* The state's float phase is within 6e-8 of the runtime's double one: 1e-5 frames,
+         * 1e-4 degrees at the steepest channel's few degrees per frame at most. */
+        reference_pose(model, walk, &fx.own, (double)st.phase, slope, want);
+        for (int c = 0; c < C; c++) worst = fmax(worst, fabs(pose[c] - want[c]));
+    }
+    sw_character_destroy(ch);
+    free(pose);
+    free(want);
+    return worst;
+}
+
+START_TEST(test_agrees_with_method) {
+    /* 1e-3 degrees: the runtime works in float on values under a few hundred degrees (rounding
+     * ~3e-5 per operation) with D rounded to float (relative 6e-8, times slope 20); any mistake
+     * in the method (a frame off, the warp used forwards instead of inverted, a component or
+     * side missed) moves the pose by tenths of a degree to degrees. */
+    double up = agreement(fx.up, fx.up_walk, 20.0f);
+    double up_two = agreement(fx.two, fx.two_walk, 20.0f);
+    double down = agreement(fx.two, fx.two_walk, -10.0f);
+    fprintf(stderr, "character agreement: max |runtime - double| = %.3g (20 deg), %.3g (20 deg, two sides), %.3g (-10 deg)\n",
+            up, up_two, down);
+    ck_assert_msg(up < 1e-3, "slope 20: %g", up);
+    ck_assert_msg(up_two < 1e-3, "slope 20, two-sided model: %g", up_two);
+    ck_assert_msg(down < 1e-3, "slope -10: %g", down);
+    /* The comparison is not vacuous: the slope term itself is degrees large. */
+    const int C = fx.C;
+    double *level = malloc((size_t)C * sizeof *level), *slope20 = malloc((size_t)C * sizeof *slope20);
+    double biggest = 0.0;
+    for (int j = 0; j < 100; j++) {
+        reference_pose(fx.up, fx.up_walk, &fx.own, j / 100.0, 0.0, level);
+        reference_pose(fx.up, fx.up_walk, &fx.own, j / 100.0, 20.0, slope20);
+        for (int c = 0; c < C; c++) biggest = fmax(biggest, fabs(slope20[c] - level[c]));
+    }
+    ck_assert_msg(biggest > 1.0, "the 20-degree change is only %g degrees", biggest);
+    free(level);
+    free(slope20);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 3. Cycle duration and phase continuity
+ * ------------------------------------------------------------------------------------- */
+
+/* Runs a character at a constant slope with dt for 5.5 expected cycles; returns the largest
+ * error of a measured period (steps between consecutive phase wraps, times dt) and writes the
+ * mean period over the 4 whole cycles into *mean. */
+static double measure_period(const sw_model *model, const sw_walk *walk, float slope, float dt, double *mean) {
+    sw_character *ch = make_character(model, walk, 0.0f, slope);
+    double T = expected_period(model, walk, slope);
+    long steps = (long)ceil(5.5 * T / dt), wraps[8];
+    int count = 0;
+    float previous = 0.0f;
+    for (long i = 1; i <= steps && count < 8; i++) {
+        sw_character_update(ch, dt, slope);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        if (st.phase < previous) wraps[count++] = i;
+        previous = st.phase;
+    }
+    sw_character_destroy(ch);
+    ck_assert_int_ge(count, 5);
+    double worst = 0.0;
+    for (int k = 0; k + 1 < count; k++)
+        worst = fmax(worst, fabs((double)(wraps[k + 1] - wraps[k]) * (double)dt - T));
+    *mean = (double)(wraps[4] - wraps[0]) * (double)dt / 4.0;
+    return worst;
+}
+
+START_TEST(test_cycle_duration) {
+    sw_model_side side;
+    ck_assert(sw_model_get_side(fx.up, 0, &side));
+    ck_assert_msg(side.cycle_slope > 0.0, "the generated walks take longer uphill (line %g + %g s/deg)",
+                  side.cycle_intercept, side.cycle_slope);
+    const float dt = 1e-3f;
+    const struct {
+        const sw_model *model;
+        const sw_walk *walk;
+        float slope;
+    } runs[] = {{fx.up, fx.up_walk, 0.0f},    {fx.up, fx.up_walk, 10.0f},  {fx.up, fx.up_walk, 20.0f},
+                {fx.up, fx.up_walk, 27.0f},   {fx.two, fx.two_walk, 20.0f}, {fx.two, fx.two_walk, -10.0f},
+                {fx.two, fx.two_walk, -14.0f}};
+    double previous_duration = 0.0;
+    for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+        double T = expected_period(runs[r].model, runs[r].walk, runs[r].slope), mean = 0.0;
+        sw_character *ch = make_character(runs[r].model, runs[r].walk, 0.0f, runs[r].slope);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        sw_character_destroy(ch);
+        /* The state's duration is T in float. */
+        ck_assert_msg(fabs(st.cycle_duration - T) <= 1e-6 * T, "run %zu: state says %.9g s, the line %.9g s", r,
+                      (double)st.cycle_duration, T);
+        /* The stride is kept: root speed = ground speed x T_own / T (the walks say 120). */
+        sw_walk_info wi;
+        sw_walk_get_info(runs[r].walk, &wi);
+        ck_assert_double_eq_tol(st.root_speed, 120.0 * wi.duration / T, 1e-4);
+        if (r < 4) {
+            ck_assert_msg(st.cycle_duration > previous_duration, "uphill: T(%g) = %g is not longer than before",
+                          (double)runs[r].slope, (double)st.cycle_duration);
+            previous_duration = st.cycle_duration;
+        }
+        /* Each wrap is seen in the step whose interval holds it, so a single period is
+         * measured within dt, the mean of 4 within dt / 4. */
+        double worst = measure_period(runs[r].model, runs[r].walk, runs[r].slope, dt, &mean);
+        fprintf(stderr, "character period: slope %5.1f: T %.6f s, measured mean %.6f s, worst single error %.2g s\n",
+                (double)runs[r].slope, T, mean, worst);
+        ck_assert_msg(worst <= (double)dt * (1.0 + 1e-6), "slope %g: a period off by %g s", (double)runs[r].slope,
+                      worst);
+        ck_assert_msg(fabs(mean - T) <= (double)dt / 4.0 + 1e-9, "slope %g: mean period %g, expected %g",
+                      (double)runs[r].slope, mean, T);
+    }
+}
+END_TEST
+
+START_TEST(test_phase_continuity) {
+    /* Steps of the slope (and so of the period) never move the phase by more than dt / T of
+     * the new slope: only the rate changes. The float state phase is within 6e-8 each. */
+    const float dt = 1.0f / 60.0f;
+    const float schedule[] = {0.0f, 20.0f, 5.0f, 30.0f, 100.0f, NAN, -5.0f, 12.5f};
+    sw_character *ch = make_character(fx.up, fx.up_walk, 0.9f, 0.0f);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    float previous = st.phase;
+    double T_min = expected_period(fx.up, fx.up_walk, 0.0), worst = 0.0;
+    for (int i = 0; i < 8 * 30; i++) {
+        sw_character_update(ch, dt, schedule[i / 30]);
+        sw_character_get_state(ch, &st);
+        double step = (double)st.phase - (double)previous;
+        if (step < 0.0) step += 1.0;
+        double want = (double)dt / expected_period(fx.up, fx.up_walk, st.slope);
+        worst = fmax(worst, fabs(step - want));
+        ck_assert_msg(step <= (double)dt / T_min + 2e-7, "frame %d: the phase jumped by %g", i, step);
+        previous = st.phase;
+    }
+    ck_assert_msg(worst < 2e-7, "a phase step differs from dt / T(slope) by %g", worst);
+    sw_character_destroy(ch);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 4. Slope ramps and steps give no pop
+ * ------------------------------------------------------------------------------------- */
+
+/* What bounds a frame-to-frame change of the pose P(p, s) = own(p) + s D(w(p)), per channel
+ * (all in own frames t = p (N - 1)):
+ *   P(p1, s1) - P(p0, s0) = [own(t1) - own(t0)] + s1 [D(w(t1)) - D(w(t0))] + (s1 - s0) D(w(t0)),
+ * so |change| <= dt_frames (L_own + |s1| L_D) + |s1 - s0| max|D| (+ the cycle's own seam
+ * |own(N-1) - own(0)| + |s1| |D(M-1) - D(0)| when the phase wraps in between), where L_own is
+ * the own cycle's largest change per frame, L_D the largest change of D per own frame (its
+ * change per reference frame over the reference frame's length in own frames, from the time
+ * map) and dt_frames = (N - 1) dt / T(s1). It is the walk's own bound: a pop (a phase jump, a
+ * misplaced warp, a side switched at the wrong time) breaks it. */
+typedef struct jump_bound {
+    double *L_own, *L_D, *max_D, *seam_own, *seam_D; /* C each */
+} jump_bound;
+
+static void jump_bound_make(const sw_model *model, const sw_walk *walk, int side, jump_bound *b) {
+    const int C = fx.C, N = fx.own.frames, M = fx.up_info.frame_count;
+    double *all = calloc(5 * (size_t)C, sizeof *all);
+    b->L_own = all;
+    b->L_D = all + C;
+    b->max_D = all + 2 * C;
+    b->seam_own = all + 3 * C;
+    b->seam_D = all + 4 * C;
+    const float *own = fx.own.values, *D = sw_model_direction(model, side);
+    ck_assert_ptr_nonnull(D);
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    for (int c = 0; c < C; c++) {
+        for (int i = 0; i + 1 < N; i++)
+            b->L_own[c] = fmax(b->L_own[c], fabs(own[(size_t)(i + 1) * C + c] - own[(size_t)i * C + c]));
+        for (int m = 0; m < M; m++) b->max_D[c] = fmax(b->max_D[c], fabs(D[(size_t)m * C + c]));
+        for (int m = 0; m + 1 < M; m++) {
+            double per_ref = fabs(D[(size_t)(m + 1) * C + c] - D[(size_t)m * C + c]);
+            b->L_D[c] = fmax(b->L_D[c], per_ref / (wi.time_map[m + 1] - wi.time_map[m]));
+        }
+        b->seam_own[c] = fabs(own[(size_t)(N - 1) * C + c] - own[c]);
+        b->seam_D[c] = fabs(D[(size_t)(M - 1) * C + c] - D[c]);
+    }
+}
+
+/* Runs `frames` frames of the slope schedule at 60 Hz and returns the largest ratio of a
+ * frame-to-frame change to its bound (over channels and frames); *largest gets the largest
+ * change itself. The float margin: 1e-3 degrees (a few float roundings of values < 360). */
+static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothing, const float *slopes, int frames,
+                       double *largest) {
+    const int C = fx.C, N = fx.own.frames;
+    const float dt = 1.0f / 60.0f;
+    jump_bound b;
+    jump_bound_make(model, walk, 0, &b);
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.smoothing_time = smoothing;
+    cd.start_slope = slopes[0];
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_OK);
+    float *prev = malloc((size_t)C * sizeof *prev), *pose = malloc((size_t)C * sizeof *pose);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    sw_character_pose(ch, prev);
+    double s0 = st.slope, p0 = st.phase, worst = 0.0;
+    *largest = 0.0;
+    for (int i = 1; i < frames; i++) {
+        sw_character_update(ch, dt, slopes[i]);
+        sw_character_get_state(ch, &st);
+        sw_character_pose(ch, pose);
+        double s1 = st.slope;
+        ck_assert(s1 >= 0.0);
+        double dt_frames = (N - 1) * (double)dt / expected_period(model, walk, s1);
+        int wrapped = st.phase < p0;
+        for (int c = 0; c < C; c++) {
+            double bound = dt_frames * (b.L_own[c] + s1 * b.L_D[c]) + fabs(s1 - s0) * b.max_D[c] + 1e-3;
+            if (wrapped) bound += b.seam_own[c] + s1 * b.seam_D[c];
+            double change = fabs(pose[c] - prev[c]);
+            ck_assert_msg(change <= bound, "frame %d channel %d: a jump of %g degrees, the bound is %g", i, c, change,
+                          bound);
+            worst = fmax(worst, change / bound);
+            *largest = fmax(*largest, change);
+        }
+        memcpy(prev, pose, (size_t)C * sizeof *pose);
+        s0 = s1;
+        p0 = st.phase;
+    }
+    free(prev);
+    free(pose);
+    free(b.L_own);
+    sw_character_destroy(ch);
+    return worst;
+}
+
+START_TEST(test_slope_ramp_no_pop) {
+    enum { FRAMES = 180 };
+    float ramp[FRAMES], constant[FRAMES];
+    for (int i = 0; i < FRAMES; i++) {
+        ramp[i] = i < 60 ? 20.0f * (float)i / 60.0f : 20.0f; /* 0 -> 20 over 1 s, then held */
+        constant[i] = 20.0f;
+    }
+    double largest_ramp, largest_smooth, largest_constant;
+    double ratio_ramp = ramp_run(fx.up, fx.up_walk, 0.0f, ramp, FRAMES, &largest_ramp);
+    double ratio_smooth = ramp_run(fx.up, fx.up_walk, 0.2f, ramp, FRAMES, &largest_smooth);
+    double ratio_constant = ramp_run(fx.up, fx.up_walk, 0.0f, constant, FRAMES, &largest_constant);
+    fprintf(stderr,
+            "character ramp: largest frame change %.3f deg (ramp), %.3f (ramp, smoothed), %.3f (constant 20); "
+            "largest change / bound %.2f, %.2f, %.2f\n",
+            largest_ramp, largest_smooth, largest_constant, ratio_ramp, ratio_smooth, ratio_constant);
+}
+END_TEST
+
+START_TEST(test_smoothing_step) {
+    /* A step 0 -> 20 through the critically damped filter (omega = 2 / smoothing_time): the
+     * exact response is 20 (1 - (1 + omega t) e^(-omega t)), monotonic, never above 20, within
+     * 0.01 degrees of 20 after 5 time constants (omega t = 10: 11 e^-10 = 5e-4 of the step).
+     * The runtime integrates with a Pade form of the exponential (relative error ~2e-4 per
+     * 60 Hz step); 0.2 degrees along the curve is far tighter than a 10% error of the time
+     * constant (about 1 degree at t = 0.2 s). */
+    const float tc = 0.2f, dt = 1.0f / 60.0f;
+    sw_character_desc cd = {0};
+    cd.walk = fx.up_walk;
+    cd.smoothing_time = tc;
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(fx.up, &cd, &ch), SW_OK);
+    double omega = 2.0 / tc, previous = 0.0, worst = 0.0, at_5tc = -1.0;
+    for (int i = 1; i <= 300; i++) {
+        sw_character_update(ch, dt, 20.0f);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        double t = i * (double)dt, want = 20.0 * (1.0 - (1.0 + omega * t) * exp(-omega * t));
+        ck_assert_msg(st.slope >= previous, "frame %d: the slope fell from %g to %g", i, previous, (double)st.slope);
+        ck_assert_msg(st.slope <= 20.0f, "frame %d: overshoot to %.9g", i, (double)st.slope);
+        worst = fmax(worst, fabs(st.slope - want));
+        if (i == 60) at_5tc = st.slope;
+        previous = st.slope;
+    }
+    fprintf(stderr, "character smoothing: slope %.4f after 5 time constants, largest difference from the exact "
+                    "response %.3g deg\n",
+            at_5tc, worst);
+    ck_assert_msg(worst < 0.2, "the filter departs from the critically damped response by %g", worst);
+    ck_assert_msg(fabs(at_5tc - 20.0) < 0.05, "after 5 time constants the slope is %g", at_5tc);
+    ck_assert_double_eq_tol(previous, 20.0, 1e-4);
+    sw_character_destroy(ch);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 5. The slope policy
+ * ------------------------------------------------------------------------------------- */
+
+static void pose_of(const sw_character *ch, float *out) { sw_character_pose(ch, out); }
+
+START_TEST(test_policy_invalid_slope_keeps_last) {
+    const int C = fx.C;
+    float *a = malloc((size_t)C * sizeof *a), *b = malloc((size_t)C * sizeof *b);
+    const float bad[] = {NAN, INFINITY, -INFINITY};
+    for (int k = 0; k < 3; k++) {
+        sw_character *ch = make_character(fx.up, fx.up_walk, 0.3f, 0.0f);
+        sw_character *twin = make_character(fx.up, fx.up_walk, 0.3f, 0.0f);
+        sw_character_update(ch, 0.01f, 12.0f);
+        sw_character_update(twin, 0.01f, 12.0f);
+        for (int i = 0; i < 20; i++) {
+            sw_character_update(ch, 0.01f, bad[k]);
+            sw_character_update(twin, 0.01f, 12.0f);
+        }
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        ck_assert_float_eq(st.slope, 12.0f);
+        ck_assert_int_eq(st.clamped, 0);
+        pose_of(ch, a);
+        pose_of(twin, b);
+        ck_assert_msg(memcmp(a, b, (size_t)C * sizeof *a) == 0, "slope %g did not keep the last one", (double)bad[k]);
+        sw_character_destroy(ch);
+        sw_character_destroy(twin);
+    }
+    free(a);
+    free(b);
+}
+END_TEST
+
+START_TEST(test_policy_bad_dt_does_not_advance) {
+    const int C = fx.C;
+    float *a = malloc((size_t)C * sizeof *a), *b = malloc((size_t)C * sizeof *b);
+    const float bad[] = {0.0f, -0.0f, -0.016f, -INFINITY, INFINITY, NAN};
+    sw_character *ch = make_character(fx.up, fx.up_walk, 0.3f, 15.0f);
+    sw_character_update(ch, 0.01f, 15.0f);
+    sw_character_state before, after;
+    sw_character_get_state(ch, &before);
+    pose_of(ch, a);
+    for (int k = 0; k < 6; k++) {
+        sw_character_update(ch, bad[k], 15.0f);
+        sw_character_get_state(ch, &after);
+        ck_assert_msg(after.phase == before.phase, "dt %g moved the phase from %.9g to %.9g", (double)bad[k],
+                      (double)before.phase, (double)after.phase);
+        ck_assert_float_eq(after.slope, before.slope);
+        pose_of(ch, b);
+        ck_assert_msg(memcmp(a, b, (size_t)C * sizeof *a) == 0, "dt %g changed the pose", (double)bad[k]);
+    }
+    sw_character_destroy(ch);
+    free(a);
+    free(b);
+}
+END_TEST
+
+START_TEST(test_state_phase_below_one) {
+    /* The state's phase is in [0, 1) as the header says, also when the runtime's double phase
+     * lies within a float's rounding (3e-8) of 1: start at the largest float below 1 and step
+     * 4e-8 of a cycle, to 1 - 2e-8, which a plain (float) conversion rounds up to 1. */
+    const float start = nextafterf(1.0f, 0.0f);
+    sw_character *ch = make_character(fx.up, fx.up_walk, start, 0.0f);
+    sw_character_update(ch, (float)(4e-8 * expected_period(fx.up, fx.up_walk, 0.0)), 0.0f);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    ck_assert_msg(st.phase >= 0.0f && st.phase < 1.0f, "phase %.9g", (double)st.phase);
+    sw_character_destroy(ch);
+}
+END_TEST
+
+START_TEST(test_policy_clamp_and_extrapolation) {
+    const int C = fx.C;
+    const double pmax = fx.up_info.parameter_max;
+    ck_assert_double_eq_tol(pmax, 20.0, 1e-9);
+    const float factors[] = {0.0f, 1.0f, 2.0f, 3.5f}; /* 0: the default 1.5 */
+    for (int k = 0; k < 4; k++) {
+        sw_character_desc cd = {0};
+        cd.walk = fx.up_walk;
+        cd.extrapolation = factors[k];
+        sw_character *ch = NULL;
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &ch), SW_OK);
+        double limit = (factors[k] == 0.0f ? 1.5 : (double)factors[k]) * pmax;
+        sw_character_state st;
+        sw_character_update(ch, 0.01f, 100.0f);
+        sw_character_get_state(ch, &st);
+        ck_assert_double_eq_tol(st.slope, limit, 1e-5);
+        ck_assert_int_eq(st.clamped, 1);
+        /* Just inside the limit: extrapolated, not clamped. */
+        sw_character_update(ch, 0.01f, (float)(limit - 0.5));
+        sw_character_get_state(ch, &st);
+        ck_assert_double_eq_tol(st.slope, limit - 0.5, 1e-5);
+        ck_assert_int_eq(st.clamped, 0);
+        sw_character_destroy(ch);
+    }
+    /* The clamped pose is the pose at the limit. */
+    float *a = malloc((size_t)C * sizeof *a), *b = malloc((size_t)C * sizeof *b);
+    sw_character *ch = make_character(fx.up, fx.up_walk, 0.4f, 100.0f);
+    sw_character *at = make_character(fx.up, fx.up_walk, 0.4f, 30.0f);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    ck_assert_int_eq(st.clamped, 1);
+    ck_assert_float_eq(st.slope, 30.0f);
+    pose_of(ch, a);
+    pose_of(at, b);
+    ck_assert(memcmp(a, b, (size_t)C * sizeof *a) == 0);
+    sw_character_destroy(ch);
+    sw_character_destroy(at);
+    free(a);
+    free(b);
+}
+END_TEST
+
+START_TEST(test_policy_downhill) {
+    const int C = fx.C;
+    float *level = malloc((size_t)C * sizeof *level), *pose = malloc((size_t)C * sizeof *pose);
+    float *up10 = malloc((size_t)C * sizeof *up10);
+    double worst_level = 0.0, worst_mirror = 0.0;
+    for (int j = 0; j < 50; j++) {
+        float p = (float)j / 50.0f;
+        /* Uphill-only model: any negative slope is level walking, bit for bit. */
+        sw_character *ch = make_character(fx.up, fx.up_walk, p, -10.0f);
+        sw_character *flat = make_character(fx.up, fx.up_walk, p, 0.0f);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        ck_assert_float_eq(st.slope, 0.0f);
+        ck_assert_int_eq(st.clamped, 1);
+        ck_assert_float_eq(st.cycle_duration, (float)expected_period(fx.up, fx.up_walk, 0.0));
+        pose_of(ch, pose);
+        pose_of(flat, level);
+        ck_assert_msg(memcmp(pose, level, (size_t)C * sizeof *pose) == 0, "phase %g: -10 is not level", (double)p);
+        sw_character_update(ch, 0.02f, -25.0f);
+        sw_character_update(flat, 0.02f, 0.0f);
+        pose_of(ch, pose);
+        pose_of(flat, level);
+        ck_assert(memcmp(pose, level, (size_t)C * sizeof *pose) == 0);
+        sw_character_destroy(ch);
+        sw_character_destroy(flat);
+        /* Two-sided model: -10 uses the downhill lines, which are not uphill reversed. */
+        ch = make_character(fx.two, fx.two_walk, p, -10.0f);
+        flat = make_character(fx.two, fx.two_walk, p, 0.0f);
+        sw_character *up = make_character(fx.two, fx.two_walk, p, 10.0f);
+        sw_character_get_state(ch, &st);
+        ck_assert_float_eq(st.slope, -10.0f);
+        ck_assert_int_eq(st.clamped, 0);
+        pose_of(ch, pose);
+        pose_of(flat, level);
+        pose_of(up, up10);
+        for (int c = 0; c < C; c++) {
+            worst_level = fmax(worst_level, fabs(pose[c] - level[c]));
+            /* The mirrored uphill pose: level - (up10 - level). */
+            worst_mirror = fmax(worst_mirror, fabs(pose[c] - (2.0 * level[c] - up10[c])));
+        }
+        sw_character_destroy(ch);
+        sw_character_destroy(flat);
+        sw_character_destroy(up);
+    }
+    fprintf(stderr, "character downhill: -10 deg differs from level by up to %.2f deg, from mirrored +10 by %.2f deg\n",
+            worst_level, worst_mirror);
+    /* Degrees, not rounding: the generator's downhill walks differ from level (shorter
+     * steps, more knee flexion) and are not uphill reversed. */
+    ck_assert_msg(worst_level > 1.0, "downhill pose within %g of level", worst_level);
+    ck_assert_msg(worst_mirror > 1.0, "downhill pose within %g of the mirrored uphill pose", worst_mirror);
+    /* The downhill limit: 1.5 x parameter_min. */
+    sw_character *ch = make_character(fx.two, fx.two_walk, 0.0f, -100.0f);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    ck_assert_double_eq_tol(st.slope, 1.5 * fx.two_info.parameter_min, 1e-5);
+    ck_assert_int_eq(st.clamped, 1);
+    sw_character_destroy(ch);
+    free(level);
+    free(pose);
+    free(up10);
+}
+END_TEST
+
+START_TEST(test_policy_extreme_inputs_finite) {
+    const int C = fx.C, J = fx.J;
+    float *pose = malloc((size_t)C * sizeof *pose);
+    versor *q = malloc((size_t)J * sizeof *q);
+    const float slopes[] = {1e30f, -1e30f, FLT_MAX, -FLT_MAX, 1e-40f, -1e-40f, FLT_MIN, 0.0f, -0.0f, NAN, 29.999f};
+    const float dts[] = {1e30f, FLT_MAX, 1e-40f, FLT_MIN, 1e-7f, 3600.0f, 0.016f, -1e30f};
+    const sw_model *models[2] = {fx.up, fx.two};
+    const sw_walk *walks[2] = {fx.up_walk, fx.two_walk};
+    for (int m = 0; m < 2; m++)
+        for (int limits = 0; limits < 2; limits++)
+            for (int smooth = 0; smooth < 2; smooth++) {
+                sw_character_desc cd = {0};
+                cd.walk = walks[m];
+                cd.limits = limits;
+                cd.smoothing_time = smooth ? 0.2f : 0.0f;
+                cd.extrapolation = 100.0f;
+                cd.start_slope = 1e30f;
+                sw_character *ch = NULL;
+                ck_assert_int_eq(sw_character_create(models[m], &cd, &ch), SW_OK);
+                for (size_t i = 0; i < sizeof slopes / sizeof slopes[0]; i++)
+                    for (size_t k = 0; k < sizeof dts / sizeof dts[0]; k++) {
+                        sw_character_update(ch, dts[k], slopes[i]);
+                        sw_character_state st;
+                        sw_character_get_state(ch, &st);
+                        ck_assert(st.phase >= 0.0f && st.phase < 1.0f);
+                        ck_assert(isfinite(st.slope) && isfinite(st.cycle_duration) && isfinite(st.root_speed));
+                        ck_assert(st.cycle_duration > 0.0f);
+                        sw_character_pose(ch, pose);
+                        for (int c = 0; c < C; c++)
+                            ck_assert_msg(isfinite(pose[c]), "model %d slope %g dt %g: channel %d is %g", m,
+                                          (double)slopes[i], (double)dts[k], c, (double)pose[c]);
+                        vec3 root;
+                        sw_character_pose_quat(ch, pose, q, root);
+                        for (int j = 0; j < J; j++)
+                            for (int e = 0; e < 4; e++) ck_assert(isfinite(q[j][e]));
+                        for (int e = 0; e < 3; e++) ck_assert(isfinite(root[e]));
+                    }
+                sw_character_destroy(ch);
+            }
+    free(pose);
+    free(q);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 6. Limits
+ * ------------------------------------------------------------------------------------- */
+
+START_TEST(test_limits) {
+    const int C = fx.C, N = fx.own.frames;
+    const float *ranges = sw_model_channel_ranges(fx.up);
+    double *lo = malloc((size_t)C * sizeof *lo), *hi = malloc((size_t)C * sizeof *hi);
+    const double margin = 10.0; /* the default limit_margin */
+    for (int c = 0; c < C; c++) {
+        lo[c] = ranges[2 * c];
+        hi[c] = ranges[2 * c + 1];
+        for (int f = 0; f < N; f++) {
+            lo[c] = fmin(lo[c], fx.own.values[(size_t)f * C + c]);
+            hi[c] = fmax(hi[c], fx.own.values[(size_t)f * C + c]);
+        }
+        lo[c] -= margin;
+        hi[c] += margin;
+    }
+    float *on = malloc((size_t)C * sizeof *on), *off = malloc((size_t)C * sizeof *off);
+    double excess_off = 0.0, excess_on = 0.0;
+    long outside_off = 0, at_bound_on = 0;
+    for (int j = 0; j < 200; j++) {
+        float p = (float)j / 200.0f;
+        sw_character_desc cd = {0};
+        cd.walk = fx.up_walk;
+        cd.extrapolation = 100.0f;
+        cd.start_phase = p;
+        cd.start_slope = 1000.0f;
+        sw_character *a = NULL, *b = NULL;
+        cd.limits = 1;
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
+        cd.limits = 0;
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &b), SW_OK);
+        sw_character_state st;
+        sw_character_get_state(a, &st);
+        ck_assert_float_eq(st.slope, 1000.0f); /* 1000 < 100 x 20: extrapolated, not clamped */
+        sw_character_pose(a, on);
+        sw_character_pose(b, off);
+        for (int c = 0; c < C; c++) {
+            /* The bounds are formed in float in the runtime: 1e-4 covers their rounding. */
+            double e_on = fmax(lo[c] - on[c], on[c] - hi[c]), e_off = fmax(lo[c] - off[c], off[c] - hi[c]);
+            excess_on = fmax(excess_on, e_on);
+            excess_off = fmax(excess_off, e_off);
+            outside_off += e_off > 1e-4;
+            at_bound_on += fabs(e_on) < 1e-4;
+        }
+        sw_character_destroy(a);
+        sw_character_destroy(b);
+    }
+    fprintf(stderr, "character limits: at slope 1000, off: %ld channel-frames outside by up to %.0f deg; on: largest "
+                    "excess %.2g, %ld at a bound\n",
+            outside_off, excess_off, excess_on, at_bound_on);
+    ck_assert_msg(excess_on <= 1e-4, "limits on: a channel %g outside its range", excess_on);
+    ck_assert_msg(outside_off > 0 && excess_off > 100.0, "the setup does not exceed the range (%g)", excess_off);
+    ck_assert(at_bound_on > 0);
+    /* Within the fitted range the limits leave the pose alone: the 20-degree walk of a person
+     * in the set stays within the data's range plus 10 degrees. */
+    double changed = 0.0;
+    for (int j = 0; j < 50; j++) {
+        sw_character_desc cd = {0};
+        cd.walk = fx.up_walk;
+        cd.start_phase = (float)j / 50.0f;
+        cd.start_slope = 20.0f;
+        sw_character *a = NULL, *b = NULL;
+        cd.limits = 1;
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
+        cd.limits = 0;
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &b), SW_OK);
+        sw_character_pose(a, on);
+        sw_character_pose(b, off);
+        changed = fmax(changed, max_abs_diff(on, off, C));
+        sw_character_destroy(a);
+        sw_character_destroy(b);
+    }
+    ck_assert_msg(changed == 0.0, "limits changed an in-range 20-degree pose by %g", changed);
+    /* The character's own range counts too: a character that holds an arm 60 degrees further
+     * out than anyone in the data (channel 9 is Spine, unweighted; 50: an arm channel) keeps
+     * its level walk exactly under limits. */
+    float *odd = malloc((size_t)N * C * sizeof *odd);
+    memcpy(odd, fx.own.values, (size_t)N * C * sizeof *odd);
+    int shifted[2] = {9, 50};
+    for (int k = 0; k < 2; k++) {
+        ck_assert_double_gt(fx.own.values[shifted[k]] + 60.0, ranges[2 * shifted[k] + 1] + margin);
+        for (int f = 0; f < N; f++) odd[(size_t)f * C + shifted[k]] += 60.0f;
+    }
+    sw_character_desc cd = {0};
+    cd.cycle = odd;
+    cd.frame_count = N;
+    cd.frame_rate = (float)fx.own.rate;
+    cd.limits = 1;
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(fx.up, &cd, &ch), SW_OK);
+    for (int f = 0; f < N - 1; f++) {
+        sw_character_pose(ch, on);
+        ck_assert_msg(max_abs_diff(on, odd + (size_t)f * C, C) < 1e-4, "frame %d: the own walk was clamped", f);
+        sw_character_update(ch, (float)(1.0 / fx.own.rate), 0.0f);
+    }
+    sw_character_destroy(ch);
+    free(odd);
+    free(lo);
+    free(hi);
+    free(on);
+    free(off);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 7. Allocation: only create allocates, through the desc's allocator
+ * ------------------------------------------------------------------------------------- */
+
+typedef struct counting {
+    long allocs, frees, fail_at; /* fail_at: the allocation (1-based) that returns NULL; 0 never */
+} counting;
+
+static void *count_alloc(size_t size, void *user) {
+    counting *c = user;
+    c->allocs++;
+    if (c->fail_at == c->allocs) return NULL;
+    return malloc(size);
+}
+
+static void count_free(void *ptr, void *user) {
+    counting *c = user;
+    c->frees++;
+    free(ptr);
+}
+
+START_TEST(test_no_allocation_per_frame) {
+    const int C = fx.C, J = fx.J;
+    counting own = {0}, shared = {0}, walk_count = {0};
+    sw_character_desc cd = {0};
+    cd.cycle = fx.own.values;
+    cd.frame_count = fx.own.frames;
+    cd.frame_rate = (float)fx.own.rate;
+    cd.limits = 1;
+    cd.smoothing_time = 0.1f;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &own};
+    sw_character *a = NULL, *b = NULL;
+    ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
+    /* The character block (with its walk) and the DTW scratch, freed before returning. */
+    ck_assert_int_eq(own.allocs, 2);
+    ck_assert_int_eq(own.frees, 1);
+
+    sw_walk_desc wd = {fx.own.values, fx.own.frames, (float)fx.own.rate, 100.0f,
+                       {count_alloc, count_free, &walk_count}};
+    sw_walk *walk = NULL;
+    ck_assert_int_eq(sw_walk_create(fx.up, &wd, &walk), SW_OK);
+    ck_assert_int_eq(walk_count.allocs, 2);
+    ck_assert_int_eq(walk_count.frees, 1);
+
+    sw_character_desc sd = {0};
+    sd.walk = walk;
+    sd.limits = 1;
+    sd.allocator = (sw_allocator){count_alloc, count_free, &shared};
+    ck_assert_int_eq(sw_character_create(fx.up, &sd, &b), SW_OK);
+    ck_assert_int_eq(shared.allocs, 1);
+    ck_assert_int_eq(shared.frees, 0);
+
+    float *pose = malloc(2 * (size_t)C * sizeof *pose);
+    versor *q = malloc((size_t)J * sizeof *q);
+    sw_character *both[2] = {a, b};
+    float slopes[2];
+    sw_pose_job job = {both, slopes, 1.0f / 60.0f, 2, pose, C};
+    for (int i = 0; i < 10000; i++) {
+        float slope = 15.0f + 20.0f * sinf(0.01f * (float)i);
+        sw_character_update(a, 1.0f / 60.0f, slope);
+        sw_character_update(b, 1.0f / 60.0f, -slope);
+        sw_character_pose(a, pose);
+        sw_character_pose(b, pose);
+        vec3 root;
+        sw_character_pose_quat(a, pose, q, root);
+        sw_character_state st;
+        sw_character_get_state(b, &st);
+        slopes[0] = slope;
+        slopes[1] = slope * 0.5f;
+        if (i % 100 == 0) ck_assert_int_eq(sw_pose_job_run(&job), SW_OK);
+    }
+    ck_assert_int_eq(own.allocs, 2);
+    ck_assert_int_eq(own.frees, 1);
+    ck_assert_int_eq(shared.allocs, 1);
+    ck_assert_int_eq(shared.frees, 0);
+    ck_assert_int_eq(walk_count.allocs, 2);
+    sw_character_destroy(a);
+    sw_character_destroy(b);
+    sw_walk_destroy(walk);
+    ck_assert_int_eq(own.frees, 2);
+    ck_assert_int_eq(shared.frees, 1);
+    ck_assert_int_eq(walk_count.frees, 2);
+    free(pose);
+    free(q);
+
+    /* A failing allocator: out of memory at either allocation, nothing leaked. */
+    for (long fail = 1; fail <= 2; fail++) {
+        counting c = {0, 0, fail};
+        cd.allocator = (sw_allocator){count_alloc, count_free, &c};
+        sw_character *x = (sw_character *)&c; /* must be reset to NULL */
+        ck_assert_int_eq(sw_character_create(fx.up, &cd, &x), SW_ERROR_OUT_OF_MEMORY);
+        ck_assert_ptr_null(x);
+        ck_assert_int_eq(c.allocs, fail);
+        ck_assert_int_eq(c.frees, fail - 1); /* everything that was handed out came back */
+        counting w = {0, 0, fail};
+        wd.allocator = (sw_allocator){count_alloc, count_free, &w};
+        sw_walk *y = (sw_walk *)&w;
+        ck_assert_int_eq(sw_walk_create(fx.up, &wd, &y), SW_ERROR_OUT_OF_MEMORY);
+        ck_assert_ptr_null(y);
+        ck_assert_int_eq(w.frees, fail - 1);
+    }
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 8. Threads: disjoint characters over one model and one walk, bit for bit
+ * ------------------------------------------------------------------------------------- */
+
+enum { THREADS = 4, PER_THREAD = 64, THREAD_FRAMES = 500 };
+
+static uint64_t fnv1a(uint64_t h, const void *data, size_t size) {
+    const unsigned char *p = data;
+    for (size_t i = 0; i < size; i++) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+typedef struct thread_work {
+    sw_character **characters;
+    int first, count;  /* global indices first..first+count-1 */
+    uint64_t *hashes;  /* one per character */
+    float *last;       /* count x C: the last pose */
+} thread_work;
+
+static float thread_slope(int character, int frame) {
+    return 5.0f + 15.0f * sinf(0.031f * (float)frame + 0.7f * (float)character);
+}
+
+static void *thread_run(void *arg) {
+    thread_work *w = arg;
+    const int C = fx.C, J = fx.J;
+    float *pose = malloc((size_t)C * sizeof *pose);
+    versor *q = malloc((size_t)J * sizeof *q);
+    for (int f = 0; f < THREAD_FRAMES; f++) {
+        float dt = (1.0f + 0.2f * sinf((float)f)) / 60.0f;
+        for (int i = 0; i < w->count; i++) {
+            sw_character *ch = w->characters[i];
+            int id = w->first + i;
+            sw_character_update(ch, dt, thread_slope(id, f));
+            sw_character_pose(ch, pose);
+            w->hashes[i] = fnv1a(w->hashes[i], pose, (size_t)C * sizeof *pose);
+            vec3 root;
+            sw_character_pose_quat(ch, pose, q, root);
+            w->hashes[i] = fnv1a(w->hashes[i], q, (size_t)J * sizeof *q);
+            w->hashes[i] = fnv1a(w->hashes[i], root, sizeof(vec3));
+            if (f == THREAD_FRAMES - 1) sw_character_pose(ch, w->last + (size_t)i * C);
+        }
+    }
+    free(pose);
+    free(q);
+    return NULL;
+}
+
+static void make_crowd(sw_character **out, int count) {
+    for (int i = 0; i < count; i++) {
+        sw_character_desc cd = {0};
+        cd.walk = fx.two_walk;
+        cd.start_phase = (float)i / (float)count;
+        cd.start_slope = thread_slope(i, 0);
+        cd.smoothing_time = i % 3 == 0 ? 0.25f : 0.0f;
+        cd.limits = i % 2;
+        ck_assert_int_eq(sw_character_create(fx.two, &cd, &out[i]), SW_OK);
+    }
+}
+
+START_TEST(test_threads_bit_identical) {
+    enum { TOTAL = THREADS * PER_THREAD };
+    const int C = fx.C;
+    sw_character **par = malloc(TOTAL * sizeof *par), **seq = malloc(TOTAL * sizeof *seq);
+    uint64_t *h_par = malloc(TOTAL * sizeof *h_par), *h_seq = malloc(TOTAL * sizeof *h_seq);
+    float *l_par = malloc((size_t)TOTAL * C * sizeof *l_par), *l_seq = malloc((size_t)TOTAL * C * sizeof *l_seq);
+    for (int i = 0; i < TOTAL; i++) h_par[i] = h_seq[i] = 1469598103934665603ull;
+    make_crowd(par, TOTAL);
+    make_crowd(seq, TOTAL);
+
+    thread_work single = {seq, 0, TOTAL, h_seq, l_seq};
+    thread_run(&single);
+
+    pthread_t threads[THREADS];
+    thread_work work[THREADS];
+    for (int t = 0; t < THREADS; t++) {
+        work[t] = (thread_work){par + t * PER_THREAD, t * PER_THREAD, PER_THREAD, h_par + t * PER_THREAD,
+                                l_par + (size_t)t * PER_THREAD * C};
+        ck_assert_int_eq(pthread_create(&threads[t], NULL, thread_run, &work[t]), 0);
+    }
+    for (int t = 0; t < THREADS; t++) ck_assert_int_eq(pthread_join(threads[t], NULL), 0);
+
+    for (int i = 0; i < TOTAL; i++) ck_assert_msg(h_par[i] == h_seq[i], "character %d differs across threads", i);
+    ck_assert(memcmp(l_par, l_seq, (size_t)TOTAL * C * sizeof *l_par) == 0);
+    /* The crowd is not all alike: different phases give different poses. */
+    ck_assert(max_abs_diff(l_seq, l_seq + C, C) > 0.1);
+    for (int i = 0; i < TOTAL; i++) {
+        sw_character_state a, b;
+        sw_character_get_state(par[i], &a);
+        sw_character_get_state(seq[i], &b);
+        ck_assert(memcmp(&a, &b, sizeof a) == 0);
+        sw_character_destroy(par[i]);
+        sw_character_destroy(seq[i]);
+    }
+    free(par);
+    free(seq);
+    free(h_par);
+    free(h_seq);
+    free(l_par);
+    free(l_seq);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 9. The batch job
+ * ------------------------------------------------------------------------------------- */
+
+START_TEST(test_job_equals_single_calls) {
+    enum { COUNT = 16, PAD = 5 };
+    const int C = fx.C, stride = C + PAD;
+    sw_character *job_chars[COUNT], *single[COUNT];
+    make_crowd(job_chars, COUNT);
+    make_crowd(single, COUNT);
+    float *out = malloc((size_t)COUNT * stride * sizeof *out), *pose = malloc((size_t)C * sizeof *pose);
+    float slopes[COUNT], last[COUNT];
+    for (int f = 0; f < 300; f++) {
+        for (int i = 0; i < COUNT; i++) slopes[i] = thread_slope(i, f);
+        for (int i = 0; i < COUNT * stride; i++) out[i] = -12345.0f; /* the padding must survive */
+        /* Frames 100-149: no slopes (each keeps its last); 200-219: update only. */
+        int keep = f >= 100 && f < 150, update_only = f >= 200 && f < 220;
+        sw_pose_job job = {job_chars, keep ? NULL : slopes, 1.0f / 60.0f, COUNT, update_only ? NULL : out, stride};
+        ck_assert_int_eq(sw_pose_job_validate(&job), SW_OK);
+        ck_assert_int_eq(sw_pose_job_run(&job), SW_OK);
+        for (int i = 0; i < COUNT; i++) {
+            if (!keep) last[i] = slopes[i];
+            sw_character_update(single[i], 1.0f / 60.0f, last[i]);
+            if (update_only) continue;
+            sw_character_pose(single[i], pose);
+            ck_assert_msg(memcmp(pose, out + (size_t)i * stride, (size_t)C * sizeof *pose) == 0,
+                          "frame %d character %d: the job differs from update + pose", f, i);
+            for (int k = C; k < stride; k++) ck_assert_float_eq(out[(size_t)i * stride + k], -12345.0f);
+        }
+    }
+    for (int i = 0; i < COUNT; i++) {
+        sw_character_state a, b;
+        sw_character_get_state(job_chars[i], &a);
+        sw_character_get_state(single[i], &b);
+        ck_assert(memcmp(&a, &b, sizeof a) == 0);
+    }
+    free(out);
+    free(pose);
+
+    /* Validation. */
+    sw_character *other = make_character(fx.up, fx.up_walk, 0.0f, 0.0f);
+    sw_character *mixed[2] = {job_chars[0], other}, *with_null[2] = {job_chars[0], NULL};
+    float buf[2 * 80];
+    sw_pose_job ok = {job_chars, slopes, 0.016f, 2, buf, C};
+    ck_assert_int_eq(sw_pose_job_validate(&ok), SW_OK);
+    sw_pose_job j;
+    ck_assert_int_eq(sw_pose_job_validate(NULL), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_pose_job_run(NULL), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.characters = NULL;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.stride = C - 1;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.stride = 0;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.characters = mixed;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.characters = with_null;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.count = -1;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    /* A rejected job changes nothing. */
+    sw_character_state before, after;
+    sw_character_get_state(job_chars[0], &before);
+    j = ok;
+    j.characters = mixed;
+    ck_assert_int_eq(sw_pose_job_run(&j), SW_ERROR_INVALID_ARGUMENT);
+    sw_character_get_state(job_chars[0], &after);
+    ck_assert(memcmp(&before, &after, sizeof before) == 0);
+    /* Allowed: nothing to do, or update only with no output array (stride then unused). */
+    j = (sw_pose_job){NULL, NULL, 0.016f, 0, NULL, 0};
+    ck_assert_int_eq(sw_pose_job_run(&j), SW_OK);
+    j = (sw_pose_job){job_chars, NULL, 0.016f, COUNT, NULL, 0};
+    ck_assert_int_eq(sw_pose_job_run(&j), SW_OK);
+    sw_character_destroy(other);
+    for (int i = 0; i < COUNT; i++) {
+        sw_character_destroy(job_chars[i]);
+        sw_character_destroy(single[i]);
+    }
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 10. Quaternion output
+ * ------------------------------------------------------------------------------------- */
+
+START_TEST(test_pose_quat) {
+    const int C = fx.C, J = fx.J;
+    float *pose = malloc((size_t)C * sizeof *pose), *scratch = malloc((size_t)C * sizeof *scratch);
+    versor *q = malloc((size_t)J * sizeof *q);
+    const float slopes[] = {0.0f, 20.0f, -10.0f, 28.0f};
+    double worst = 0.0;
+    int checked = 0;
+    for (int s = 0; s < 4; s++)
+        for (int k = 0; k < 25; k++) {
+            sw_character *ch = make_character(fx.two, fx.two_walk, (float)k / 25.0f, slopes[s]);
+            sw_character_pose(ch, pose);
+            vec3 root = {NAN, NAN, NAN};
+            sw_character_pose_quat(ch, scratch, q, root);
+            for (int j = 0; j < J; j++) {
+                sw_model_joint joint;
+                ck_assert(sw_model_get_joint(fx.two, j, &joint));
+                float xyz[3] = {0.0f, 0.0f, 0.0f};
+                int axes[3], n = 0;
+                for (int c = 0; c < joint.channel_count; c++) {
+                    int type = joint.channels[c];
+                    float v = pose[joint.first_channel + c];
+                    if (type >= SW_CHANNEL_XROTATION) {
+                        ck_assert_int_lt(n, 3);
+                        axes[n++] = type - SW_CHANNEL_XROTATION;
+                        xyz[type - SW_CHANNEL_XROTATION] = v;
+                    } else if (j == 0) {
+                        ck_assert_msg(root[type] == v, "root position %d: %g, the channel %g", type,
+                                      (double)root[type], (double)v);
+                    }
+                }
+                ck_assert_int_eq(n, 3);
+                int order = -1;
+                for (int o = 0; o < SW_ORDER_COUNT_; o++) {
+                    int a[3];
+                    sw_rotation_order_axes((sw_rotation_order)o, a);
+                    if (a[0] == axes[0] && a[1] == axes[1] && a[2] == axes[2]) order = o;
+                }
+                ck_assert_int_ge(order, 0);
+                versor want;
+                sw_euler_to_quat(xyz, (sw_rotation_order)order, want);
+                for (int e = 0; e < 4; e++) worst = fmax(worst, fabs(q[j][e] - want[e]));
+                checked++;
+            }
+            sw_character_destroy(ch);
+        }
+    /* Both are the same product of float half-angle quaternions: they may differ only in
+     * rounding (a few 1e-8). */
+    ck_assert_msg(worst < 1e-6, "a joint's quaternion differs by %g", worst);
+    ck_assert_int_eq(checked, 100 * J);
+    free(pose);
+    free(scratch);
+    free(q);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 11. Bad descs
+ * ------------------------------------------------------------------------------------- */
+
+static void *only_alloc(size_t size, void *user) {
+    (void)user;
+    return malloc(size);
+}
+
+static void only_free(void *ptr, void *user) {
+    (void)user;
+    free(ptr);
+}
+
+enum {
+    BAD_NULL_DESC, BAD_NULL_MODEL, BAD_NULL_OUT, BAD_BOTH, BAD_NEITHER, BAD_FRAMES_2, BAD_FRAMES_MANY,
+    BAD_FRAMES_NEG, BAD_RATE_0, BAD_RATE_NAN, BAD_RATE_NEG, BAD_RATE_HUGE, BAD_CYCLE_NAN, BAD_CYCLE_INF,
+    BAD_HALF_ALLOC, BAD_HALF_FREE, BAD_PHASE_1, BAD_PHASE_NEG, BAD_PHASE_NAN, BAD_EXTRAP_HALF, BAD_EXTRAP_NAN,
+    BAD_EXTRAP_NEG, BAD_SMOOTH_NEG, BAD_SMOOTH_NAN, BAD_MARGIN_NEG, BAD_START_SLOPE_NAN, BAD_SPEED_NEG,
+    BAD_OTHER_WALK, BAD_COUNT
+};
+
+START_TEST(test_bad_character_desc) {
+    const int C = fx.C, N = fx.own.frames;
+    size_t big = (size_t)(SW_WALK_MAX_FRAMES + 1) * C;
+    float *cycle = calloc(big, sizeof *cycle);
+    memcpy(cycle, fx.own.values, (size_t)N * C * sizeof *cycle);
+    sw_character_desc cd = {0};
+    cd.cycle = cycle;
+    cd.frame_count = N;
+    cd.frame_rate = (float)fx.own.rate;
+    const sw_model *model = fx.up;
+    sw_result want = SW_ERROR_INVALID_ARGUMENT;
+    int null_desc = 0, null_out = 0;
+    switch (_i) {
+    case BAD_NULL_DESC: null_desc = 1; break;
+    case BAD_NULL_MODEL: model = NULL; break;
+    case BAD_NULL_OUT: null_out = 1; break;
+    case BAD_BOTH: cd.walk = fx.up_walk; break;
+    case BAD_NEITHER: cd.cycle = NULL; break;
+    case BAD_FRAMES_2: cd.frame_count = 2; break;
+    case BAD_FRAMES_MANY: cd.frame_count = SW_WALK_MAX_FRAMES + 1; break;
+    case BAD_FRAMES_NEG: cd.frame_count = -N; break;
+    case BAD_RATE_0: cd.frame_rate = 0.0f; break;
+    case BAD_RATE_NAN: cd.frame_rate = NAN; break;
+    case BAD_RATE_NEG: cd.frame_rate = -120.0f; break;
+    case BAD_RATE_HUGE: cd.frame_rate = 20000.0f; break;
+    case BAD_CYCLE_NAN: cycle[(size_t)(N / 2) * C + 17] = NAN; want = SW_ERROR_NON_FINITE; break;
+    case BAD_CYCLE_INF: cycle[(size_t)N * C - 1] = -INFINITY; want = SW_ERROR_NON_FINITE; break;
+    case BAD_HALF_ALLOC: cd.allocator.alloc = only_alloc; break;
+    case BAD_HALF_FREE: cd.allocator.free = only_free; break;
+    case BAD_PHASE_1: cd.start_phase = 1.0f; break;
+    case BAD_PHASE_NEG: cd.start_phase = -0.01f; break;
+    case BAD_PHASE_NAN: cd.start_phase = NAN; break;
+    case BAD_EXTRAP_HALF: cd.extrapolation = 0.5f; break;
+    case BAD_EXTRAP_NAN: cd.extrapolation = NAN; break;
+    case BAD_EXTRAP_NEG: cd.extrapolation = -2.0f; break;
+    case BAD_SMOOTH_NEG: cd.smoothing_time = -0.1f; break;
+    case BAD_SMOOTH_NAN: cd.smoothing_time = NAN; break;
+    case BAD_MARGIN_NEG: cd.limit_margin = -1.0f; break;
+    case BAD_START_SLOPE_NAN: cd.start_slope = NAN; break;
+    case BAD_SPEED_NEG: cd.ground_speed = -1.0f; break;
+    case BAD_OTHER_WALK: cd.cycle = NULL; cd.walk = fx.two_walk; break; /* bound to the other model */
+    default: ck_abort();
+    }
+    sw_character *ch = (sw_character *)cycle; /* a stale value the call must overwrite */
+    sw_result r = sw_character_create(model, null_desc ? NULL : &cd, null_out ? NULL : &ch);
+    ck_assert_msg(r == want, "case %d: %s, expected %s", _i, sw_result_string(r), sw_result_string(want));
+    if (!null_out) ck_assert_ptr_null(ch);
+    /* The same desc made valid again is accepted (the case, not the base, was wrong). */
+    if (_i == BAD_OTHER_WALK) {
+        ck_assert_int_eq(sw_character_create(fx.two, &cd, &ch), SW_OK);
+        sw_character_destroy(ch);
+    }
+    free(cycle);
+}
+END_TEST
+
+START_TEST(test_bad_walk_desc) {
+    const int C = fx.C, N = fx.own.frames;
+    float *cycle = malloc((size_t)N * C * sizeof *cycle);
+    memcpy(cycle, fx.own.values, (size_t)N * C * sizeof *cycle);
+    const sw_walk_desc good = {cycle, N, (float)fx.own.rate, 0.0f, {0}};
+    sw_walk *w = NULL;
+    ck_assert_int_eq(sw_walk_create(fx.up, &good, &w), SW_OK);
+    sw_walk_info wi;
+    sw_walk_get_info(w, &wi);
+    ck_assert_int_eq(wi.frame_count, N);
+    ck_assert_double_eq_tol(wi.duration, (N - 1) / (double)(float)fx.own.rate, 1e-12);
+    ck_assert(wi.dtw_cost >= 0.0 && isfinite(wi.dtw_cost));
+    /* The time map pins the ends and increases strictly. */
+    ck_assert_double_eq(wi.time_map[0], 0.0);
+    ck_assert_double_eq(wi.time_map[fx.up_info.frame_count - 1], N - 1);
+    for (int m = 1; m < fx.up_info.frame_count; m++) ck_assert(wi.time_map[m] > wi.time_map[m - 1]);
+    sw_walk_destroy(w);
+    sw_walk_destroy(NULL);
+
+    sw_walk_desc d;
+    ck_assert_int_eq(sw_walk_create(fx.up, &good, NULL), SW_ERROR_INVALID_ARGUMENT);
+    w = (sw_walk *)cycle;
+    ck_assert_int_eq(sw_walk_create(NULL, &good, &w), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_null(w);
+    ck_assert_int_eq(sw_walk_create(fx.up, NULL, &w), SW_ERROR_INVALID_ARGUMENT);
+    d = good;
+    d.cycle = NULL;
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_INVALID_ARGUMENT);
+    d = good;
+    d.frame_count = 2;
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_INVALID_ARGUMENT);
+    d = good;
+    d.frame_rate = 0.0f;
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_INVALID_ARGUMENT);
+    d = good;
+    d.ground_speed = NAN;
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_INVALID_ARGUMENT);
+    d = good;
+    d.allocator.free = only_free;
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_INVALID_ARGUMENT);
+    cycle[5] = INFINITY;
+    ck_assert_int_eq(sw_walk_create(fx.up, &good, &w), SW_ERROR_NON_FINITE);
+    ck_assert_ptr_null(w);
+    /* NULL is harmless everywhere after create. */
+    sw_character_update(NULL, 0.1f, 1.0f);
+    sw_character_pose(NULL, cycle);
+    sw_character_destroy(NULL);
+    sw_character_state st;
+    sw_character_get_state(NULL, &st);
+    ck_assert_float_eq(st.cycle_duration, 0.0f);
+    sw_walk_get_info(NULL, &wi);
+    ck_assert_ptr_null(wi.time_map);
+    free(cycle);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 12. A person who is not in the set
+ * ------------------------------------------------------------------------------------- */
+
+/* RMS over the leg rotation channels (the fit's DTW weights) of a minus b over the cycle,
+ * both sampled at the same phase, differences wrapped to [-180, 180). */
+static double leg_rms(const float *a, const float *b, int count) {
+    double sum = 0.0;
+    for (int j = 0; j < count; j++)
+        for (int k = 0; k < fx.leg_count; k++) {
+            int c = fx.leg[k];
+            double d = (double)a[(size_t)j * fx.C + c] - (double)b[(size_t)j * fx.C + c];
+            d -= 360.0 * floor((d + 180.0) / 360.0);
+            sum += d * d;
+        }
+    return sqrt(sum / ((double)count * fx.leg_count));
+}
+
+static void sample_cycle(const cycle_data *cycle, double phase, float *out) {
+    const int C = fx.C, N = cycle->frames;
+    double t = phase * (N - 1);
+    int i = (int)floor(t);
+    if (i > N - 2) i = N - 2;
+    double f = t - i;
+    for (int c = 0; c < C; c++) {
+        double a = cycle->values[(size_t)i * C + c], b = cycle->values[(size_t)(i + 1) * C + c];
+        out[c] = (float)(a + f * (b - a));
+    }
+}
+
+/* RMS of (synthesised at slope, true at slope) and (level, true at slope) for a person's
+ * cycles, over 200 phases. */
+static void out_of_set(const sw_model *model, const cycle_data *level, const cycle_data *truth, float slope,
+                       double *rms_synth, double *rms_level) {
+    enum { SAMPLES = 200 };
+    const int C = fx.C;
+    float *synth = malloc((size_t)SAMPLES * C * sizeof *synth), *flat = malloc((size_t)SAMPLES * C * sizeof *flat);
+    float *real = malloc((size_t)SAMPLES * C * sizeof *real);
+    sw_character_desc cd = {0};
+    cd.cycle = level->values;
+    cd.frame_count = level->frames;
+    cd.frame_rate = (float)level->rate;
+    cd.start_slope = slope;
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_OK);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    float dt = st.cycle_duration / SAMPLES;
+    for (int j = 0; j < SAMPLES; j++) {
+        sw_character_get_state(ch, &st);
+        sw_character_pose(ch, synth + (size_t)j * C);
+        sample_cycle(level, st.phase, flat + (size_t)j * C);
+        sample_cycle(truth, st.phase, real + (size_t)j * C);
+        sw_character_update(ch, dt, slope);
+    }
+    *rms_synth = leg_rms(synth, real, SAMPLES);
+    *rms_level = leg_rms(flat, real, SAMPLES);
+    sw_character_destroy(ch);
+    free(synth);
+    free(flat);
+    free(real);
+}
+
+START_TEST(test_out_of_set_person) {
+    ck_assert_int_gt(fx.leg_count, 10);
+    double synth, level, synth_in, level_in;
+    out_of_set(fx.up, &fx.extra_level, &fx.extra_true20, 20.0f, &synth, &level);
+    /* For comparison, person 0 of the set. */
+    cycle_data own20;
+    make_cycle(0, 20.0, &own20);
+    out_of_set(fx.up, &fx.own, &own20, 20.0f, &synth_in, &level_in);
+    free(own20.values);
+    fprintf(stderr,
+            "character out-of-set person at 20 deg: leg RMS to the true walk %.2f deg (synthesised) vs %.2f "
+            "(level); in-set person 0: %.2f vs %.2f\n",
+            synth, level, synth_in, level_in);
+    /* The method's claim (METHOD.md 4): the change works for people outside the fitted set.
+     * The synthesised walk must be clearly nearer the truth than the level walk is. */
+    ck_assert_msg(synth < level, "synthesised %g is not nearer the true 20-degree walk than level %g", synth, level);
+    ck_assert_msg(synth_in < level_in, "in-set: synthesised %g, level %g", synth_in, level_in);
+}
+END_TEST
+
+Suite *sw_character_suite(void) {
+    Suite *s = suite_create("character");
+    TCase *tc = tcase_create("runtime");
+    tcase_add_unchecked_fixture(tc, fixture_setup, fixture_teardown);
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_level_is_own_walk);
+    tcase_add_test(tc, test_agrees_with_method);
+    tcase_add_test(tc, test_cycle_duration);
+    tcase_add_test(tc, test_phase_continuity);
+    tcase_add_test(tc, test_slope_ramp_no_pop);
+    tcase_add_test(tc, test_smoothing_step);
+    tcase_add_test(tc, test_policy_invalid_slope_keeps_last);
+    tcase_add_test(tc, test_policy_bad_dt_does_not_advance);
+    tcase_add_test(tc, test_state_phase_below_one);
+    tcase_add_test(tc, test_policy_clamp_and_extrapolation);
+    tcase_add_test(tc, test_policy_downhill);
+    tcase_add_test(tc, test_policy_extreme_inputs_finite);
+    tcase_add_test(tc, test_limits);
+    tcase_add_test(tc, test_no_allocation_per_frame);
+    tcase_add_test(tc, test_threads_bit_identical);
+    tcase_add_test(tc, test_job_equals_single_calls);
+    tcase_add_test(tc, test_pose_quat);
+    tcase_add_loop_test(tc, test_bad_character_desc, 0, BAD_COUNT);
+    tcase_add_test(tc, test_bad_walk_desc);
+    tcase_add_test(tc, test_out_of_set_person);
+    suite_add_tcase(s, tc);
+    return s;
+}
