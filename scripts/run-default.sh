@@ -22,8 +22,8 @@ echo "== 5. synthesis through the runtime"
 "$tool" synth "$model" "$out/p1_0.bvh" --slope 20 -o build/p1_synth_20.bvh
 "$tool" synth "$model" "$out/x1_0.bvh" --slope 20 -o build/x1_synth_20.bvh
 "$tool" synth "$model" "$out/x1_0.bvh" --slope 30 -o build/x1_synth_30.bvh
-if [ -x build/demo/slopewalk-render ]; then
-  echo "== 6. rendering the figures headless (build/figures)"
-  build/demo/slopewalk-render --model "$model" --in-set "$out/p1_0.bvh" --out-of-set "$out/x1_0.bvh" -o build/figures
-fi
-echo "done: open build/report/index.html for the fit's figures"
+echo "== 6. rendering the paper's figures headless (OSMesa) into build/figures"
+mkdir -p build/figures
+build/demo/slopewalk-render --model "$model" --walk "$out/p1_0.bvh" --other "$out/x1_0.bvh" -o build/figures
+echo "done: build/report/index.html shows the fit's figures, build/figures/*.png the walks;"
+echo "      with a display, build/demo/slopewalk-demo opens the window"

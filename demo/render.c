@@ -1,0 +1,296 @@
+/* slopewalk-render - the demo's scene drawn offscreen with OSMesa (no X, no GLFW) to PNG:
+ *   slopes-in-set.png, slopes-out-of-set.png   the paper's Fig. 12 / 13: one frame of the level
+ *       walk (yellow) beside the walks synthesized at 5 ... 30 degrees (cyan), same phase, side view
+ *   hills-contact-sheet.png                    frames of both walkers over the hilly terrain
+ *   frames/frame_NNNN.png (--video N)          numbered frames for ffmpeg
+ * Everything is drawn at twice the size and averaged down (supersampling). */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <GL/osmesa.h>
+
+#include "demo.h"
+
+#define SS 2 /* supersampling factor */
+
+typedef struct renderer {
+    OSMesaContext ctx;
+    unsigned char *big, *small; /* the context's buffer (SS x SS larger) and the output */
+    int core;
+    demo_shader shader;
+    demo_shapes shapes;
+    demo_text text;
+    demo_terrain terrain;
+} renderer;
+
+static void usage(FILE *out) {
+    fprintf(out, "usage: slopewalk-render [options]\n\n"
+                 "Draws the demo's scene offscreen (OSMesa) into PNGs: the level walk beside the walks at\n"
+                 "5..30 degrees for an in-set and an out-of-set person, and a contact sheet over hills.\n\n"
+                 "  --model FILE    the fitted model               default build/default.swm\n"
+                 "  --walk FILE     an in-set person's level walk  default build/default-set/p1_0.bvh\n"
+                 "  --other FILE    an out-of-set person's walk    default build/default-set/x1_0.bvh\n"
+                 "  -o DIR          where the PNGs go              default .\n"
+                 "  --phase P       the phase of the figures, [0, 1) default 0.75\n"
+                 "  --video N       also write N numbered frames (30 fps) into DIR/frames\n"
+                 "  --compat        use a compatibility context (GLSL 120), as without core 3.3\n"
+                 "  --help          this text\n");
+}
+
+static int begin(renderer *r, int width, int height) {
+    if (!OSMesaMakeCurrent(r->ctx, r->big, GL_UNSIGNED_BYTE, width * SS, height * SS)) {
+        fprintf(stderr, "slopewalk-render: OSMesaMakeCurrent failed\n");
+        return 0;
+    }
+    glViewport(0, 0, width * SS, height * SS);
+    glClearColor(0.13f, 0.15f, 0.19f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    return 1;
+}
+
+/* Averages SS x SS blocks of the big buffer into the output and writes it. */
+static int finish(renderer *r, int width, int height, const char *path) {
+    glFinish();
+    for (int y = 0; y < height; y++)
+        for (int x = 0; x < width; x++)
+            for (int c = 0; c < 4; c++) {
+                int sum = 0;
+                for (int j = 0; j < SS; j++)
+                    for (int i = 0; i < SS; i++) sum += r->big[(((size_t)(y * SS + j) * (size_t)(width * SS)) + (size_t)(x * SS + i)) * 4 + (size_t)c];
+                r->small[((size_t)y * (size_t)width + (size_t)x) * 4 + (size_t)c] = (unsigned char)(sum / (SS * SS));
+            }
+    if (!demo_png_write(path, r->small, width, height)) return 0;
+    printf("wrote %s (%d x %d)\n", path, width, height);
+    return 1;
+}
+
+/* Fig. 12 / 13: seven figures at one phase, side view (camera on -X, walking to the right). */
+static int slopes_figure(renderer *r, const sw_model *model, const demo_person *person, float phase,
+                         const char *title, const char *path) {
+    const int w = DEMO_FIG_WIDTH, h = DEMO_FIG_HEIGHT;
+    const float spacing = 125, slopes[DEMO_FIG_COUNT] = {0, 5, 10, 15, 20, 25, 30};
+    if (!begin(r, w, h)) return 0;
+    float z0 = -0.68f * spacing, z1 = (DEMO_FIG_COUNT - 1 + 0.68f) * spacing;
+    float yr = (z1 - z0) * (float)h / (float)w, y0 = -0.27f * yr;
+    mat4 view, proj, vp;
+    glm_lookat((vec3){-1000, 0, 0}, (vec3){0, 0, 0}, (vec3){0, 1, 0}, view);
+    glm_ortho(z0, z1, y0, y0 + yr, 1, 2000, proj);
+    glm_mat4_mul(proj, view, vp);
+    demo_shader_use(&r->shader, vp);
+    char label[DEMO_FIG_COUNT][64];
+    for (int i = 0; i < DEMO_FIG_COUNT; i++) {
+        demo_walker wk;
+        demo_walker_options o = {0, 1, phase, slopes[i]};
+        if (demo_walker_create(model, person, &o, &wk) != SW_OK) return 0;
+        sw_character_state st;
+        demo_walker_state(&wk, &st);
+        /* The ground: a ramp at the figure's slope through its lowest foot point. */
+        const sw_joint_world *root = &wk.world[0];
+        float rad = slopes[i] * 3.14159265f / 180.0f, lowest = demo_walker_lowest(&wk, tanf(rad));
+        vec3 at = {0, -lowest, (float)i * spacing};
+        mat4 m;
+        glm_translate_make(m, (vec3){0, -3.0f / cosf(rad), at[2] + root->position[2]});
+        glm_rotate_x(m, -rad, m);
+        glm_scale(m, (vec3){70, 6, 118});
+        const float ramp[3] = {0.50f, 0.52f, 0.56f};
+        demo_shader_draw_setup(&r->shader, m, ramp, DEMO_MODE_TERRAIN, 1);
+        demo_mesh_draw(&r->shapes.box);
+        demo_figure_draw(&r->shader, &r->shapes, &person->bvh.skeleton, wk.world, at, i ? demo_cyan : demo_yellow);
+        if (i == 0) snprintf(label[i], sizeof label[i], "level\ncycle %.2f s", (double)st.cycle_duration);
+        else snprintf(label[i], sizeof label[i], "%g deg\ncycle %.2f s", (double)slopes[i], (double)st.cycle_duration);
+        demo_walker_destroy(&wk);
+    }
+    const float white[3] = {0.92f, 0.93f, 0.95f};
+    for (int i = 0; i < DEMO_FIG_COUNT; i++) {
+        float px = ((float)i * spacing - z0) / (z1 - z0) * (float)(w * SS);
+        demo_text_draw(&r->text, &r->shader, w * SS, h * SS, px - 34 * SS, (float)(h * SS) - 44 * SS, 2.0f * SS,
+                       i ? demo_cyan : demo_yellow, 0, label[i]);
+    }
+    demo_text_draw(&r->text, &r->shader, w * SS, h * SS, 14 * SS, 12 * SS, 2.0f * SS, white, 0, title);
+    return finish(r, w, h, path);
+}
+
+/* A perspective view that follows the walkers from their left side, a little ahead. */
+static void follow_camera(const demo_scene *sc, float aspect, mat4 out) {
+    vec3 a, b, target, eye;
+    demo_scene_anchor(sc, 0, a);
+    demo_scene_anchor(sc, 1, b);
+    glm_vec3_lerp(a, b, 0.5f, target);
+    target[1] += 85;
+    glm_vec3_add(target, (vec3){-420, 60, 280}, eye);
+    mat4 view, proj;
+    glm_lookat(eye, target, (vec3){0, 1, 0}, view);
+    glm_perspective(glm_rad(38), aspect, 10, 8000, proj);
+    glm_mat4_mul(proj, view, out);
+}
+
+static void draw_scene_at(renderer *r, const demo_scene *sc, int x, int y, int w, int h) {
+    mat4 vp;
+    glViewport(x * SS, y * SS, w * SS, h * SS);
+    glScissor(x * SS, y * SS, w * SS, h * SS);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.55f, 0.66f, 0.78f, 1); /* sky */
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    follow_camera(sc, (float)w / (float)h, vp);
+    demo_shader_use(&r->shader, vp);
+    demo_scene_draw(sc, &r->shader, &r->shapes);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+static void scene_label(const demo_scene *sc, float t, char *buf, size_t size) {
+    sw_character_state st;
+    demo_walker_state(&sc->slope, &st);
+    snprintf(buf, size, "t %.1f s   slope %.1f deg\ncycle %.2f s   phase %.2f", (double)t, (double)sc->slope_in,
+             (double)st.cycle_duration, (double)st.phase);
+}
+
+static int contact_sheet(renderer *r, demo_scene *sc, const char *path) {
+    const int tw = DEMO_SHEET_TILE_WIDTH, th = DEMO_SHEET_TILE_HEIGHT;
+    const int w = tw * DEMO_SHEET_COLUMNS, h = th * DEMO_SHEET_ROWS, tiles = DEMO_SHEET_COLUMNS * DEMO_SHEET_ROWS;
+    const float dt = 1.0f / 60, every = 1.5f;
+    const float white[3] = {0.95f, 0.96f, 0.97f};
+    if (!begin(r, w, h)) return 0;
+    float t = 0;
+    for (int k = 0; k < tiles; k++) {
+        for (; t < (float)k * every - 1e-4f; t += dt) demo_scene_step(sc, dt);
+        int col = k % DEMO_SHEET_COLUMNS, row = k / DEMO_SHEET_COLUMNS;
+        int x = col * tw, y = h - (row + 1) * th; /* GL's origin is the bottom left */
+        draw_scene_at(r, sc, x + 1, y + 1, tw - 2, th - 2);
+        char label[128];
+        scene_label(sc, t, label, sizeof label);
+        glViewport(0, 0, w * SS, h * SS);
+        demo_text_draw(&r->text, &r->shader, w * SS, h * SS, (float)(x + 10) * SS, (float)(h - y - th + 10) * SS,
+                       1.6f * SS, white, 1, label);
+    }
+    return finish(r, w, h, path);
+}
+
+static int video(renderer *r, demo_scene *sc, int frames, const char *dir) {
+    const int w = 960, h = 540;
+    const float white[3] = {0.95f, 0.96f, 0.97f};
+    char path[1024], label[128];
+    snprintf(path, sizeof path, "%s/frames", dir);
+    mkdir(path, 0777);
+    for (int f = 0; f < frames; f++) {
+        if (!begin(r, w, h)) return 0;
+        draw_scene_at(r, sc, 0, 0, w, h);
+        scene_label(sc, (float)f / 30, label, sizeof label);
+        glViewport(0, 0, w * SS, h * SS);
+        demo_text_draw(&r->text, &r->shader, w * SS, h * SS, 12 * SS, 12 * SS, 2.0f * SS, white, 1, label);
+        snprintf(path, sizeof path, "%s/frames/frame_%04d.png", dir, f);
+        if (!finish(r, w, h, path)) return 0;
+        for (int s = 0; s < 2; s++) demo_scene_step(sc, 1.0f / 60);
+    }
+    printf("make a video: ffmpeg -framerate 30 -i %s/frames/frame_%%04d.png -pix_fmt yuv420p walk.mp4\n", dir);
+    return 1;
+}
+
+static OSMesaContext create_context(int want_core, int *core) {
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    OSMesaContext ctx = want_core ? OSMesaCreateContextAttribs(attribs, NULL) : NULL;
+    *core = ctx != NULL;
+    if (!ctx) ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL); /* a compatibility context */
+    return ctx;
+}
+
+int main(int argc, char **argv) {
+    const char *model_path = "build/default.swm", *walk_path = "build/default-set/p1_0.bvh";
+    const char *other_path = "build/default-set/x1_0.bvh", *dir = ".";
+    float phase = 0.75f;
+    int frames = 0, want_core = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 0;
+        } else if (v && strcmp(a, "--model") == 0) model_path = argv[++i];
+        else if (v && strcmp(a, "--walk") == 0) walk_path = argv[++i];
+        else if (v && strcmp(a, "--other") == 0) other_path = argv[++i];
+        else if (v && strcmp(a, "-o") == 0) dir = argv[++i];
+        else if (v && strcmp(a, "--phase") == 0) phase = strtof(argv[++i], NULL);
+        else if (v && strcmp(a, "--video") == 0) frames = atoi(argv[++i]);
+        else if (strcmp(a, "--compat") == 0) want_core = 0;
+        else {
+            fprintf(stderr, "slopewalk-render: unknown option or missing value '%s'\n", a);
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (!(phase >= 0 && phase < 1) || frames < 0 || frames > 100000) {
+        fprintf(stderr, "slopewalk-render: --phase takes [0, 1), --video 0..100000\n");
+        return 2;
+    }
+    mkdir(dir, 0777);
+
+    /* Initialise: the model, the two people, the GL context and what is drawn. */
+    sw_model *model = NULL;
+    sw_result res = sw_model_load_file(model_path, NULL, &model);
+    if (res != SW_OK) {
+        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(res));
+        return 1;
+    }
+    demo_person in_set, out_of_set;
+    if (demo_person_load(model, walk_path, &in_set) != SW_OK) {
+        sw_model_destroy(model);
+        return 1;
+    }
+    if (demo_person_load(model, other_path, &out_of_set) != SW_OK) {
+        demo_person_free(&in_set);
+        sw_model_destroy(model);
+        return 1;
+    }
+    renderer r = {0};
+    size_t pixels = (size_t)DEMO_SHEET_TILE_WIDTH * DEMO_SHEET_COLUMNS * DEMO_SHEET_TILE_HEIGHT * DEMO_SHEET_ROWS;
+    r.big = malloc(pixels * 4 * SS * SS);
+    r.small = malloc(pixels * 4);
+    r.ctx = create_context(want_core, &r.core);
+    int ok = r.big && r.small && r.ctx && begin(&r, 64, 64);
+    ok = ok && demo_shader_create(r.core, &r.shader) && demo_shapes_create(&r.shapes) && demo_text_create(&r.text) &&
+         demo_terrain_create(1, &r.terrain);
+    if (!ok) fprintf(stderr, "slopewalk-render: cannot set up OSMesa and the scene\n");
+    else fprintf(stderr, "slopewalk-render: %s context, %s\n", r.core ? "core 3.3" : "compatibility",
+                 (const char *)glGetString(GL_RENDERER));
+
+    /* The images. */
+    char path[1024], title[256];
+    snprintf(path, sizeof path, "%s/slopes-in-set.png", dir);
+    snprintf(title, sizeof title, "%s (in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
+             in_set.name);
+    ok = ok && slopes_figure(&r, model, &in_set, phase, title, path);
+    snprintf(path, sizeof path, "%s/slopes-out-of-set.png", dir);
+    snprintf(title, sizeof title, "%s (not in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
+             out_of_set.name);
+    ok = ok && slopes_figure(&r, model, &out_of_set, phase, title, path);
+    demo_scene sc;
+    if (ok && demo_scene_create(model, &r.terrain, &in_set, 1, 1, &sc) == SW_OK) {
+        snprintf(path, sizeof path, "%s/hills-contact-sheet.png", dir);
+        ok = contact_sheet(&r, &sc, path);
+        demo_scene_destroy(&sc);
+    } else ok = 0;
+    if (ok && frames > 0) { /* the video starts from the beginning of the path again */
+        ok = demo_scene_create(model, &r.terrain, &in_set, 1, 1, &sc) == SW_OK;
+        ok = ok && video(&r, &sc, frames, dir);
+        demo_scene_destroy(&sc);
+    }
+
+    /* Shut down. */
+    if (r.ctx) {
+        demo_terrain_destroy(&r.terrain);
+        demo_text_destroy(&r.text);
+        demo_shapes_destroy(&r.shapes);
+        demo_shader_destroy(&r.shader);
+        OSMesaMakeCurrent(NULL, NULL, 0, 0, 0); /* unbind first, or the framebuffer outlives the context */
+        OSMesaDestroyContext(r.ctx);
+    }
+    free(r.big);
+    free(r.small);
+    demo_person_free(&out_of_set);
+    demo_person_free(&in_set);
+    sw_model_destroy(model);
+    return ok ? 0 : 1;
+}
