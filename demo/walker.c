@@ -11,22 +11,7 @@
 
 #include "demo.h"
 
-static double leg_length_person(const sw_skeleton *s, int foot) {
-    double length = 0;
-    for (int j = foot; j > 0; j = s->joints[j].parent) {
-        const double *o = s->joints[j].offset;
-        length += sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
-    }
-    return length;
-}
 
-static double leg_length_model(const sw_model *model, int foot) {
-    double length = 0;
-    sw_model_joint mj;
-    for (int j = foot; j > 0 && sw_model_get_joint(model, j, &mj); j = mj.parent)
-        length += sqrt(mj.offset[0] * mj.offset[0] + mj.offset[1] * mj.offset[1] + mj.offset[2] * mj.offset[2]);
-    return length;
-}
 
 sw_result demo_person_load(const sw_model *model, const char *path, demo_person *out) {
     memset(out, 0, sizeof *out);
@@ -48,8 +33,7 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
         sw_bvh_free(&out->bvh);
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    out->root_scale = leg_length_model(model, foot) / leg_length_person(s, foot);
-    if (!(out->root_scale > 0) || !isfinite(out->root_scale)) out->root_scale = 1;
+    out->root_scale = sw_root_scale_to_model(model, s, foot);
     for (int k = 0; k < 3; k++) out->root_pos[k] = -1;
     for (int c = 0; c < s->joints[0].channel_count; c++)
         if ((int)s->joints[0].channels[c] < 3) out->root_pos[s->joints[0].channels[c]] = s->joints[0].first_channel + c;

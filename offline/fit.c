@@ -72,16 +72,6 @@ static int skeleton_differs(const sw_skeleton *a, const sw_skeleton *b, char *wh
     return 0;
 }
 
-/* Length of the leg: the bones from the root down to the foot (the root's own offset and the
- * foot's end site excluded), so the root's travel can be scaled between characters. */
-static double leg_length(const sw_skeleton *s, int foot) {
-    double length = 0;
-    for (int j = foot; j > 0; j = s->joints[j].parent) {
-        const double *o = s->joints[j].offset;
-        length += sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
-    }
-    return length;
-}
 
 /* "JOINT=W,JOINT=W": W on the named joints' rotation channels, 0 elsewhere. */
 static sw_result parse_weights(const sw_skeleton *s, const char *spec, double *out, sw_error *err) {
@@ -186,7 +176,8 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     }
     /* One common character: its bone lengths, this walk's angles; the root's translation
      * scaled by the ratio of leg lengths so that strides and heights fit the character. */
-    double scale = common_leg / leg_length(&bvh.skeleton, right_foot);
+    double leg = sw_skeleton_leg_length(&bvh.skeleton, right_foot);
+    double scale = leg > 0.0 && common_leg > 0.0 ? common_leg / leg : 1.0;
     const sw_joint *root = &fit->skeleton.joints[0];
     for (int f = 0; f < bvh.frame_count; f++)
         for (int c = 0; c < root->channel_count; c++)
@@ -362,7 +353,7 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
         sw_fit_free(fit);
         return r;
     }
-    double common_leg = leg_length(&fit->skeleton, right);
+    double common_leg = sw_skeleton_leg_length(&fit->skeleton, right);
 
     /* 1-2. One prepared cycle per clip. */
     double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);

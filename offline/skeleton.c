@@ -1,4 +1,5 @@
 /* Skeletons and BVH containers: creation, copies, look-ups. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -23,6 +24,24 @@ int sw_skeleton_valid(const sw_skeleton *s) {
         channels += joint->channel_count;
     }
     return channels == s->channel_count;
+}
+
+double sw_skeleton_leg_length(const sw_skeleton *s, int foot) {
+    if (!s || !s->joints || foot <= 0 || foot >= s->joint_count) return 0.0;
+    double length = 0.0;
+    for (int j = foot; j > 0; j = s->joints[j].parent) {
+        const double *o = s->joints[j].offset;
+        length += sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
+    }
+    return length;
+}
+
+double sw_root_scale_to_model(const sw_model *model, const sw_skeleton *skeleton, int foot) {
+    double mine = sw_skeleton_leg_length(skeleton, foot), theirs = 0.0;
+    sw_model_joint mj;
+    for (int j = foot; j > 0 && sw_model_get_joint(model, j, &mj); j = mj.parent)
+        theirs += sqrt(mj.offset[0] * mj.offset[0] + mj.offset[1] * mj.offset[1] + mj.offset[2] * mj.offset[2]);
+    return mine > 0.0 && theirs > 0.0 ? theirs / mine : 1.0;
 }
 
 int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name) {

@@ -34,22 +34,7 @@ static int differs_from_model(const sw_model *model, const sw_skeleton *s, char 
     return 0;
 }
 
-static double leg_length_skeleton(const sw_skeleton *s, int foot) {
-    double length = 0;
-    for (int j = foot; j > 0; j = s->joints[j].parent) {
-        const double *o = s->joints[j].offset;
-        length += sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
-    }
-    return length;
-}
 
-static double leg_length_model(const sw_model *model, int foot) {
-    double length = 0;
-    sw_model_joint mj;
-    for (int j = foot; j > 0 && sw_model_get_joint(model, j, &mj); j = mj.parent)
-        length += sqrt(mj.offset[0] * mj.offset[0] + mj.offset[1] * mj.offset[1] + mj.offset[2] * mj.offset[2]);
-    return length;
-}
 
 /* Indices of the root's position channels (x, y, z) and rotation channels, and its order. */
 typedef struct root_layout {
@@ -102,8 +87,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     }
     /* The model's numbers are on its common character: scale this character's root travel
      * onto it, and back on the way out. */
-    double scale = leg_length_model(model, foot) / leg_length_skeleton(s, foot);
-    if (!(scale > 0) || !isfinite(scale)) scale = 1.0;
+    double scale = sw_root_scale_to_model(model, s, foot);
 
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
     sw_level_cycle cycle;

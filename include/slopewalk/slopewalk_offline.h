@@ -110,6 +110,16 @@ typedef struct sw_bvh {
  * to channel_count; else 0. */
 int sw_skeleton_valid(const sw_skeleton *skeleton);
 
+/* Length of the leg from the root down to `foot`: the sum of the bone offsets' lengths (the
+ * root's own offset and the foot's end site left out). The fit, synthesis and the demo scale
+ * a character's root translation by ratios of these. 0 for a bad skeleton or joint. */
+double sw_skeleton_leg_length(const sw_skeleton *skeleton, int foot);
+
+/* model leg length / skeleton leg length (both to joint `foot`, the skeletons sharing the
+ * model's topology): the factor that puts this character's root translation onto the model's
+ * common character. 1 when either length is 0. */
+double sw_root_scale_to_model(const sw_model *model, const sw_skeleton *skeleton, int foot);
+
 /* Index of the joint with this exact name (case-sensitive), or -1. */
 int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name);
 
