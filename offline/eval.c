@@ -58,14 +58,7 @@ static sw_result write_subset(eval_run *run, const char *person, int drop, doubl
 /* ---- models from a fit ------------------------------------------------------------------- */
 
 static sw_result load_model(const sw_model_data *data, sw_model **out, sw_error *err) {
-    unsigned char *bytes = NULL;
-    size_t size = 0;
-    sw_result r = sw_model_write_memory(data, &bytes, &size, err);
-    if (r != SW_OK) return r;
-    r = sw_model_load_memory(bytes, size, NULL, out);
-    free(bytes);
-    if (r != SW_OK) sw__error_set(err, r, "eval", 0, 0, "the runtime refused a model: %s", sw_result_string(r));
-    return r;
+    return sw_model_from_data(data, NULL, out, err);
 }
 
 /* Baseline 3: the fit's model with every PCA component on each side, each with its line. */

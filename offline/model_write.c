@@ -270,3 +270,16 @@ sw_result sw_model_write_file(const sw_model_data *d, const char *path, sw_error
     }
     return SW_OK;
 }
+
+sw_result sw_model_from_data(const sw_model_data *d, const sw_model_desc *desc, sw_model **out, sw_error *err) {
+    if (out) *out = NULL;
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    unsigned char *file = NULL;
+    size_t size = 0;
+    sw_result r = sw_model_write_memory(d, &file, &size, err);
+    if (r != SW_OK) return r;
+    r = sw_model_load_memory(file, size, desc, out);
+    free(file);
+    if (r != SW_OK) sw__error_set(err, r, "model", 0, 0, "the runtime refused the model: %s", sw_result_string(r));
+    return r;
+}

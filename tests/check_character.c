@@ -83,17 +83,12 @@ static sw_model *build_model(const double *slopes, int count) {
     if (r != SW_OK) die("sw_fit_run", r, &err);
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
-    unsigned char *bytes = NULL;
-    size_t size = 0;
-    r = sw_model_write_memory(&data, &bytes, &size, &err);
-    if (r != SW_OK) die("sw_model_write_memory", r, &err);
     sw_model *model = NULL;
-    r = sw_model_load_memory(bytes, size, NULL, &model);
-    if (r != SW_OK) die("sw_model_load_memory", r, NULL);
+    r = sw_model_from_data(&data, NULL, &model, &err);
+    if (r != SW_OK) die("sw_model_from_data", r, &err);
     if (fx.leg_count == 0)
         for (int c = 0; c < fit.channels && fx.leg_count < 256; c++)
             if (fit.weights[c] > 0.0) fx.leg[fx.leg_count++] = c;
-    free(bytes);
     sw_fit_free(&fit);
     remove_dir(dir);
     return model;

@@ -58,11 +58,7 @@ static void setup(void) {
     }
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
-    unsigned char *bytes = NULL;
-    size_t size = 0;
-    if (sw_model_write_memory(&data, &bytes, &size, &err) != SW_OK) return;
-    fixture_ok = sw_model_load_memory(bytes, size, NULL, &model) == SW_OK;
-    free(bytes);
+    fixture_ok = sw_model_from_data(&data, NULL, &model, &err) == SW_OK;
 }
 
 static void teardown(void) {

@@ -339,6 +339,11 @@ sw_result sw_model_write_memory(const sw_model_data *data, unsigned char **out_b
 /* The same into a file. Adds SW_ERROR_IO. */
 sw_result sw_model_write_file(const sw_model_data *data, const char *path, sw_error *err);
 
+/* Serialises and loads at once: the runtime model an engine would get from the file, for
+ * tools and tests that fit and play in one process. desc as sw_model_load_memory's.
+ * Errors: those of sw_model_write_memory and sw_model_load_memory (the latter in *err too). */
+sw_result sw_model_from_data(const sw_model_data *data, const sw_model_desc *desc, sw_model **out, sw_error *err);
+
 /* === gait cycles and channel preparation (cycle.c, prepare.c) === */
 
 /* ---------------------------------------------------------------------------------------
