@@ -170,27 +170,73 @@ void sw_character_pose(const sw_character *ch, float *out) {
         for (int c = 0; c < C; c++) out[c] = fminf(fmaxf(out[c], ch->lo[c]), ch->hi[c]);
 }
 
+/* sin and cos of n half-angles given in degrees, to about 1e-7: Cody-Waite reduction to
+ * [-pi/4, pi/4] and the Cephes minimax polynomials, branch-free so the loop vectorises. libm's
+ * sinf and cosf, two calls per rotation channel, were most of a quaternion pose. Beyond
+ * |x| = 8192 rad the reduction loses digits; such angles go through libm. */
+static void half_angle_sincos(const float *deg, int n, float *out_s, float *out_c) {
+    for (int i = 0; i < n; i++) {
+        float x = deg[i] * 0.0087266462599716f; /* degrees to radians, halved */
+        float q = x * 0.63661977236758134f;     /* x / (pi / 2), rounded by a cast */
+        int quadrant = (int)(q + (q >= 0.0f ? 0.5f : -0.5f));
+        float j = (float)quadrant;
+        float y = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
+        float z = y * y;
+        float s = y + y * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+        float c = 1.0f - 0.5f * z + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+        int odd = quadrant & 1;
+        float ss = odd ? c : s, cc = odd ? s : c;
+        out_s[i] = (quadrant & 2) ? -ss : ss;
+        out_c[i] = ((quadrant + 1) & 2) ? -cc : cc;
+    }
+    for (int i = 0; i < n; i++)
+        if (!(fabsf(deg[i]) <= 8192.0f / 0.0087266462599716f)) {
+            float x = deg[i] * 0.0087266462599716f;
+            out_s[i] = sinf(x);
+            out_c[i] = cosf(x);
+        }
+}
+
 void sw_character_pose_quat(const sw_character *ch, float *scratch, versor *out_rotations, vec3 out_root_position) {
     if (!ch || !scratch || !out_rotations || !out_root_position) return;
     sw_character_pose(ch, scratch);
     const sw_model *model = ch->model;
+    const int C = model->info.channel_count;
     glm_vec3_zero(out_root_position);
+    /* The half-angle sines and cosines in blocks, then each joint's product R = R1 R2 R3 in
+     * listed order (as the forward kinematics composes it), kept in locals. */
+    enum { BLOCK = 96 };
+    float sn[BLOCK], cs[BLOCK];
+    int block_start = 0, block_end = 0;
     for (int j = 0; j < model->info.joint_count; j++) {
         const sw_model_joint *joint = &model->joints[j];
-        /* R = R1 * R2 * R3 in listed order, as the forward kinematics composes it. */
-        glm_quat_identity(out_rotations[j]);
+        if (joint->first_channel + joint->channel_count > block_end) {
+            block_start = joint->first_channel;
+            block_end = block_start + BLOCK < C ? block_start + BLOCK : C;
+            half_angle_sincos(scratch + block_start, block_end - block_start, sn, cs);
+        }
+        float x = 0.0f, y = 0.0f, z = 0.0f, w = 1.0f;
         for (int k = 0; k < joint->channel_count; k++) {
-            float v = scratch[joint->first_channel + k];
-            int type = joint->channels[k];
+            int c = joint->first_channel + k, type = joint->channels[k];
             if (type < 3) {
-                if (j == 0) out_root_position[type] = v;
+                if (j == 0) out_root_position[type] = scratch[c];
                 continue;
             }
-            float half = glm_rad(v) * 0.5f;
-            versor q = {0.0f, 0.0f, 0.0f, cosf(half)};
-            q[type - 3] = sinf(half);
-            glm_quat_mul(out_rotations[j], q, out_rotations[j]);
+            float s = sn[c - block_start], o = cs[c - block_start], nx, ny, nz, nw;
+            /* (x, y, z, w) * (s e_axis, o), Hamilton product, cglm's (x, y, z, w) order */
+            if (type == 3) {
+                nx = w * s + x * o, ny = y * o + z * s, nz = z * o - y * s, nw = w * o - x * s;
+            } else if (type == 4) {
+                nx = x * o - z * s, ny = w * s + y * o, nz = x * s + z * o, nw = w * o - y * s;
+            } else {
+                nx = x * o + y * s, ny = y * o - x * s, nz = w * s + z * o, nw = w * o - z * s;
+            }
+            x = nx, y = ny, z = nz, w = nw;
         }
+        out_rotations[j][0] = x;
+        out_rotations[j][1] = y;
+        out_rotations[j][2] = z;
+        out_rotations[j][3] = w;
     }
 }
 

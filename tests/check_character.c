@@ -1197,6 +1197,9 @@ END_TEST
  * 10. Quaternion output
  * ------------------------------------------------------------------------------------- */
 
+/* _i = 0: ordinary poses; _i = 1: an extrapolation so far (factor 100, slope 2000) that the
+ * angles reach thousands of degrees, where the runtime's own sine and cosine must still agree
+ * with libm's after reducing the angle. */
 START_TEST(test_pose_quat) {
     const int C = fx.C, J = fx.J;
     float *pose = malloc((size_t)C * sizeof *pose), *scratch = malloc((size_t)C * sizeof *scratch);
@@ -1206,7 +1209,13 @@ START_TEST(test_pose_quat) {
     int checked = 0;
     for (int s = 0; s < 4; s++)
         for (int k = 0; k < 25; k++) {
-            sw_character *ch = make_character(fx.two, fx.two_walk, (float)k / 25.0f, slopes[s]);
+            sw_character_desc cd = {0};
+            cd.walk = fx.two_walk;
+            cd.start_phase = (float)k / 25.0f;
+            cd.start_slope = _i ? 2000.0f : slopes[s];
+            cd.extrapolation = _i ? 100.0f : 0.0f;
+            sw_character *ch = NULL;
+            ck_assert_int_eq(sw_character_create(fx.two, &cd, &ch), SW_OK);
             sw_character_pose(ch, pose);
             vec3 root = {NAN, NAN, NAN};
             sw_character_pose_quat(ch, scratch, q, root);
@@ -1242,9 +1251,11 @@ START_TEST(test_pose_quat) {
             }
             sw_character_destroy(ch);
         }
-    /* Both are the same product of float half-angle quaternions: they may differ only in
-     * rounding (a few 1e-8). */
-    ck_assert_msg(worst < 1e-6, "a joint's quaternion differs by %g", worst);
+    /* The same product of half-angle quaternions; the runtime's polynomial sine and cosine are
+     * within about 1e-7 of libm's, plus the reduction's rounding, which grows with the angle
+     * (a few ulp of 1.57 per turn reduced): 1e-6 for walking angles, 2e-5 at thousands of
+     * degrees. */
+    ck_assert_msg(worst < (_i ? 2e-5 : 1e-6), "a joint's quaternion differs by %g", worst);
     ck_assert_int_eq(checked, 100 * J);
     free(pose);
     free(scratch);
@@ -1490,7 +1501,7 @@ Suite *sw_character_suite(void) {
     tcase_add_test(tc, test_no_allocation_per_frame);
     tcase_add_test(tc, test_threads_bit_identical);
     tcase_add_test(tc, test_job_equals_single_calls);
-    tcase_add_test(tc, test_pose_quat);
+    tcase_add_loop_test(tc, test_pose_quat, 0, 2);
     tcase_add_loop_test(tc, test_bad_character_desc, 0, BAD_COUNT);
     tcase_add_test(tc, test_bad_walk_desc);
     tcase_add_test(tc, test_out_of_set_person);
