@@ -232,7 +232,7 @@ typedef struct sw_gen_desc {
     const double *slopes_deg; /* slope_count values in [-30, 30] degrees; uphill > 0 */
     double duration_s;        /* length of each walk; 0 means 20 s */
     double fps;               /* frames per second; 0 means 120 */
-    int extra_people;         /* level walks of people NOT in the set, written as extra_*.bvh */
+    int extra_people;         /* level walks of people NOT in the set, written as x<N>_0.bvh */
     int write_contacts;       /* also write the true right-foot contact frames beside each file */
 } sw_gen_desc;
 
