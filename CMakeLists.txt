@@ -46,6 +46,7 @@ endfunction()
 # runtime's private shared pieces (the DTW core, the model format).
 set(SW_RUNTIME_SOURCES
   src/result.c
+  src/allocator.c
   src/rotation.c
   src/crc32.c
   src/model_load.c
@@ -79,6 +80,7 @@ add_library(slopewalk_offline
   offline/gen_set.c
   offline/fs.c
   offline/manifest.c
+  offline/json.c
   offline/model_write.c
   offline/fit.c
   offline/fit_stats.c

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "json.h"
 
 const char *sw_eval_kind_name(sw_eval_kind kind) {
     static const char *const names[SW_EVAL_KIND_COUNT] = {"method", "unchanged", "mean_delta", "all_components"};
@@ -649,17 +650,6 @@ int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
     return !ferror(f);
 }
 
-static void json_string(FILE *f, const char *s) {
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
-    }
-    fputc('"', f);
-}
-
 static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) {
     fputc('[', f);
     for (int i = 0; i < count; i++) {
@@ -668,7 +658,7 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
         if (summary) fprintf(f, "\"count\": %d", row->count);
         else {
             fprintf(f, "\"person\": ");
-            json_string(f, row->person);
+            sw__json_string(f, row->person);
         }
         fprintf(f, ", \"slope\": %.17g", row->value);
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
@@ -682,7 +672,7 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
 
 int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
     fprintf(f, "{\n  \"parameter\": ");
-    json_string(f, r->parameter);
+    sw__json_string(f, r->parameter);
     fprintf(f, ",\n  \"alignment\": \"each cycle DTW-aligned onto the fit's reference with the fit's weights\",\n"
                "  \"folds\": %d,\n  \"components\": %d,\n  \"selected_min\": %d,\n  \"selected_max\": %d,\n"
                "  \"rows\": ",

@@ -6,19 +6,9 @@
 #include <string.h>
 
 #include "error.h"
+#include "json.h"
 #include "fs.h"
 #include "svg_plot.h"
-
-static void json_string(FILE *f, const char *s) {
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
-    }
-    fputc('"', f);
-}
 
 static void json_numbers(FILE *f, const double *v, int n) {
     fputc('[', f);
@@ -37,12 +27,12 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
     const sw_pca *pca = &fit->pca;
     int k = pca->component_count;
     fprintf(f, "{\n  \"parameter\": ");
-    json_string(f, fit->parameter);
+    sw__json_string(f, fit->parameter);
     fprintf(f, ",\n  \"parameter_min\": %.10g,\n  \"parameter_max\": %.10g,\n", fit->parameter_min, fit->parameter_max);
     fprintf(f, "  \"frames\": %d,\n  \"channels\": %d,\n  \"people\": [", fit->frames, fit->channels);
     for (int p = 0; p < fit->person_count; p++) {
         if (p) fputs(", ", f);
-        json_string(f, fit->people[p]);
+        sw__json_string(f, fit->people[p]);
     }
     fprintf(f, "],\n  \"reference_sample\": %d,\n", fit->reference_sample);
     fprintf(f, "  \"eigenvalues\": ");
@@ -74,9 +64,9 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
     for (int i = 0; i < fit->sample_count; i++) {
         const sw_fit_sample *smp = &fit->samples[i];
         fprintf(f, "    {\"subject\": ");
-        json_string(f, fit->people[smp->person]);
+        sw__json_string(f, fit->people[smp->person]);
         fprintf(f, ", \"value\": %.10g, \"path\": ", smp->value);
-        json_string(f, smp->path);
+        sw__json_string(f, smp->path);
         fprintf(f, ", \"cycles\": %d, \"first_frame\": %d, \"last_frame\": %d, \"duration\": %.10g, \"dtw_cost\": %.10g, \"scores\": ",
                 smp->cycle_count, smp->first_frame, smp->last_frame, smp->duration, smp->dtw_cost);
         json_numbers(f, pca->scores + (size_t)i * (size_t)k, k);

@@ -6,11 +6,9 @@
 
 #include <cglm/cglm.h>
 
+#include "allocator.h"
 #include "walk_internal.h"
 
-sw_allocator sw__allocator_or_default(sw_allocator a);
-
-static size_t align16(size_t n) { return (n + 15u) & ~(size_t)15u; }
 
 /* The side a slope uses (downhill below 0), or NULL when the model lacks it. */
 static const sw_model_side *side_of(const sw_model *model, float slope) {
@@ -48,16 +46,16 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
     const int C = model->info.channel_count;
     sw_allocator a = sw__allocator_or_default(desc->allocator);
     size_t own_walk = desc->cycle ? sw__walk_size(model, desc->frame_count) : 0;
-    size_t size = align16(sizeof(sw_character)) + (desc->limits ? align16(2 * (size_t)C * sizeof(float)) : 0) + own_walk;
+    size_t size = sw__align16(sizeof(sw_character)) + (desc->limits ? sw__align16(2 * (size_t)C * sizeof(float)) : 0) + own_walk;
     unsigned char *block = a.alloc(size, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, size);
     sw_character *ch = (sw_character *)(void *)block;
-    size_t at = align16(sizeof(sw_character));
+    size_t at = sw__align16(sizeof(sw_character));
     if (desc->limits) {
         ch->lo = (float *)(void *)(block + at);
         ch->hi = ch->lo + C;
-        at += align16(2 * (size_t)C * sizeof(float));
+        at += sw__align16(2 * (size_t)C * sizeof(float));
     }
     if (desc->cycle) {
         sw_walk *walk = (sw_walk *)(void *)(block + at);

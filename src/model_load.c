@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "allocator.h"
 #include "model_format.h"
 #include "model_internal.h"
 
@@ -23,15 +24,6 @@ typedef struct parsed {
     uint32_t component_count[2];
     uint64_t name_bytes; /* all joint names with their NULs */
 } parsed;
-
-static void *default_alloc(size_t size, void *user) {
-    (void)user;
-    return malloc(size);
-}
-static void default_free(void *ptr, void *user) {
-    (void)user;
-    free(ptr);
-}
 
 static int all_finite_f32(const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++)
@@ -249,8 +241,6 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     return r;
 }
 
-/* Bump allocation inside the model's one block; every piece aligned to 16 bytes. */
-static size_t align16(size_t n) { return (n + 15u) & ~(size_t)15u; }
 
 static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
@@ -263,10 +253,7 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     if (size > SW_MODEL_MAX_SIZE) return SW_ERROR_FILE_TOO_LARGE;
     sw_allocator a = desc ? desc->allocator : (sw_allocator){0};
     if (!a.alloc != !a.free) return SW_ERROR_INVALID_ARGUMENT;
-    if (!a.alloc) {
-        a.alloc = default_alloc;
-        a.free = default_free;
-    }
+    a = sw__allocator_or_default(a);
     parsed m;
     memset(&m, 0, sizeof m);
     sw_result r = validate(data, size, &m);
@@ -274,16 +261,16 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
 
     /* Sizes: every count is capped, and the file (<= 1 GiB) bounds the arrays. */
     size_t mc = (size_t)m.frames * m.channels, k_total = (size_t)m.component_count[0] + m.component_count[1];
-    size_t total = align16(sizeof(sw_model)) + align16(m.joints * sizeof(sw_model_joint)) +
-                   align16((size_t)m.name_bytes) + align16(m.channels) + 2 * align16(mc * sizeof(float)) +
-                   align16(m.channels * sizeof(float)) + align16(2 * m.channels * sizeof(float)) +
-                   align16(k_total * sizeof(int)) + 3 * align16(k_total * sizeof(double)) +
-                   align16(k_total * mc * sizeof(float)) + 2 * align16(mc * sizeof(float));
+    size_t total = sw__align16(sizeof(sw_model)) + sw__align16(m.joints * sizeof(sw_model_joint)) +
+                   sw__align16((size_t)m.name_bytes) + sw__align16(m.channels) + 2 * sw__align16(mc * sizeof(float)) +
+                   sw__align16(m.channels * sizeof(float)) + sw__align16(2 * m.channels * sizeof(float)) +
+                   sw__align16(k_total * sizeof(int)) + 3 * sw__align16(k_total * sizeof(double)) +
+                   sw__align16(k_total * mc * sizeof(float)) + 2 * sw__align16(mc * sizeof(float));
     unsigned char *block = a.alloc(total, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, total);
     size_t at = 0;
-#define SW_TAKE(type, count) ((type *)(void *)(block + (at += align16((count) * sizeof(type))) - align16((count) * sizeof(type))))
+#define SW_TAKE(type, count) ((type *)(void *)(block + (at += sw__align16((count) * sizeof(type))) - sw__align16((count) * sizeof(type))))
     sw_model *model = SW_TAKE(sw_model, 1);
     model->allocator = a;
     model->joints = SW_TAKE(sw_model_joint, m.joints);
@@ -388,10 +375,7 @@ sw_result sw_model_load_file(const char *path, const sw_model_desc *desc, sw_mod
         fclose(f);
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    if (!a.alloc) {
-        a.alloc = default_alloc;
-        a.free = default_free;
-    }
+    a = sw__allocator_or_default(a);
     size_t size = (size_t)length;
     unsigned char *buf = a.alloc(size ? size : 1, a.user);
     if (!buf) {

@@ -3,33 +3,14 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "allocator.h"
 #include "dtw_core.h"
 #include "walk_internal.h"
 
-static size_t align16(size_t n) { return (n + 15u) & ~(size_t)15u; }
-
-static void *default_alloc(size_t size, void *user) {
-    (void)user;
-    return malloc(size);
-}
-static void default_free(void *ptr, void *user) {
-    (void)user;
-    free(ptr);
-}
-
-sw_allocator sw__allocator_or_default(sw_allocator a);
-sw_allocator sw__allocator_or_default(sw_allocator a) {
-    if (!a.alloc) {
-        a.alloc = default_alloc;
-        a.free = default_free;
-    }
-    return a;
-}
-
 size_t sw__walk_size(const sw_model *model, int frames) {
     size_t n = (size_t)frames, c = (size_t)model->info.channel_count, m = (size_t)model->info.frame_count;
-    return align16(sizeof(sw_walk)) + align16(n * c * sizeof(float)) + align16(m * sizeof(double)) +
-           align16(n * sizeof(int)) + align16(2 * c * sizeof(float));
+    return sw__align16(sizeof(sw_walk)) + sw__align16(n * c * sizeof(float)) + sw__align16(m * sizeof(double)) +
+           sw__align16(n * sizeof(int)) + sw__align16(2 * c * sizeof(float));
 }
 
 sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
@@ -61,7 +42,7 @@ static void to_branch(double *x, int frames, int stride, double target) {
 sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory) {
     const int N = desc->frame_count, C = model->info.channel_count, M = model->info.frame_count;
     unsigned char *p = memory;
-    size_t at = align16(sizeof(sw_walk));
+    size_t at = sw__align16(sizeof(sw_walk));
     walk->model = model;
     walk->frames = N;
     walk->channels = C;
@@ -69,11 +50,11 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     walk->duration = (double)(N - 1) / (double)desc->frame_rate;
     walk->ground_speed = desc->ground_speed;
     walk->own = (float *)(void *)(p + at);
-    at += align16((size_t)N * (size_t)C * sizeof(float));
+    at += sw__align16((size_t)N * (size_t)C * sizeof(float));
     walk->tau = (double *)(void *)(p + at);
-    at += align16((size_t)M * sizeof(double));
+    at += sw__align16((size_t)M * sizeof(double));
     walk->ref_at = (int *)(void *)(p + at);
-    at += align16((size_t)N * sizeof(int));
+    at += sw__align16((size_t)N * sizeof(int));
     walk->own_range = (float *)(void *)(p + at);
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) walk->own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) {
@@ -95,19 +76,19 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     int W = 0;
     for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
     size_t work = sw__dtw_work_size(M, N, W, &limits);
-    size_t scratch = align16(work) + align16((size_t)(M + N) * (size_t)C * sizeof(double)) +
-                     align16((size_t)C * sizeof(double)) + align16(2 * ((size_t)M + (size_t)N) * sizeof(int)) +
-                     align16(2 * (size_t)M * sizeof(int));
+    size_t scratch = sw__align16(work) + sw__align16((size_t)(M + N) * (size_t)C * sizeof(double)) +
+                     sw__align16((size_t)C * sizeof(double)) + sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int)) +
+                     sw__align16(2 * (size_t)M * sizeof(int));
     sw_allocator a = sw__allocator_or_default(desc->allocator);
     unsigned char *s = a.alloc(scratch, a.user);
     if (!s) return SW_ERROR_OUT_OF_MEMORY;
-    size_t sat = align16(work);
+    size_t sat = sw__align16(work);
     double *ref = (double *)(void *)(s + sat), *own = ref + (size_t)M * (size_t)C;
-    sat += align16((size_t)(M + N) * (size_t)C * sizeof(double));
+    sat += sw__align16((size_t)(M + N) * (size_t)C * sizeof(double));
     double *weights = (double *)(void *)(s + sat);
-    sat += align16((size_t)C * sizeof(double));
+    sat += sw__align16((size_t)C * sizeof(double));
     int *path = (int *)(void *)(s + sat);
-    sat += align16(2 * ((size_t)M + (size_t)N) * sizeof(int));
+    sat += sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int));
     int *lo_n = (int *)(void *)(s + sat), *hi_n = lo_n + M;
     for (size_t i = 0; i < (size_t)M * (size_t)C; i++) ref[i] = model->reference[i];
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) own[i] = desc->cycle[i];

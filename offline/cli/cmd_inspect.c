@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../json.h"
 #include "cli.h"
 
 static void help(FILE *out) {
@@ -38,23 +39,13 @@ static void print_text(const sw_model *m, const char *path) {
     }
 }
 
-static void json_string(const char *s) {
-    putchar('"');
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\') printf("\\%c", *s);
-        else if ((unsigned char)*s < 0x20) printf("\\u%04x", (unsigned char)*s);
-        else putchar(*s);
-    }
-    putchar('"');
-}
-
 static void print_json(const sw_model *m) {
     sw_model_info in;
     sw_model_get_info(m, &in);
     printf("{\n  \"format_version\": %d,\n  \"size_bytes\": %zu,\n  \"people\": %d,\n  \"samples\": %d,\n",
            in.format_version, in.file_size, in.people_count, in.sample_count);
     printf("  \"parameter\": {\"name\": ");
-    json_string(in.parameter);
+    sw__json_string(stdout, in.parameter);
     printf(", \"min\": %.10g, \"max\": %.10g},\n", in.parameter_min, in.parameter_max);
     printf("  \"joints\": %d,\n  \"channels\": %d,\n  \"frames\": %d,\n  \"reference_duration\": %.10g,\n",
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);
