@@ -47,19 +47,6 @@ static struct fixture {
     int leg_count;
 } fx;
 
-static void remove_dir(const char *dir) {
-    DIR *d = opendir(dir);
-    if (!d) return;
-    struct dirent *e;
-    char path[1024];
-    while ((e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
-        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        unlink(path);
-    }
-    closedir(d);
-    rmdir(dir);
-}
 
 static void die(const char *what, sw_result r, const sw_error *err) {
     fprintf(stderr, "check_character fixture: %s failed: %s (%s)\n", what, sw_result_string(r),
@@ -90,7 +77,7 @@ static sw_model *build_model(const double *slopes, int count) {
         for (int c = 0; c < fit.channels && fx.leg_count < 256; c++)
             if (fit.weights[c] > 0.0) fx.leg[fx.leg_count++] = c;
     sw_fit_free(&fit);
-    remove_dir(dir);
+    sw_test_remove_dir(dir);
     return model;
 }
 

@@ -104,8 +104,7 @@ START_TEST(gen_then_summary) {
     ck_assert_ptr_nonnull(strstr(out, "4 files (4 read, 0 failed), 2 subjects, 2 values of slope_deg"));
     /* 3 s at 120 fps, 21 joints and 66 channels on every line */
     ck_assert_ptr_nonnull(strstr(out, "      21       66        360     120"));
-    snprintf(args, sizeof args, "rm -rf '%s'", dir);
-    ck_assert_int_eq(system(args), 0);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 
@@ -122,8 +121,7 @@ START_TEST(summary_reports_broken_manifest_line) {
     char expected[256];
     snprintf(expected, sizeof expected, "%s:4: the parameter value is not a finite number: steep", path);
     ck_assert_msg(strstr(out, expected), "printed: %s", out);
-    snprintf(args, sizeof args, "rm -rf '%s'", dir);
-    ck_assert_int_eq(system(args), 0);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 

@@ -64,9 +64,7 @@ static void setup(void) {
 static void teardown(void) {
     sw_model_destroy(model);
     sw_fit_free(&fit);
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    if (dir[0] && system(cmd) != 0) fprintf(stderr, "cannot remove %s\n", dir);
+    sw_test_remove_dir(dir);
 }
 
 static void read_cmu(const char *name, sw_bvh *out) {

@@ -34,9 +34,7 @@ static void setup(void) {
 
 static void teardown(void) {
     sw_eval_report_free(&report);
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    if (dir[0] && system(cmd) != 0) fprintf(stderr, "cannot remove %s\n", dir);
+    sw_test_remove_dir(dir);
 }
 
 START_TEST(every_person_and_slope_is_evaluated) {

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "test_util.h"
 
@@ -59,11 +60,7 @@ static void teardown_set(void) {
     sw_fit_free(&g_fit);
     free(g_bytes);
     g_bytes = NULL;
-    if (g_dir[0]) {
-        char cmd[128];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-        if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-    }
+    sw_test_remove_dir(g_dir);
 }
 
 static void need_fit(void) {
@@ -80,9 +77,8 @@ static void write_text(const char *path, const char *text) {
 /* A fresh subdirectory of the suite's temp dir for one test. */
 static void test_dir(char *buf, size_t size, const char *name) {
     snprintf(buf, size, "%s/%s", g_dir, name);
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", buf, buf);
-    ck_assert_int_eq(system(cmd), 0);
+    ck_assert_int_eq(sw_test_remove_dir(buf), 0);
+    ck_assert_int_eq(mkdir(buf, 0777), 0);
 }
 
 /* A manifest in dir whose rows are "subject value file" triples separated by ';', the file

@@ -661,6 +661,8 @@ START_TEST(test_write_set) {
         free(x);
         free(y);
     }
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
+    ck_assert_int_eq(sw_test_remove_dir(dir2), 0);
 }
 END_TEST
 
@@ -713,6 +715,7 @@ START_TEST(test_bad_desc) {
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     FILE *f = fopen(manifest, "r");
     ck_assert_ptr_null(f); /* nothing written */
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 

@@ -101,11 +101,7 @@ static void teardown_model(void) {
     g_model = NULL;
     sw_bvh_free(&g_level);
     sw_bvh_free(&g_over);
-    if (g_dir[0]) {
-        char cmd[128];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-        if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-    }
+    sw_test_remove_dir(g_dir);
 }
 
 static void need_model(void) { ck_assert_msg(g_setup_error[0] == '\0', "fixture: %s", g_setup_error); }

@@ -1,8 +1,10 @@
+#define _XOPEN_SOURCE 700 /* nftw */
 #include "test_util.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <ftw.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -34,6 +36,23 @@ void sw_test_skip(const char *what, const char *why) {
 const char *sw_test_temp_dir(char *buf, size_t size) {
     snprintf(buf, size, "/tmp/sw_test_XXXXXX");
     return mkdtemp(buf);
+}
+
+static int remove_entry(const char *path, const struct stat *st, int type, struct FTW *ftw) {
+    (void)st;
+    (void)type;
+    (void)ftw;
+    if (remove(path) == 0) return 0;
+    fprintf(stderr, "cannot remove %s\n", path);
+    return 0; /* go on: remove what can be removed */
+}
+
+int sw_test_remove_dir(const char *dir) {
+    if (!dir || !dir[0]) return 0;
+    struct stat st;
+    if (stat(dir, &st) != 0) return 0;
+    nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    return stat(dir, &st) == 0 ? -1 : 0;
 }
 
 int sw_test_run_cli(const char *args, char *out, size_t size) {

@@ -26,6 +26,10 @@ extern const char *const sw_test_cmu_all[];
 /* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
 const char *sw_test_temp_dir(char *buf, size_t size);
 
+/* Removes a directory tree the test made (like rm -rf; nothing for "" or NULL). Returns 0 on
+ * success, and prints what it could not remove. */
+int sw_test_remove_dir(const char *dir);
+
 /* Runs the slopewalk tool with the given argument string (passed to /bin/sh), capturing its
  * stdout and stderr together into out (NUL-terminated, cut to size). Returns its exit status,
  * or -1 when it could not be run. */
