@@ -51,6 +51,8 @@ set(SW_RUNTIME_SOURCES
   src/crc32.c
   src/model_load.c
   src/dtw_core.c
+  src/gait_events.c
+  src/registration.c
   src/walk.c
   src/character.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
@@ -84,11 +86,16 @@ add_library(slopewalk_offline
   offline/model_write.c
   offline/fit.c
   offline/fit_stats.c
+  offline/clip_cycle.c
+  offline/align.c
   offline/report.c
   offline/level_cycle.c
   offline/synth.c
   offline/derive.c
   offline/eval.c
+  offline/eval_shape.c
+  offline/eval_variants.c
+  offline/eval_stages.c
   offline/svg_plot.c
   offline/cycle.c
   offline/prepare.c

@@ -38,17 +38,45 @@ static double phase_of(int f, const int *contacts, int count) {
     return p - floor(p);
 }
 
-/* Shapes over a leg's own phase: a bump around its contact (+-15 % of the cycle) and one over
- * its swing (60-100 %), each 0 to 1, smooth at their edges. */
-static double contact_bump(double phase) {
-    double d = phase < 0.5 ? phase : 1.0 - phase;
+/* Shapes over a leg's own phase, each 0 to 1 and smooth at its edges: cos^2 bumps of a given
+ * half-width around a centre (measured round the cycle), and the late-swing bump of the
+ * documented set, sin^2 over 60-100 % of the cycle. */
+static double bump(double phase, double centre, double half_width) {
     const double pi = 3.14159265358979323846;
-    return d < 0.15 ? pow(cos(pi * d / 0.3), 2) : 0.0;
+    double d = fabs(phase - centre);
+    if (d > 0.5) d = 1.0 - d;
+    return d < half_width ? pow(cos(pi * d / (2.0 * half_width)), 2) : 0.0;
 }
 
-static double swing_bump(double phase) {
+static double late_swing_bump(double phase) {
     const double pi = 3.14159265358979323846;
     return phase >= 0.6 ? pow(sin(pi * (phase - 0.6) / 0.4), 2) : 0.0;
+}
+
+/* Degrees per degree of slope at gain 1 of one joint: a constant plus four shapes. */
+typedef struct derive_shape {
+    double base, contact, late_swing, mid_stance, early_swing;
+} derive_shape;
+
+typedef struct derive_response {
+    derive_shape hip, knee, ankle; /* flexion, flexion, dorsiflexion */
+    double trunk, cycle;
+} derive_response;
+
+static const derive_response responses[SW_DERIVE_RESPONSE_COUNT] = {
+    /* contact and late swing (docs/evaluation.md, "The CMU-derived set") */
+    {{SW_DERIVE_HIP_BASE, SW_DERIVE_HIP_CONTACT, SW_DERIVE_HIP_SWING, 0, 0},
+     {SW_DERIVE_KNEE_BASE, SW_DERIVE_KNEE_CONTACT, SW_DERIVE_KNEE_SWING, 0, 0},
+     {SW_DERIVE_ANKLE_BASE, 0, SW_DERIVE_ANKLE_SWING, 0, 0},
+     SW_DERIVE_TRUNK,
+     SW_DERIVE_CYCLE},
+    /* mid-stance and early swing, the knee's share larger, the ankle's at mid-stance */
+    {{0.20, 0, 0, 0.50, 0.20}, {0.05, 0, 0, 0.40, 0.90}, {0.10, 0, 0, 0.45, 0}, 0.45, 0.004},
+};
+
+static double shape_at(const derive_shape *s, double phase) {
+    return s->base + s->contact * bump(phase, 0.0, 0.15) + s->late_swing * late_swing_bump(phase) +
+           s->mid_stance * bump(phase, 0.30, 0.15) + s->early_swing * bump(phase, 0.70, 0.12);
 }
 
 static int x_rotation_channel(const sw_skeleton *s, const char *joint) {
@@ -60,14 +88,21 @@ static int x_rotation_channel(const sw_skeleton *s, const char *joint) {
 }
 
 sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out, sw_error *err) {
+    return sw_derive_walk_with(level, subject, slope_deg, NULL, out, err);
+}
+
+sw_result sw_derive_walk_with(const sw_bvh *level, const char *subject, double slope_deg, const sw_derive_options *options,
+                              sw_bvh *out, sw_error *err) {
     sw__error_clear(err);
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     memset(out, 0, sizeof *out);
-    if (!level || !subject || !isfinite(slope_deg) || fabs(slope_deg) > 45) {
+    sw_derive_options opt = options ? *options : (sw_derive_options){0};
+    if (!level || !subject || !isfinite(slope_deg) || fabs(slope_deg) > 45 || (unsigned)opt.response >= SW_DERIVE_RESPONSE_COUNT) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, subject ? subject : "", 0, 0,
-                      "derive: needs a level walk, a subject and a slope within +-45 degrees");
+                      "derive: needs a level walk, a subject, a slope within +-45 degrees and a known response");
         return SW_ERROR_INVALID_ARGUMENT;
     }
+    const derive_response *resp = &responses[opt.response];
     const sw_skeleton *s = &level->skeleton;
     /* Signs on the CMU skeleton (checked on its walks, docs/evaluation.md): flexion is -X at
      * the thigh, +X at the shin; dorsiflexion -X at the foot; forward lean +X at the abdomen. */
@@ -95,7 +130,7 @@ sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_
     memcpy(v, level->values, (size_t)N * (size_t)C * sizeof *v);
     sw_derive_gains g;
     sw_derive_gains_of(subject, &g);
-    const double th = slope_deg;
+    const double th = opt.timing_only ? 0.0 : slope_deg;
     for (int f = w0; f < N; f++) {
         double *row = v + (size_t)f * (size_t)C;
         for (int leg = 0; leg < 2; leg++) {
@@ -103,19 +138,17 @@ sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_
             if (leg == 1) /* the left leg's own phase, or half a cycle after the right one */
                 p = gait.left_contact_count >= 2 ? phase_of(f, gait.left_contacts, gait.left_contact_count)
                                                  : fmod(p + 0.5, 1.0);
-            double c = contact_bump(p), sw = swing_bump(p);
-            row[ch[3 * leg + 0]] -= th * g.hip * (SW_DERIVE_HIP_BASE + SW_DERIVE_HIP_CONTACT * c + SW_DERIVE_HIP_SWING * sw);
-            row[ch[3 * leg + 1]] +=
-                th * g.knee * (SW_DERIVE_KNEE_BASE + SW_DERIVE_KNEE_CONTACT * c + SW_DERIVE_KNEE_SWING * sw);
-            row[ch[3 * leg + 2]] -= th * g.ankle * (SW_DERIVE_ANKLE_BASE + SW_DERIVE_ANKLE_SWING * sw);
+            row[ch[3 * leg + 0]] -= th * g.hip * shape_at(&resp->hip, p);
+            row[ch[3 * leg + 1]] += th * g.knee * shape_at(&resp->knee, p);
+            row[ch[3 * leg + 2]] -= th * g.ankle * shape_at(&resp->ankle, p);
         }
-        row[ch[6]] += th * g.trunk * SW_DERIVE_TRUNK;
+        row[ch[6]] += th * g.trunk * resp->trunk;
     }
     sw_gait_free(&gait);
 
     /* Longer cycles: the walking part resampled by the stretch (the root's positions too, so
      * the stride is kept and the speed falls). Angles are interpolated the short way round. */
-    double stretch = 1.0 + SW_DERIVE_CYCLE * g.cycle * th;
+    double stretch = opt.keep_timing ? 1.0 : 1.0 + resp->cycle * g.cycle * slope_deg;
     int walk = N - w0, walk_out = 1 + (int)lround((walk - 1) * stretch);
     r = sw_bvh_create(s, w0 + walk_out, level->frame_time, out);
     if (r != SW_OK) {
@@ -145,40 +178,70 @@ sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_
     return SW_OK;
 }
 
+/* Reads CMU_DIR/<clip>.bvh, derives it at `slope` with `options`, writes OUT_DIR/<name>. */
+static sw_result write_one(const sw_derive_desc *d, const char *clip, const char *subject, double slope,
+                           const sw_derive_options *options, const char *out_dir, const char *name, int *out_frames,
+                           sw_error *err) {
+    char path[4096], file[128];
+    snprintf(file, sizeof file, "%s.bvh", clip);
+    if (!sw__path_join(path, sizeof path, d->cmu_dir, file)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, d->cmu_dir, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    sw_bvh in, walk;
+    sw_result r = sw_bvh_read_file(path, NULL, &in, err);
+    if (r != SW_OK) return r;
+    r = sw_derive_walk_with(&in, subject, slope, options, &walk, err);
+    sw_bvh_free(&in);
+    if (r != SW_OK) return r;
+    if (!sw__path_join(path, sizeof path, out_dir, name)) {
+        sw_bvh_free(&walk);
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    r = sw_bvh_write_file(&walk, path, NULL, err);
+    *out_frames = walk.frame_count;
+    sw_bvh_free(&walk);
+    return r;
+}
+
 static sw_result write_set(const sw_derive_desc *d, const double *slopes, int slope_count,
                            const sw_derive_source *sources, int source_count, const char *out_dir, FILE *progress,
-                           FILE *manifest, sw_error *err) {
-    char path[4096], name[128];
+                           FILE *manifest, FILE *truth, sw_error *err) {
+    char name[128];
+    sw_derive_options derived = {d->response, 0}, kept = {d->response, 1};
     for (int p = 0; p < source_count; p++) {
         const sw_derive_source *src = &sources[p];
         int k = 0;
         for (int i = 0; i < slope_count; i++) {
             const char *clip = src->clips[slopes[i] == 0.0 ? 0 : (++k) % src->clip_count];
-            snprintf(name, sizeof name, "%s.bvh", clip);
-            if (!sw__path_join(path, sizeof path, d->cmu_dir, name)) {
-                sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, d->cmu_dir, 0, 0, "the path is too long");
-                return SW_ERROR_INVALID_ARGUMENT;
-            }
-            sw_bvh in, walk;
-            sw_result r = sw_bvh_read_file(path, NULL, &in, err);
-            if (r != SW_OK) return r;
-            r = sw_derive_walk(&in, src->subject, slopes[i], &walk, err);
-            sw_bvh_free(&in);
-            if (r != SW_OK) return r;
+            int frames = 0;
             snprintf(name, sizeof name, "s%s_%g.bvh", src->subject, slopes[i]);
-            if (!sw__path_join(path, sizeof path, out_dir, name)) {
-                sw_bvh_free(&walk);
-                sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
-                return SW_ERROR_INVALID_ARGUMENT;
-            }
-            r = sw_bvh_write_file(&walk, path, NULL, err);
-            int frames = walk.frame_count;
-            sw_bvh_free(&walk);
+            sw_result r = write_one(d, clip, src->subject, slopes[i], &derived, out_dir, name, &frames, err);
             if (r != SW_OK) return r;
             fprintf(manifest, "# %s at %g deg: derived from %s.bvh\n%s\t%g\t%s\n", src->subject, slopes[i], clip,
                     src->subject, slopes[i], name);
-            if (progress) fprintf(progress, "wrote %s (%d frames, from %s.bvh)\n", path, frames, clip);
+            if (progress) fprintf(progress, "wrote %s/%s (%d frames, from %s.bvh)\n", out_dir, name, frames, clip);
+            if (!truth || slopes[i] == 0.0) continue;
+            snprintf(name, sizeof name, "s%s_%g_truth.bvh", src->subject, slopes[i]);
+            r = write_one(d, src->clips[0], src->subject, slopes[i], &kept, out_dir, name, &frames, err);
+            if (r != SW_OK) return r;
+            fprintf(truth, "%s\t%g\t%s\n", src->subject, slopes[i], name);
         }
+    }
+    return SW_OK;
+}
+
+/* Opens OUT_DIR/<name> for writing. */
+static sw_result open_in(const char *out_dir, const char *name, FILE **out, sw_error *err) {
+    char path[4096];
+    if (!sw__path_join(path, sizeof path, out_dir, name)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    if (!(*out = fopen(path, "w"))) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
+        return SW_ERROR_IO;
     }
     return SW_OK;
 }
@@ -208,21 +271,24 @@ sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, F
     }
     sw_result r = sw__mkdir_p(out_dir, err);
     if (r != SW_OK) return r;
-    char path[4096];
-    if (!sw__path_join(path, sizeof path, out_dir, "manifest.tsv")) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-    FILE *manifest = fopen(path, "w");
-    if (!manifest) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the manifest");
-        return SW_ERROR_IO;
+    FILE *manifest = NULL, *truth = NULL;
+    if ((r = open_in(out_dir, "manifest.tsv", &manifest, err)) != SW_OK) return r;
+    if (desc->write_truth && (r = open_in(out_dir, "truth.tsv", &truth, err)) != SW_OK) {
+        fclose(manifest);
+        return r;
     }
     fprintf(manifest, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
                       "subject\tslope_deg\tpath\n");
-    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest, err);
+    if (truth)
+        fprintf(truth, "# What a perfect method predicts from each person's level walk (docs/evaluation.md).\n"
+                       "subject\tslope_deg\tpath\n");
+    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest, truth, err);
     if (fclose(manifest) != 0 && r == SW_OK) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the manifest");
+        sw__error_set(err, SW_ERROR_IO, out_dir, 0, 0, "cannot write manifest.tsv");
+        r = SW_ERROR_IO;
+    }
+    if (truth && fclose(truth) != 0 && r == SW_OK) {
+        sw__error_set(err, SW_ERROR_IO, out_dir, 0, 0, "cannot write truth.tsv");
         r = SW_ERROR_IO;
     }
     return r;

@@ -29,6 +29,23 @@ typedef struct sw_derive_gains {
 } sw_derive_gains;
 void sw_derive_gains_of(const char *subject, sw_derive_gains *out);
 
+/* The phase pattern of the derived change. The first is the documented set; the second is a
+ * differently shaped response for checking that the method does not depend on the first one's
+ * phases (docs/evaluation.md, "A second response"). */
+typedef enum sw_derive_response {
+    SW_DERIVE_RESPONSE_CONTACT_SWING = 0,     /* more flexion around contact and in late swing */
+    SW_DERIVE_RESPONSE_STANCE_EARLY_SWING,    /* mid-stance and early swing; the knee's share larger */
+    SW_DERIVE_RESPONSE_COUNT
+} sw_derive_response;
+
+typedef struct sw_derive_options {
+    sw_derive_response response;
+    int keep_timing; /* 1: the offsets only, no time stretch: frame f is the level walk's frame f
+                        changed, the walk the method should predict from this level walk */
+    int timing_only; /* 1: the time stretch only, no offsets: the slope walk's level counterpart,
+                        frame for frame (the diagnostics subtract it to get the true change) */
+} sw_derive_options;
+
 /*
  * Derives a walk at slope_deg (degrees, uphill > 0; 0 gives the input's values) from a level
  * walk on the CMU skeleton (joints rThigh, rShin, rFoot, lThigh, lShin, lFoot, abdomen, with
@@ -41,6 +58,10 @@ void sw_derive_gains_of(const char *subject, sw_derive_gains *out);
  */
 sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out,
                          sw_error *err);
+/* The same with options (NULL: the defaults, as sw_derive_walk). Adds SW_ERROR_INVALID_ARGUMENT
+ * for a response outside the enum. */
+sw_result sw_derive_walk_with(const sw_bvh *level, const char *subject, double slope_deg,
+                              const sw_derive_options *options, sw_bvh *out, sw_error *err);
 
 #define SW_DERIVE_MAX_CLIPS 8
 
@@ -60,6 +81,13 @@ typedef struct sw_derive_desc {
     const double *slopes;
     int source_count;                /* 0: the four CMU walkers 35, 37, 38, 39 (docs/evaluation.md) */
     const sw_derive_source *sources;
+    sw_derive_response response;     /* the phase pattern of the change */
+    /* 1: also the truth of every slope walk: s<SUBJECT>_<SLOPE>_truth.bvh, the person's LEVEL
+     * walk (clips[0]) changed at that slope with its timing kept (keep_timing), and truth.tsv
+     * listing them like a manifest. `slopewalk eval --truth` scores predictions against them:
+     * the slope walks themselves come from other captures (real cycle-to-cycle variation),
+     * the truth is what a perfect method makes of the level walk it is given. */
+    int write_truth;
 } sw_derive_desc;
 
 /* The default people: 35 (35_01, 35_02, 35_03, 35_28), 37 (37_01), 38 (38_01, 38_02),
@@ -68,7 +96,7 @@ extern const sw_derive_source sw_derive_cmu_sources[];
 extern const int sw_derive_cmu_source_count;
 
 /* Writes the derived set into out_dir (created if missing): s<SUBJECT>_<SLOPE>.bvh per person
- * and slope, and manifest.tsv (`subject<TAB>slope_deg<TAB>path`, with a comment line naming
+ * and slope (and the truth files, when asked), and manifest.tsv (`subject<TAB>slope_deg<TAB>path`, with a comment line naming
  * each file's source clip). progress (optional): one line per file.
  * Errors: SW_ERROR_INVALID_ARGUMENT (no cmu_dir, bad slopes or sources, no level slope 0),
  * those of sw_bvh_read_file, sw_derive_walk and sw_bvh_write_file, SW_ERROR_IO. */

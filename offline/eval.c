@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "eval_shape.h"
 #include "json.h"
 
 const char *sw_eval_kind_name(sw_eval_kind kind) {
@@ -30,6 +31,8 @@ void sw_eval_report_free(sw_eval_report *report) {
 typedef struct eval_run {
     const sw_eval_options *options;
     sw_manifest manifest;
+    sw_manifest truth;     /* the truth walks (options->truth), or no rows */
+    sw_eval_report *report;
     char dir[4096];        /* the temporary directory of the subset manifests */
     char subset[4200];     /* its manifest */
     char **absolute;       /* every row's path, absolute */
@@ -173,11 +176,15 @@ static sw_result load_mean_delta(const sw_fit *fit, double value, sw_model **out
 
 struct sw_eval_fold {
     const sw_fit *fit;
-    double *reference_means; /* C */
+    double *reference_means; /* C, of the medoid reference, which every comparison aligns onto */
     int *rotation;           /* C: 1 on rotation channels */
     double *legs;            /* C: sw_leg_weights of the common character */
+    int leg_count;           /* the leg rotation channels, for the change's shape */
+    int leg_channels[SW_EVAL_MAX_LEGS];
     double *captured;        /* M x C: the captured cycle, aligned */
     double *predicted;       /* M x C scratch */
+    double *level;           /* M x C: the level cycle, aligned */
+    double *phases;          /* 3 x SW_EVAL_PHASES x C: level, truth and prediction on the level's phase */
     sw_model *method, *all;  /* the fit's model, and with every component (baseline 3) */
 };
 typedef sw_eval_fold fold_context;
@@ -197,7 +204,7 @@ static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int firs
         sw_cycle_prepare(&bvh->skeleton, cycle, n, bvh->frame_time, fc->reference_means, &co, cycle, &travel, err);
     if (r == SW_OK) {
         sw_dtw_result d;
-        r = sw_dtw_align(fit->reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
+        r = sw_dtw_align(fit->medoid_reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
         if (r == SW_OK) memcpy(out, d.aligned, (size_t)fit->frames * (size_t)C * sizeof *out);
         sw_dtw_result_free(&d);
     }
@@ -228,9 +235,11 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
     out->cycle_err_pct = 100.0 * fabs(t_predicted - t_captured) / t_captured;
 }
 
-/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
+/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned,
+ * and (out_phases, optional) at SW_EVAL_PHASES phases. */
 static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, double value,
-                         const char *name, double *out_aligned, double *out_duration, sw_error *err) {
+                         const char *name, double *out_aligned, double *out_phases, double *out_duration,
+                         sw_error *err) {
     sw_synth_options so = {0};
     so.slope = value;
     so.cycles = 2;
@@ -244,6 +253,7 @@ static sw_result predict(const fold_context *fc, const sw_model *model, const sw
     int last = (int)lround(res.cycle_duration / level->frame_time);
     if (last > walk.frame_count - 1) last = walk.frame_count - 1;
     r = align_cycle(fc, &walk, 0, last, name, out_aligned, err);
+    if (out_phases) sw__eval_phase_sample(&walk, 0, last, SW_EVAL_PHASES, out_phases);
     *out_duration = res.cycle_duration;
     sw_bvh_free(&walk);
     return r;
@@ -289,6 +299,8 @@ void sw_eval_fold_free(sw_eval_fold *fc) {
     free(fc->legs);
     free(fc->captured);
     free(fc->predicted);
+    free(fc->level);
+    free(fc->phases);
     sw_model_destroy(fc->method);
     sw_model_destroy(fc->all);
     free(fc);
@@ -310,12 +322,16 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     fc->legs = calloc((size_t)C, sizeof *fc->legs);
     fc->captured = malloc(mc * sizeof *fc->captured);
     fc->predicted = malloc(mc * sizeof *fc->predicted);
-    if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted) {
+    fc->level = malloc(mc * sizeof *fc->level);
+    fc->phases = malloc(3 * SW_EVAL_PHASES * (size_t)C * sizeof *fc->phases);
+    if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted || !fc->level ||
+        !fc->phases) {
         sw_eval_fold_free(fc);
         return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
     }
     for (int m = 0; m < fit->frames; m++)
-        for (int c = 0; c < C; c++) fc->reference_means[c] += fit->reference[(size_t)m * (size_t)C + (size_t)c] / fit->frames;
+        for (int c = 0; c < C; c++)
+            fc->reference_means[c] += fit->medoid_reference[(size_t)m * (size_t)C + (size_t)c] / fit->frames;
     const sw_skeleton *s = &fit->skeleton;
     for (int j = 0; j < s->joint_count; j++)
         for (int k = 0; k < s->joints[j].channel_count; k++)
@@ -324,6 +340,7 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     int left = fo.left_foot ? sw_skeleton_find_joint(s, fo.left_foot) : sw_skeleton_find_foot(s, 0);
     sw_result r = sw_leg_weights(s, right, left, fc->legs);
     if (r != SW_OK) r = set_error(err, r, "eval", "no leg channels: the feet of the common character are not found");
+    else fc->leg_count = sw__eval_leg_channels(s, fc->legs, fc->leg_channels, NULL);
     sw_model_data data;
     sw_fit_model_data(fit, &data);
     if (r == SW_OK) r = load_model(&data, &fc->method, err);
@@ -336,26 +353,74 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     return SW_OK;
 }
 
+/* The level walk's representative cycle (the one the runtime binds): its frames. */
+static sw_result level_cycle_frames(const sw_bvh *level, const char *name, int *first, int *last, sw_error *err) {
+    sw_cycle_options co = {NULL, NULL, 0, name};
+    sw_gait gait;
+    sw_result r = sw_gait_find(level, &co, &gait, err);
+    if (r != SW_OK) return r;
+    int chosen = 0;
+    r = sw_gait_representative(level, &gait, NULL, &chosen, err);
+    if (r == SW_OK) {
+        *first = gait.contacts[chosen];
+        *last = gait.contacts[chosen + 1];
+    }
+    sw_gait_free(&gait);
+    return r;
+}
+
+/* The truth walk's frames over the level cycle's, at the level's phases. */
+static sw_result truth_phases(const sw_bvh *level, const char *truth_path, int first, int last, double *out,
+                              sw_error *err) {
+    sw_bvh truth;
+    sw_result r = sw_bvh_read_file(truth_path, NULL, &truth, err);
+    if (r != SW_OK) return r;
+    if (truth.frame_count != level->frame_count || truth.skeleton.channel_count != level->skeleton.channel_count)
+        r = set_error(err, SW_ERROR_INVALID_ARGUMENT, truth_path,
+                      "a truth walk has the level walk's frames and channels, frame for frame");
+    else sw__eval_phase_sample(&truth, first, last, SW_EVAL_PHASES, out);
+    sw_bvh_free(&truth);
+    return r;
+}
+
 sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, const char *captured_path,
-                               double value, sw_eval_row *out, sw_error *err) {
+                               const char *truth_path, double value, sw_eval_row *out, sw_error *err) {
     sw__error_clear(err);
     if (!fc || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
         return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a level walk, a captured walk and a value other than 0");
     const char *name = level_name ? level_name : "<level walk>";
+    const int C = fc->fit->channels, M = fc->fit->frames;
     memset(out, 0, sizeof *out);
     out->value = value;
     out->count = 1;
+    out->truth_count = truth_path != NULL;
+    double *level_phases = fc->phases, *truth = level_phases + SW_EVAL_PHASES * (size_t)C,
+           *predicted = truth + SW_EVAL_PHASES * (size_t)C;
     double t_captured = 0, t = 0;
+    int first = 0, last = 0;
     sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
+    if (r == SW_OK) r = level_cycle_frames(level, name, &first, &last, err);
+    if (r == SW_OK) r = align_cycle(fc, level, first, last, name, fc->level, err);
+    if (r == SW_OK) sw__eval_phase_sample(level, first, last, SW_EVAL_PHASES, level_phases);
+    if (r == SW_OK && truth_path) r = truth_phases(level, truth_path, first, last, truth, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, value, name, fc->predicted, &t, err);
+            r = predict(fc, mean, level, value, name, fc->predicted, predicted, &t, err);
         sw_model_destroy(mean);
-        if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+        if (r != SW_OK) break;
+        compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+        if (truth_path) {
+            out->truth_legs_deg[k] = sw__eval_rms(predicted, truth, SW_EVAL_PHASES, C, fc->leg_channels, fc->leg_count);
+            sw__eval_shape(predicted, level_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
+                           fc->leg_count, out->shape[k]);
+        } else {
+            sw__eval_shape(fc->predicted, fc->level, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
+                           out->shape[k]);
+        }
     }
     return r;
 }
@@ -395,11 +460,22 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     sw_bvh level = {0};
     r = sw_eval_fold_create(&fit, &fo, &fold, err);
     if (r == SW_OK) r = sw_bvh_read_file(level_path, NULL, &level, err);
+    if (r == SW_OK && run->report->leg_count == 0) {
+        int channels[SW_EVAL_MAX_LEGS];
+        run->report->leg_count = sw__eval_leg_channels(&fit.skeleton, fit.weights, channels, run->report->leg_names);
+        run->report->alignment = fit.alignment;
+        run->report->reference = fit.reference_kind;
+        run->report->slope_walks = fit.slope_walks;
+    }
     for (int i = 0; r == SW_OK && i < run->manifest.row_count; i++) {
         const sw_manifest_row *row = &run->manifest.rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0 || (drop && row->value != drop_value)) continue;
         sw_eval_row out;
-        r = sw_eval_fold_predict(fold, &level, level_path, row->path, row->value, &out, err);
+        const char *truth = NULL;
+        for (int t = 0; t < run->truth.row_count; t++)
+            if (strcmp(run->truth.rows[t].subject, person) == 0 && run->truth.rows[t].value == row->value)
+                truth = run->truth.rows[t].path;
+        r = sw_eval_fold_predict(fold, &level, level_path, row->path, truth, row->value, &out, err);
         if (r != SW_OK) break;
         snprintf(out.person, sizeof out.person, "%s", person);
         if (append_row(table, &out) != SW_OK) r = set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
@@ -434,17 +510,32 @@ static sw_result summarize(sw_eval_table *t) {
         }
         sw_eval_row *sum = &t->summary[s];
         sum->count++;
+        sum->truth_count += row->truth_count;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
             sum->errors[k].rms_all_deg += row->errors[k].rms_all_deg;
             sum->errors[k].rms_legs_deg += row->errors[k].rms_legs_deg;
             sum->errors[k].cycle_err_pct += row->errors[k].cycle_err_pct;
+            sum->truth_legs_deg[k] += row->truth_legs_deg[k];
+            for (int c = 0; c < SW_EVAL_MAX_LEGS; c++) {
+                if (!row->shape[k][c].count) continue;
+                sum->shape[k][c].count++;
+                sum->shape[k][c].r += row->shape[k][c].r;
+                sum->shape[k][c].amplitude += row->shape[k][c].amplitude;
+            }
         }
     }
     for (int s = 0; s < t->summary_count; s++)
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
-            t->summary[s].errors[k].rms_all_deg /= t->summary[s].count;
-            t->summary[s].errors[k].rms_legs_deg /= t->summary[s].count;
-            t->summary[s].errors[k].cycle_err_pct /= t->summary[s].count;
+            sw_eval_row *sum = &t->summary[s];
+            sum->errors[k].rms_all_deg /= sum->count;
+            sum->errors[k].rms_legs_deg /= sum->count;
+            sum->errors[k].cycle_err_pct /= sum->count;
+            if (sum->truth_count) sum->truth_legs_deg[k] /= sum->truth_count;
+            for (int c = 0; c < SW_EVAL_MAX_LEGS; c++) {
+                if (!sum->shape[k][c].count) continue;
+                sum->shape[k][c].r /= sum->shape[k][c].count;
+                sum->shape[k][c].amplitude /= sum->shape[k][c].count;
+            }
         }
     return SW_OK;
 }
@@ -529,8 +620,13 @@ sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options,
     eval_run run = {0};
     run.options = &o;
     run.err = err;
+    run.report = out;
     sw_result r = sw_manifest_read(manifest_path, &run.manifest, err);
     if (r != SW_OK) return r;
+    if (o.truth && (r = sw_manifest_read(o.truth, &run.truth, err)) != SW_OK) {
+        sw_manifest_free(&run.manifest);
+        return r;
+    }
     snprintf(out->parameter, sizeof out->parameter, "%s", run.manifest.parameter);
     char(*people)[SW_NAME_MAX] = calloc((size_t)run.manifest.row_count, sizeof *people);
     int person_count = 0;
@@ -582,6 +678,7 @@ sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options,
     free(run.absolute);
     free(people);
     sw_manifest_free(&run.manifest);
+    sw_manifest_free(&run.truth);
     if (r != SW_OK) sw_eval_report_free(out);
     return r;
 }
@@ -603,9 +700,12 @@ static void text_rows(FILE *f, const sw_eval_row *rows, int count, int summary, 
 }
 
 int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
-    fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected.\n", r->fold_count,
-            r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max, r->component_count);
-    fprintf(f, "Errors against the captured walk, both cycles DTW-aligned onto the fit's reference:\n"
+    fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected; alignment %s, %s\n"
+               "reference, slope walks %s.\n",
+            r->fold_count, r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max,
+            r->component_count, sw_alignment_name(r->alignment), sw_fit_reference_name(r->reference),
+            sw_fit_slope_walks_name(r->slope_walks));
+    fprintf(f, "Errors against the captured walk, both cycles DTW-aligned onto the fit's medoid level walk:\n"
                "RMS joint-angle error in degrees over every rotation channel (all) and the legs, and the\n"
                "cycle-duration error in percent. Lower is better.\n\n");
     fprintf(f, "%11s %-10s", r->parameter, "person");
@@ -622,6 +722,8 @@ int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
         text_rows(f, r->extrapolation.rows, r->extrapolation.row_count, 0, " x");
         text_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1, " x");
     }
+    sw__eval_print_truth(r, 0, f);
+    sw__eval_print_shape(r, 0, f);
     return !ferror(f);
 }
 
@@ -647,6 +749,8 @@ int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
     fprintf(f, "\nRMS joint-angle error over all rotation channels / over the legs (degrees) / cycle-duration\n"
                "error (%%), mean over %d left-out people; %d-%d of %d components selected.\n",
             r->fold_count, r->selected_min, r->selected_max, r->component_count);
+    sw__eval_print_truth(r, 1, f);
+    sw__eval_print_shape(r, 1, f);
     return !ferror(f);
 }
 
@@ -673,9 +777,11 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
 int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
     fprintf(f, "{\n  \"parameter\": ");
     sw__json_string(f, r->parameter);
-    fprintf(f, ",\n  \"alignment\": \"each cycle DTW-aligned onto the fit's reference with the fit's weights\",\n"
+    fprintf(f, ",\n  \"comparison\": \"each cycle DTW-aligned onto the fit's medoid level walk with the fit's weights\",\n"
+               "  \"alignment\": \"%s\",\n  \"reference\": \"%s\",\n  \"slope_walks\": \"%s\",\n"
                "  \"folds\": %d,\n  \"components\": %d,\n  \"selected_min\": %d,\n  \"selected_max\": %d,\n"
                "  \"rows\": ",
+            sw_alignment_name(r->alignment), sw_fit_reference_name(r->reference), sw_fit_slope_walks_name(r->slope_walks),
             r->fold_count, r->component_count, r->selected_min, r->selected_max);
     json_rows(f, r->interpolation.rows, r->interpolation.row_count, 0);
     fprintf(f, ",\n  \"summary\": ");
@@ -689,6 +795,7 @@ int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
         json_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1);
         fputc('}', f);
     }
+    sw__eval_json_truth_shape(r, f);
     fprintf(f, "\n}\n");
     return !ferror(f);
 }

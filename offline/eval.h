@@ -27,12 +27,33 @@ typedef struct sw_eval_errors {
     double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
 } sw_eval_errors;
 
+/* The shape of the predicted change through the cycle on the legs (docs/evaluation.md, "Shape
+ * of the change"): the change is prediction minus the level walk, compared with the truth's
+ * change (truth minus the level walk, at the same phase of the level cycle) where a truth walk
+ * is given, else with the captured change (captured minus level walk, both DTW-aligned onto
+ * the medoid reference). A leg channel takes part where that reference change varies through
+ * the cycle by a standard deviation of at least SW_EVAL_SHAPE_MIN_STD degrees. */
+#define SW_EVAL_PHASES 100         /* phases of the truth comparison, both ends included */
+#define SW_EVAL_MAX_LEGS 96        /* leg channels scored */
+#define SW_EVAL_SHAPE_MIN_STD 0.5  /* degrees */
+
+typedef struct sw_eval_shape {
+    int count;         /* rows in which the channel took part (1 or 0 in a person's row) */
+    double r;          /* Pearson's r of the predicted change against the reference change */
+    double amplitude;  /* std of the predicted change / std of the reference change */
+} sw_eval_shape;
+
 /* One left-out person at one value, or (summary) the mean over the people at one value. */
 typedef struct sw_eval_row {
     char person[SW_NAME_MAX]; /* "" in a summary */
     double value;
     int count;                /* rows averaged: 1 for a person's row */
     sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+    /* Against the truth walk (rows with one): RMS over the legs' rotation channels and
+     * SW_EVAL_PHASES phases of the level cycle; truth_count: rows averaged. */
+    int truth_count;
+    double truth_legs_deg[SW_EVAL_KIND_COUNT];
+    sw_eval_shape shape[SW_EVAL_KIND_COUNT][SW_EVAL_MAX_LEGS]; /* by the report's leg channel */
 } sw_eval_row;
 
 typedef struct sw_eval_table {
@@ -56,13 +77,17 @@ void sw_eval_fold_free(sw_eval_fold *fold);
  * Errors: SW_ERROR_INVALID_ARGUMENT, those of sw_bvh_read_file, sw_gait_find, sw_synth,
  * sw_dtw_align; *err names the file. */
 sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
-                               const char *captured_path, double value, sw_eval_row *out, sw_error *err);
+                               const char *captured_path, const char *truth_path, double value, sw_eval_row *out,
+                               sw_error *err);
 
 typedef struct sw_eval_options {
     const char *holdout;      /* leave out only this person; NULL: every person in turn */
     int no_extrapolation;     /* 1: skip the extrapolation part */
     sw_fit_options fit;       /* for every fit (progress is ignored) */
     FILE *progress;           /* one line per fold and prediction; NULL: silent */
+    /* A manifest of truth walks (subject, value, path): for a row, the walk a perfect method
+     * makes of the person's level walk, frame for frame (derive.c's truth.tsv); NULL: none. */
+    const char *truth;
 } sw_eval_options;
 
 typedef struct sw_eval_report {
@@ -71,6 +96,11 @@ typedef struct sw_eval_report {
     int selected_min, selected_max; /* selected components over the interpolation folds */
     int component_count;            /* PCA components of the fits (all_components uses them) */
     sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
+    sw_alignment alignment;         /* the fits' alignment, reference and slope walks, as used */
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+    int leg_count;                  /* leg channels scored for shape, and their names */
+    char leg_names[SW_EVAL_MAX_LEGS][SW_NAME_MAX + 4];
     int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
     double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
     sw_eval_table extrapolation;
@@ -97,5 +127,23 @@ void sw_eval_report_free(sw_eval_report *report);
 int sw_eval_print_text(const sw_eval_report *report, FILE *out);
 int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
 int sw_eval_print_json(const sw_eval_report *report, FILE *out);
+
+/* The alignment variants `slopewalk eval --variants` compares (docs/alignment.md). */
+typedef struct sw_eval_variant {
+    const char *name;
+    sw_fit_alignment alignment;
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+} sw_eval_variant;
+extern const sw_eval_variant sw_eval_variants[];
+extern const int sw_eval_variant_count;
+
+/* Runs sw_eval_run once per variant (options' alignment fields replaced; holdout ignored) and
+ * prints the variants side by side: the method / unchanged leg ratio against the captured walks,
+ * the same against the truth walks (options->truth), and the shape of the predicted change
+ * (mean and worst r over the channels), per value and extrapolated. Errors: those of
+ * sw_eval_run, SW_ERROR_IO when the stream fails. */
+sw_result sw_eval_variants_run(const char *manifest_path, const sw_eval_options *options, int markdown, FILE *out,
+                               sw_error *err);
 
 #endif

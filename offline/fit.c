@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/registration.h"
+#include "align.h"
+#include "clip_cycle.h"
 #include "error.h"
 #include "fit_stats.h"
 
@@ -23,6 +26,8 @@ void sw_fit_free(sw_fit *fit) {
     free(fit->weights);
     free(fit->aligned);
     free(fit->time_maps);
+    free(fit->events);
+    free(fit->medoid_reference);
     free(fit->ranges);
     sw_pca_free(&fit->pca);
     for (int s = 0; s < 2; s++) {
@@ -205,71 +210,19 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sample->cycle_count = gait.contact_count - 1;
     sample->first_frame = gait.contacts[chosen];
     sample->last_frame = gait.contacts[chosen + 1];
-    sample->duration = (sample->last_frame - sample->first_frame) * bvh.frame_time;
+    double *cycle = NULL;
+    int frames = 0;
+    r = sw__clip_cycle(&fit->skeleton, &bvh, &gait, chosen, fit->cycles == SW_FIT_CYCLES_MEAN, &co, &cycle, &frames,
+                       &sample->travel, &sample->duration, err);
     sw_gait_free(&gait);
-
-    int frames = sample->last_frame - sample->first_frame + 1;
-    size_t n = (size_t)frames * (size_t)fit->channels;
-    double *cycle = malloc(n * sizeof *cycle);
-    if (!cycle) {
-        sw_bvh_free(&bvh);
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    memcpy(cycle, bvh.values + (size_t)sample->first_frame * (size_t)fit->channels, n * sizeof *cycle);
-    r = sw_cycle_prepare(&fit->skeleton, cycle, frames, bvh.frame_time, NULL, &co, cycle, &sample->travel, err);
     sw_bvh_free(&bvh);
-    if (r != SW_OK) {
-        free(cycle);
-        return r;
-    }
-    PROGRESS(o, "[%d/%d] %s: %d cycle%s, using %d-%d (%.3f s)\n", index + 1, fit->sample_count, row->path,
-             sample->cycle_count, sample->cycle_count == 1 ? "" : "s", sample->first_frame, sample->last_frame,
-             sample->duration);
+    if (r != SW_OK) return r;
+    PROGRESS(o, "[%d/%d] %s: %d cycle%s, %s %d-%d (%.3f s)\n", index + 1, fit->sample_count, row->path,
+             sample->cycle_count, sample->cycle_count == 1 ? "" : "s",
+             fit->cycles == SW_FIT_CYCLES_MEAN && sample->cycle_count > 1 ? "their mean on" : "using",
+             sample->first_frame, sample->last_frame, sample->duration);
     *cycle_out = cycle;
     *frames_out = frames;
-    return SW_OK;
-}
-
-/* Shifts every rotation channel of a prepared cycle by a multiple of 360 so its mean lies
- * within 180 of the reference's mean (sw_cycle_prepare did this against 0). */
-static void to_reference_branch(const sw_skeleton *s, double *cycle, int frames, const double *reference_means) {
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        for (int k = 0; k < joint->channel_count; k++) {
-            if (joint->channels[k] < SW_CHANNEL_XROTATION) continue;
-            int c = joint->first_channel + k;
-            double mean = 0;
-            for (int f = 0; f < frames; f++) mean += cycle[(size_t)f * (size_t)s->channel_count + (size_t)c];
-            mean /= frames;
-            double shift = 360.0 * floor((reference_means[c] - mean + 180.0) / 360.0);
-            if (shift != 0)
-                for (int f = 0; f < frames; f++) cycle[(size_t)f * (size_t)s->channel_count + (size_t)c] += shift;
-        }
-    }
-}
-
-/* The medoid of the level samples by DTW cost: the level walk most like the others. */
-static sw_result choose_reference(sw_fit *fit, double **cycles, const int *frames, const sw_dtw_options *dopt,
-                                  sw_error *err) {
-    int best = -1;
-    double best_cost = INFINITY;
-    for (int i = 0; i < fit->sample_count; i++) {
-        if (fit->samples[i].value != 0.0) continue;
-        double cost = 0;
-        for (int k = 0; k < fit->sample_count; k++) {
-            if (k == i || fit->samples[k].value != 0.0) continue;
-            sw_dtw_result d;
-            sw_result r = sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], fit->channels, fit->weights, dopt, &d, err);
-            if (r != SW_OK) return r;
-            cost += d.cost;
-            sw_dtw_result_free(&d);
-        }
-        if (cost < best_cost) {
-            best_cost = cost;
-            best = i;
-        }
-    }
-    fit->reference_sample = best;
     return SW_OK;
 }
 
@@ -304,12 +257,15 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
     if (o.min_corr == 0) o.min_corr = SW_FIT_DEFAULT_MIN_CORR;
     if (o.frames < 8 || o.frames > SW_MODEL_MAX_FRAMES || o.components < 1 || o.components > SW_MODEL_MAX_COMPONENTS ||
         !(o.min_corr > 0 && o.min_corr <= 1) || !(o.dtw_band >= 0 && o.dtw_band <= 1) || o.dtw_max_run < 0 ||
-        !(o.dtw_slope_factor == 0 || (o.dtw_slope_factor >= 1 && o.dtw_slope_factor <= 1000)))
+        !(o.dtw_slope_factor == 0 || (o.dtw_slope_factor >= 1 && o.dtw_slope_factor <= 1000)) ||
+        (unsigned)o.alignment > SW_FIT_ALIGNMENT_EVENTS_DTW || (unsigned)o.reference > SW_FIT_REFERENCE_MEAN ||
+        (unsigned)o.slope_walks > SW_FIT_SLOPE_WALKS_OWN_LEVEL || (unsigned)o.cycles > SW_FIT_CYCLES_MEAN)
         return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
                     "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "
-                    "slope factor [1, 1000])");
+                    "slope factor [1, 1000], alignment, reference, slope walks and cycles one of their enums)");
     sw_fit *fit = out;
     fit->frames = o.frames;
+    fit->cycles = o.cycles ? o.cycles : SW_FIT_DEFAULT_CYCLES;
     fit->min_corr = o.min_corr;
 
     PROGRESS(&o, "reading the manifest %s\n", manifest_path);
@@ -366,48 +322,30 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
     for (int i = 0; i < fit->sample_count && r == SW_OK; i++)
         r = load_sample(fit, &o, i, right, common_leg, &cycles[i], &frames[i], err);
 
-    /* 3. The reference (the medoid level walk), every sample on its branch, DTW. */
-    /* The DTW defaults resolved here, so the model stores what was used and the runtime's
-     * binding repeats exactly this alignment. */
-    sw_dtw_options dopt = {o.dtw_band > 0 ? o.dtw_band : 0.2, o.dtw_slope_factor > 0 ? o.dtw_slope_factor : 2.0,
-                           o.dtw_max_run, SW_DTW_MERGE_DEFAULT};
-    fit->dtw = dopt;
+    /* 3. The reference, every sample on its branch and on the reference's timing. The DTW
+     * defaults are resolved here, so the model stores what was used and the runtime's binding
+     * repeats exactly this alignment. */
+    fit->dtw = (sw_dtw_options){o.dtw_band > 0 ? o.dtw_band : 0.2, o.dtw_slope_factor > 0 ? o.dtw_slope_factor : 2.0,
+                                o.dtw_max_run, SW_DTW_MERGE_DEFAULT};
+    fit->alignment = (sw_alignment)((o.alignment ? o.alignment : SW_FIT_DEFAULT_ALIGNMENT) - 1);
+    fit->reference_kind = o.reference ? o.reference : SW_FIT_DEFAULT_REFERENCE;
+    fit->slope_walks = o.slope_walks ? o.slope_walks : SW_FIT_DEFAULT_SLOPE_WALKS;
+    fit->events_band = SW__EVENTS_DTW_BAND;
+    fit->events_smoothing = SW__EVENTS_DTW_SMOOTHING;
+    fit->right_foot = right;
+    fit->left_foot = left;
     size_t mc = (size_t)fit->frames * (size_t)fit->channels;
     if (r == SW_OK) {
-        PROGRESS(&o, "choosing the reference level walk\n");
-        r = choose_reference(fit, cycles, frames, &dopt, err);
-    }
-    if (r == SW_OK) {
-        fit->reference = malloc(mc * sizeof *fit->reference);
-        fit->aligned = malloc((size_t)fit->sample_count * mc * sizeof *fit->aligned);
-        fit->time_maps = malloc((size_t)fit->sample_count * (size_t)fit->frames * sizeof *fit->time_maps);
-        double *means = calloc((size_t)fit->channels, sizeof *means);
-        if (!fit->reference || !fit->aligned || !fit->time_maps || !means) {
-            r = SW_ERROR_OUT_OF_MEMORY;
-        } else {
-            int ref = fit->reference_sample;
-            r = sw_resample_cycle(cycles[ref], frames[ref], fit->channels, fit->frames, fit->reference);
-            for (int f = 0; f < fit->frames; f++)
-                for (int c = 0; c < fit->channels; c++) means[c] += fit->reference[(size_t)f * (size_t)fit->channels + (size_t)c] / fit->frames;
-            PROGRESS(&o, "aligning %d samples to %s (DTW, %d frames)\n", fit->sample_count, fit->samples[ref].path, fit->frames);
-            for (int i = 0; i < fit->sample_count && r == SW_OK; i++) {
-                to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
-                sw_dtw_result d;
-                r = sw_dtw_align(fit->reference, fit->frames, cycles[i], frames[i], fit->channels, fit->weights, &dopt, &d, err);
-                if (r != SW_OK) break;
-                memcpy(fit->aligned + (size_t)i * mc, d.aligned, mc * sizeof *d.aligned);
-                memcpy(fit->time_maps + (size_t)i * (size_t)fit->frames, d.time_map, (size_t)fit->frames * sizeof *d.time_map);
-                fit->samples[i].dtw_cost = d.cost;
-                sw_dtw_result_free(&d);
-            }
-        }
-        free(means);
+        PROGRESS(&o, "aligning %d samples (%s, %s reference, slope walks %s, %d frames)\n", fit->sample_count,
+                 sw_alignment_name(fit->alignment), sw_fit_reference_name(fit->reference_kind),
+                 sw_fit_slope_walks_name(fit->slope_walks), fit->frames);
+        r = sw__fit_align(fit, cycles, frames, err);
     }
     for (int i = 0; i < fit->sample_count; i++) free(cycles[i]);
     free(cycles);
     free(frames);
     if (r != SW_OK) {
-        if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, r, manifest_path, 0, 0, "out of memory");
+        if (err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", manifest_path);
         sw_fit_free(fit);
         return r;
     }
@@ -473,6 +411,13 @@ void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
     out->mean = fit->pca.mean;
     out->weights = fit->weights;
     out->ranges = fit->ranges;
+    out->has_alignment = fit->has_events;
+    out->alignment = fit->alignment;
+    out->right_foot = fit->right_foot;
+    out->left_foot = fit->left_foot;
+    memcpy(out->reference_events, fit->reference_events, sizeof out->reference_events);
+    out->events_band = fit->events_band;
+    out->events_smoothing = fit->events_smoothing;
     out->side_count = fit->side_count;
     for (int s = 0; s < fit->side_count; s++) {
         const sw_fit_side *side = &fit->sides[s];

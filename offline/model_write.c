@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/gait_events.h"
 #include "../src/model_format.h"
 #include "error.h"
 
@@ -152,6 +153,17 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
     }
+    if (d->has_alignment) {
+        if ((unsigned)d->alignment >= SW_ALIGN_COUNT) BAD("alignment %d is not an sw_alignment", d->alignment);
+        if (d->right_foot < 1 || d->right_foot >= s->joint_count || d->left_foot < 1 ||
+            d->left_foot >= s->joint_count || d->right_foot == d->left_foot)
+            BAD("the feet must be two joints below the root");
+        if (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events))
+            BAD("the reference's gait events are not in walking order");
+        if (!(d->events_band > 0.0 && d->events_band <= 1.0)) BAD("the events band must be in (0, 1]");
+        if (d->events_smoothing < 0 || d->events_smoothing > (int)SW_ALGN_MAX_SMOOTHING)
+            BAD("the events smoothing must be 0 to %u passes", SW_ALGN_MAX_SMOOTHING);
+    }
     return SW_OK;
 }
 
@@ -229,6 +241,16 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         put_f32s(&b, side->components, (size_t)side->component_count * mc);
         close_section(&b, at);
     }
+    if (d->has_alignment) {
+        at = open_section(&b, SW_TAG_ALGN);
+        put_u32(&b, (uint32_t)d->alignment);
+        put_u32(&b, (uint32_t)d->right_foot);
+        put_u32(&b, (uint32_t)d->left_foot);
+        for (int k = 0; k < SW_GAIT_EVENT_COUNT; k++) put_f64(&b, d->reference_events[k]);
+        put_f64(&b, d->events_band);
+        put_u32(&b, (uint32_t)d->events_smoothing);
+        close_section(&b, at);
+    }
     if (b.failed) {
         free(b.data);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");
@@ -241,7 +263,8 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
     sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
     sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
-    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
+    /* META, SKEL, 4 arrays, the sides, ALGN */
+    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (d->has_alignment ? 1 : 0)));
     sw__wr_u64(h + 24, (uint64_t)(b.size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 32, sw_crc32(0, h + SW_MODEL_HEADER_SIZE, b.size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);

@@ -38,7 +38,8 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
         !isfinite(desc->start_phase) || desc->start_phase < 0.0f || desc->start_phase >= 1.0f ||
         !isfinite(desc->start_slope) || !desc->allocator.alloc != !desc->allocator.free)
         return SW_ERROR_INVALID_ARGUMENT;
-    sw_walk_desc wd = {desc->cycle, desc->frame_count, desc->frame_rate, desc->ground_speed, desc->allocator};
+    sw_walk_desc wd = {desc->cycle, desc->frame_count, desc->frame_rate, desc->ground_speed, desc->allocator,
+                       desc->events};
     if (desc->cycle) {
         sw_result r = sw__walk_check_desc(model, &wd);
         if (r != SW_OK) return r;

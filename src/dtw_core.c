@@ -50,8 +50,9 @@ static void pack_weighted(const double *x, int frames, int C, const int *idx, co
 }
 
 /* Band rows: |n/(N-1) - m/(M-1)| <= band, widened by one frame of the coarser cycle (in
- * sample frames max(1, rho)) so that (0,0), (M-1,N-1) and a path along the diagonal fit. */
-static void band_rows(int M, int N, double band, int *lo, int *hi) {
+ * sample frames max(1, rho)) so that (0,0), (M-1,N-1) and a path along the diagonal fit; with a
+ * centre curve, |n - center[m]| <= band (N-1) + max(1, rho) instead. */
+static void band_rows(int M, int N, double band, const double *center, int *lo, int *hi) {
     double rho = (double)(N - 1) / (double)(M - 1);
     double half = band * (double)(N - 1) + (rho > 1.0 ? rho : 1.0);
     for (int m = 0; m < M; m++) {
@@ -60,7 +61,7 @@ static void band_rows(int M, int N, double band, int *lo, int *hi) {
             hi[m] = N - 1;
             continue;
         }
-        double c = (double)m * rho;
+        double c = center ? center[m] : (double)m * rho;
         double a = ceil(c - half - 1e-9), b = floor(c + half + 1e-9);
         lo[m] = a < 0.0 ? 0 : (int)a;
         hi[m] = b > (double)(N - 1) ? N - 1 : (int)b;
@@ -231,6 +232,7 @@ size_t sw__dtw_work_size(int M, int N, int W, const sw__dtw_limits *limits) {
 int sw__dtw_limits_resolve(int M, int N, double band, double slope_factor, int max_run, sw__dtw_limits *out) {
     double rho = (double)(N - 1) / (double)(M - 1);
     out->band = band == 0.0 ? SW__DTW_DEFAULT_BAND : band;
+    out->center = NULL;
     double factor = slope_factor == 0.0 ? SW__DTW_DEFAULT_SLOPE_FACTOR : slope_factor;
     if (max_run > 0) {
         out->run_sample = max_run < N - 1 ? max_run : N - 1;
@@ -272,7 +274,7 @@ int sw__dtw_core(const double *ref, int M, const double *sample, int N, int C, c
     for (size_t i = 0; i < packed; i++) A = fmax(A, fabs(ref_w[i])); /* ref_w, smp_w contiguous */
     if (A > 1e100 || 8.0 * (double)(M + N) * (double)W * A * A > 1e300) return SW__DTW_OVERFLOW;
     dtw_plan p = {M, N, W, ref_w, smp_w, limits->run_sample, limits->run_ref, lo, hi};
-    band_rows(M, N, limits->band, lo, hi);
+    band_rows(M, N, limits->band, limits->center, lo, hi);
     double total = dtw_fill(&p, D, step, dring);
     if (!isfinite(total)) return SW__DTW_NO_PATH;
     *out_path_length = dtw_backtrack(step, M, N, path);

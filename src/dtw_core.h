@@ -14,6 +14,9 @@ typedef struct sw__dtw_limits {
     double band;    /* Sakoe-Chiba band, fraction of the cycle (>= 1: none) */
     int run_sample; /* longest run of steps advancing the sample only */
     int run_ref;    /* longest run of steps advancing the reference only */
+    /* NULL: the band lies around the diagonal; else M sample frames (0..N-1, non-decreasing)
+     * it lies around instead, e.g. a landmark registration's time map */
+    const double *center;
 } sw__dtw_limits;
 
 /* Resolves the options (0 = default) for an M x N alignment. Returns 0 when the run limits

@@ -7,6 +7,8 @@
 #include <string.h>
 
 #define SW_MODEL_HEADER_SIZE 40u
+/* The oldest format version this library reads; SW_MODEL_FORMAT_VERSION is the newest. */
+#define SW_MODEL_FORMAT_MIN_VERSION 1u
 #define SW_MODEL_FLAG_DOWNHILL 1u
 #define SW_MODEL_NAME_MAX 63u
 
@@ -21,12 +23,16 @@ static const unsigned char sw__model_magic[8] = {0x53, 0x57, 0x4D, 0x44, 0x0D, 0
 #define SW_TAG_MEAN SW_TAG('M', 'E', 'A', 'N')
 #define SW_TAG_RANG SW_TAG('R', 'A', 'N', 'G')
 #define SW_TAG_SIDE SW_TAG('S', 'I', 'D', 'E')
+#define SW_TAG_ALGN SW_TAG('A', 'L', 'G', 'N')
 
 /* Fixed part of META before the name bytes: 6 u32, 5 f64, 2 u32. */
 #define SW_META_FIXED_SIZE (6u * 4u + 5u * 8u + 2u * 4u)
 /* Fixed part of SIDE: 2 u32 + 2 f64; then per component u32 + 3 f64. */
 #define SW_SIDE_FIXED_SIZE (2u * 4u + 2u * 8u)
 #define SW_SIDE_PER_COMPONENT (4u + 3u * 8u)
+/* ALGN: 3 u32 (method, right foot, left foot), 3 f64 events, f64 band, u32 smoothing. */
+#define SW_ALGN_SIZE (3u * 4u + 4u * 8u + 4u)
+#define SW_ALGN_MAX_SMOOTHING 64u
 
 static inline uint32_t sw__rd_u32(const unsigned char *p) {
     return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;

@@ -2,6 +2,7 @@
 #ifndef SW_MODEL_INTERNAL_H
 #define SW_MODEL_INTERNAL_H
 
+#include "gait_events.h"
 #include "slopewalk/slopewalk.h"
 
 struct sw_model {
@@ -17,6 +18,10 @@ struct sw_model {
     sw_model_side sides[2];      /* in file order: uphill first */
     float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k; or NULL */
     int has_side[2];
+    /* the alignment section (docs/model-format.md, ALGN); without it: DTW and no events */
+    int feet[2];                 /* right, left foot joints */
+    double reference_events[SW__EVENT_COUNT];
+    sw__chain chains[2];         /* root to the right foot, root to the left foot */
 };
 
 #endif

@@ -7,6 +7,7 @@
 #include "allocator.h"
 #include "model_format.h"
 #include "model_internal.h"
+#include "registration.h"
 
 /* A known section found in the payload: where its body is. */
 typedef struct section {
@@ -15,7 +16,7 @@ typedef struct section {
 } section;
 
 typedef struct parsed {
-    section meta, skel, refc, wght, mean, rang, side[2];
+    section meta, skel, refc, wght, mean, rang, side[2], algn;
     int side_seen[2];
     uint32_t channels, frames, joints, people, samples, side_count;
     double parameter_min, parameter_max, reference_duration, dtw_band, dtw_slope_factor;
@@ -23,6 +24,8 @@ typedef struct parsed {
     const unsigned char *name;
     uint32_t component_count[2];
     uint64_t name_bytes; /* all joint names with their NULs */
+    uint32_t method, feet[2], smoothing;
+    double events[SW__EVENT_COUNT], events_band;
 } parsed;
 
 static int all_finite_f32(const unsigned char *p, uint64_t count) {
@@ -53,6 +56,7 @@ static sw_result find_sections(const unsigned char *payload, uint64_t size, uint
         case SW_TAG_WGHT: slot = &m->wght; break;
         case SW_TAG_MEAN: slot = &m->mean; break;
         case SW_TAG_RANG: slot = &m->rang; break;
+        case SW_TAG_ALGN: slot = &m->algn; break;
         case SW_TAG_SIDE: {
             if (body < 4) return SW_ERROR_BAD_SECTION;
             uint32_t side = sw__rd_u32(b);
@@ -218,11 +222,48 @@ static sw_result parse_arrays(parsed *m) {
     return SW_OK;
 }
 
+static void read_model_joint(const void *skeleton, int j, sw__skeleton_joint *out) {
+    const sw_model_joint *joint = (const sw_model_joint *)skeleton + j;
+    out->parent = joint->parent;
+    out->channel_count = joint->channel_count;
+    out->first_channel = joint->first_channel;
+    out->has_end_site = joint->has_end_site;
+    for (int k = 0; k < 3; k++) {
+        out->offset[k] = joint->offset[k];
+        out->end_site[k] = joint->end_site[k];
+    }
+    for (int c = 0; c < joint->channel_count; c++) out->channels[c] = joint->channels[c];
+}
+
+/* ALGN (optional): the alignment method, the feet and the reference's gait events. */
+static sw_result parse_algn(parsed *m) {
+    const unsigned char *b = m->algn.body;
+    if (!b) return SW_OK;
+    if (m->algn.size != SW_ALGN_SIZE) return SW_ERROR_BAD_SECTION;
+    m->method = sw__rd_u32(b);
+    m->feet[0] = sw__rd_u32(b + 4);
+    m->feet[1] = sw__rd_u32(b + 8);
+    for (int k = 0; k < SW__EVENT_COUNT; k++) m->events[k] = sw__rd_f64(b + 12 + 8 * k);
+    m->events_band = sw__rd_f64(b + 12 + 8 * SW__EVENT_COUNT);
+    m->smoothing = sw__rd_u32(b + 20 + 8 * SW__EVENT_COUNT);
+    if (m->method >= SW__ALIGN_COUNT) return SW_ERROR_INDEX_OUT_OF_RANGE;
+    for (int f = 0; f < 2; f++)
+        if (m->feet[f] < 1 || m->feet[f] >= m->joints) return SW_ERROR_INDEX_OUT_OF_RANGE;
+    if (m->feet[0] == m->feet[1]) return SW_ERROR_BAD_SECTION;
+    for (int k = 0; k < SW__EVENT_COUNT; k++)
+        if (!isfinite(m->events[k])) return SW_ERROR_NON_FINITE;
+    if (!isfinite(m->events_band)) return SW_ERROR_NON_FINITE;
+    if (!sw__gait_events_valid(m->events) || !(m->events_band > 0.0 && m->events_band <= 1.0) ||
+        m->smoothing > SW_ALGN_MAX_SMOOTHING)
+        return SW_ERROR_BAD_SECTION;
+    return SW_OK;
+}
+
 static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (size < SW_MODEL_HEADER_SIZE) return SW_ERROR_TRUNCATED;
     if (memcmp(p, sw__model_magic, sizeof sw__model_magic) != 0) return SW_ERROR_BAD_MAGIC;
     uint32_t version = sw__rd_u32(p + 8);
-    if (version < SW_MODEL_FORMAT_VERSION) return SW_ERROR_VERSION_TOO_OLD;
+    if (version < SW_MODEL_FORMAT_MIN_VERSION) return SW_ERROR_VERSION_TOO_OLD;
     if (version > SW_MODEL_FORMAT_VERSION) return SW_ERROR_VERSION_TOO_NEW;
     uint32_t header_size = sw__rd_u32(p + 12), flags = sw__rd_u32(p + 16), sections = sw__rd_u32(p + 20);
     uint64_t payload = sw__rd_u64(p + 24);
@@ -238,6 +279,7 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0)) r = SW_ERROR_BAD_HEADER;
     if (r == SW_OK) r = parse_skel(m, NULL, NULL, NULL, &m->name_bytes);
     if (r == SW_OK) r = parse_arrays(m);
+    if (r == SW_OK) r = parse_algn(m);
     return r;
 }
 
@@ -287,6 +329,16 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
 #undef SW_TAKE
 
     parse_skel(&m, model, names, types, NULL); /* validated above: cannot fail */
+    if (m.algn.body) {
+        for (int f = 0; f < 2; f++) {
+            model->feet[f] = (int)m.feet[f];
+            if (!sw__chain_build(model->joints, read_model_joint, (int)m.joints, model->feet[f], &model->chains[f])) {
+                a.free(block, a.user);
+                return SW_ERROR_LIMIT_EXCEEDED;
+            }
+        }
+        for (int k = 0; k < SW__EVENT_COUNT; k++) model->reference_events[k] = m.events[k];
+    }
     read_f32s(model->reference, m.refc.body, mc);
     read_f32s(model->mean, m.mean.body, mc);
     read_f32s(model->weights, m.wght.body, m.channels);
@@ -332,7 +384,7 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     }
 
     sw_model_info *info = &model->info;
-    info->format_version = SW_MODEL_FORMAT_VERSION;
+    info->format_version = (int)sw__rd_u32((const unsigned char *)data + 8);
     info->file_size = size;
     info->channel_count = (int)m.channels;
     info->frame_count = (int)m.frames;
@@ -347,6 +399,10 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     info->dtw_band = m.dtw_band;
     info->dtw_slope_factor = m.dtw_slope_factor;
     info->dtw_max_run = (int)m.dtw_max_run;
+    info->alignment = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
+    info->has_gait_events = m.algn.body != NULL;
+    info->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
+    info->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
     *out = model;
     return SW_OK;
 }

@@ -31,6 +31,7 @@ const char *sw_result_string(sw_result result) {
     case SW_ERROR_MISSING_SECTION: return "SW_ERROR_MISSING_SECTION: a required model section is missing";
     case SW_ERROR_NON_FINITE: return "SW_ERROR_NON_FINITE: a number is not finite";
     case SW_ERROR_INDEX_OUT_OF_RANGE: return "SW_ERROR_INDEX_OUT_OF_RANGE: an index is out of range";
+    case SW_ERROR_GAIT_EVENTS: return "SW_ERROR_GAIT_EVENTS: the cycle's gait events are missing or out of order";
     case SW_RESULT_COUNT_: break;
     }
     return "SW_ERROR_UNKNOWN: unknown result code";

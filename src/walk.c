@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "allocator.h"
-#include "dtw_core.h"
+#include "registration.h"
 #include "walk_internal.h"
 
 size_t sw__walk_size(const sw_model *model, int frames) {
@@ -22,7 +22,29 @@ sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
     size_t count = (size_t)desc->frame_count * (size_t)model->info.channel_count;
     for (size_t i = 0; i < count; i++)
         if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
+    if (desc->events) {
+        const sw_gait_events *e = desc->events;
+        if (!isfinite(e->right_heel_strike) || !isfinite(e->left_toe_off) || !isfinite(e->left_heel_strike) ||
+            !isfinite(e->right_toe_off))
+            return SW_ERROR_NON_FINITE;
+        if (e->right_heel_strike != 0.0f) return SW_ERROR_INVALID_ARGUMENT;
+    }
     return SW_OK;
+}
+
+/* The own cycle's events: the desc's, else detected from the feet (models with gait events).
+ * Returns SW_ERROR_GAIT_EVENTS when they are not in walking order (or cannot be found). */
+static sw_result own_events(const sw_model *model, const sw_walk_desc *desc, const double *own, double *signal,
+                            double out[SW__EVENT_COUNT]) {
+    if (desc->events) {
+        out[SW__EVENT_LEFT_TOE_OFF] = desc->events->left_toe_off;
+        out[SW__EVENT_LEFT_HEEL_STRIKE] = desc->events->left_heel_strike;
+        out[SW__EVENT_RIGHT_TOE_OFF] = desc->events->right_toe_off;
+        return sw__gait_events_valid(out) ? SW_OK : SW_ERROR_GAIT_EVENTS;
+    }
+    int ok = sw__gait_events_detect(&model->chains[0], &model->chains[1], own, desc->frame_count,
+                                    model->info.channel_count, signal, out);
+    return ok ? SW_OK : SW_ERROR_GAIT_EVENTS;
 }
 
 /* Unwraps a rotation channel in time and shifts it by a multiple of 360 so its mean lies
@@ -69,16 +91,15 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     }
 
     /* The alignment, in double as in the fit, on copies put on the reference's branch. */
-    sw__dtw_limits limits;
-    if (!sw__dtw_limits_resolve(M, N, model->info.dtw_band, model->info.dtw_slope_factor, model->info.dtw_max_run,
-                                &limits))
-        return SW_ERROR_INVALID_ARGUMENT; /* the run limit cannot stretch M onto N frames */
+    const sw_model_info *info = &model->info;
+    sw__registration reg = {info->alignment, NULL, M, C, NULL, model->reference_events, info->dtw_band,
+                            info->dtw_slope_factor, info->dtw_max_run, info->events_band, info->events_smoothing};
     int W = 0;
     for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
-    size_t work = sw__dtw_work_size(M, N, W, &limits);
+    size_t work = sw__registration_work_size(&reg, N, W);
+    if (work == 0) return SW_ERROR_INVALID_ARGUMENT; /* the run limit cannot stretch M onto N frames */
     size_t scratch = sw__align16(work) + sw__align16((size_t)(M + N) * (size_t)C * sizeof(double)) +
-                     sw__align16((size_t)C * sizeof(double)) + sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int)) +
-                     sw__align16(2 * (size_t)M * sizeof(int));
+                     sw__align16((size_t)C * sizeof(double)) + sw__align16((size_t)N * sizeof(double));
     sw_allocator a = sw__allocator_or_default(desc->allocator);
     unsigned char *s = a.alloc(scratch, a.user);
     if (!s) return SW_ERROR_OUT_OF_MEMORY;
@@ -87,9 +108,7 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     sat += sw__align16((size_t)(M + N) * (size_t)C * sizeof(double));
     double *weights = (double *)(void *)(s + sat);
     sat += sw__align16((size_t)C * sizeof(double));
-    int *path = (int *)(void *)(s + sat);
-    sat += sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int));
-    int *lo_n = (int *)(void *)(s + sat), *hi_n = lo_n + M;
+    double *signal = (double *)(void *)(s + sat);
     for (size_t i = 0; i < (size_t)M * (size_t)C; i++) ref[i] = model->reference[i];
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) weights[c] = model->weights[c];
@@ -103,12 +122,26 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
             to_branch(own + c, N, C, mean / M);
         }
     }
-    int length = 0;
-    double total = 0.0;
-    int status = sw__dtw_core(ref, M, own, N, C, weights, &limits, s, path, &length, walk->tau, lo_n, hi_n, &total);
+    reg.ref = ref;
+    reg.weights = weights;
+    sw_result r = SW_OK;
+    walk->has_events = info->has_gait_events;
+    if (walk->has_events) {
+        r = own_events(model, desc, own, signal, walk->events);
+        for (int k = 0; k < SW__EVENT_COUNT; k++) walk->reference_events[k] = model->reference_events[k];
+        if (r != SW_OK && !desc->events && info->alignment == SW__ALIGN_DTW) { /* DTW needs none: keep none */
+            walk->has_events = 0;
+            r = SW_OK;
+        }
+    }
+    double cost = 0.0;
+    if (r == SW_OK) {
+        int status = sw__register(&reg, own, N, walk->events, s, walk->tau, &cost);
+        if (status != SW__DTW_OK) r = status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
+    }
     a.free(s, a.user);
-    if (status != SW__DTW_OK) return status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
-    walk->dtw_cost = total / (double)(M + N - 1);
+    if (r != SW_OK) return r;
+    walk->dtw_cost = cost;
     /* Where the inverse map starts for each own frame: a per-frame look-up then moves at most
      * a step or two instead of searching. */
     for (int n = 0, m = 0; n < N; n++) {
@@ -151,4 +184,14 @@ void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
     out->duration = walk->duration;
     out->dtw_cost = walk->dtw_cost;
     out->time_map = walk->tau;
+    out->has_events = walk->has_events;
+    out->events = out->reference_events = (sw_gait_events){0.0f, 0.0f, 0.0f, 0.0f};
+    if (walk->has_events) {
+        out->events = (sw_gait_events){0.0f, (float)walk->events[SW__EVENT_LEFT_TOE_OFF],
+                                       (float)walk->events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                       (float)walk->events[SW__EVENT_RIGHT_TOE_OFF]};
+        out->reference_events = (sw_gait_events){0.0f, (float)walk->reference_events[SW__EVENT_LEFT_TOE_OFF],
+                                                 (float)walk->reference_events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                                 (float)walk->reference_events[SW__EVENT_RIGHT_TOE_OFF]};
+    }
 }

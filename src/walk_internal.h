@@ -17,6 +17,11 @@ struct sw_walk {
     double *tau;             /* M: own frame of each reference frame, strictly increasing */
     int *ref_at;             /* N: the largest m with tau(m) <= n, where the inverse map starts */
     float *own_range;        /* C x 2: min, max of the own cycle */
+    /* gait events (models with gait events, or given in the desc): phases of the own cycle and
+     * of the reference, in SW__EVENT_* order; the right heel strike is phase 0 of both */
+    int has_events;
+    double events[SW__EVENT_COUNT];
+    double reference_events[SW__EVENT_COUNT];
 };
 
 struct sw_character {

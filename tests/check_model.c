@@ -91,12 +91,12 @@ static unsigned char *write_test_model(int downhill, size_t *size) {
 
 /* Every value the loader returns equals the written double rounded to float (or the double
  * itself for the f64 fields): exact comparisons. */
-static void check_loaded(const sw_model *model, int downhill, size_t file_size) {
+static void check_loaded(const sw_model *model, int downhill, size_t file_size, int version) {
     test_model t;
     make_test_model(&t, downhill);
     sw_model_info info;
     sw_model_get_info(model, &info);
-    ck_assert_int_eq(info.format_version, 1);
+    ck_assert_int_eq(info.format_version, version);
     ck_assert_uint_eq(info.file_size, file_size);
     ck_assert_int_eq(info.channel_count, TC);
     ck_assert_int_eq(info.frame_count, TM);
@@ -161,7 +161,7 @@ START_TEST(round_trip_and_determinism) {
     ck_assert_int_eq(memcmp(a, b, size), 0);
     sw_model *model;
     ck_assert_int_eq(sw_model_load_memory(a, size, NULL, &model), SW_OK);
-    check_loaded(model, _i, size);
+    check_loaded(model, _i, size, SW_MODEL_FORMAT_VERSION);
     sw_model_destroy(model);
     free(a);
     free(b);
@@ -178,12 +178,17 @@ START_TEST(committed_v1_fixture_loads) {
     fseek(f, 0, SEEK_END);
     size_t size = (size_t)ftell(f);
     fclose(f);
-    check_loaded(model, 1, size);
+    check_loaded(model, 1, size, 1);
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    ck_assert_int_eq(info.alignment, 0); /* no ALGN section: the paper's DTW, no gait events */
+    ck_assert_int_eq(info.has_gait_events, 0);
     sw_model_destroy(model);
 }
 END_TEST
 
-/* While the writer writes version 1, it writes the fixture's very bytes. */
+/* Given the fixture's data (no ALGN section), the writer writes the fixture's very bytes but
+ * for the format version (the header's, outside the payload's CRC). */
 START_TEST(writer_reproduces_the_fixture) {
     size_t size;
     unsigned char *bytes = write_test_model(1, &size);
@@ -193,6 +198,9 @@ START_TEST(writer_reproduces_the_fixture) {
     size_t got = fread(fixture, 1, size + 1, f);
     fclose(f);
     ck_assert_uint_eq(got, size);
+    ck_assert_uint_eq(sw__rd_u32(fixture + 8), 1);
+    ck_assert_uint_eq(sw__rd_u32(bytes + 8), SW_MODEL_FORMAT_VERSION);
+    sw__wr_u32(fixture + 8, SW_MODEL_FORMAT_VERSION);
     ck_assert_int_eq(memcmp(fixture, bytes, size), 0);
     free(fixture);
     free(bytes);
@@ -209,7 +217,7 @@ static const struct {
     {"magic", 0, 0x4D4F4443u, SW_ERROR_BAD_MAGIC},
     {"magic line ending", 4, 0x0A1A0A0Au, SW_ERROR_BAD_MAGIC},
     {"version 0", 8, 0, SW_ERROR_VERSION_TOO_OLD},
-    {"version 2", 8, 2, SW_ERROR_VERSION_TOO_NEW},
+    {"version after the newest", 8, SW_MODEL_FORMAT_VERSION + 1, SW_ERROR_VERSION_TOO_NEW},
     {"version huge", 8, 0xFFFFFFFFu, SW_ERROR_VERSION_TOO_NEW},
     {"header size", 12, 48, SW_ERROR_BAD_HEADER},
     {"header size 0", 12, 0, SW_ERROR_BAD_HEADER},

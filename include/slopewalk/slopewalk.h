@@ -75,6 +75,7 @@ typedef enum sw_result {
     SW_ERROR_MISSING_SECTION,    /* a required section is absent */
     SW_ERROR_NON_FINITE,         /* a NaN or infinite number where a finite one is required */
     SW_ERROR_INDEX_OUT_OF_RANGE, /* an index (parent, channel type, side) out of its range */
+    SW_ERROR_GAIT_EVENTS,        /* a cycle's gait events are missing, out of walking order or too close */
     SW_RESULT_COUNT_             /* not a result: the number of codes */
 } sw_result;
 
@@ -142,7 +143,7 @@ typedef struct sw_allocator {
 #define SW_MODEL_MAX_COMPONENTS 64
 #define SW_MODEL_MAX_SECTIONS 64
 #define SW_MODEL_MAX_SIZE ((size_t)1 << 30)
-#define SW_MODEL_FORMAT_VERSION 1
+#define SW_MODEL_FORMAT_VERSION 2
 
 /* A fitted model: one allocation, read-only after load, shareable by any number of threads. */
 typedef struct sw_model sw_model;
@@ -187,6 +188,13 @@ typedef struct sw_model_info {
     double dtw_band;           /* the DTW options of the fit (see sw_dtw_options offline) */
     double dtw_slope_factor;
     int dtw_max_run;
+    /* How binding aligns a level cycle to the reference (docs/alignment.md): 0 DTW (the paper),
+     * 1 landmark registration on the gait events, 2 DTW in a narrow band around that; files
+     * without an alignment section: 0. */
+    int alignment;
+    int has_gait_events;       /* 1: the model knows the feet and the reference's events */
+    double events_band;        /* alignment 2: the band around the landmark map, fraction of the cycle */
+    int events_smoothing;      /* alignment 2: passes of the [1 2 1]/4 kernel over the time map */
 } sw_model_info;
 
 void sw_model_get_info(const sw_model *model, sw_model_info *out);
@@ -250,6 +258,18 @@ uint32_t sw_crc32(uint32_t crc, const void *data, size_t size);
 
 typedef struct sw_walk sw_walk;
 
+/*
+ * The gait events of one cycle as phases of it, each in [0, 1): a cycle runs from a right heel
+ * strike (phase 0) to the next. In walking: 0 = right heel strike < left toe-off < left heel
+ * strike < right toe-off < 1, each at least 0.02 from the next.
+ */
+typedef struct sw_gait_events {
+    float right_heel_strike; /* 0 by the cycle's definition (the engine's cycle must start there) */
+    float left_toe_off;
+    float left_heel_strike;
+    float right_toe_off;
+} sw_gait_events;
+
 typedef struct sw_walk_desc {
     /* The level cycle in the model's channel layout: frame_count x C floats, frame-major, from
      * a right-foot contact to the next one INCLUSIVE (the last frame is the closing contact),
@@ -261,12 +281,23 @@ typedef struct sw_walk_desc {
     float ground_speed;    /* the character's level walking speed (units/s), for
                               sw_character_root_speed; 0 if unknown */
     sw_allocator allocator;
+    /* Optional: the cycle's gait events from the engine (foot-sync markers), which override the
+     * ones binding detects from the feet's motion. NULL: detected (models with gait events). */
+    const sw_gait_events *events;
 } sw_walk_desc;
 
 /*
  * Binds a level cycle to a model. The cycle is copied; desc->cycle may be freed afterwards.
+ * Alignment: as the model's fit did (sw_model_info.alignment): DTW onto the reference, or
+ * landmark registration on the cycle's gait events (desc->events, else detected: each foot's
+ * heel strike where it is furthest forward of the root, its toe-off where it is furthest
+ * behind), optionally refined by DTW in a narrow band. On models with gait events the walk keeps
+ * its own and the reference's events (sw_walk_info).
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, counts out of range, a rate out of range, half an
- * allocator), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle), SW_ERROR_OUT_OF_MEMORY.
+ * allocator, desc->events with a non-zero right_heel_strike), SW_ERROR_NON_FINITE (a NaN or
+ * infinite value in the cycle or the events), SW_ERROR_GAIT_EVENTS (the model aligns on events
+ * and the cycle's events, given or detected, are not in walking order: see sw_gait_events),
+ * SW_ERROR_OUT_OF_MEMORY.
  * Allocation: one block for the walk (about 4 N C + 12 M + 4 N + 8 C bytes) plus one scratch
  * block for the alignment (about 12 M N + 8 (M + N) C bytes) freed before return; both
  * through the desc's allocator. Time: one DTW of M x N cells (about 0.2 ms for 40 x 132 with
@@ -281,6 +312,9 @@ typedef struct sw_walk_info {
     double duration;     /* T_own, seconds: (N - 1) / frame_rate */
     double dtw_cost;     /* mean weighted pose distance to the reference along the warp */
     const double *time_map; /* M values: tau(m), the cycle's frame that reference frame m stands for */
+    int has_events;      /* 1 when the model has gait events (and a DTW model found them) */
+    sw_gait_events events;           /* the cycle's own (given or detected) */
+    sw_gait_events reference_events; /* the same events on the reference's phase, 0..1 */
 } sw_walk_info;
 void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
 
@@ -330,6 +364,7 @@ typedef struct sw_character_desc {
     float start_phase;     /* [0, 1); 0 starts at the right-foot contact */
     float start_slope;     /* the slope the filter starts at */
     sw_allocator allocator;
+    const sw_gait_events *events; /* with cycle: as sw_walk_desc.events */
 } sw_character_desc;
 
 /*

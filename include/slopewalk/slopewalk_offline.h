@@ -298,6 +298,22 @@ void sw_manifest_free(sw_manifest *manifest);
  * The model writer (docs/model-format.md; the runtime's sw_model_load_* reads it back)
  * ------------------------------------------------------------------------------------- */
 
+/* How a level cycle is put on the reference's timing (docs/alignment.md). The values are the
+ * model file's (ALGN) and sw_model_info.alignment's. */
+typedef enum sw_alignment {
+    SW_ALIGN_DTW = 0,     /* the paper: DTW of the cycle onto the reference */
+    SW_ALIGN_EVENTS,      /* landmark registration: a monotone cubic through the gait events */
+    SW_ALIGN_EVENTS_DTW,  /* DTW in a narrow band around the landmark map, smoothed */
+    SW_ALIGN_COUNT
+} sw_alignment;
+
+/* "dtw", "events", "events-dtw" (the tool's names); "?" outside the enum. */
+const char *sw_alignment_name(sw_alignment alignment);
+
+/* Gait events of a cycle as phases of it (the cycle runs from a right heel strike), in this
+ * order, which is walking order: left toe-off, left heel strike, right toe-off. */
+enum { SW_GAIT_LEFT_TOE_OFF = 0, SW_GAIT_LEFT_HEEL_STRIKE, SW_GAIT_RIGHT_TOE_OFF, SW_GAIT_EVENT_COUNT };
+
 /* One side of a fitted model, as the fit hands it to the writer. */
 typedef struct sw_model_side_data {
     int side;                 /* 0 uphill (or the only side), 1 downhill */
@@ -328,6 +344,14 @@ typedef struct sw_model_data {
     const double *ranges;        /* C x 2: min, max */
     int side_count;              /* 1 or 2 */
     sw_model_side_data sides[2];
+    /* How binding aligns a level cycle (docs/alignment.md), the ALGN section; has_alignment 0
+     * writes none (binding then uses DTW and knows no gait events). */
+    int has_alignment;
+    int alignment;               /* SW_ALIGN_DTW, SW_ALIGN_EVENTS, SW_ALIGN_EVENTS_DTW */
+    int right_foot, left_foot;   /* joint indices, > 0, distinct */
+    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's, in walking order */
+    double events_band;          /* (0, 1] */
+    int events_smoothing;        /* 0..64 */
 } sw_model_data;
 
 /* Serialises a model: *out_bytes (malloc'ed; free()) of *out_size bytes, deterministic (the same
@@ -693,6 +717,52 @@ double sw_pca_cumulative_ratio(const sw_pca *pca, int count);
 #define SW_FIT_DEFAULT_MIN_CORR 0.7   /* the paper's threshold on |r| */
 #define SW_FIT_MAX_SIDE_VALUES 256
 
+/* How the fit puts cycles on the reference's timing (docs/alignment.md). */
+typedef enum sw_fit_alignment {
+    SW_FIT_ALIGNMENT_DEFAULT = 0, /* the measured default (docs/alignment.md) */
+    SW_FIT_ALIGNMENT_DTW,         /* the paper's DTW */
+    SW_FIT_ALIGNMENT_EVENTS,      /* landmark registration on the gait events */
+    SW_FIT_ALIGNMENT_EVENTS_DTW   /* DTW in a narrow band around the landmark map, smoothed */
+} sw_fit_alignment;
+
+typedef enum sw_fit_reference {
+    SW_FIT_REFERENCE_DEFAULT = 0,
+    SW_FIT_REFERENCE_MEDOID, /* the paper: the level walk most like the other level walks */
+    SW_FIT_REFERENCE_MEAN    /* the mean of the aligned level walks, built iteratively from the medoid */
+} sw_fit_reference;
+
+typedef enum sw_fit_slope_walks {
+    SW_FIT_SLOPE_WALKS_DEFAULT = 0,
+    SW_FIT_SLOPE_WALKS_DIRECT,   /* the paper: each slope walk onto the reference like a level walk */
+    SW_FIT_SLOPE_WALKS_OWN_LEVEL /* each slope walk onto the same person's level walk (a phase shift
+                                    and its cycle's length, against that walk plus the change at its
+                                    slope, iterated), then through that walk's map onto the reference */
+} sw_fit_slope_walks;
+
+/* The cycle that stands for a clip. */
+typedef enum sw_fit_cycles {
+    SW_FIT_CYCLES_DEFAULT = 0,
+    SW_FIT_CYCLES_MEDOID, /* the paper's one cycle: the clip's medoid (sw_gait_representative) */
+    SW_FIT_CYCLES_MEAN    /* the mean of the clip's cycles, each time-normalised onto the medoid */
+} sw_fit_cycles;
+
+/* What the zeroed options ask for: chosen by measurement (docs/alignment.md). */
+#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_EVENTS
+#define SW_FIT_DEFAULT_REFERENCE SW_FIT_REFERENCE_MEDOID
+#define SW_FIT_DEFAULT_SLOPE_WALKS SW_FIT_SLOPE_WALKS_OWN_LEVEL
+#define SW_FIT_DEFAULT_CYCLES SW_FIT_CYCLES_MEAN
+
+/* "dtw", "events", "events-dtw" / "medoid", "mean" / "direct", "own-level"; parse returns 0
+ * for an unknown name (and writes nothing). "default" is not a name. */
+const char *sw_fit_alignment_name(sw_fit_alignment alignment);
+int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out);
+const char *sw_fit_reference_name(sw_fit_reference reference);
+int sw_fit_reference_parse(const char *name, sw_fit_reference *out);
+const char *sw_fit_slope_walks_name(sw_fit_slope_walks slope_walks);
+int sw_fit_slope_walks_parse(const char *name, sw_fit_slope_walks *out);
+const char *sw_fit_cycles_name(sw_fit_cycles cycles); /* "medoid", "mean" */
+int sw_fit_cycles_parse(const char *name, sw_fit_cycles *out);
+
 /* Options; a zeroed struct asks for the defaults. */
 typedef struct sw_fit_options {
     const char *skeleton_path; /* the common character; NULL: the manifest's first file */
@@ -707,6 +777,10 @@ typedef struct sw_fit_options {
     double dtw_slope_factor;   /* 0: the DTW default */
     int dtw_max_run;           /* 0: from the slope factor */
     FILE *progress;            /* one line per step and file; NULL: silent */
+    sw_fit_alignment alignment;   /* level walks onto the reference (binding repeats it) */
+    sw_fit_reference reference;   /* the reference */
+    sw_fit_slope_walks slope_walks; /* slope walks onto the reference (the fit only) */
+    sw_fit_cycles cycles;         /* the cycle that stands for a clip */
 } sw_fit_options;
 
 /* One sample: the cycle that represents one clip. */
@@ -715,10 +789,11 @@ typedef struct sw_fit_sample {
     double value;              /* the parameter */
     const char *path;          /* the clip (points into the manifest) */
     int cycle_count;           /* complete cycles found in the clip */
-    int first_frame, last_frame; /* the chosen cycle: contact to contact, inclusive */
-    double duration;           /* seconds */
+    int first_frame, last_frame; /* the representative cycle: contact to contact, inclusive */
+    double duration;           /* seconds: of the cycle, or the clip's mean cycle (cycles mean) */
     sw_cycle_travel travel;    /* what preparation removed */
-    double dtw_cost;
+    double dtw_cost;           /* mean weighted pose distance to the reference along the map */
+    double shift;              /* own-level slope walks: the phase shift found, in frames */
 } sw_fit_sample;
 
 /* The fit of one side: uphill (values >= 0) or downhill (values <= 0). */
@@ -755,6 +830,19 @@ typedef struct sw_fit {
     sw_pca pca;
     double min_corr;
     sw_dtw_options dtw;         /* as used, defaults resolved */
+    /* The alignment as used, defaults resolved (docs/alignment.md). */
+    sw_alignment alignment;
+    sw_fit_reference reference_kind;
+    sw_fit_slope_walks slope_walks;
+    sw_fit_cycles cycles;
+    double events_band;         /* SW_ALIGN_EVENTS_DTW's band and smoothing passes */
+    int events_smoothing;
+    int right_foot, left_foot;  /* the common character's feet */
+    int has_events;             /* 1 when every sample's gait events were found */
+    double *events;             /* sample_count x SW_GAIT_EVENT_COUNT: each sample's own, phases */
+    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's (when has_events) */
+    double *medoid_reference;   /* M x C: the medoid level walk resampled (= reference for the
+                                   medoid); the evaluation compares on it whatever the fit */
     int side_count;
     sw_fit_side sides[2];
     double parameter_min, parameter_max;

@@ -83,3 +83,37 @@ const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i) {
     *i += 1;
     return argv[*i];
 }
+
+int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o) {
+    const char *a = argv[*i], *v;
+    int is_alignment = strcmp(a, "--alignment") == 0, is_reference = strcmp(a, "--reference") == 0,
+        is_slopes = strcmp(a, "--slope-walks") == 0, is_cycles = strcmp(a, "--cycles") == 0;
+    if (!is_alignment && !is_reference && !is_slopes && !is_cycles) return 0;
+    if (!(v = sw_arg_value(cmd, argc, argv, i))) return -1;
+    int ok = is_alignment   ? sw_fit_alignment_parse(v, &o->alignment)
+             : is_reference ? sw_fit_reference_parse(v, &o->reference)
+             : is_slopes    ? sw_fit_slope_walks_parse(v, &o->slope_walks)
+                            : sw_fit_cycles_parse(v, &o->cycles);
+    if (!ok) {
+        fprintf(stderr, "slopewalk %s: %s takes %s, not '%s'\n", cmd, a,
+                is_alignment   ? "dtw, events or events-dtw"
+                : is_reference ? "medoid or mean"
+                : is_slopes    ? "direct or own-level"
+                               : "medoid or mean",
+                v);
+        return -1;
+    }
+    return 1;
+}
+
+void sw_arg_alignment_help(FILE *out) {
+    fprintf(out,
+            "  --alignment NAME     level walks onto the reference (binding repeats it): dtw (the paper),\n"
+            "                       events (landmark registration), events-dtw          default %s\n"
+            "  --reference NAME     the reference: medoid (the paper) or mean           default %s\n"
+            "  --slope-walks NAME   slope walks onto it: direct (the paper) or own-level\n"
+            "                       (through the person's level walk, docs/alignment.md) default %s\n"
+            "  --cycles NAME        a clip's cycle: medoid (the paper) or mean (of all)   default %s\n",
+            sw_fit_alignment_name(SW_FIT_DEFAULT_ALIGNMENT), sw_fit_reference_name(SW_FIT_DEFAULT_REFERENCE),
+            sw_fit_slope_walks_name(SW_FIT_DEFAULT_SLOPE_WALKS), sw_fit_cycles_name(SW_FIT_DEFAULT_CYCLES));
+}

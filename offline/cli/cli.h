@@ -28,4 +28,12 @@ int sw_arg_double_list(const char *cmd, const char *option, const char *text, do
  * when it is missing. */
 const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i);
 
+/* The alignment options of the fit (--alignment, --reference, --slope-walks) at argv[*i]:
+ * 1 when argv[*i] was one (its value read into *o, *i advanced), 0 when it is another argument,
+ * -1 on a bad or missing value (with a message). */
+int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o);
+
+/* Prints the help lines of those options, with the defaults. */
+void sw_arg_alignment_help(FILE *out);
+
 #endif

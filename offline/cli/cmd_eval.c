@@ -5,6 +5,7 @@
 
 #include "../derive.h"
 #include "../eval.h"
+#include "../eval_stages.h"
 #include "cli.h"
 
 static void help(FILE *out) {
@@ -22,18 +23,26 @@ static void help(FILE *out) {
             "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
             "  --components N       PCA components kept, 1..64                         default %d\n"
             "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
-            "  --quiet              no progress on stderr\n",
+            "  --truth TRUTH.tsv    also score against truth walks (subject, slope, path: the walk a\n"
+            "                       perfect method makes of each level walk, frame for frame)\n"
+            "  --variants           evaluate every alignment variant, side by side (one table)\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
+    sw_arg_alignment_help(out);
+    fprintf(out, "  --quiet              no progress on stderr\n");
 }
 
-/* The hidden entry point of scripts/eval-tables.sh and the tests: writes the CMU-derived set. */
+/* The hidden entry point of scripts/eval-tables.sh and the tests: writes the CMU-derived set and
+ * its truth walks; --second-response: the differently shaped response (docs/evaluation.md). */
 static int derive_cmu(int argc, char **argv, int i) {
-    if (i != 1 || argc != 4) {
-        fprintf(stderr, "slopewalk eval: --derive-cmu takes CMU_DIR OUTDIR and nothing else\n");
+    int second = argc == 5 && strcmp(argv[4], "--second-response") == 0;
+    if (i != 1 || (argc != 4 && !second)) {
+        fprintf(stderr, "slopewalk eval: --derive-cmu takes CMU_DIR OUTDIR [--second-response] and nothing else\n");
         return SW_EXIT_USAGE;
     }
     sw_derive_desc d = {0};
     d.cmu_dir = argv[i + 1];
+    d.write_truth = 1;
+    d.response = second ? SW_DERIVE_RESPONSE_STANCE_EARLY_SWING : SW_DERIVE_RESPONSE_CONTACT_SWING;
     sw_error err;
     if (sw_derive_write_set(&d, argv[i + 2], stderr, &err) != SW_OK) {
         sw_error_print(&err, stderr);
@@ -42,18 +51,57 @@ static int derive_cmu(int argc, char **argv, int i) {
     return SW_EXIT_OK;
 }
 
+/* The hidden diagnostic: where the change's phase structure is lost, stage by stage
+ * (docs/evaluation.md). `--stages CMU_DIR WORK_DIR [--second-response] [--one-clip] [--markdown]`
+ * and the fit's alignment options. */
+static int stages(int argc, char **argv, int i) {
+    if (i + 2 >= argc) {
+        fprintf(stderr, "slopewalk eval: --stages takes CMU_DIR WORK_DIR\n");
+        return SW_EXIT_USAGE;
+    }
+    const char *cmu = argv[i + 1], *work = argv[i + 2];
+    sw_fit_options fo = {0};
+    int markdown = 0, one_clip = 0;
+    sw_derive_response response = SW_DERIVE_RESPONSE_CONTACT_SWING;
+    for (int k = i + 3; k < argc; k++) {
+        int alignment = sw_arg_alignment("eval", argc, argv, &k, &fo);
+        if (alignment < 0) return SW_EXIT_USAGE;
+        if (alignment > 0) continue;
+        if (strcmp(argv[k], "--second-response") == 0) response = SW_DERIVE_RESPONSE_STANCE_EARLY_SWING;
+        else if (strcmp(argv[k], "--markdown") == 0) markdown = 1;
+        else if (strcmp(argv[k], "--one-clip") == 0) one_clip = 1;
+        else {
+            fprintf(stderr, "slopewalk eval: --stages does not take '%s'\n", argv[k]);
+            return SW_EXIT_USAGE;
+        }
+    }
+    sw_eval_stage_table table;
+    sw_error err;
+    if (sw_eval_stages_run(cmu, work, response, one_clip, &fo, &table, stderr, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    sw_eval_stages_print(&table, markdown, stdout);
+    return fflush(stdout) == 0 ? SW_EXIT_OK : SW_EXIT_FAILURE;
+}
+
 int sw_cmd_eval(int argc, char **argv) {
     sw_eval_options o = {0};
     o.progress = stderr;
     const char *manifest = NULL;
-    int json = 0, markdown = 0;
+    int json = 0, markdown = 0, variants = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
+        int alignment = sw_arg_alignment("eval", argc, argv, &i, &o.fit);
+        if (alignment < 0) return SW_EXIT_USAGE;
+        if (alignment > 0) continue;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
         } else if (strcmp(a, "--derive-cmu") == 0) {
             return derive_cmu(argc, argv, i);
+        } else if (strcmp(a, "--stages") == 0) {
+            return stages(argc, argv, i);
         } else if (strcmp(a, "--quiet") == 0) {
             o.progress = NULL;
         } else if (strcmp(a, "--json") == 0) {
@@ -62,6 +110,10 @@ int sw_cmd_eval(int argc, char **argv) {
             markdown = 1;
         } else if (strcmp(a, "--no-extrapolation") == 0) {
             o.no_extrapolation = 1;
+        } else if (strcmp(a, "--variants") == 0) {
+            variants = 1;
+        } else if (strcmp(a, "--truth") == 0) {
+            if (!(o.truth = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--holdout") == 0) {
             if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
@@ -93,8 +145,19 @@ int sw_cmd_eval(int argc, char **argv) {
         fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
         return SW_EXIT_USAGE;
     }
-    sw_eval_report report;
     sw_error err;
+    if (variants) {
+        if (json || o.holdout) {
+            fprintf(stderr, "slopewalk eval: --variants prints one table; it takes neither --json nor --holdout\n");
+            return SW_EXIT_USAGE;
+        }
+        if (sw_eval_variants_run(manifest, &o, markdown, stdout, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+            return SW_EXIT_FAILURE;
+        }
+        return fflush(stdout) == 0 ? SW_EXIT_OK : SW_EXIT_FAILURE;
+    }
+    sw_eval_report report;
     if (sw_eval_run(manifest, &o, &report, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;

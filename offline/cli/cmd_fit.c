@@ -7,8 +7,8 @@
 static void help(FILE *out) {
     fprintf(out,
             "usage: slopewalk fit MANIFEST.tsv -o MODEL.swm [options]\n\n"
-            "Fits the slope model (docs/fit.md): one gait cycle per clip, DTW onto a reference\n"
-            "level walk, PCA, the components whose people-averaged scores correlate with the\n"
+            "Fits the slope model (docs/fit.md): one gait cycle per clip, each on the timing of a\n"
+            "reference level walk (docs/alignment.md), PCA, the components whose people-averaged scores correlate with the\n"
             "parameter, a line per component and a line of cycle duration; writes the model.\n\n"
             "  -o, --output MODEL   the model file to write                           required\n"
             "  --report DIR         also write report.json, SVG figures and index.html\n"
@@ -19,9 +19,10 @@ static void help(FILE *out) {
             "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
             "  --components N       PCA components kept, 1..64                         default %d\n"
             "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
-            "  --band F             DTW band, fraction of the cycle, (0, 1]             default 0.2\n"
-            "  --quiet              no progress on stderr\n",
+            "  --band F             DTW band, fraction of the cycle, (0, 1]             default 0.2\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
+    sw_arg_alignment_help(out);
+    fprintf(out, "  --quiet              no progress on stderr\n");
 }
 
 int sw_cmd_fit(int argc, char **argv) {
@@ -30,6 +31,9 @@ int sw_cmd_fit(int argc, char **argv) {
     const char *manifest = NULL, *model_path = NULL, *report = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
+        int alignment = sw_arg_alignment("fit", argc, argv, &i, &o);
+        if (alignment < 0) return SW_EXIT_USAGE;
+        if (alignment > 0) continue;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
