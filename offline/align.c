@@ -11,7 +11,8 @@
 #include "error.h"
 
 _Static_assert((int)SW_ALIGN_DTW == (int)SW__ALIGN_DTW && (int)SW_ALIGN_EVENTS == (int)SW__ALIGN_EVENTS &&
-                   (int)SW_ALIGN_EVENTS_DTW == (int)SW__ALIGN_EVENTS_DTW && (int)SW_ALIGN_COUNT == (int)SW__ALIGN_COUNT,
+                   (int)SW_ALIGN_EVENTS_DTW == (int)SW__ALIGN_EVENTS_DTW && (int)SW_ALIGN_LINEAR == (int)SW__ALIGN_LINEAR &&
+                   (int)SW_ALIGN_COUNT == (int)SW__ALIGN_COUNT,
                "the offline alignment values are the model file's");
 _Static_assert((int)SW_GAIT_EVENT_COUNT == (int)SW__EVENT_COUNT &&
                    (int)SW_GAIT_LEFT_TOE_OFF == (int)SW__EVENT_LEFT_TOE_OFF &&
@@ -21,7 +22,7 @@ _Static_assert((int)SW_GAIT_EVENT_COUNT == (int)SW__EVENT_COUNT &&
 
 /* ---- names ------------------------------------------------------------------------------- */
 
-static const char *const alignment_names[] = {"dtw", "events", "events-dtw"};
+static const char *const alignment_names[] = {"dtw", "events", "events-dtw", "linear"};
 static const char *const reference_names[] = {"medoid", "mean"};
 static const char *const slope_walk_names[] = {"direct", "own-level"};
 static const char *const cycles_names[] = {"medoid", "mean"};
@@ -29,7 +30,7 @@ static const char *const cycles_names[] = {"medoid", "mean"};
 const char *sw_alignment_name(sw_alignment a) { return (unsigned)a < SW_ALIGN_COUNT ? alignment_names[a] : "?"; }
 
 const char *sw_fit_alignment_name(sw_fit_alignment a) {
-    return a >= SW_FIT_ALIGNMENT_DTW && a <= SW_FIT_ALIGNMENT_EVENTS_DTW ? alignment_names[a - 1] : "?";
+    return a >= SW_FIT_ALIGNMENT_DTW && a <= SW_FIT_ALIGNMENT_LINEAR ? alignment_names[a - 1] : "?";
 }
 const char *sw_fit_reference_name(sw_fit_reference r) {
     return r >= SW_FIT_REFERENCE_MEDOID && r <= SW_FIT_REFERENCE_MEAN ? reference_names[r - 1] : "?";
@@ -50,7 +51,7 @@ static int index_of(const char *name, const char *const *names, int count) {
 }
 
 int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out) {
-    int i = index_of(name, alignment_names, 3);
+    int i = index_of(name, alignment_names, 4);
     if (i && out) *out = (sw_fit_alignment)i;
     return i != 0;
 }
@@ -202,7 +203,7 @@ static sw_result build_mean_reference(sw_fit *fit, double **cycles, const int *f
     const int M = fit->frames, C = fit->channels;
     const size_t mc = (size_t)M * (size_t)C;
     double *aligned = scratch, *tau = scratch + mc, *sum = fit->aligned; /* fit->aligned: free until the end */
-    if (fit->alignment != SW_ALIGN_DTW) {
+    if (fit->alignment == SW_ALIGN_EVENTS || fit->alignment == SW_ALIGN_EVENTS_DTW) {
         int levels = 0;
         double mean[SW_GAIT_EVENT_COUNT] = {0};
         for (int i = 0; i < fit->sample_count; i++) {
@@ -385,7 +386,7 @@ static sw_result with_file(sw_error *err, sw_result r, const char *file) {
 sw_result sw__fit_align(sw_fit *fit, double **cycles, const int *frames, sw_error *err) {
     const int M = fit->frames, C = fit->channels, S = fit->sample_count;
     const size_t mc = (size_t)M * (size_t)C;
-    const int on_events = fit->alignment != SW_ALIGN_DTW;
+    const int on_events = fit->alignment == SW_ALIGN_EVENTS || fit->alignment == SW_ALIGN_EVENTS_DTW;
     sw_result r = choose_medoid(fit, cycles, frames, err);
     if (r != SW_OK) return r;
     fit->reference = malloc(mc * sizeof *fit->reference);

@@ -28,7 +28,7 @@ static sw_result prepared(const sw_skeleton *s, const sw_bvh *bvh, int first, in
 
 sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait *gait, int chosen, int mean,
                          const sw_cycle_options *o, double **out, int *out_frames, sw_cycle_travel *travel,
-                         double *duration, sw_error *err) {
+                         sw_error *err) {
     const int C = s->channel_count, first = gait->contacts[chosen], last = gait->contacts[chosen + 1];
     const int N = last - first + 1, cycles = gait->contact_count - 1;
     double *rep = NULL;
@@ -36,7 +36,6 @@ sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait 
     if (r != SW_OK) return r;
     *out = rep;
     *out_frames = N;
-    *duration = (last - first) * bvh->frame_time;
     if (!mean || cycles < 2) return SW_OK;
 
     double *means = calloc((size_t)C, sizeof *means), *sum = calloc((size_t)N * (size_t)C, sizeof *sum),
@@ -44,7 +43,6 @@ sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait 
     if (!means || !sum || !resampled) r = SW_ERROR_OUT_OF_MEMORY;
     for (int f = 0; r == SW_OK && f < N; f++)
         for (int c = 0; c < C; c++) means[c] += rep[(size_t)f * (size_t)C + (size_t)c] / N;
-    double total = 0.0;
     for (int i = 0; r == SW_OK && i < cycles; i++) {
         double *cycle = NULL;
         sw_cycle_travel t;
@@ -53,11 +51,9 @@ sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait 
         r = sw_resample_cycle(cycle, gait->contacts[i + 1] - gait->contacts[i] + 1, C, N, resampled);
         free(cycle);
         for (size_t e = 0; r == SW_OK && e < (size_t)N * (size_t)C; e++) sum[e] += resampled[e];
-        total += (gait->contacts[i + 1] - gait->contacts[i]) * bvh->frame_time;
     }
     if (r == SW_OK) {
         for (size_t e = 0; e < (size_t)N * (size_t)C; e++) rep[e] = sum[e] / cycles;
-        *duration = total / cycles;
     } else if (r == SW_ERROR_OUT_OF_MEMORY) {
         sw__error_set(err, r, o->name, 0, 0, "out of memory");
     }

@@ -10,11 +10,12 @@
  * clip, each prepared onto the representative's branch and resampled to its frame count (time
  * normalised from contact to contact, the way gait analysis averages strides). skeleton: the
  * fit's common character (the clip's layout). out: frames x C (malloc'ed); travel: the
- * representative's; duration: the mean cycle duration (mean) or the representative's, seconds.
+ * representative's. The cycle-duration line keeps the representative's duration either way (the
+ * runtime stretches a character's own representative cycle by the line's ratio).
  * Errors: those of sw_cycle_prepare, SW_ERROR_OUT_OF_MEMORY.
  */
 sw_result sw__clip_cycle(const sw_skeleton *skeleton, const sw_bvh *bvh, const sw_gait *gait, int chosen, int mean,
                          const sw_cycle_options *options, double **out, int *out_frames, sw_cycle_travel *travel,
-                         double *duration, sw_error *err);
+                         sw_error *err);
 
 #endif

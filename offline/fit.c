@@ -210,10 +210,11 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sample->cycle_count = gait.contact_count - 1;
     sample->first_frame = gait.contacts[chosen];
     sample->last_frame = gait.contacts[chosen + 1];
+    sample->duration = (sample->last_frame - sample->first_frame) * bvh.frame_time;
     double *cycle = NULL;
     int frames = 0;
     r = sw__clip_cycle(&fit->skeleton, &bvh, &gait, chosen, fit->cycles == SW_FIT_CYCLES_MEAN, &co, &cycle, &frames,
-                       &sample->travel, &sample->duration, err);
+                       &sample->travel, err);
     sw_gait_free(&gait);
     sw_bvh_free(&bvh);
     if (r != SW_OK) return r;
@@ -258,7 +259,7 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
     if (o.frames < 8 || o.frames > SW_MODEL_MAX_FRAMES || o.components < 1 || o.components > SW_MODEL_MAX_COMPONENTS ||
         !(o.min_corr > 0 && o.min_corr <= 1) || !(o.dtw_band >= 0 && o.dtw_band <= 1) || o.dtw_max_run < 0 ||
         !(o.dtw_slope_factor == 0 || (o.dtw_slope_factor >= 1 && o.dtw_slope_factor <= 1000)) ||
-        (unsigned)o.alignment > SW_FIT_ALIGNMENT_EVENTS_DTW || (unsigned)o.reference > SW_FIT_REFERENCE_MEAN ||
+        (unsigned)o.alignment > SW_FIT_ALIGNMENT_LINEAR || (unsigned)o.reference > SW_FIT_REFERENCE_MEAN ||
         (unsigned)o.slope_walks > SW_FIT_SLOPE_WALKS_OWN_LEVEL || (unsigned)o.cycles > SW_FIT_CYCLES_MEAN)
         return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
                     "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "

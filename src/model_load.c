@@ -401,6 +401,8 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     info->dtw_max_run = (int)m.dtw_max_run;
     info->alignment = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
     info->has_gait_events = m.algn.body != NULL;
+    info->right_foot = m.algn.body ? (int)m.feet[0] : -1;
+    info->left_foot = m.algn.body ? (int)m.feet[1] : -1;
     info->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
     info->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
     *out = model;

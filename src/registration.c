@@ -17,7 +17,7 @@ size_t sw__registration_work_size(const sw__registration *reg, int N, int W) {
     const int M = reg->M;
     size_t own = align8(2 * (size_t)M * sizeof(double)) + align8(2 * ((size_t)M + (size_t)N) * sizeof(int)) +
                  align8(2 * (size_t)M * sizeof(int));
-    if (reg->method == SW__ALIGN_EVENTS) return own;
+    if (reg->method == SW__ALIGN_EVENTS || reg->method == SW__ALIGN_LINEAR) return own;
     sw__dtw_limits limits;
     if (!limits_of(reg, N, &limits)) return 0;
     return own + align8(sw__dtw_work_size(M, N, W, &limits));
@@ -52,6 +52,12 @@ int sw__register(const sw__registration *reg, const double *sample, int N, const
     int *lo_n = (int *)(void *)p, *hi_n = lo_n + M;
     p += align8(2 * (size_t)M * sizeof(int));
 
+    if (reg->method == SW__ALIGN_LINEAR) {
+        for (int m = 0; m < M; m++) tau[m] = (double)m * (double)(N - 1) / (double)(M - 1);
+        tau[M - 1] = (double)(N - 1);
+        *out_cost = mean_distance(reg, sample, N, tau);
+        return SW__DTW_OK;
+    }
     if (reg->method == SW__ALIGN_EVENTS) {
         sw__event_time_map(reg->ref_events, sample_events, M, N, tau);
         *out_cost = mean_distance(reg, sample, N, tau);

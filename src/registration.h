@@ -14,6 +14,7 @@ enum {
     SW__ALIGN_DTW = 0,    /* the paper: DTW of the cycle onto the reference */
     SW__ALIGN_EVENTS,     /* landmark registration: the monotone cubic through the gait events */
     SW__ALIGN_EVENTS_DTW, /* DTW within a narrow band around the landmark map, then smoothed */
+    SW__ALIGN_LINEAR,     /* time normalisation: the cycle's heel strikes only, uniform in between */
     SW__ALIGN_COUNT
 };
 

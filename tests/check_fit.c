@@ -311,14 +311,12 @@ START_TEST(default_like_set_selection_and_lines) {
     ck_assert_double_ge(s->cycle_intercept, 0.98);
     ck_assert_double_le(s->cycle_intercept, 1.22);
     ck_assert_double_gt(s->cycle_r, 0.0);
-    /* every sample is the mean of its clip's cycles (the default), so its duration is their
-     * mean: within 5 % of the representative contact-to-contact span (the generator varies a
-     * person's cycles by about 2 %), and about a second */
+    /* every sample's duration is its representative cycle's, a contact-to-contact span of about
+     * a second (its pose is the mean of the clip's cycles, the default) */
     ck_assert_int_eq(f->cycles, SW_FIT_CYCLES_MEAN);
     for (int i = 0; i < f->sample_count; i++) {
-        double span = (f->samples[i].last_frame - f->samples[i].first_frame) / 120.0;
-        ck_assert_double_eq_tol(f->samples[i].duration, span, 0.05 * span);
-        ck_assert_double_ne(f->samples[i].duration, span);
+        ck_assert_double_eq_tol(f->samples[i].duration, (f->samples[i].last_frame - f->samples[i].first_frame) / 120.0,
+                                1e-9);
         ck_assert_double_ge(f->samples[i].duration, 0.9);
         ck_assert_double_le(f->samples[i].duration, 1.6);
         ck_assert_int_ge(f->samples[i].cycle_count, 5); /* 8 s of ~1.1-1.4 s cycles */

@@ -516,6 +516,151 @@ START_TEST(writer_refuses_what_the_loader_would) {
 }
 END_TEST
 
+/* ---- the alignment section (ALGN) --------------------------------------------------------- */
+
+/* The test model with an alignment section: events on joints 2 (right) and 1 (left). */
+static unsigned char *write_aligned_model(size_t *size) {
+    test_model t;
+    make_test_model(&t, 0);
+    t.data.has_alignment = 1;
+    t.data.alignment = SW_ALIGN_EVENTS_DTW;
+    t.data.right_foot = 2;
+    t.data.left_foot = 1;
+    t.data.reference_events[SW_GAIT_LEFT_TOE_OFF] = 0.125;
+    t.data.reference_events[SW_GAIT_LEFT_HEEL_STRIKE] = 0.5;
+    t.data.reference_events[SW_GAIT_RIGHT_TOE_OFF] = 0.625;
+    t.data.events_band = 0.0625;
+    t.data.events_smoothing = 3;
+    unsigned char *bytes;
+    sw_error err;
+    ck_assert_msg(sw_model_write_memory(&t.data, &bytes, size, &err) == SW_OK, "%s", err.message);
+    return bytes;
+}
+
+START_TEST(alignment_section_round_trip) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_OK);
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    ck_assert_int_eq(info.alignment, SW_ALIGN_EVENTS_DTW);
+    ck_assert_int_eq(info.has_gait_events, 1);
+    ck_assert_int_eq(info.right_foot, 2);
+    ck_assert_int_eq(info.left_foot, 1);
+    ck_assert_double_eq(info.events_band, 0.0625);
+    ck_assert_int_eq(info.events_smoothing, 3);
+    check_loaded(model, 0, size, SW_MODEL_FORMAT_VERSION); /* the rest is as without the section */
+    sw_model_destroy(model);
+    /* without the section: DTW and no events (the files of format version 1) */
+    unsigned char *plain = write_test_model(0, &size);
+    ck_assert_int_eq(sw_model_load_memory(plain, size, NULL, &model), SW_OK);
+    sw_model_get_info(model, &info);
+    ck_assert_int_eq(info.alignment, SW_ALIGN_DTW);
+    ck_assert_int_eq(info.has_gait_events, 0);
+    ck_assert_int_eq(info.right_foot, -1);
+    sw_model_destroy(model);
+    free(plain);
+    free(b);
+}
+END_TEST
+
+/* Each ALGN field wrong, behind a valid CRC: offsets into its body (docs/model-format.md). */
+static const struct {
+    const char *what;
+    size_t offset;
+    edit_kind kind;
+    double value;
+    sw_result expected;
+} algn_cases[] = {
+    {"method past the last", 0, SET_U32, SW_ALIGN_COUNT, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"right foot the root", 4, SET_U32, 0, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"right foot past the joints", 4, SET_U32, TJ, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"left foot huge", 8, SET_U32, 4294967295.0, SW_ERROR_INDEX_OUT_OF_RANGE},
+    {"both feet one joint", 8, SET_U32, 2, SW_ERROR_BAD_SECTION},
+    {"left toe-off NaN", 12, SET_F64, NAN, SW_ERROR_NON_FINITE},
+    {"left toe-off at the heel strike", 12, SET_F64, 0.0, SW_ERROR_BAD_SECTION},
+    {"left heel strike before the toe-off", 20, SET_F64, 0.1, SW_ERROR_BAD_SECTION},
+    {"right toe-off after the cycle", 28, SET_F64, 1.0, SW_ERROR_BAD_SECTION},
+    {"right toe-off infinite", 28, SET_F64, INFINITY, SW_ERROR_NON_FINITE},
+    {"band 0", 36, SET_F64, 0.0, SW_ERROR_BAD_SECTION},
+    {"band above 1", 36, SET_F64, 1.5, SW_ERROR_BAD_SECTION},
+    {"band NaN", 36, SET_F64, NAN, SW_ERROR_NON_FINITE},
+    {"smoothing 65 passes", 44, SET_U32, 65, SW_ERROR_BAD_SECTION},
+};
+
+START_TEST(alignment_section_corruptions) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    size_t at = find_section(b, size, SW_TAG_ALGN) + algn_cases[_i].offset;
+    switch (algn_cases[_i].kind) {
+    case SET_U32: sw__wr_u32(b + at, (uint32_t)algn_cases[_i].value); break;
+    case SET_F64: sw__wr_f64(b + at, algn_cases[_i].value); break;
+    case SET_BYTE: b[at] = (unsigned char)algn_cases[_i].value; break;
+    }
+    fix_crc(b, size);
+    sw_model *model = (sw_model *)b;
+    sw_result r = sw_model_load_memory(b, size, NULL, &model);
+    ck_assert_msg(r == algn_cases[_i].expected, "%s: got %s", algn_cases[_i].what, sw_result_string(r));
+    ck_assert_ptr_null(model);
+    free(b);
+}
+END_TEST
+
+/* A section of the wrong size, and the section twice. */
+START_TEST(alignment_section_size_and_repeat) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    size_t body = find_section(b, size, SW_TAG_ALGN);
+    sw_model *model;
+    /* 4 bytes shorter, the rest moved up and the payload shortened: a consistent file whose
+     * ALGN body is not 48 bytes */
+    unsigned char *c = malloc(size);
+    memcpy(c, b, size);
+    sw__wr_u32(c + body - 4, SW_ALGN_SIZE - 4);
+    memmove(c + body + SW_ALGN_SIZE - 4, c + body + SW_ALGN_SIZE, size - body - SW_ALGN_SIZE);
+    sw__wr_u64(c + 24, size - 4 - SW_MODEL_HEADER_SIZE);
+    fix_crc(c, size - 4);
+    ck_assert_int_eq(sw_model_load_memory(c, size - 4, NULL, &model), SW_ERROR_BAD_SECTION);
+    free(c);
+    /* the section twice: append a copy and count it */
+    size_t section = 8 + SW_ALGN_SIZE;
+    c = malloc(size + section);
+    memcpy(c, b, size);
+    memcpy(c + size, b + body - 8, section);
+    sw__wr_u32(c + 20, sw__rd_u32(b + 20) + 1);
+    sw__wr_u64(c + 24, size + section - SW_MODEL_HEADER_SIZE);
+    fix_crc(c, size + section);
+    ck_assert_int_eq(sw_model_load_memory(c, size + section, NULL, &model), SW_ERROR_BAD_SECTION);
+    free(c);
+    free(b);
+}
+END_TEST
+
+START_TEST(writer_refuses_a_bad_alignment) {
+    test_model t;
+    unsigned char *bytes;
+    size_t size;
+    sw_error err;
+    for (int k = 0; k < 5; k++) {
+        make_test_model(&t, 0);
+        t.data.has_alignment = 1;
+        t.data.alignment = SW_ALIGN_EVENTS;
+        t.data.right_foot = 2;
+        t.data.left_foot = 1;
+        double events[3] = {0.1, 0.5, 0.6};
+        memcpy(t.data.reference_events, events, sizeof events);
+        t.data.events_band = 0.05;
+        if (k == 0) t.data.alignment = 9;
+        if (k == 1) t.data.left_foot = 2;
+        if (k == 2) t.data.reference_events[1] = 0.05;
+        if (k == 3) t.data.events_band = 0.0;
+        if (k == 4) t.data.events_smoothing = 100;
+        ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    }
+}
+END_TEST
+
 START_TEST(crc32_known_value) {
     /* the standard check value of CRC-32/ISO-HDLC */
     ck_assert_uint_eq(sw_crc32(0, "123456789", 9), 0xCBF43926u);
@@ -542,6 +687,10 @@ Suite *sw_model_suite(void) {
     tcase_add_test(tc, one_allocation_through_the_allocator);
     tcase_add_test(tc, writer_refuses_what_the_loader_would);
     tcase_add_test(tc, crc32_known_value);
+    tcase_add_test(tc, alignment_section_round_trip);
+    tcase_add_loop_test(tc, alignment_section_corruptions, 0, (int)(sizeof algn_cases / sizeof algn_cases[0]));
+    tcase_add_test(tc, alignment_section_size_and_repeat);
+    tcase_add_test(tc, writer_refuses_a_bad_alignment);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -189,10 +189,12 @@ typedef struct sw_model_info {
     double dtw_slope_factor;
     int dtw_max_run;
     /* How binding aligns a level cycle to the reference (docs/alignment.md): 0 DTW (the paper),
-     * 1 landmark registration on the gait events, 2 DTW in a narrow band around that; files
-     * without an alignment section: 0. */
+     * 1 landmark registration on the gait events, 2 DTW in a narrow band around that, 3 time
+     * normalisation (uniform from heel strike to heel strike); files without an alignment
+     * section: 0. */
     int alignment;
     int has_gait_events;       /* 1: the model knows the feet and the reference's events */
+    int right_foot, left_foot; /* the feet's joints (has_gait_events), else -1 */
     double events_band;        /* alignment 2: the band around the landmark map, fraction of the cycle */
     int events_smoothing;      /* alignment 2: passes of the [1 2 1]/4 kernel over the time map */
 } sw_model_info;

@@ -304,10 +304,11 @@ typedef enum sw_alignment {
     SW_ALIGN_DTW = 0,     /* the paper: DTW of the cycle onto the reference */
     SW_ALIGN_EVENTS,      /* landmark registration: a monotone cubic through the gait events */
     SW_ALIGN_EVENTS_DTW,  /* DTW in a narrow band around the landmark map, smoothed */
+    SW_ALIGN_LINEAR,      /* time normalisation: uniform from heel strike to heel strike */
     SW_ALIGN_COUNT
 } sw_alignment;
 
-/* "dtw", "events", "events-dtw" (the tool's names); "?" outside the enum. */
+/* "dtw", "events", "events-dtw", "linear" (the tool's names); "?" outside the enum. */
 const char *sw_alignment_name(sw_alignment alignment);
 
 /* Gait events of a cycle as phases of it (the cycle runs from a right heel strike), in this
@@ -722,7 +723,8 @@ typedef enum sw_fit_alignment {
     SW_FIT_ALIGNMENT_DEFAULT = 0, /* the measured default (docs/alignment.md) */
     SW_FIT_ALIGNMENT_DTW,         /* the paper's DTW */
     SW_FIT_ALIGNMENT_EVENTS,      /* landmark registration on the gait events */
-    SW_FIT_ALIGNMENT_EVENTS_DTW   /* DTW in a narrow band around the landmark map, smoothed */
+    SW_FIT_ALIGNMENT_EVENTS_DTW,  /* DTW in a narrow band around the landmark map, smoothed */
+    SW_FIT_ALIGNMENT_LINEAR       /* time normalisation between the heel strikes */
 } sw_fit_alignment;
 
 typedef enum sw_fit_reference {
@@ -747,12 +749,12 @@ typedef enum sw_fit_cycles {
 } sw_fit_cycles;
 
 /* What the zeroed options ask for: chosen by measurement (docs/alignment.md). */
-#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_EVENTS
+#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_EVENTS_DTW
 #define SW_FIT_DEFAULT_REFERENCE SW_FIT_REFERENCE_MEDOID
 #define SW_FIT_DEFAULT_SLOPE_WALKS SW_FIT_SLOPE_WALKS_OWN_LEVEL
 #define SW_FIT_DEFAULT_CYCLES SW_FIT_CYCLES_MEAN
 
-/* "dtw", "events", "events-dtw" / "medoid", "mean" / "direct", "own-level"; parse returns 0
+/* "dtw", "events", "events-dtw", "linear" / "medoid", "mean" / "direct", "own-level"; parse returns 0
  * for an unknown name (and writes nothing). "default" is not a name. */
 const char *sw_fit_alignment_name(sw_fit_alignment alignment);
 int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out);
@@ -790,7 +792,7 @@ typedef struct sw_fit_sample {
     const char *path;          /* the clip (points into the manifest) */
     int cycle_count;           /* complete cycles found in the clip */
     int first_frame, last_frame; /* the representative cycle: contact to contact, inclusive */
-    double duration;           /* seconds: of the cycle, or the clip's mean cycle (cycles mean) */
+    double duration;           /* seconds, of the representative cycle */
     sw_cycle_travel travel;    /* what preparation removed */
     double dtw_cost;           /* mean weighted pose distance to the reference along the map */
     double shift;              /* own-level slope walks: the phase shift found, in frames */

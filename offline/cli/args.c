@@ -96,7 +96,7 @@ int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_opti
                             : sw_fit_cycles_parse(v, &o->cycles);
     if (!ok) {
         fprintf(stderr, "slopewalk %s: %s takes %s, not '%s'\n", cmd, a,
-                is_alignment   ? "dtw, events or events-dtw"
+                is_alignment   ? "dtw, events, events-dtw or linear"
                 : is_reference ? "medoid or mean"
                 : is_slopes    ? "direct or own-level"
                                : "medoid or mean",
@@ -109,7 +109,7 @@ int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_opti
 void sw_arg_alignment_help(FILE *out) {
     fprintf(out,
             "  --alignment NAME     level walks onto the reference (binding repeats it): dtw (the paper),\n"
-            "                       events (landmark registration), events-dtw          default %s\n"
+            "                       events (landmark registration), events-dtw, linear  default %s\n"
             "  --reference NAME     the reference: medoid (the paper) or mean           default %s\n"
             "  --slope-walks NAME   slope walks onto it: direct (the paper) or own-level\n"
             "                       (through the person's level walk, docs/alignment.md) default %s\n"
