@@ -243,10 +243,10 @@ typedef struct weighted {
 /* The weighted squared distance between a slope cycle read at shift + n x stretch (periodic)
  * and the template frames n = 0..na-1, over the weighted channels. */
 static double shift_distance(const weighted *w, int C, const double *cycle, int ns, const double *template_, int na,
-                             double shift, double stretch) {
+                             double shift, double stretch, int every) {
     const double P = (double)(ns - 1);
     double total = 0.0;
-    for (int n = 0; n < na; n++) {
+    for (int n = 0; n < na; n += every) {
         double t = shift + n * stretch;
         t -= P * floor(t / P);
         int i = (int)t;
@@ -262,36 +262,42 @@ static double shift_distance(const weighted *w, int C, const double *cycle, int 
     return total;
 }
 
-/* The phase shift (sample frames, within SW_FIT_MAX_SHIFT of the cycle) and the stretch
- * (within SW_FIT_MAX_STRETCH of the ratio of the cycles' lengths) that bring a slope cycle
- * closest to its template: a grid of whole frames and SW_FIT_STRETCH_STEPS stretches on
- * either side, then a finer grid of quarter frames and quarter stretch steps around the best. */
+/* The phase shift (sample frames) and the stretch that bring a slope cycle closest to its
+ * template: a grid of whole frames and stretch steps of SW_FIT_MAX_STRETCH / SW_FIT_STRETCH_STEPS
+ * against every third template frame (the poses change little in a frame), then a grid of
+ * quarter frames and quarter steps around the best against them all. The first search spans
+ * SW_FIT_MAX_SHIFT of the cycle and SW_FIT_MAX_STRETCH of the ratio of the cycles' lengths; a
+ * later one (near = 1) 3 frames and one step around the last result. */
 static double best_shift(const weighted *w, int C, const double *cycle, int ns, const double *template_, int na,
-                         double *out_stretch) {
-    const int steps = (int)ceil(SW_FIT_MAX_SHIFT * (double)(ns - 1));
+                         int near, double *shift_io, double *stretch_io) {
     const double base = (double)(ns - 1) / (double)(na - 1), dq = base * SW_FIT_MAX_STRETCH / SW_FIT_STRETCH_STEPS;
-    double best = INFINITY, shift = 0.0, stretch = base;
-    for (int q = -SW_FIT_STRETCH_STEPS; q <= SW_FIT_STRETCH_STEPS; q++)
+    const int steps = near ? 3 : (int)ceil(SW_FIT_MAX_SHIFT * (double)(ns - 1)), qs = near ? 1 : SW_FIT_STRETCH_STEPS;
+    const double s0 = near ? round(*shift_io) : 0.0, q0 = near ? *stretch_io : base;
+    double best = INFINITY, shift = s0, stretch = q0;
+    for (int q = -qs; q <= qs; q++)
         for (int k = -steps; k <= steps; k++) {
-            double e = shift_distance(w, C, cycle, ns, template_, na, k, base + q * dq);
+            double e = shift_distance(w, C, cycle, ns, template_, na, s0 + k, q0 + q * dq, 3);
             if (e < best) {
                 best = e;
-                shift = k;
-                stretch = base + q * dq;
+                shift = s0 + k;
+                stretch = q0 + q * dq;
             }
         }
     const double coarse_shift = shift, coarse_stretch = stretch;
-    for (int q = -4; q <= 4; q++)
+    best = INFINITY;
+    for (int q = -2; q <= 2; q++)
         for (int k = -4; k <= 4; k++) {
-            double e = shift_distance(w, C, cycle, ns, template_, na, coarse_shift + 0.25 * k, coarse_stretch + 0.25 * q * dq);
+            double e =
+                shift_distance(w, C, cycle, ns, template_, na, coarse_shift + 0.25 * k, coarse_stretch + 0.25 * q * dq, 1);
             if (e < best) {
                 best = e;
                 shift = coarse_shift + 0.25 * k;
                 stretch = coarse_stretch + 0.25 * q * dq;
             }
         }
-    *out_stretch = stretch;
-    return shift;
+    *shift_io = shift;
+    *stretch_io = stretch;
+    return best;
 }
 
 /* The level sample of each sample's person. */
@@ -343,13 +349,14 @@ static sw_result align_through_own_level(sw_fit *fit, double **cycles, const int
                 for (int c = 0; c < C; c++)
                     template_[(size_t)n * (size_t)C + (size_t)c] = level[(size_t)n * (size_t)C + (size_t)c] + row[c];
             }
-            double stretch;
-            double shift = best_shift(&w, C, cycles[i], ns, template_, na, &stretch);
+            double shift = fit->samples[i].shift, stretch = fit->samples[i].stretch;
+            double distance = best_shift(&w, C, cycles[i], ns, template_, na, it > 0, &shift, &stretch);
             double *tau = fit->time_maps + (size_t)i * (size_t)M;
             for (int m = 0; m < M; m++) tau[m] = shift + tau_a[m] * stretch;
             sample_along(cycles[i], ns, C, tau, M, 1, fit->aligned + (size_t)i * mc);
             fit->samples[i].shift = shift;
-            fit->samples[i].dtw_cost = shift_distance(&w, C, cycles[i], ns, template_, na, shift, stretch) / na;
+            fit->samples[i].stretch = stretch;
+            fit->samples[i].dtw_cost = distance / na;
         }
         /* the change at each value: the mean over its people of (slope - own level), aligned */
         memset(change, 0, (size_t)S * mc * sizeof *change);

@@ -10,7 +10,7 @@
 /* The own-level alignment looks for a phase shift within this fraction of the cycle. */
 #define SW_FIT_MAX_SHIFT 0.12
 #define SW_FIT_MAX_STRETCH 0.04
-#define SW_FIT_STRETCH_STEPS 8
+#define SW_FIT_STRETCH_STEPS 4
 
 
 /*

@@ -129,7 +129,8 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     if (walk->has_events) {
         r = own_events(model, desc, own, signal, walk->events);
         for (int k = 0; k < SW__EVENT_COUNT; k++) walk->reference_events[k] = model->reference_events[k];
-        if (r != SW_OK && !desc->events && info->alignment == SW__ALIGN_DTW) { /* DTW needs none: keep none */
+        int needs_events = info->alignment == SW__ALIGN_EVENTS || info->alignment == SW__ALIGN_EVENTS_DTW;
+        if (r != SW_OK && !desc->events && !needs_events) { /* DTW and linear need none: keep none */
             walk->has_events = 0;
             r = SW_OK;
         }

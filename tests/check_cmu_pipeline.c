@@ -9,6 +9,7 @@
 
 #include "../offline/derive.h"
 #include "../offline/eval.h"
+#include "../offline/eval_stages.h"
 #include "test_util.h"
 
 Suite *sw_cmu_pipeline_suite(void);
@@ -275,6 +276,202 @@ START_TEST(derive_does_what_it_says) {
 }
 END_TEST
 
+/* ---------------------------------------------------------------------------------------
+ * The goals on the CMU-derived set (docs/evaluation.md): the whole set (4 people x 0-20 deg)
+ * with its truth walks, for the documented response and for the second, differently shaped
+ * one; the default against the paper's alignment.
+ * ------------------------------------------------------------------------------------- */
+
+static char goal_dir[2][64];
+static sw_eval_report goal_default[2], goal_paper;
+static sw_eval_stage_table stages_default, stages_paper;
+static int goals_ok;
+
+static sw_fit_options paper_options(void) {
+    sw_fit_options o = {0};
+    o.alignment = SW_FIT_ALIGNMENT_DTW;
+    o.reference = SW_FIT_REFERENCE_MEDOID;
+    o.slope_walks = SW_FIT_SLOPE_WALKS_DIRECT;
+    o.cycles = SW_FIT_CYCLES_MEDOID;
+    return o;
+}
+
+static int evaluate(const char *set, const sw_fit_options *fo, sw_eval_report *out) {
+    char manifest[128], truth[128];
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", set);
+    snprintf(truth, sizeof truth, "%s/truth.tsv", set);
+    sw_eval_options o = {0};
+    o.truth = truth;
+    if (fo) o.fit = *fo;
+    sw_error err;
+    if (sw_eval_run(manifest, &o, out, &err) == SW_OK) return 1;
+    sw_error_print(&err, stderr);
+    return 0;
+}
+
+static void goals_setup(void) {
+    const char *cmu = sw_test_cmu_dir();
+    if (!cmu) return;
+    sw_error err;
+    for (int k = 0; k < 2; k++) {
+        sw_derive_desc d = {0};
+        d.cmu_dir = cmu;
+        d.write_truth = 1;
+        d.response = k ? SW_DERIVE_RESPONSE_STANCE_EARLY_SWING : SW_DERIVE_RESPONSE_CONTACT_SWING;
+        if (!sw_test_temp_dir(goal_dir[k], sizeof goal_dir[k]) || sw_derive_write_set(&d, goal_dir[k], NULL, &err) != SW_OK)
+            return;
+        if (!evaluate(goal_dir[k], NULL, &goal_default[k])) return;
+    }
+    sw_fit_options paper = paper_options();
+    if (!evaluate(goal_dir[0], &paper, &goal_paper)) return;
+    char work[96];
+    snprintf(work, sizeof work, "%s/stages", goal_dir[0]);
+    if (sw_eval_stages_run(cmu, work, SW_DERIVE_RESPONSE_CONTACT_SWING, 0, NULL, &stages_default, NULL, &err) != SW_OK ||
+        sw_eval_stages_run(cmu, work, SW_DERIVE_RESPONSE_CONTACT_SWING, 0, &paper, &stages_paper, NULL, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return;
+    }
+    goals_ok = 1;
+}
+
+static void goals_teardown(void) {
+    for (int k = 0; k < 2; k++) {
+        sw_eval_report_free(&goal_default[k]);
+        sw_test_remove_dir(goal_dir[k]);
+    }
+    sw_eval_report_free(&goal_paper);
+}
+
+#define SKIP_WITHOUT_GOALS(what)                                        \
+    do {                                                                \
+        if (!sw_test_cmu_dir()) {                                       \
+            sw_test_skip(what, "../shared/data/cmu is absent");         \
+            return;                                                     \
+        }                                                               \
+        ck_assert_msg(goals_ok, "the fixture (derive + evaluations) failed"); \
+    } while (0)
+
+/* The rows the goals are on: the means at 10, 15 and 20 deg and the extrapolated 20. */
+static int goal_rows(const sw_eval_report *r, const sw_eval_row **rows) {
+    int n = 0;
+    for (int i = 0; i < r->interpolation.summary_count; i++)
+        if (r->interpolation.summary[i].value >= 10) rows[n++] = &r->interpolation.summary[i];
+    rows[n++] = &r->extrapolation.summary[0];
+    return n;
+}
+
+static double truth_ratio(const sw_eval_row *row) {
+    return row->truth_legs_deg[SW_EVAL_METHOD] / row->truth_legs_deg[SW_EVAL_UNCHANGED];
+}
+
+/* Is leg channel c of the report a hip or knee flexion channel (the thigh's or the shin's X)? */
+static int hip_or_knee(const sw_eval_report *r, int c) {
+    return strstr(r->leg_names[c], "Thigh.X") || strstr(r->leg_names[c], "Shin.X");
+}
+
+/* Goal 1, the documented response: against the truth, the method's leg error is at most 0.3 of
+ * the unchanged walk's at 10, 15, 20 deg and extrapolated to 20 (measured 0.25, 0.22, 0.23 and
+ * 0.29: the goal itself is the bound, there is no margin to argue), and the predicted change's
+ * shape correlates with the true one at r >= 0.9 on the hip and knee flexion of both legs
+ * (measured 0.92-0.95). The ankles do not reach 0.9 (measured 0.82-0.88 right, 0.64-0.75 left;
+ * docs/evaluation.md says why): held at >= 0.6, so that they cannot fall back to the paper's
+ * 0.29-0.45 unnoticed. */
+START_TEST(goals_on_the_derived_set) {
+    SKIP_WITHOUT_GOALS("the goals on the CMU-derived set");
+    const sw_eval_row *rows[8];
+    int n = goal_rows(&goal_default[0], rows);
+    ck_assert_int_eq(n, 4);
+    for (int i = 0; i < n; i++) {
+        ck_assert_int_eq(rows[i]->truth_count, 4);
+        ck_assert_msg(truth_ratio(rows[i]) <= 0.30, "at %g%s: method / unchanged %.3f", rows[i]->value,
+                      i == 3 ? " extrapolated" : "", truth_ratio(rows[i]));
+        if (i == 3) continue;
+        for (int c = 0; c < goal_default[0].leg_count; c++) {
+            const sw_eval_shape *sh = &rows[i]->shape[SW_EVAL_METHOD][c];
+            if (!sh->count) continue;
+            double floor = hip_or_knee(&goal_default[0], c) ? 0.9 : 0.6;
+            ck_assert_msg(sh->r >= floor, "at %g: %s r = %.3f", rows[i]->value, goal_default[0].leg_names[c], sh->r);
+        }
+    }
+}
+END_TEST
+
+/* The default against the paper's alignment on the same data and metric: the leg error against
+ * the truth at most 0.6 of the paper's at every goal row (measured 0.22-0.29 against 0.47-0.50
+ * of the unchanged walk), the shape's mean r over the changing channels higher by at least 0.2
+ * (measured 0.88 against 0.51), and against the captured walks, the evaluation's first metric,
+ * no worse than the paper's (measured 0.44-0.34 against 0.52-0.40 of the unchanged walk). */
+START_TEST(the_default_beats_the_paper) {
+    SKIP_WITHOUT_GOALS("the default against the paper");
+    const sw_eval_row *d[8], *p[8];
+    int n = goal_rows(&goal_default[0], d);
+    ck_assert_int_eq(goal_rows(&goal_paper, p), n);
+    for (int i = 0; i < n; i++) {
+        ck_assert_msg(truth_ratio(d[i]) <= 0.6 * truth_ratio(p[i]), "at %g: %.3f vs the paper's %.3f", d[i]->value,
+                      truth_ratio(d[i]), truth_ratio(p[i]));
+        double md = 0, mp = 0;
+        int cd = 0, cp = 0;
+        for (int c = 0; c < goal_default[0].leg_count; c++) {
+            if (d[i]->shape[SW_EVAL_METHOD][c].count) md += d[i]->shape[SW_EVAL_METHOD][c].r, cd++;
+            if (p[i]->shape[SW_EVAL_METHOD][c].count) mp += p[i]->shape[SW_EVAL_METHOD][c].r, cp++;
+        }
+        ck_assert_msg(md / cd >= mp / cp + 0.2, "at %g: mean r %.3f vs the paper's %.3f", d[i]->value, md / cd, mp / cp);
+        const sw_eval_errors *dm = &d[i]->errors[SW_EVAL_METHOD], *pm = &p[i]->errors[SW_EVAL_METHOD];
+        ck_assert_msg(dm->rms_legs_deg <= pm->rms_legs_deg, "at %g: captured legs %.3f vs the paper's %.3f",
+                      d[i]->value, dm->rms_legs_deg, pm->rms_legs_deg);
+    }
+}
+END_TEST
+
+/* The second response (change at mid-stance and early swing, the knee's share larger): the
+ * method holds its shape, r >= 0.8 on every changing channel at 10-20 deg (measured 0.85-0.95),
+ * but its leg error against the truth is 0.33-0.36 of the unchanged walk's, short of the goal's
+ * 0.3; held at 0.40 (0.55 extrapolated, measured 0.46) so it cannot slide back toward the
+ * paper's 0.58. docs/evaluation.md: its change is smaller (3.4 against 5.1 deg at 20), so the
+ * same cycle-to-cycle noise in the training walks weighs more, and the selection leaves out
+ * part of it (every component: 0.21-0.31). */
+START_TEST(the_second_response_holds_its_shape) {
+    SKIP_WITHOUT_GOALS("the second response");
+    const sw_eval_row *rows[8];
+    int n = goal_rows(&goal_default[1], rows);
+    for (int i = 0; i < n; i++) {
+        ck_assert_msg(truth_ratio(rows[i]) <= (i == 3 ? 0.55 : 0.40), "at %g: %.3f", rows[i]->value, truth_ratio(rows[i]));
+        if (i == 3) continue;
+        for (int c = 0; c < goal_default[1].leg_count; c++) {
+            const sw_eval_shape *sh = &rows[i]->shape[SW_EVAL_METHOD][c];
+            if (sh->count) ck_assert_msg(sh->r >= 0.8, "at %g: %s r = %.3f", rows[i]->value, goal_default[1].leg_names[c], sh->r);
+        }
+    }
+}
+END_TEST
+
+/* Where the structure is lost (the stage diagnostic): under the paper's alignment the DTW of the
+ * slope walks onto the reference lowers the knees' correlation with the true change below what
+ * the raw cycles have (measured 0.59 and 0.53 against 0.85 and 0.84), while through the own level
+ * walk it keeps it (0.85, 0.91); binding and the inverse warp lose little (runtime output within
+ * 0.08 of the model on every channel, both ways: measured at most 0.07); and the evaluation's DTW comparison against the
+ * captured walk sees the true change at r <= 0.75 on every channel (0.35-0.71), the
+ * cycle-to-cycle variation of another capture added, which is why the goals are held against
+ * the truth. */
+START_TEST(where_the_structure_is_lost) {
+    SKIP_WITHOUT_GOALS("the stage diagnostic");
+    const sw_eval_stage_table *d = &stages_default, *p = &stages_paper;
+    ck_assert_int_eq(d->channel_count, 6);
+    for (int q = 0; q < 6; q++) {
+        const char *name = d->channel_names[q];
+        if (strstr(name, "Shin")) {
+            ck_assert_double_lt(p->cells[SW_EVAL_STAGE_ALIGNED][q].r, p->cells[SW_EVAL_STAGE_RAW][q].r - 0.15);
+            ck_assert_double_ge(d->cells[SW_EVAL_STAGE_ALIGNED][q].r, d->cells[SW_EVAL_STAGE_RAW][q].r - 0.02);
+        }
+        for (int k = 0; k < 2; k++) {
+            const sw_eval_stage_table *t = k ? p : d;
+            ck_assert_double_eq_tol(t->cells[SW_EVAL_STAGE_OUTPUT][q].r, t->cells[SW_EVAL_STAGE_MODEL][q].r, 0.08);
+        }
+        ck_assert_double_le(d->cells[SW_EVAL_STAGE_EVAL_CAPTURED][q].r, 0.75);
+    }
+}
+END_TEST
+
 Suite *sw_cmu_pipeline_suite(void) {
     Suite *s = suite_create("cmu_pipeline");
     TCase *tc = tcase_create("cmu_pipeline");
@@ -288,5 +485,13 @@ Suite *sw_cmu_pipeline_suite(void) {
     tcase_add_test(tc, the_uneven_walk_is_taken_as_a_walk);
     tcase_add_test(tc, derive_does_what_it_says);
     suite_add_tcase(s, tc);
+    TCase *goals = tcase_create("cmu_goals");
+    tcase_add_unchecked_fixture(goals, goals_setup, goals_teardown);
+    tcase_set_timeout(goals, 600);
+    tcase_add_test(goals, goals_on_the_derived_set);
+    tcase_add_test(goals, the_default_beats_the_paper);
+    tcase_add_test(goals, the_second_response_holds_its_shape);
+    tcase_add_test(goals, where_the_structure_is_lost);
+    suite_add_tcase(s, goals);
     return s;
 }

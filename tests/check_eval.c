@@ -12,7 +12,7 @@
 Suite *sw_eval_suite(void);
 
 static char dir[64], manifest[128];
-static sw_eval_report report;
+static sw_eval_report report, paper;
 static int fixture_ok;
 static char out[1 << 17];
 
@@ -28,12 +28,17 @@ static void setup(void) {
     if (!sw_test_temp_dir(dir, sizeof dir)) return;
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     if (sw_gen_write_set(&d, dir, NULL, &err) != SW_OK) return;
-    fixture_ok = sw_eval_run(manifest, NULL, &report, &err) == SW_OK;
+    sw_eval_options o = {0};
+    o.fit.alignment = SW_FIT_ALIGNMENT_DTW;
+    o.fit.slope_walks = SW_FIT_SLOPE_WALKS_DIRECT;
+    o.fit.cycles = SW_FIT_CYCLES_MEDOID;
+    fixture_ok = sw_eval_run(manifest, NULL, &report, &err) == SW_OK && sw_eval_run(manifest, &o, &paper, &err) == SW_OK;
     if (!fixture_ok) sw_error_print(&err, stderr);
 }
 
 static void teardown(void) {
     sw_eval_report_free(&report);
+    sw_eval_report_free(&paper);
     sw_test_remove_dir(dir);
 }
 
@@ -88,6 +93,59 @@ START_TEST(method_beats_the_unchanged_walk_at_every_slope) {
 }
 END_TEST
 
+/* No regression on the generated set: the default alignment's leg error is no worse than the
+ * paper's at any slope, extrapolated too, within 0.02 degrees (measured: lower by 0.01-0.05 at
+ * every slope on this set and on the default set, docs/evaluation.md; the 0.02 leaves room for
+ * one person's cycle-to-cycle noise moving a fold's alignment, not for a systematic loss), and
+ * the cycle errors are the same (both fit the cycle line on the same representative cycles). */
+START_TEST(no_regression_against_the_paper_alignment) {
+    ck_assert(fixture_ok);
+    ck_assert_int_eq(report.alignment, SW_ALIGN_EVENTS_DTW);
+    ck_assert_int_eq(paper.alignment, SW_ALIGN_DTW);
+    for (int k = 0; k < 2; k++) {
+        const sw_eval_table *d = k ? &report.extrapolation : &report.interpolation;
+        const sw_eval_table *p = k ? &paper.extrapolation : &paper.interpolation;
+        ck_assert_int_eq(d->summary_count, p->summary_count);
+        for (int i = 0; i < d->summary_count; i++) {
+            const sw_eval_errors *a = &d->summary[i].errors[SW_EVAL_METHOD], *b = &p->summary[i].errors[SW_EVAL_METHOD];
+            printf("eval: at %g%s legs %.3f (paper alignment %.3f), cycle %.3f %% (%.3f %%)\n", d->summary[i].value,
+                   k ? " extrapolated" : "", a->rms_legs_deg, b->rms_legs_deg, a->cycle_err_pct, b->cycle_err_pct);
+            ck_assert_double_le(a->rms_legs_deg, b->rms_legs_deg + 0.02);
+            ck_assert_double_eq_tol(a->cycle_err_pct, b->cycle_err_pct, 1e-9);
+        }
+    }
+}
+END_TEST
+
+/* --variants: every variant's three tables, in the variants' order (a tiny set: 3 people x 0,
+ * 10 deg x 4 s, no extrapolation, so that eleven evaluations stay quick). */
+START_TEST(variants_print_side_by_side) {
+    ck_assert(fixture_ok);
+    char tiny[96], args[512];
+    snprintf(tiny, sizeof tiny, "%s/tiny", dir);
+    static const double slopes[] = {0.0, 10.0};
+    sw_gen_desc d = {0};
+    d.people = 3;
+    d.slope_count = 2;
+    d.slopes_deg = slopes;
+    d.duration_s = 4;
+    sw_error err;
+    ck_assert_int_eq(sw_gen_write_set(&d, tiny, NULL, &err), SW_OK);
+    snprintf(args, sizeof args, "eval --quiet --variants --no-extrapolation '%s/manifest.tsv'", tiny);
+    ck_assert_msg(sw_test_run_cli(args, out, sizeof out) == 0, "printed: %s", out);
+    const char *at = out;
+    static const char *const titles[] = {"against the captured walks", "against the truth walks", "Shape of the predicted"};
+    for (int t = 0; t < 3; t++) {
+        ck_assert_msg((at = strstr(at, titles[t])), "no table '%s' in order in %s", titles[t], out);
+        const char *v = at;
+        for (int k = 0; k < sw_eval_variant_count; k++)
+            ck_assert_msg((v = strstr(v, sw_eval_variants[k].name)), "table %d lacks %s", t, sw_eval_variants[k].name);
+    }
+    snprintf(args, sizeof args, "eval --quiet --variants --json '%s/manifest.tsv'", tiny);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
+}
+END_TEST
+
 /* The unchanged baseline is the level cycle itself, so its cycle error is the captured
  * slope walk's lengthening: about 0.8 % per degree in the generator (docs/generator.md). */
 START_TEST(unchanged_cycle_error_is_the_lengthening) {
@@ -105,7 +163,10 @@ START_TEST(json_has_its_keys) {
     static const char *const keys[] = {"\"rows\": [", "\"summary\": [", "\"extrapolation\": {", "\"person\": \"p1\"",
                                        "\"slope\": 10", "\"method\": {", "\"unchanged\": {", "\"mean_delta\": {",
                                        "\"all_components\": {", "\"rms_all_deg\": ", "\"rms_legs_deg\": ",
-                                       "\"cycle_err_pct\": "};
+                                       "\"cycle_err_pct\": ", "\"alignment\": \"events-dtw\"",
+                                       "\"slope_walks\": \"own-level\"", "\"shape_against\": \"captured\"",
+                                       "\"change\": [", "\"shape\": {\"", "\"amplitude\": ",
+                                       "\"extrapolation_change\": ["};
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) ck_assert_msg(strstr(out, keys[k]), "no %s in %s", keys[k], out);
     ck_assert_ptr_null(strstr(out, "nan"));
     int people = 0;
@@ -161,6 +222,10 @@ static const struct {
     {"eval m.tsv --json --markdown", "exclude each other"},
     {"eval a.tsv b.tsv", "unexpected argument 'b.tsv'"},
     {"eval --derive-cmu onlyone", "--derive-cmu takes CMU_DIR OUTDIR"},
+    {"eval m.tsv --alignment warp", "--alignment takes dtw, events, events-dtw or linear"},
+    {"eval m.tsv --slope-walks sideways", "--slope-walks takes direct or own-level"},
+    {"eval m.tsv --truth", "--truth needs a value"},
+    {"eval --stages onlyone", "--stages takes CMU_DIR WORK_DIR"},
 };
 
 START_TEST(bad_arguments_are_usage_errors) {
@@ -198,6 +263,8 @@ Suite *sw_eval_suite(void) {
     tcase_add_test(tc, every_person_and_slope_is_evaluated);
     tcase_add_test(tc, method_beats_the_unchanged_walk_at_every_slope);
     tcase_add_test(tc, unchanged_cycle_error_is_the_lengthening);
+    tcase_add_test(tc, no_regression_against_the_paper_alignment);
+    tcase_add_test(tc, variants_print_side_by_side);
     tcase_add_test(tc, json_has_its_keys);
     tcase_add_test(tc, holdout_evaluates_one_person);
     tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));

@@ -314,7 +314,8 @@ typedef struct sw_walk_info {
     double duration;     /* T_own, seconds: (N - 1) / frame_rate */
     double dtw_cost;     /* mean weighted pose distance to the reference along the warp */
     const double *time_map; /* M values: tau(m), the cycle's frame that reference frame m stands for */
-    int has_events;      /* 1 when the model has gait events (and a DTW model found them) */
+    int has_events;      /* 1 when the model has gait events and the cycle's were found (a model
+                            aligning on events refuses a cycle without them) */
     sw_gait_events events;           /* the cycle's own (given or detected) */
     sw_gait_events reference_events; /* the same events on the reference's phase, 0..1 */
 } sw_walk_info;

@@ -795,7 +795,8 @@ typedef struct sw_fit_sample {
     double duration;           /* seconds, of the representative cycle */
     sw_cycle_travel travel;    /* what preparation removed */
     double dtw_cost;           /* mean weighted pose distance to the reference along the map */
-    double shift;              /* own-level slope walks: the phase shift found, in frames */
+    double shift, stretch;     /* own-level slope walks: the phase shift found (frames) and the
+                                  sample frames per level frame */
 } sw_fit_sample;
 
 /* The fit of one side: uphill (values >= 0) or downhill (values <= 0). */
