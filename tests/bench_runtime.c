@@ -49,7 +49,7 @@ static void remove_dir(const char *dir) {
     rmdir(dir);
 }
 
-static sw_model *default_model(void) {
+static sw_model *default_model(const sw_fit_options *options) {
     char dir[] = "/tmp/sw_bench_runtime_XXXXXX", manifest[512];
     if (!mkdtemp(dir)) fail("mkdtemp", SW_ERROR_IO, NULL);
     sw_gen_desc gen = {0}; /* the default set */
@@ -59,7 +59,7 @@ static sw_model *default_model(void) {
     if (r != SW_OK) fail("sw_gen_write_set", r, &err);
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     sw_fit fit;
-    r = sw_fit_run(manifest, NULL, &fit, &err);
+    r = sw_fit_run(manifest, options, &fit, &err);
     if (r != SW_OK) fail("sw_fit_run", r, &err);
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
@@ -68,7 +68,8 @@ static sw_model *default_model(void) {
     if (r != SW_OK) fail("sw_model_from_data", r, &err);
     sw_model_info info;
     sw_model_get_info(model, &info);
-    printf("model: the default set generated and fitted in process in %.1f s (%zu bytes)\n", now_s() - t0, info.file_size);
+    printf("model: the default set generated and fitted in process in %.1f s (%zu bytes, alignment %s)\n",
+           now_s() - t0, info.file_size, sw_alignment_name((sw_alignment)info.alignment));
     sw_fit_free(&fit);
     remove_dir(dir);
     return model;
@@ -303,13 +304,17 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: bench_runtime [MODEL.swm]\n");
         return 2;
     }
-    sw_model *model = NULL;
+    sw_model *model = NULL, *paper = NULL;
     if (argc == 2) {
         sw_result r = sw_model_load_file(argv[1], NULL, &model);
         if (r != SW_OK) fail(argv[1], r, NULL);
         printf("model: %s\n", argv[1]);
     } else {
-        model = default_model();
+        model = default_model(NULL);
+        /* the paper's alignment, to time binding against: DTW of the whole cycle */
+        sw_fit_options o = {0};
+        o.alignment = SW_FIT_ALIGNMENT_DTW;
+        paper = default_model(&o);
     }
     sw_model_info info;
     sw_model_get_info(model, &info);
@@ -337,32 +342,40 @@ int main(int argc, char **argv) {
            info.parameter_max);
     printf("cycle: N = %d frames at %g Hz\n", cycle.frame_count, cycle.frame_rate);
 
-    /* Binding: best and median of 200. */
+    /* Binding: best and median of 200, with the model's alignment and (the default model) with
+     * the paper's DTW. */
     counting walk_bytes = {{0, 0}, 0};
     sw_walk_desc wd = {cycle.values, cycle.frame_count, (float)cycle.frame_rate, 0.0f,
-                       {count_alloc, count_free, &walk_bytes}};
+                       {count_alloc, count_free, &walk_bytes}, NULL};
     enum { BINDS = 200 };
-    double bind[BINDS];
+    double bind[BINDS], median[2] = {0, 0};
     sw_walk *walk = NULL;
-    for (int i = 0; i < BINDS; i++) {
-        walk_bytes = (counting){{0, 0}, 0};
-        double t0 = now_s();
-        r = sw_walk_create(model, &wd, &walk);
-        bind[i] = (now_s() - t0) * 1e6;
-        if (r != SW_OK) fail("sw_walk_create", r, NULL);
-        sw_walk_info wi;
-        sw_walk_get_info(walk, &wi);
-        checksum += wi.dtw_cost;
-        if (i + 1 < BINDS) sw_walk_destroy(walk);
-    }
-    for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
-        for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
-            double t = bind[j];
-            bind[j] = bind[j - 1];
-            bind[j - 1] = t;
+    for (int k = 0; k < (paper ? 2 : 1); k++) {
+        const sw_model *bound = k ? paper : model;
+        for (int i = 0; i < BINDS; i++) {
+            walk_bytes = (counting){{0, 0}, 0};
+            double t0 = now_s();
+            r = sw_walk_create(bound, &wd, &walk);
+            bind[i] = (now_s() - t0) * 1e6;
+            if (r != SW_OK) fail("sw_walk_create", r, NULL);
+            sw_walk_info wi;
+            sw_walk_get_info(walk, &wi);
+            checksum += wi.dtw_cost;
+            if (i + 1 < BINDS || k == 1) sw_walk_destroy(walk);
         }
-    printf("bind (sw_walk_create, N = %d onto M = %d): best %.1f us, median %.1f us\n", cycle.frame_count,
-           info.frame_count, bind[0], bind[BINDS / 2]);
+        for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
+            for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
+                double t = bind[j];
+                bind[j] = bind[j - 1];
+                bind[j - 1] = t;
+            }
+        sw_model_info bi;
+        sw_model_get_info(bound, &bi);
+        median[k] = bind[BINDS / 2];
+        printf("bind (sw_walk_create, N = %d onto M = %d, %s): best %.1f us, median %.1f us\n", cycle.frame_count,
+               info.frame_count, sw_alignment_name((sw_alignment)bi.alignment), bind[0], bind[BINDS / 2]);
+    }
+    if (paper) printf("bind: the default alignment takes %.2fx the paper's DTW\n", median[0] / median[1]);
 
     /* Memory: the blocks' sizes as the runtime asks its allocator for them. */
     counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0};
@@ -424,5 +437,6 @@ int main(int argc, char **argv) {
     sw_walk_destroy(walk);
     sw_level_cycle_free(&cycle);
     sw_model_destroy(model);
+    sw_model_destroy(paper);
     return EXIT_SUCCESS;
 }

@@ -28,6 +28,17 @@ static void print_text(const sw_model *m, const char *path) {
     printf("reference:      a level cycle of %.4f s\n", in.reference_duration);
     printf("DTW:            band %.3g, slope factor %.3g, run limit %d%s\n", in.dtw_band, in.dtw_slope_factor,
            in.dtw_max_run, in.dtw_max_run ? "" : " (from the slope factor)");
+    printf("alignment:      %s", sw_alignment_name((sw_alignment)in.alignment));
+    if (in.alignment == SW_ALIGN_EVENTS_DTW) printf(" (band %.3g, %d smoothing passes)", in.events_band, in.events_smoothing);
+    if (in.has_gait_events) {
+        sw_model_joint r, l;
+        sw_model_get_joint(m, in.right_foot, &r);
+        sw_model_get_joint(m, in.left_foot, &l);
+        printf("; gait events on %s and %s", r.name, l.name);
+    } else {
+        printf("; no gait events");
+    }
+    printf("\n");
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
         if (!sw_model_get_side(m, s, &side)) continue;
@@ -51,6 +62,10 @@ static void print_json(const sw_model *m) {
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);
     printf("  \"dtw\": {\"band\": %.10g, \"slope_factor\": %.10g, \"max_run\": %d},\n", in.dtw_band,
            in.dtw_slope_factor, in.dtw_max_run);
+    printf("  \"alignment\": {\"method\": \"%s\", \"gait_events\": %s, \"events_band\": %.10g, "
+           "\"events_smoothing\": %d},\n",
+           sw_alignment_name((sw_alignment)in.alignment), in.has_gait_events ? "true" : "false", in.events_band,
+           in.events_smoothing);
     printf("  \"components\": [");
     int first = 1;
     for (int s = 0; s < 2; s++) {
