@@ -50,26 +50,19 @@ static int index_of(const char *name, const char *const *names, int count) {
     return 0;
 }
 
-int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out) {
-    int i = index_of(name, alignment_names, 4);
-    if (i && out) *out = (sw_fit_alignment)i;
-    return i != 0;
-}
-int sw_fit_reference_parse(const char *name, sw_fit_reference *out) {
-    int i = index_of(name, reference_names, 2);
-    if (i && out) *out = (sw_fit_reference)i;
-    return i != 0;
-}
-int sw_fit_cycles_parse(const char *name, sw_fit_cycles *out) {
-    int i = index_of(name, cycles_names, 2);
-    if (i && out) *out = (sw_fit_cycles)i;
-    return i != 0;
-}
+/* name's index in names (1-based, as the enums count after their DEFAULT) into *out. */
+#define SW_PARSE_NAME(type, names)                                                     \
+    int i = index_of(name, names, (int)(sizeof names / sizeof names[0]));              \
+    if (i && out) *out = (type)i;                                                      \
+    return i != 0
+
+int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out) { SW_PARSE_NAME(sw_fit_alignment, alignment_names); }
+int sw_fit_reference_parse(const char *name, sw_fit_reference *out) { SW_PARSE_NAME(sw_fit_reference, reference_names); }
+int sw_fit_cycles_parse(const char *name, sw_fit_cycles *out) { SW_PARSE_NAME(sw_fit_cycles, cycles_names); }
 int sw_fit_slope_walks_parse(const char *name, sw_fit_slope_walks *out) {
-    int i = index_of(name, slope_walk_names, 2);
-    if (i && out) *out = (sw_fit_slope_walks)i;
-    return i != 0;
+    SW_PARSE_NAME(sw_fit_slope_walks, slope_walk_names);
 }
+#undef SW_PARSE_NAME
 
 /* ---- events and one registration --------------------------------------------------------- */
 

@@ -62,29 +62,38 @@ double sw__eval_rms(const double *a, const double *b, int frames, int C, const i
     return frames && count ? sqrt(sum / ((double)frames * count)) : 0.0;
 }
 
+void sw__eval_shape_series(const double *pred, const double *ref, int n, sw_eval_shape *out) {
+    double mp = 0, mr = 0;
+    for (int i = 0; i < n; i++) {
+        mp += pred[i];
+        mr += ref[i];
+    }
+    mp /= n;
+    mr /= n;
+    double spr = 0, spp = 0, srr = 0;
+    for (int i = 0; i < n; i++) {
+        double p = pred[i] - mp, r = ref[i] - mr;
+        spr += p * r;
+        spp += p * p;
+        srr += r * r;
+    }
+    double sd_ref = sqrt(srr / n), sd_pred = sqrt(spp / n);
+    out->count = sd_ref >= SW_EVAL_SHAPE_MIN_STD;
+    out->r = out->count && spp > 0 ? spr / sqrt(spp * srr) : 0.0;
+    out->amplitude = out->count ? sd_pred / sd_ref : 0.0;
+}
+
 void sw__eval_shape(const double *pred, const double *pred_base, const double *ref, const double *ref_base,
                     int frames, int C, const int *channels, int count, sw_eval_shape *out) {
+    double p[SW_EVAL_MAX_FRAMES], r[SW_EVAL_MAX_FRAMES];
+    if (frames > SW_EVAL_MAX_FRAMES) frames = SW_EVAL_MAX_FRAMES;
     for (int i = 0; i < count; i++) {
-        double mp = 0, mr = 0;
         for (int f = 0; f < frames; f++) {
             size_t at = (size_t)f * (size_t)C + (size_t)channels[i];
-            mp += wrap180(pred[at] - pred_base[at]);
-            mr += wrap180(ref[at] - ref_base[at]);
+            p[f] = wrap180(pred[at] - pred_base[at]);
+            r[f] = wrap180(ref[at] - ref_base[at]);
         }
-        mp /= frames;
-        mr /= frames;
-        double spr = 0, spp = 0, srr = 0;
-        for (int f = 0; f < frames; f++) {
-            size_t at = (size_t)f * (size_t)C + (size_t)channels[i];
-            double p = wrap180(pred[at] - pred_base[at]) - mp, r = wrap180(ref[at] - ref_base[at]) - mr;
-            spr += p * r;
-            spp += p * p;
-            srr += r * r;
-        }
-        double sd_ref = sqrt(srr / frames), sd_pred = sqrt(spp / frames);
-        out[i].count = sd_ref >= SW_EVAL_SHAPE_MIN_STD;
-        out[i].r = out[i].count && spp > 0 ? spr / sqrt(spp * srr) : 0.0;
-        out[i].amplitude = out[i].count ? sd_pred / sd_ref : 0.0;
+        sw__eval_shape_series(p, r, frames, &out[i]);
     }
 }
 

@@ -18,11 +18,17 @@ void sw__eval_phase_sample(const sw_bvh *bvh, int first, int last, int phases, d
 /* RMS of the wrapped differences of a and b (frames x C) over the given channels. */
 double sw__eval_rms(const double *a, const double *b, int frames, int C, const int *channels, int count);
 
+/* The longest series the shape compares: the truth's phases or the model's frames. */
+#define SW_EVAL_MAX_FRAMES (SW_EVAL_PHASES > SW_MODEL_MAX_FRAMES ? SW_EVAL_PHASES : SW_MODEL_MAX_FRAMES)
+
+/* The shape of one predicted change against one reference change (n values each): count 1 when
+ * the reference varies by a standard deviation of at least SW_EVAL_SHAPE_MIN_STD, Pearson's r
+ * and the ratio of standard deviations (0 and 0 for a predicted change without variation). */
+void sw__eval_shape_series(const double *pred, const double *ref, int n, sw_eval_shape *out);
+
 /* The shape of a predicted change (pred - pred_base) against a reference change
- * (ref - ref_base) per channel (frames x C each, differences wrapped): for the channels whose
- * reference change has a standard deviation >= SW_EVAL_SHAPE_MIN_STD, count 1, Pearson's r
- * and the ratio of standard deviations (0 and 0 for a predicted change without variation);
- * count 0 elsewhere. out: count entries. */
+ * (ref - ref_base) per channel (frames x C each, frames <= SW_EVAL_MAX_FRAMES, differences
+ * wrapped), as sw__eval_shape_series. out: count entries. */
 void sw__eval_shape(const double *pred, const double *pred_base, const double *ref, const double *ref_base,
                     int frames, int C, const int *channels, int count, sw_eval_shape *out);
 

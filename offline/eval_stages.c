@@ -34,27 +34,16 @@ static double change_at(const sw_bvh *changed, const sw_bvh *base, int c, double
     return wrap180(value_at(changed, c, f) - value_at(base, c, f));
 }
 
-/* Accumulates one comparison: Pearson's r and the ratio of standard deviations of `got`
- * against `want` (M values each) into the stage's channel, where `want` varies enough. */
+/* Accumulates one comparison (sw__eval_shape_series of `got` against `want`, M values each)
+ * into the stage's channel, where `want` varies enough. */
 static void add(sw_eval_stage_table *t, int stage, int channel, const double *got, const double *want, int M) {
-    double mg = 0, mw = 0;
-    for (int m = 0; m < M; m++) {
-        mg += got[m];
-        mw += want[m];
-    }
-    mg /= M;
-    mw /= M;
-    double gw = 0, gg = 0, ww = 0;
-    for (int m = 0; m < M; m++) {
-        gw += (got[m] - mg) * (want[m] - mw);
-        gg += (got[m] - mg) * (got[m] - mg);
-        ww += (want[m] - mw) * (want[m] - mw);
-    }
-    if (sqrt(ww / M) < SW_EVAL_SHAPE_MIN_STD) return;
+    sw_eval_shape one;
+    sw__eval_shape_series(got, want, M, &one);
+    if (!one.count) return;
     sw_eval_shape *s = &t->cells[stage][channel];
     s->count++;
-    s->r += gg > 0 ? gw / sqrt(gg * ww) : 0.0;
-    s->amplitude += sqrt(gg / ww);
+    s->r += one.r;
+    s->amplitude += one.amplitude;
 }
 
 /* The clip the derived set took for person p's slope index k (0 for level); one_clip: every
@@ -265,7 +254,7 @@ static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_e
     double *phases = malloc(3 * P * (size_t)C * sizeof *phases);
     if (!phases) r = SW_ERROR_OUT_OF_MEMORY;
     double *level_ph = phases, *truth_ph = phases + P * (size_t)C, *pred_ph = truth_ph + P * (size_t)C;
-    double got[SW_EVAL_PHASES > SW_MODEL_MAX_FRAMES ? SW_EVAL_PHASES : SW_MODEL_MAX_FRAMES], want[sizeof got / sizeof got[0]];
+    double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
     if (r == SW_OK) {
         sw__eval_phase_sample(&pc->level, first, last, P, level_ph);
         r = eval_align(fit, s->means, &pc->level, first, last, s->a, NULL, err);
