@@ -260,7 +260,7 @@ static double shift_distance(const weighted *w, int C, const double *cycle, int 
  * against every third template frame (the poses change little in a frame), then a grid of
  * quarter frames and quarter steps around the best against them all. The first search spans
  * SW_FIT_MAX_SHIFT of the cycle and SW_FIT_MAX_STRETCH of the ratio of the cycles' lengths; a
- * later one (near = 1) 3 frames and one step around the last result. */
+ * search near the last result (near = 1) spans 3 frames and one step around it. */
 static double best_shift(const weighted *w, int C, const double *cycle, int ns, const double *template_, int na,
                          int near, double *shift_io, double *stretch_io) {
     const double base = (double)(ns - 1) / (double)(na - 1), dq = base * SW_FIT_MAX_STRETCH / SW_FIT_STRETCH_STEPS;

@@ -195,8 +195,8 @@ START_TEST(engine_events_override) {
     /* the detected events reach the engine as floats: the map agrees to their rounding */
     for (int m = 0; m < fit->frames; m++) ck_assert_double_eq_tol(gi.time_map[m], di.time_map[m], 1e-4);
     sw_walk_destroy(given);
-    /* the left heel strike 5 % later: the reference frame at the reference's left heel strike
-     * now stands for the given one */
+    /* the left heel strike 5 % further into the cycle: the reference frame at the reference's
+     * left heel strike stands for the given one */
     sw_gait_events moved = same;
     moved.left_heel_strike += 0.05f;
     given = bind(model, &c, &moved, SW_OK);
