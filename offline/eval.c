@@ -183,9 +183,15 @@ struct sw_eval_fold {
     int leg_channels[SW_EVAL_MAX_LEGS];
     double *captured;        /* M x C: the captured cycle, aligned */
     double *predicted;       /* M x C scratch */
-    double *level;           /* M x C: the level cycle, aligned */
     double *phases;          /* 3 x SW_EVAL_PHASES x C: level, truth and prediction on the level's phase */
     sw_model *method, *all;  /* the fit's model, and with every component (baseline 3) */
+    /* the person's level walk (sw_eval_fold_set_level): the walk, its cycle as sw_synth binds
+     * it, and that cycle aligned (M x C) and on its own phase (the first block of phases) */
+    const sw_bvh *level_walk;
+    const char *level_name;
+    sw_level_cycle level_cycle;
+    int level_first, level_last;
+    double *level;
 };
 typedef sw_eval_fold fold_context;
 
@@ -237,14 +243,16 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
 
 /* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned,
  * and (out_phases, optional) at SW_EVAL_PHASES phases. */
-static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, double value,
-                         const char *name, double *out_aligned, double *out_phases, double *out_duration,
-                         sw_error *err) {
+static sw_result predict(const fold_context *fc, const sw_model *model, double value, double *out_aligned,
+                         double *out_phases, double *out_duration, sw_error *err) {
+    const sw_bvh *level = fc->level_walk;
+    const char *name = fc->level_name;
     sw_synth_options so = {0};
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
     so.name = name;
+    so.cycle = &fc->level_cycle;
     sw_bvh walk;
     sw_synth_result res;
     sw_result r = sw_synth(model, level, &so, &walk, &res, err);
@@ -301,6 +309,7 @@ void sw_eval_fold_free(sw_eval_fold *fc) {
     free(fc->predicted);
     free(fc->level);
     free(fc->phases);
+    sw_level_cycle_free(&fc->level_cycle);
     sw_model_destroy(fc->method);
     sw_model_destroy(fc->all);
     free(fc);
@@ -353,20 +362,26 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     return SW_OK;
 }
 
-/* The level walk's representative cycle (the one the runtime binds): its frames. */
-static sw_result level_cycle_frames(const sw_bvh *level, const char *name, int *first, int *last, sw_error *err) {
+sw_result sw_eval_fold_set_level(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !level) return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold and a level walk");
+    sw_level_cycle_free(&fc->level_cycle);
+    fc->level_walk = NULL;
+    const char *name = level_name ? level_name : "<level walk>";
+    int foot = sw_skeleton_find_foot(&level->skeleton, 1);
+    if (foot <= 0) return set_error(err, SW_ERROR_INVALID_ARGUMENT, name, "no right foot joint found");
     sw_cycle_options co = {NULL, NULL, 0, name};
-    sw_gait gait;
-    sw_result r = sw_gait_find(level, &co, &gait, err);
+    sw_result r = sw_level_cycle_from_bvh(level, &co, sw_root_scale_to_model(fc->method, &level->skeleton, foot),
+                                          &fc->level_cycle, err);
     if (r != SW_OK) return r;
-    int chosen = 0;
-    r = sw_gait_representative(level, &gait, NULL, &chosen, err);
-    if (r == SW_OK) {
-        *first = gait.contacts[chosen];
-        *last = gait.contacts[chosen + 1];
-    }
-    sw_gait_free(&gait);
-    return r;
+    fc->level_first = fc->level_cycle.first_frame;
+    fc->level_last = fc->level_first + fc->level_cycle.frame_count - 1;
+    r = align_cycle(fc, level, fc->level_first, fc->level_last, name, fc->level, err);
+    if (r != SW_OK) return r;
+    sw__eval_phase_sample(level, fc->level_first, fc->level_last, SW_EVAL_PHASES, fc->phases);
+    fc->level_walk = level;
+    fc->level_name = name;
+    return SW_OK;
 }
 
 /* The truth walk's frames over the level cycle's, at the level's phases. */
@@ -383,12 +398,12 @@ static sw_result truth_phases(const sw_bvh *level, const char *truth_path, int f
     return r;
 }
 
-sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, const char *captured_path,
-                               const char *truth_path, double value, sw_eval_row *out, sw_error *err) {
+sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, const char *truth_path, double value,
+                               sw_eval_row *out, sw_error *err) {
     sw__error_clear(err);
-    if (!fc || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
-        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a level walk, a captured walk and a value other than 0");
-    const char *name = level_name ? level_name : "<level walk>";
+    if (!fc || !fc->level_walk || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval",
+                         "a fold with its level walk set, a captured walk and a value other than 0");
     const int C = fc->fit->channels, M = fc->fit->frames;
     memset(out, 0, sizeof *out);
     out->value = value;
@@ -397,19 +412,15 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
     double *level_phases = fc->phases, *truth = level_phases + SW_EVAL_PHASES * (size_t)C,
            *predicted = truth + SW_EVAL_PHASES * (size_t)C;
     double t_captured = 0, t = 0;
-    int first = 0, last = 0;
     sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
-    if (r == SW_OK) r = level_cycle_frames(level, name, &first, &last, err);
-    if (r == SW_OK) r = align_cycle(fc, level, first, last, name, fc->level, err);
-    if (r == SW_OK) sw__eval_phase_sample(level, first, last, SW_EVAL_PHASES, level_phases);
-    if (r == SW_OK && truth_path) r = truth_phases(level, truth_path, first, last, truth, err);
+    if (r == SW_OK && truth_path) r = truth_phases(fc->level_walk, truth_path, fc->level_first, fc->level_last, truth, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, value, fc->predicted, predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, 0.0, fc->predicted, predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, value, fc->predicted, predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, value, name, fc->predicted, predicted, &t, err);
+            r = predict(fc, mean, value, fc->predicted, predicted, &t, err);
         sw_model_destroy(mean);
         if (r != SW_OK) break;
         compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
@@ -460,6 +471,7 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     sw_bvh level = {0};
     r = sw_eval_fold_create(&fit, &fo, &fold, err);
     if (r == SW_OK) r = sw_bvh_read_file(level_path, NULL, &level, err);
+    if (r == SW_OK) r = sw_eval_fold_set_level(fold, &level, level_path, err);
     if (r == SW_OK && run->report->leg_count == 0) {
         int channels[SW_EVAL_MAX_LEGS];
         run->report->leg_count = sw__eval_leg_channels(&fit.skeleton, fit.weights, channels, run->report->leg_names);
@@ -475,7 +487,7 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
         for (int t = 0; t < run->truth.row_count; t++)
             if (strcmp(run->truth.rows[t].subject, person) == 0 && run->truth.rows[t].value == row->value)
                 truth = run->truth.rows[t].path;
-        r = sw_eval_fold_predict(fold, &level, level_path, row->path, truth, row->value, &out, err);
+        r = sw_eval_fold_predict(fold, row->path, truth, row->value, &out, err);
         if (r != SW_OK) break;
         snprintf(out.person, sizeof out.person, "%s", person);
         if (append_row(table, &out) != SW_OK) r = set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");

@@ -71,14 +71,20 @@ typedef struct sw_eval_fold sw_eval_fold;
 sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err);
 void sw_eval_fold_free(sw_eval_fold *fold);
 
-/* Predicts a person's walk at `value` (not 0) from their level walk with the method and the
+/* Sets the person's level walk the fold predicts from (the walk must outlive the fold's use of
+ * it): its cycle is found once, as sw_synth would, and aligned. Errors: SW_ERROR_INVALID_ARGUMENT,
+ * those of sw_level_cycle_from_bvh and sw_dtw_align; *err names the walk. */
+sw_result sw_eval_fold_set_level(sw_eval_fold *fold, const sw_bvh *level, const char *level_name, sw_error *err);
+
+/* Predicts the person's walk at `value` (not 0) from the level walk set with the method and the
  * three baselines, through sw_synth, and compares each with the captured walk in the file
- * captured_path. out: person "" (the caller names it), value, count 1, the errors.
- * Errors: SW_ERROR_INVALID_ARGUMENT, those of sw_bvh_read_file, sw_gait_find, sw_synth,
- * sw_dtw_align; *err names the file. */
-sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
-                               const char *captured_path, const char *truth_path, double value, sw_eval_row *out,
-                               sw_error *err);
+ * captured_path, and with the truth walk in truth_path (optional: NULL for none; it has the
+ * level walk's frames). out: person "" (the caller names it), value, count 1, the errors, the
+ * truth errors and the change's shape. Errors: SW_ERROR_INVALID_ARGUMENT (no level walk set, a
+ * truth walk of other frames), those of sw_bvh_read_file, sw_gait_find, sw_synth, sw_dtw_align;
+ * *err names the file. */
+sw_result sw_eval_fold_predict(sw_eval_fold *fold, const char *captured_path, const char *truth_path, double value,
+                               sw_eval_row *out, sw_error *err);
 
 typedef struct sw_eval_options {
     const char *holdout;      /* leave out only this person; NULL: every person in turn */

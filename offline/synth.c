@@ -90,14 +90,22 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     double scale = sw_root_scale_to_model(model, s, foot);
 
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
-    sw_level_cycle cycle;
-    sw_result r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
-    if (r != SW_OK) return r;
+    sw_level_cycle found = {0};
+    const sw_level_cycle *cycle = o.cycle;
+    sw_result r;
+    if (!cycle) {
+        r = sw_level_cycle_from_bvh(level, &co, scale, &found, err);
+        if (r != SW_OK) return r;
+        cycle = &found;
+    } else if (cycle->frame_count < 3 || !cycle->values) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the given level cycle is empty");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
 
     sw_character_desc cd = {0};
-    cd.cycle = cycle.values;
-    cd.frame_count = cycle.frame_count;
-    cd.frame_rate = (float)cycle.frame_rate;
+    cd.cycle = cycle->values;
+    cd.frame_count = cycle->frame_count;
+    cd.frame_rate = (float)cycle->frame_rate;
     cd.extrapolation = (float)o.extrapolation;
     cd.limits = o.limits;
     cd.start_slope = (float)o.slope;
@@ -105,15 +113,15 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     r = sw_character_create(model, &cd, &ch);
     if (r != SW_OK) {
         sw__error_set(err, r, name, 0, 0, "the runtime cannot bind this walk: %s", sw_result_string(r));
-        sw_level_cycle_free(&cycle);
+        sw_level_cycle_free(&found);
         return r;
     }
     sw_character_state state;
     sw_character_get_state(ch, &state);
-    double own = (cycle.frame_count - 1) / cycle.frame_rate, period = state.cycle_duration;
+    double own = (cycle->frame_count - 1) / cycle->frame_rate, period = state.cycle_duration;
     /* Whole cycles without the closing frame, so the clip loops seamlessly: at slope 0 the
      * frames are the input cycle's frames 0..N-2, cycles times over. */
-    int frames = (int)floor(o.cycles * period * cycle.frame_rate + 0.5);
+    int frames = (int)floor(o.cycles * period * cycle->frame_rate + 0.5);
     if (frames < 2) frames = 2;
     if (frames > SW_BVH_MAX_FRAMES) frames = SW_BVH_MAX_FRAMES;
     r = sw_bvh_create(s, frames, level->frame_time, out);
@@ -122,12 +130,12 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         free(pose);
         sw_bvh_free(out);
         sw_character_destroy(ch);
-        sw_level_cycle_free(&cycle);
+        sw_level_cycle_free(&found);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %d frames", frames);
         return SW_ERROR_OUT_OF_MEMORY;
     }
     /* Travel: the stride is kept, so over a longer cycle the root moves more slowly. */
-    const sw_cycle_travel *tr = &cycle.travel;
+    const sw_cycle_travel *tr = &cycle->travel;
     double speed_ratio = own / period, heading = tr->heading_deg;
     const double pi = 3.14159265358979323846;
     double ch_ = cos(heading * pi / 180.0), sh = sin(heading * pi / 180.0);
@@ -167,6 +175,6 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     }
     free(pose);
     sw_character_destroy(ch);
-    sw_level_cycle_free(&cycle);
+    sw_level_cycle_free(&found);
     return SW_OK;
 }

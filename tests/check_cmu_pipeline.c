@@ -154,10 +154,11 @@ START_TEST(fit_on_three_predicts_the_fourth) {
     snprintf(level_path, sizeof level_path, "%s/s39_0.bvh", dir);
     sw_bvh level;
     ck_assert_int_eq(sw_bvh_read_file(level_path, NULL, &level, &err), SW_OK);
+    ck_assert_int_eq(sw_eval_fold_set_level(fold, &level, level_path, &err), SW_OK);
     for (int v = 10; v <= 20; v += 10) {
         snprintf(path, sizeof path, "%s/s39_%d.bvh", dir, v);
         sw_eval_row row;
-        ck_assert_msg(sw_eval_fold_predict(fold, &level, level_path, path, NULL, v, &row, &err) == SW_OK, "%s", err.message);
+        ck_assert_msg(sw_eval_fold_predict(fold, path, NULL, v, &row, &err) == SW_OK, "%s", err.message);
         const sw_eval_errors *m = &row.errors[SW_EVAL_METHOD], *u = &row.errors[SW_EVAL_UNCHANGED];
         fprintf(stderr, "cmu_pipeline: 39 at %d deg: legs %.2f vs %.2f deg unchanged, all %.2f vs %.2f, cycle %.1f vs %.1f %%\n",
                 v, m->rms_legs_deg, u->rms_legs_deg, m->rms_all_deg, u->rms_all_deg, m->cycle_err_pct, u->cycle_err_pct);

@@ -910,6 +910,10 @@ typedef struct sw_synth_options {
     int limits;             /* as sw_character_desc.limits */
     const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
     const char *name;       /* the input's name for messages */
+    /* Optional: the level walk's cycle, made before by sw_level_cycle_from_bvh of this very
+     * walk with the root scale sw_root_scale_to_model gives (the right foot as above), so that
+     * several syntheses of one walk find its cycle once; NULL: found here. */
+    const sw_level_cycle *cycle;
 } sw_synth_options;
 
 typedef struct sw_synth_result {
