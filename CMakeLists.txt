@@ -59,7 +59,7 @@ set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 
 set_target_properties(slopewalk_static PROPERTIES OUTPUT_NAME slopewalk POSITION_INDEPENDENT_CODE ON)
 foreach(t slopewalk slopewalk_static)
   sw_target_defaults(${t})
-  target_include_directories(${t} PRIVATE src)
+  target_include_directories(${t} PRIVATE src src/shared)
 endforeach()
 # The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.
@@ -67,37 +67,49 @@ set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:
 add_library(slopewalk::slopewalk ALIAS slopewalk)
 add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 
+# The runtime's private headers that the offline side shares (src/shared: the DTW core, the
+# model file's layout, the angle helpers), so that the fit and binding compute alike and the
+# writer and the loader agree byte for byte. Never installed: engines see slopewalk.h only.
+add_library(slopewalk_internal INTERFACE)
+target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/src/shared)
+
 # --- the offline library: may link the runtime, never the other way round ----------------
 add_library(slopewalk_offline
-  offline/error.c
-  offline/skeleton.c
-  offline/bvh_number.c
-  offline/bvh_read.c
-  offline/bvh_write.c
-  offline/fk.c
-  offline/gen_skeleton.c
-  offline/gen_walk.c
-  offline/gen_set.c
-  offline/fs.c
-  offline/manifest.c
-  offline/json.c
-  offline/model_write.c
-  offline/fit.c
-  offline/fit_stats.c
-  offline/report.c
-  offline/level_cycle.c
-  offline/synth.c
-  offline/derive.c
-  offline/eval.c
-  offline/svg_plot.c
-  offline/cycle.c
-  offline/prepare.c
-  offline/dtw.c
-  offline/pca.c)
+  offline/io/error.c
+  offline/io/fs.c
+  offline/io/skeleton.c
+  offline/io/bvh_number.c
+  offline/io/bvh_read.c
+  offline/io/bvh_write.c
+  offline/io/manifest.c
+  offline/io/json.c
+  offline/io/model_write.c
+  offline/motion/fk.c
+  offline/motion/cycle.c
+  offline/motion/prepare.c
+  offline/motion/level_cycle.c
+  offline/gen/gen_skeleton.c
+  offline/gen/gen_walk.c
+  offline/gen/gen_set.c
+  offline/fit/dtw.c
+  offline/fit/pca.c
+  offline/fit/fit.c
+  offline/fit/fit_stats.c
+  offline/eval/synth.c
+  offline/eval/derive.c
+  offline/eval/eval.c
+  offline/report/report.c
+  offline/report/svg_plot.c)
 sw_target_defaults(slopewalk_offline)
-target_include_directories(slopewalk_offline PRIVATE offline)
 set_target_properties(slopewalk_offline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(slopewalk_offline PUBLIC slopewalk_static)
+
+# The offline library's private headers (offline/<area>/*.h, included as "area/name.h"), for
+# the library itself and for the tests that check its internals. Never installed.
+add_library(slopewalk_offline_internal INTERFACE)
+target_include_directories(slopewalk_offline_internal INTERFACE ${PROJECT_SOURCE_DIR}/offline)
+target_link_libraries(slopewalk_offline_internal INTERFACE slopewalk_internal)
+target_link_libraries(slopewalk_offline PRIVATE $<BUILD_INTERFACE:slopewalk_offline_internal>)
 
 # --- the command-line tool -----------------------------------------------------------------
 add_executable(slopewalk_cli
@@ -113,7 +125,7 @@ add_executable(slopewalk_cli
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)
-target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline)
+target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline slopewalk_offline_internal)
 
 # --- install: the runtime (shared and static), its header, a CMake package and a pkg-config
 # file; the offline library and the tool beside it as separate targets -------------------------

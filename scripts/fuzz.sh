@@ -11,9 +11,9 @@ out=build-fuzz
 mkdir -p "$out/corpus-bvh" "$out/corpus-model"
 flags=(-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Iinclude $(pkg-config --cflags cglm))
 runtime=(src/*.c)
-offline=(offline/*.c)
-clang "${flags[@]}" -Isrc -Ioffline tests/fuzz/fuzz_bvh.c "${offline[@]}" "${runtime[@]}" -lm -o "$out/fuzz_bvh"
-clang "${flags[@]}" -Isrc tests/fuzz/fuzz_model.c "${runtime[@]}" -lm -o "$out/fuzz_model"
+offline=(offline/{io,motion,gen,fit,eval,report}/*.c) # the library's areas; offline/cli is the tool
+clang "${flags[@]}" -Isrc -Isrc/shared -Ioffline tests/fuzz/fuzz_bvh.c "${offline[@]}" "${runtime[@]}" -lm -o "$out/fuzz_bvh"
+clang "${flags[@]}" -Isrc -Isrc/shared tests/fuzz/fuzz_model.c "${runtime[@]}" -lm -o "$out/fuzz_model"
 cp tests/data/bad/*.bvh "$out/corpus-bvh/" 2>/dev/null || true
 cp tests/data/model_v1.swm "$out/corpus-model/"
 if [ -d ../shared/data/cmu ]; then

@@ -14,7 +14,7 @@ endforeach()
 
 add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
-target_link_libraries(sw_tests PRIVATE slopewalk_offline PkgConfig::CHECK)
+target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
 # (mkdtemp, popen) and M_PI.
 target_compile_options(sw_tests PRIVATE -Wno-double-promotion)

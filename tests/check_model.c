@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/model_format.h"
+#include "model_format.h"
 #include "test_util.h"
 
 Suite *sw_model_suite(void);

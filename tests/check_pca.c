@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../offline/pca.h"
+#include "fit/pca_internal.h"
 #include "test_util.h"
 
 Suite *sw_pca_suite(void);

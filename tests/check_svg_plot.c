@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "../offline/svg_plot.h"
+#include "report/svg_plot.h"
 #include "test_util.h"
 
 Suite *sw_svg_plot_suite(void);

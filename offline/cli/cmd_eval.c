@@ -3,8 +3,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../derive.h"
-#include "../eval.h"
+#include "eval/derive.h"
+#include "eval/eval.h"
 #include "cli.h"
 
 static void help(FILE *out) {

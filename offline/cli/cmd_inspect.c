@@ -3,7 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../json.h"
+#include "io/json.h"
 #include "cli.h"
 
 static void help(FILE *out) {

@@ -2,7 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "io/error_internal.h"
 #include "slopewalk/slopewalk_offline.h"
 
 void sw_level_cycle_free(sw_level_cycle *cycle) {

@@ -1,14 +1,14 @@
 /* The SVG chart writer of the report figures: axes, nice ticks, series, legend. */
 #define _POSIX_C_SOURCE 200809L
-#include "svg_plot.h"
+#include "report/svg_plot.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fs.h"
+#include "io/error_internal.h"
+#include "io/fs.h"
 
 #define DEFAULT_WIDTH 640
 #define DEFAULT_HEIGHT 420

@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fs.h"
-#include "gen.h"
+#include "io/error_internal.h"
+#include "io/fs.h"
+#include "gen/gen_internal.h"
 
 static const double default_slopes[] = {0.0, 5.0, 10.0, 15.0, 20.0};
 

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "io/error_internal.h"
 
 /* ------------------------------------------------------------------------------------------
  * Finding the feet by name

@@ -1,6 +1,6 @@
 /* Small file-system helpers: mkdir -p, whole-file reads, path joins. */
 #define _POSIX_C_SOURCE 200809L
-#include "fs.h"
+#include "io/fs.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -8,7 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "error.h"
+#include "io/error_internal.h"
 
 sw_result sw__mkdir_p(const char *path, sw_error *err) {
     char buf[4096];

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gen.h"
+#include "gen/gen_internal.h"
 
 typedef struct joint_def {
     const char *name;

@@ -13,9 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "bvh_number.h"
-#include "error.h"
-#include "fs.h"
+#include "io/bvh_number.h"
+#include "io/error_internal.h"
+#include "io/fs.h"
 #include "slopewalk/slopewalk_offline.h"
 
 /* Everything one read needs; lives on the caller's stack. */

@@ -1,15 +1,15 @@
 /* The evaluation (docs/evaluation.md): leave one person out, predict their slope walks from
  * their level walk through the runtime, compare with what was captured, against baselines. */
 #define _XOPEN_SOURCE 700 /* realpath, mkdtemp */
-#include "eval.h"
+#include "eval/eval.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "error.h"
-#include "json.h"
+#include "io/error_internal.h"
+#include "io/json.h"
 
 const char *sw_eval_kind_name(sw_eval_kind kind) {
     static const char *const names[SW_EVAL_KIND_COUNT] = {"method", "unchanged", "mean_delta", "all_components"};

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "mat3.h"
+#include "io/error_internal.h"
+#include "motion/mat3.h"
 
 #define PI 3.14159265358979323846
 #define RAD (PI / 180.0)

@@ -1,14 +1,14 @@
 /* Slope walks derived from real level walks (docs/evaluation.md, "The CMU-derived set"): the
  * evaluation's stand-in for a captured slope set on the CMU skeleton. */
-#include "derive.h"
+#include "eval/derive.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fs.h"
+#include "io/error_internal.h"
+#include "io/fs.h"
 
 const sw_derive_source sw_derive_cmu_sources[] = {
     {"35", 4, {"35_01", "35_02", "35_03", "35_28"}},

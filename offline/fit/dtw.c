@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/dtw_core.h"
-#include "error.h"
+#include "dtw_core.h"
+#include "io/error_internal.h"
 #include "slopewalk/slopewalk_offline.h"
 
 #define DEFAULT_BAND SW__DTW_DEFAULT_BAND

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fit_stats.h"
+#include "io/error_internal.h"
+#include "fit/fit_stats.h"
 
 #define PROGRESS(fit_options, ...)                                            \
     do {                                                                      \

@@ -7,7 +7,7 @@
  * strtod returns. That covers every number of the CMU files (<= 8 significant digits,
  * exponents down to e-17 after scaling); anything else goes to strtod.
  */
-#include "bvh_number.h"
+#include "io/bvh_number.h"
 
 #include <float.h>
 #include <locale.h>

@@ -17,10 +17,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "gen.h"
-#include "mat3.h"
-#include "rng.h"
+#include "io/error_internal.h"
+#include "gen/gen_internal.h"
+#include "motion/mat3.h"
+#include "gen/rng.h"
 
 #define PI 3.14159265358979323846
 #define RAD (PI / 180.0)

@@ -1,13 +1,13 @@
 /* PCA: a symmetric eigen-solver (Householder + implicit QL) and the fit over all samples,
  * through the Gram matrix when there are fewer samples than columns. See docs/pca.md. */
-#include "pca.h"
+#include "fit/pca_internal.h"
 
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "io/error_internal.h"
 
 /* QL sweeps allowed per eigenvalue; two or three are typical, LAPACK allows 30. */
 #define MAX_SWEEPS 60

@@ -4,8 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fs.h"
+#include "io/error_internal.h"
+#include "io/fs.h"
 
 void sw_manifest_free(sw_manifest *manifest) {
     if (!manifest) return;

@@ -1,5 +1,5 @@
 /* JSON string literals. */
-#include "json.h"
+#include "io/json.h"
 
 void sw__json_string(FILE *f, const char *s) {
     fputc('"', f);

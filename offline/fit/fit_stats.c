@@ -3,8 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "fit_stats.h"
+#include "io/error_internal.h"
+#include "fit/fit_stats.h"
 
 double sw__pearson(const double *x, const double *y, int n) {
     double mx = 0, my = 0;

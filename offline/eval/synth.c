@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "io/error_internal.h"
 
 /* The first difference between a BVH skeleton and the model's, or 0. */
 static int differs_from_model(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {

@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "json.h"
-#include "fs.h"
-#include "svg_plot.h"
+#include "io/error_internal.h"
+#include "io/json.h"
+#include "io/fs.h"
+#include "report/svg_plot.h"
 
 static void json_numbers(FILE *f, const double *v, int n) {
     fputc('[', f);

@@ -1,5 +1,5 @@
 /* The error record every offline call fills. */
-#include "error.h"
+#include "io/error_internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/model_format.h"
-#include "error.h"
+#include "model_format.h"
+#include "io/error_internal.h"
 
 /* A growing byte buffer; `failed` sticks after the first allocation failure. */
 typedef struct bytes {
