@@ -74,6 +74,12 @@ add_library(slopewalk_internal INTERFACE)
 target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/src/shared)
 
 # --- the offline library: may link the runtime, never the other way round ----------------
+# Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion gen dtw pca fit synth derive eval report)
+set(SW_OFFLINE_HEADERS)
+foreach(h ${SW_OFFLINE_HEADER_NAMES})
+  list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
+endforeach()
 add_library(slopewalk_offline
   offline/io/error.c
   offline/io/fs.c
@@ -125,7 +131,7 @@ add_executable(slopewalk_cli
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)
-target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline slopewalk_offline_internal)
+target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline)
 
 # --- install: the runtime (shared and static), its header, a CMake package and a pkg-config
 # file; the offline library and the tool beside it as separate targets -------------------------
@@ -137,6 +143,7 @@ install(TARGETS slopewalk slopewalk_static slopewalk_offline EXPORT slopewalkTar
 install(TARGETS slopewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/slopewalk/slopewalk.h include/slopewalk/slopewalk_offline.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk)
+install(FILES ${SW_OFFLINE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk/offline)
 install(EXPORT slopewalkTargets NAMESPACE slopewalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
 configure_package_config_file(cmake/slopewalkConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)

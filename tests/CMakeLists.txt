@@ -31,6 +31,25 @@ foreach(suite ${SW_SUITES})
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
 
+# Every public header compiles on its own (it includes what it needs), twice in a row (its
+# guard works), with the project's warnings: a build-time check, one object per header.
+set(SW_HEADER_CHECK_SOURCES)
+foreach(h slopewalk slopewalk_offline ${SW_OFFLINE_HEADER_NAMES})
+  if(h STREQUAL "slopewalk" OR h STREQUAL "slopewalk_offline")
+    set(include "slopewalk/${h}.h")
+  else()
+    set(include "slopewalk/offline/${h}.h")
+  endif()
+  string(REPLACE "/" "_" stem "${include}")
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.c")
+  file(WRITE "${source}.in" "#include \"${include}\"\n#include \"${include}\"\n")
+  configure_file("${source}.in" "${source}" COPYONLY)
+  list(APPEND SW_HEADER_CHECK_SOURCES "${source}")
+endforeach()
+add_library(sw_header_check OBJECT ${SW_HEADER_CHECK_SOURCES})
+sw_target_defaults(sw_header_check)
+add_dependencies(sw_tests sw_header_check)
+
 # Benchmarks print figures; they are programs, never timed tests.
 add_executable(bench_bvh bench_bvh.c)
 sw_target_defaults(bench_bvh)

@@ -7,8 +7,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "eval/derive.h"
-#include "eval/eval.h"
+#include "slopewalk/offline/derive.h"
+#include "slopewalk/offline/eval.h"
 #include "test_util.h"
 
 Suite *sw_cmu_pipeline_suite(void);

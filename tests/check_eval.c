@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "eval/eval.h"
+#include "slopewalk/offline/eval.h"
 #include "test_util.h"
 
 Suite *sw_eval_suite(void);

@@ -3,8 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "eval/derive.h"
-#include "eval/eval.h"
 #include "cli.h"
 
 static void help(FILE *out) {

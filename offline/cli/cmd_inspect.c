@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "io/json.h"
 #include "cli.h"
 
 static void help(FILE *out) {
@@ -45,7 +44,7 @@ static void print_json(const sw_model *m) {
     printf("{\n  \"format_version\": %d,\n  \"size_bytes\": %zu,\n  \"people\": %d,\n  \"samples\": %d,\n",
            in.format_version, in.file_size, in.people_count, in.sample_count);
     printf("  \"parameter\": {\"name\": ");
-    sw__json_string(stdout, in.parameter);
+    sw_json_write_string(stdout, in.parameter);
     printf(", \"min\": %.10g, \"max\": %.10g},\n", in.parameter_min, in.parameter_max);
     printf("  \"joints\": %d,\n  \"channels\": %d,\n  \"frames\": %d,\n  \"reference_duration\": %.10g,\n",
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);

@@ -1,12 +1,13 @@
 /* Slope walks derived from real level walks (docs/evaluation.md, "The CMU-derived set"): the
  * evaluation's stand-in for a captured slope set on the CMU skeleton. */
-#include "eval/derive.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/derive.h"
+#include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 

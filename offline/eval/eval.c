@@ -1,15 +1,16 @@
 /* The evaluation (docs/evaluation.md): leave one person out, predict their slope walks from
  * their level walk through the runtime, compare with what was captured, against baselines. */
 #define _XOPEN_SOURCE 700 /* realpath, mkdtemp */
-#include "eval/eval.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "slopewalk/offline/eval.h"
+#include "slopewalk/offline/json.h"
+#include "slopewalk/offline/synth.h"
 #include "io/error_internal.h"
-#include "io/json.h"
 
 const char *sw_eval_kind_name(sw_eval_kind kind) {
     static const char *const names[SW_EVAL_KIND_COUNT] = {"method", "unchanged", "mean_delta", "all_components"};
@@ -658,7 +659,7 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
         if (summary) fprintf(f, "\"count\": %d", row->count);
         else {
             fprintf(f, "\"person\": ");
-            sw__json_string(f, row->person);
+            sw_json_write_string(f, row->person);
         }
         fprintf(f, ", \"slope\": %.17g", row->value);
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
@@ -672,7 +673,7 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
 
 int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
     fprintf(f, "{\n  \"parameter\": ");
-    sw__json_string(f, r->parameter);
+    sw_json_write_string(f, r->parameter);
     fprintf(f, ",\n  \"alignment\": \"each cycle DTW-aligned onto the fit's reference with the fit's weights\",\n"
                "  \"folds\": %d,\n  \"components\": %d,\n  \"selected_min\": %d,\n  \"selected_max\": %d,\n"
                "  \"rows\": ",

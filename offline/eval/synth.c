@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/synth.h"
+#include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
 
 /* The first difference between a BVH skeleton and the model's, or 0. */

@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/dtw.h"
 #include "dtw_core.h"
 #include "io/error_internal.h"
-#include "slopewalk/slopewalk_offline.h"
 
 #define DEFAULT_BAND SW__DTW_DEFAULT_BAND
 #define DEFAULT_SLOPE_FACTOR SW__DTW_DEFAULT_SLOPE_FACTOR

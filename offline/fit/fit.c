@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/fit.h"
 #include "io/error_internal.h"
 #include "fit/fit_stats.h"
 

@@ -2,7 +2,7 @@
 #ifndef SW_FIT_STATS_H
 #define SW_FIT_STATS_H
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/fit.h"
 
 /* Pearson's r of y against x (n >= 2); 0 when either has no variance. */
 double sw__pearson(const double *x, const double *y, int n);

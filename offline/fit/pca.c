@@ -1,5 +1,6 @@
 /* PCA: a symmetric eigen-solver (Householder + implicit QL) and the fit over all samples,
  * through the Gram matrix when there are fewer samples than columns. See docs/pca.md. */
+#include "slopewalk/offline/pca.h"
 #include "fit/pca_internal.h"
 
 #include <float.h>

@@ -2,7 +2,7 @@
 #ifndef SW_OFFLINE_PCA_H
 #define SW_OFFLINE_PCA_H
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/pca.h"
 
 typedef enum sw__pca_path {
     SW__PCA_PATH_AUTO = 0,   /* the smaller of the two matrices (what sw_pca_fit does) */

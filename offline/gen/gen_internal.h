@@ -4,7 +4,7 @@
 #ifndef SW_OFFLINE_GEN_H
 #define SW_OFFLINE_GEN_H
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/gen.h"
 
 /* Joint indices of the standard character, in file order (parents first). */
 enum {

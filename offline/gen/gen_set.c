@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/gen.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 #include "gen/gen_internal.h"

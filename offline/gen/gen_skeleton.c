@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/gen.h"
 #include "gen/gen_internal.h"
 
 typedef struct joint_def {

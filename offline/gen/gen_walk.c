@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/gen.h"
 #include "io/error_internal.h"
 #include "gen/gen_internal.h"
 #include "motion/mat3.h"

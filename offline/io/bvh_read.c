@@ -13,10 +13,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/bvh.h"
 #include "io/bvh_number.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
-#include "slopewalk/slopewalk_offline.h"
 
 /* Everything one read needs; lives on the caller's stack. */
 typedef struct reader {

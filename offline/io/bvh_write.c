@@ -16,10 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/bvh.h"
 #include "io/bvh_number.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
-#include "slopewalk/slopewalk_offline.h"
 
 /* Output state: a line buffer flushed with fwrite, and the locale's decimal point. */
 typedef struct writer {

@@ -1,4 +1,5 @@
 /* The error record every offline call fills. */
+#include "slopewalk/offline/error.h"
 #include "io/error_internal.h"
 
 #include <stdarg.h>

@@ -2,7 +2,7 @@
 #ifndef SW_OFFLINE_ERROR_H
 #define SW_OFFLINE_ERROR_H
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/error.h"
 
 #if defined(__GNUC__)
 #define SW_PRINTF(f, a) __attribute__((format(printf, f, a)))

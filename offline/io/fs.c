@@ -1,5 +1,6 @@
 /* Small file-system helpers: mkdir -p, whole-file reads, path joins. */
 #define _POSIX_C_SOURCE 200809L
+#include "slopewalk/offline/error.h"
 #include "io/fs.h"
 
 #include <errno.h>

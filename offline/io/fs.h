@@ -5,7 +5,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/error.h"
 
 /* Creates directory `path` and its missing parents (like mkdir -p). An existing directory is
  * fine. Errors: SW_ERROR_IO with the path and the system's reason in *err. */

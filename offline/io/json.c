@@ -1,7 +1,7 @@
 /* JSON string literals. */
-#include "io/json.h"
+#include "slopewalk/offline/json.h"
 
-void sw__json_string(FILE *f, const char *s) {
+void sw_json_write_string(FILE *f, const char *s) {
     fputc('"', f);
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;

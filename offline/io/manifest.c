@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/manifest.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 

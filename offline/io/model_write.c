@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/model_write.h"
 #include "model_format.h"
 #include "io/error_internal.h"
 

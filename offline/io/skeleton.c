@@ -3,7 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/bvh.h"
+
 
 const char *sw_channel_type_name(sw_channel_type type) {
     static const char *const names[] = {"Xposition", "Yposition", "Zposition",

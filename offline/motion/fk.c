@@ -4,7 +4,8 @@
 
 #include <cglm/cglm.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/motion.h"
+
 
 /* The local rotation of a joint: its rotation channels in listed order, R = R1 * R2 * R3.
  * Composing per channel (not through sw_rotation_order) also serves joints with one, two or

@@ -2,8 +2,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
-#include "slopewalk/slopewalk_offline.h"
 
 void sw_level_cycle_free(sw_level_cycle *cycle) {
     if (!cycle) return;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
 #include "motion/mat3.h"
 

@@ -5,8 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/report.h"
+#include "slopewalk/offline/json.h"
 #include "io/error_internal.h"
-#include "io/json.h"
 #include "io/fs.h"
 #include "report/svg_plot.h"
 
@@ -27,12 +28,12 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
     const sw_pca *pca = &fit->pca;
     int k = pca->component_count;
     fprintf(f, "{\n  \"parameter\": ");
-    sw__json_string(f, fit->parameter);
+    sw_json_write_string(f, fit->parameter);
     fprintf(f, ",\n  \"parameter_min\": %.10g,\n  \"parameter_max\": %.10g,\n", fit->parameter_min, fit->parameter_max);
     fprintf(f, "  \"frames\": %d,\n  \"channels\": %d,\n  \"people\": [", fit->frames, fit->channels);
     for (int p = 0; p < fit->person_count; p++) {
         if (p) fputs(", ", f);
-        sw__json_string(f, fit->people[p]);
+        sw_json_write_string(f, fit->people[p]);
     }
     fprintf(f, "],\n  \"reference_sample\": %d,\n", fit->reference_sample);
     fprintf(f, "  \"eigenvalues\": ");
@@ -64,9 +65,9 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
     for (int i = 0; i < fit->sample_count; i++) {
         const sw_fit_sample *smp = &fit->samples[i];
         fprintf(f, "    {\"subject\": ");
-        sw__json_string(f, fit->people[smp->person]);
+        sw_json_write_string(f, fit->people[smp->person]);
         fprintf(f, ", \"value\": %.10g, \"path\": ", smp->value);
-        sw__json_string(f, smp->path);
+        sw_json_write_string(f, smp->path);
         fprintf(f, ", \"cycles\": %d, \"first_frame\": %d, \"last_frame\": %d, \"duration\": %.10g, \"dtw_cost\": %.10g, \"scores\": ",
                 smp->cycle_count, smp->first_frame, smp->last_frame, smp->duration, smp->dtw_cost);
         json_numbers(f, pca->scores + (size_t)i * (size_t)k, k);

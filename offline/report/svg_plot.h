@@ -53,7 +53,7 @@
 
 #include <stdio.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "slopewalk/offline/error.h"
 
 /* How a series is drawn. 0 is the default (points). */
 typedef enum sw_plot_style {

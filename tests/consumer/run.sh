@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix, then builds and runs tests/consumer against
-# it twice: through find_package(slopewalk CONFIG) and through pkg-config.
+# it twice: through find_package(slopewalk CONFIG) and through pkg-config; then compiles each
+# installed offline header on its own.
 #   run.sh BUILD_DIR MODEL
 set -euo pipefail
 build=$1
@@ -18,4 +19,10 @@ LD_LIBRARY_PATH="$libdir" "$work/cmake-build/consumer" "$model"
 PKG_CONFIG_PATH="$libdir/pkgconfig" cc -std=c11 -Wall -Wextra -o "$work/consumer-pc" "$here/main.c" \
   $(PKG_CONFIG_PATH="$libdir/pkgconfig" pkg-config --cflags --libs slopewalk)
 LD_LIBRARY_PATH="$libdir" "$work/consumer-pc" "$model"
-echo "consumer: built and ran through CMake and pkg-config"
+# The offline headers as installed: the umbrella and each area header compile from the prefix
+# alone (a header left out of the install rules fails here).
+for h in "$work"/prefix/include/slopewalk/slopewalk_offline.h "$work"/prefix/include/slopewalk/offline/*.h; do
+  echo "#include \"${h#"$work"/prefix/include/}\"" | cc -std=c11 -Wall -Wextra -Werror -fsyntax-only -x c - \
+    -I"$work/prefix/include" $(pkg-config --cflags cglm)
+done
+echo "consumer: built and ran through CMake and pkg-config; the installed offline headers compile"

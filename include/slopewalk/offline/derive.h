@@ -1,13 +1,24 @@
-/* Private (for now): slope walks derived from real level walks by a documented transform
- * (docs/evaluation.md), so that the evaluation can run on real captures on the CMU skeleton,
- * for which no slope set was captured. The transform is a stand-in for captured slope walks,
- * not a claim about how people walk uphill. */
-#ifndef SW_OFFLINE_DERIVE_H
-#define SW_OFFLINE_DERIVE_H
+/*
+ * slopewalk/offline/derive.h - slope walks derived from real level walks by a documented
+ * transform (offline/eval/derive.c; docs/evaluation.md), so that the evaluation can run on
+ * real captures on the CMU skeleton, for which no slope set was captured. The transform is a
+ * stand-in for captured slope walks, not a claim about how people walk uphill.
+ *
+ * Part of the offline API; slopewalk_offline.h includes every part and states the conventions
+ * on errors, threads and allocation that hold here too.
+ */
+#ifndef SLOPEWALK_OFFLINE_DERIVE_H
+#define SLOPEWALK_OFFLINE_DERIVE_H
 
 #include <stdio.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "../slopewalk.h"
+#include "bvh.h"
+#include "error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Per-degree sizes of the transform at gain 1 (degrees of joint angle per degree of slope, and
  * relative cycle lengthening per degree). See docs/evaluation.md for the shapes. */
@@ -27,6 +38,7 @@
 typedef struct sw_derive_gains {
     double hip, knee, ankle, trunk, cycle;
 } sw_derive_gains;
+/* The gains of `subject` (NULL counts as ""). out must not be NULL. Pure; allocates nothing. */
 void sw_derive_gains_of(const char *subject, sw_derive_gains *out);
 
 /*
@@ -38,6 +50,7 @@ void sw_derive_gains_of(const char *subject, sw_derive_gains *out);
  * starts, the T-pose, are kept as they are). out: a new BVH on the input's skeleton.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a skeleton without those joints, |slope| > 45),
  * those of sw_gait_find (the phases come from the clip's own contacts), SW_ERROR_OUT_OF_MEMORY.
+ * Allocates *out (sw_bvh_free) and scratch freed before returning; thread-safe.
  */
 sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out,
                          sw_error *err);
@@ -74,4 +87,8 @@ extern const int sw_derive_cmu_source_count;
  * those of sw_bvh_read_file, sw_derive_walk and sw_bvh_write_file, SW_ERROR_IO. */
 sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, FILE *progress, sw_error *err);
 
+#ifdef __cplusplus
+}
 #endif
+
+#endif /* SLOPEWALK_OFFLINE_DERIVE_H */

@@ -1,10 +1,24 @@
-/* Private (for now): the evaluation, leave one person out (docs/evaluation.md). */
-#ifndef SW_OFFLINE_EVAL_H
-#define SW_OFFLINE_EVAL_H
+/*
+ * slopewalk/offline/eval.h - the evaluation: leave one person out, predict their slope walks
+ * from their level walk through the runtime, and compare with the captured ones, for the
+ * method and three baselines (offline/eval/eval.c; docs/evaluation.md).
+ *
+ * Part of the offline API; slopewalk_offline.h includes every part and states the conventions
+ * on errors, threads and allocation that hold here too.
+ */
+#ifndef SLOPEWALK_OFFLINE_EVAL_H
+#define SLOPEWALK_OFFLINE_EVAL_H
 
 #include <stdio.h>
 
-#include "slopewalk/slopewalk_offline.h"
+#include "../slopewalk.h"
+#include "bvh.h"
+#include "error.h"
+#include "fit.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* What predicts a person's slope walk from their level walk. */
 typedef enum sw_eval_kind {
@@ -16,7 +30,8 @@ typedef enum sw_eval_kind {
     SW_EVAL_KIND_COUNT
 } sw_eval_kind;
 
-/* "method", "unchanged", "mean_delta", "all_components" (the JSON keys). */
+/* "method", "unchanged", "mean_delta", "all_components" (the JSON keys); "?" for a value outside
+ * the enum. Pure. */
 const char *sw_eval_kind_name(sw_eval_kind kind);
 
 /* Errors of one prediction against the captured walk, both cycles DTW-aligned onto the fit's
@@ -46,7 +61,9 @@ typedef struct sw_eval_table {
  * timing and the channel sets. Reads the fit, which must outlive it. */
 typedef struct sw_eval_fold sw_eval_fold;
 /* options: the fit's foot names (NULL: found by name). Errors: SW_ERROR_INVALID_ARGUMENT (no fit,
- * no feet), those of sw_model_write_memory and sw_model_load_memory, SW_ERROR_OUT_OF_MEMORY. */
+ * no feet), those of sw_model_write_memory and sw_model_load_memory, SW_ERROR_OUT_OF_MEMORY.
+ * Allocates *out (sw_eval_fold_free, which accepts NULL); *out is NULL on failure. A fold is
+ * written by every prediction: one thread per fold. */
 sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err);
 void sw_eval_fold_free(sw_eval_fold *fold);
 
@@ -54,7 +71,7 @@ void sw_eval_fold_free(sw_eval_fold *fold);
  * three baselines, through sw_synth, and compares each with the captured walk in the file
  * captured_path. out: person "" (the caller names it), value, count 1, the errors.
  * Errors: SW_ERROR_INVALID_ARGUMENT, those of sw_bvh_read_file, sw_gait_find, sw_synth,
- * sw_dtw_align; *err names the file. */
+ * sw_dtw_align; *err names the file. Allocates only scratch memory, freed before returning. */
 sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
                                const char *captured_path, double value, sw_eval_row *out, sw_error *err);
 
@@ -86,16 +103,22 @@ typedef struct sw_eval_report {
  * Errors: SW_ERROR_INVALID_ARGUMENT (fewer than 3 people, an unknown holdout, a person
  * without a level walk), those of sw_manifest_read, sw_fit_run, sw_synth and sw_bvh_read_file
  * (with the file in *err), SW_ERROR_IO (the temporary directory), SW_ERROR_OUT_OF_MEMORY.
- * Allocates *out (sw_eval_report_free).
+ * Allocates *out (sw_eval_report_free, which accepts a zeroed or freed report); removes the
+ * temporary directory before returning. Calls in parallel each use their own directory.
  */
 sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options, sw_eval_report *out,
                       sw_error *err);
 void sw_eval_report_free(sw_eval_report *report);
 
 /* The report as a table a person reads (text), as Markdown tables, or as JSON (docs/evaluation.md
- * has the keys). Return 0 when the stream fails. */
+ * has the keys), written to out (not closed). Return 1, or 0 when the stream reports an error.
+ * Allocate nothing. */
 int sw_eval_print_text(const sw_eval_report *report, FILE *out);
 int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
 int sw_eval_print_json(const sw_eval_report *report, FILE *out);
 
+#ifdef __cplusplus
+}
 #endif
+
+#endif /* SLOPEWALK_OFFLINE_EVAL_H */

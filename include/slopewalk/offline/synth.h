@@ -1,0 +1,54 @@
+/*
+ * slopewalk/offline/synth.h - synthesis: a person's level walk to a slope walk, through the
+ * runtime (offline/eval/synth.c).
+ *
+ * Part of the offline API; slopewalk_offline.h includes every part and states the conventions
+ * on errors, threads and allocation that hold here too.
+ */
+#ifndef SLOPEWALK_OFFLINE_SYNTH_H
+#define SLOPEWALK_OFFLINE_SYNTH_H
+
+#include "../slopewalk.h"
+#include "bvh.h"
+#include "error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct sw_synth_options {
+    double slope;           /* the target value of the model's parameter */
+    int cycles;             /* looped cycles to write; 0: 4 */
+    double extrapolation;   /* as sw_character_desc.extrapolation; 0: 1.5 */
+    int limits;             /* as sw_character_desc.limits */
+    const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
+    const char *name;       /* the input's name for messages */
+} sw_synth_options;
+
+typedef struct sw_synth_result {
+    double slope_used;      /* after the runtime's policy: equal to the request unless clamped */
+    int clamped;
+    double own_duration;    /* the input's level cycle, seconds */
+    double cycle_duration;  /* T(slope) */
+    int frames;
+} sw_synth_result;
+
+/*
+ * Takes a person's level walk (in the model's layout: same joints, parents and channels; bone
+ * lengths may differ, the root's translation is scaled by the ratio of leg lengths), finds and
+ * prepares its cycle, binds it with the runtime (sw_character_create: DTW to the model's
+ * reference), and plays `cycles` cycles at `slope` through sw_character_update/pose at the
+ * input's frame rate, the root travelling continuously along the input's heading (the stride
+ * kept, so the ground speed falls as the cycle lengthens). out: a BVH on the input's skeleton.
+ * At slope 0 the frames are the input cycle's own frames.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (a skeleton that differs from the model's, options out of
+ * range), those of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
+ */
+sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
+                   sw_synth_result *result, sw_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SLOPEWALK_OFFLINE_SYNTH_H */
