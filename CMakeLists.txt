@@ -94,6 +94,7 @@ add_library(slopewalk_offline
   offline/motion/cycle.c
   offline/motion/prepare.c
   offline/motion/level_cycle.c
+  offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
   offline/gen/gen_set.c

@@ -67,7 +67,7 @@ typedef struct sw__gen_resolved {
 
 #define SW__GEN_MAX_EXTRA_PEOPLE 64
 
-/* Fills the defaults and checks every field (counts within the caps, slopes finite, in
+/* (gen_desc.c) Fills the defaults and checks every field (counts within the caps, slopes finite, in
  * [-30, 30] and distinct, fps in [10, 1000], duration in [1, 600] s). On failure returns
  * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
