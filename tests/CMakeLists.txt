@@ -24,6 +24,13 @@ target_compile_definitions(sw_tests PRIVATE
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
 add_dependencies(sw_tests slopewalk_cli)
+# Allocation failures on demand (sw_test_fail_malloc): with GNU-style linkers every call to
+# malloc linked into the runner, the libraries' included, goes through __wrap_malloc in
+# test_util.c. Where the linker cannot, the tests that need it are left out.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_link_options(sw_tests PRIVATE -Wl,--wrap=malloc)
+  target_compile_definitions(sw_tests PRIVATE SW_TEST_MALLOC_WRAP=1)
+endif()
 
 foreach(suite ${SW_SUITES})
   add_test(NAME ${suite} COMMAND sw_tests ${suite})

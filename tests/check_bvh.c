@@ -2,7 +2,8 @@
  * The BVH reader on small inputs: every malformed-file fixture in data/bad/ (one table row
  * each: result, line, a phrase of the message), in-memory good paths (rotation orders,
  * channel counts, line endings, exponents, keyword case, odd names), caps checked on big
- * inputs built in memory, exactness against strtod, and a truncate-and-flip fuzz loop.
+ * inputs built in memory, exactness against strtod, an allocation failure inside the number
+ * parser, and a truncate-and-flip fuzz loop.
  */
 #include <math.h>
 #include <stdint.h>
@@ -10,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/bvh_number.h"
 #include "test_util.h"
 
 Suite *sw_bvh_suite(void);
@@ -425,6 +427,59 @@ START_TEST(test_number_forms) {
 }
 END_TEST
 
+#if defined(SW_TEST_MALLOC_WRAP)
+/* A number of 4093 bytes takes the strtod path through a heap copy (the stack buffer holds
+ * 511 bytes and a NUL). When that copy cannot be allocated, the parser and the reader say out
+ * of memory, at the number, instead of calling a well-formed number a syntax error; with the
+ * allocation back the same text reads to strtod's value. */
+START_TEST(test_long_number_out_of_memory) {
+    enum { LEN = 4093 };
+    char *num = malloc(LEN + 1);
+    ck_assert_ptr_nonnull(num);
+    num[0] = '1';
+    num[1] = '.';
+    memset(num + 2, '3', LEN - 2);
+    num[LEN] = '\0';
+    double want = strtod(num, NULL), v = 0.0;
+    const char *end = NULL;
+    sw_test_fail_malloc(LEN + 1);
+    ck_assert_int_eq(sw__number_parse(num, &end, &v), SW__NUMBER_OUT_OF_MEMORY);
+    ck_assert_int_eq(sw_test_malloc_failures(), 1);
+    ck_assert_ptr_eq(end, num + LEN);
+    sw_test_fail_malloc(0);
+    ck_assert_int_eq(sw__number_parse(num, &end, &v), SW__NUMBER_OK);
+    ck_assert(memcmp(&v, &want, sizeof v) == 0);
+
+    /* through the reader: the number as a frame value (line 10), then as an OFFSET (line 4) */
+    for (int in_offset = 0; in_offset < 2; in_offset++) {
+        text_buf t = {0};
+        tb_add(&t, "HIERARCHY\nROOT r\n{\nOFFSET ");
+        tb_add(&t, in_offset ? num : "0");
+        tb_add(&t, " 0 0\nCHANNELS 1 Xposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n");
+        tb_add(&t, in_offset ? "0" : num);
+        tb_add(&t, "\n");
+        sw_bvh bvh;
+        sw_error err;
+        sw_test_fail_malloc(LEN + 1);
+        ck_assert_int_eq(read_text(t.s, NULL, &bvh, &err), SW_ERROR_OUT_OF_MEMORY);
+        ck_assert_int_eq(sw_test_malloc_failures(), 1);
+        ck_assert(is_zeroed(&bvh));
+        ck_assert_int_eq(err.result, SW_ERROR_OUT_OF_MEMORY);
+        ck_assert_int_eq(err.line, in_offset ? 4 : 10);
+        ck_assert_int_eq(err.column, in_offset ? 8 : 1);
+        ck_assert_msg(strstr(err.message, "out of memory reading the 4093-byte number '1.333"), "%s", err.message);
+        sw_test_fail_malloc(0);
+        ck_assert_msg(read_text(t.s, NULL, &bvh, &err) == SW_OK, "%s", err.message);
+        double got = in_offset ? bvh.skeleton.joints[0].offset[0] : bvh.values[0];
+        ck_assert(memcmp(&got, &want, sizeof got) == 0);
+        sw_bvh_free(&bvh);
+        free(t.s);
+    }
+    free(num);
+}
+END_TEST
+#endif
+
 /* A deterministic generator for the random-number test. */
 static uint64_t rng_next(uint64_t *s) {
     *s ^= *s << 13;
@@ -720,6 +775,9 @@ Suite *sw_bvh_suite(void) {
     tcase_add_test(caps, test_joint_cap_and_depth);
     tcase_add_test(caps, test_value_caps);
     tcase_add_test(caps, test_size_cap_and_arguments);
+#if defined(SW_TEST_MALLOC_WRAP)
+    tcase_add_test(caps, test_long_number_out_of_memory);
+#endif
     suite_add_tcase(s, caps);
     TCase *fuzz = tcase_create("fuzz");
     tcase_add_test(fuzz, test_fuzz_truncate_and_flip);

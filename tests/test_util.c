@@ -72,3 +72,23 @@ int sw_test_run_cli(const char *args, char *out, size_t size) {
     if (status == -1 || !WIFEXITED(status)) return -1;
     return WEXITSTATUS(status);
 }
+
+#if defined(SW_TEST_MALLOC_WRAP)
+static size_t fail_size;
+static int failures;
+
+void sw_test_fail_malloc(size_t size) {
+    fail_size = size;
+    failures = 0;
+}
+
+int sw_test_malloc_failures(void) { return failures; }
+
+void *__wrap_malloc(size_t size) {
+    if (fail_size != 0 && size == fail_size) {
+        failures++;
+        return NULL;
+    }
+    return __real_malloc(size);
+}
+#endif

@@ -35,4 +35,15 @@ int sw_test_remove_dir(const char *dir);
  * or -1 when it could not be run. */
 int sw_test_run_cli(const char *args, char *out, size_t size);
 
+#if defined(SW_TEST_MALLOC_WRAP)
+/* Makes every later malloc of exactly `size` bytes in this process fail (return NULL), until
+ * sw_test_fail_malloc(0). Check runs each test in its own process, so nothing leaks into the
+ * next test. Only where the runner is linked with -Wl,--wrap=malloc (SW_TEST_MALLOC_WRAP). */
+void sw_test_fail_malloc(size_t size);
+/* Allocations refused since the last sw_test_fail_malloc call. */
+int sw_test_malloc_failures(void);
+void *__wrap_malloc(size_t size);
+void *__real_malloc(size_t size);
+#endif
+
 #endif

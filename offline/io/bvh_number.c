@@ -36,7 +36,7 @@ static sw__number_status slow_parse(const char *begin, const char *stop, double 
     char local[512];
     size_t n = (size_t)(stop - begin);
     char *buf = n < sizeof local ? local : malloc(n + 1);
-    if (!buf) return SW__NUMBER_SYNTAX;
+    if (!buf) return SW__NUMBER_OUT_OF_MEMORY;
     memcpy(buf, begin, n);
     buf[n] = '\0';
     const char *dp = localeconv()->decimal_point;

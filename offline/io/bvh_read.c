@@ -145,6 +145,9 @@ static sw_result read_number(reader *r, const char *what, double *out) {
         r->p = end;
         return SW_OK;
     }
+    if (s == SW__NUMBER_OUT_OF_MEMORY)
+        return fail(r, SW_ERROR_OUT_OF_MEMORY, t, "%s: out of memory reading the %zu-byte number %s", what,
+                    (size_t)(end - t), quote(t).s);
     if (s == SW__NUMBER_NOT_FINITE)
         return fail(r, SW_ERROR_BAD_NUMBER, t, "%s: %s is too large for a double", what, quote(t).s);
     return fail(r, SW_ERROR_BAD_NUMBER, t, "%s: expected a number, found %s", what, quote(t).s);
@@ -510,6 +513,11 @@ static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_b
             }
             const char *end;
             sw__number_status s = sw__number_parse(p, &end, v);
+            if (s == SW__NUMBER_OUT_OF_MEMORY) {
+                free(values);
+                return fail(r, SW_ERROR_OUT_OF_MEMORY, p, "frame %lld, channel %d: out of memory reading the "
+                            "%zu-byte number %s", f + 1, c + 1, (size_t)(end - p), quote(p).s);
+            }
             if (s != SW__NUMBER_OK) {
                 free(values);
                 return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1,
