@@ -48,6 +48,7 @@ set(SW_RUNTIME_SOURCES
   src/result.c
   src/allocator.c
   src/rotation.c
+  src/angle.c
   src/crc32.c
   src/model_load.c
   src/dtw_core.c

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "allocator.h"
+#include "angle.h"
 #include "dtw_core.h"
 #include "walk_internal.h"
 
@@ -23,20 +24,6 @@ sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
     for (size_t i = 0; i < count; i++)
         if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
     return SW_OK;
-}
-
-/* Unwraps a rotation channel in time and shifts it by a multiple of 360 so its mean lies
- * within 180 of `target` (the reference's mean): plain differences are then meaningful. */
-static void to_branch(double *x, int frames, int stride, double target) {
-    for (int f = 1; f < frames; f++) {
-        double d = x[(size_t)f * (size_t)stride] - x[(size_t)(f - 1) * (size_t)stride];
-        x[(size_t)f * (size_t)stride] -= 360.0 * floor((d + 180.0) / 360.0);
-    }
-    double mean = 0.0;
-    for (int f = 0; f < frames; f++) mean += x[(size_t)f * (size_t)stride];
-    mean /= frames;
-    double shift = 360.0 * floor((target - mean + 180.0) / 360.0);
-    for (int f = 0; f < frames; f++) x[(size_t)f * (size_t)stride] += shift;
 }
 
 sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory) {
@@ -100,7 +87,8 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
             int c = joint->first_channel + k;
             double mean = 0.0;
             for (int m = 0; m < M; m++) mean += ref[(size_t)m * (size_t)C + (size_t)c];
-            to_branch(own + c, N, C, mean / M);
+            /* the fit's rule (shared/angle.h): plain differences to the reference are then meaningful */
+            sw__angles_to_branch(own + c, N, (size_t)C, mean / M);
         }
     }
     int length = 0;

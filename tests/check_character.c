@@ -315,6 +315,47 @@ START_TEST(test_agrees_with_method) {
 }
 END_TEST
 
+/* Binding puts a cycle on the reference's branch by the fit's rule (shared/angle.h): the same
+ * level cycle with whole turns added to its rotation channels (+360 on some, -720 on others)
+ * binds to the bit-identical time map and cost. The cycle is first rounded to 1/256 degree, so
+ * that the values with the turns added are exact floats too and the comparison can be exact:
+ * without the branch step the turns would add (360 x 360) per weighted channel to every pose
+ * distance and bend the path. */
+START_TEST(test_whole_turns_bind_alike) {
+    const int C = fx.C, N = fx.own.frames;
+    size_t n = (size_t)N * (size_t)C;
+    float *plain = malloc(n * sizeof *plain), *turned = malloc(n * sizeof *turned);
+    ck_assert_ptr_nonnull(plain);
+    ck_assert_ptr_nonnull(turned);
+    for (size_t i = 0; i < n; i++) plain[i] = turned[i] = roundf(fx.own.values[i] * 256.0f) / 256.0f;
+    int changed = 0;
+    for (int j = 0; j < fx.J; j++) {
+        sw_model_joint joint;
+        ck_assert(sw_model_get_joint(fx.up, j, &joint));
+        for (int k = 0; k < joint.channel_count; k++) {
+            if (joint.channels[k] < 3) continue; /* positions */
+            int c = joint.first_channel + k;
+            float turns = (c % 3 == 0) ? 360.0f : (c % 3 == 1) ? -720.0f : 0.0f;
+            for (int f = 0; f < N; f++) turned[(size_t)f * C + c] += turns;
+            changed += turns != 0.0f;
+        }
+    }
+    ck_assert_int_gt(changed, 10);
+    cycle_data a = {N, fx.own.rate, plain}, b = {N, fx.own.rate, turned};
+    sw_walk *wa = make_walk(fx.up, &a), *wb = make_walk(fx.up, &b);
+    sw_walk_info ia, ib;
+    sw_walk_get_info(wa, &ia);
+    sw_walk_get_info(wb, &ib);
+    ck_assert_int_eq(ia.frame_count, ib.frame_count);
+    ck_assert(memcmp(ia.time_map, ib.time_map, (size_t)fx.up_info.frame_count * sizeof *ia.time_map) == 0);
+    ck_assert(memcmp(&ia.dtw_cost, &ib.dtw_cost, sizeof ia.dtw_cost) == 0);
+    sw_walk_destroy(wa);
+    sw_walk_destroy(wb);
+    free(plain);
+    free(turned);
+}
+END_TEST
+
 /* ---------------------------------------------------------------------------------------
  * 3. Cycle duration and phase continuity
  * ------------------------------------------------------------------------------------- */
@@ -1474,6 +1515,7 @@ Suite *sw_character_suite(void) {
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_level_is_own_walk);
     tcase_add_test(tc, test_agrees_with_method);
+    tcase_add_test(tc, test_whole_turns_bind_alike);
     tcase_add_test(tc, test_cycle_duration);
     tcase_add_test(tc, test_phase_continuity);
     tcase_add_test(tc, test_slope_ramp_no_pop);

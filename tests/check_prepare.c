@@ -1,9 +1,11 @@
-/* Channel preparation: unwrapping, branch shifts, Euler decomposition for all six orders (also
- * at gimbal lock), the generator's walks passing through, and heading removal on CMU walks. */
+/* Channel preparation: the one angle rule (shared/angle.h) and its ties, unwrapping, branch
+ * shifts, Euler decomposition for all six orders (also at gimbal lock), the generator's walks
+ * passing through, and heading removal on CMU walks. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "test_util.h"
 
 Suite *sw_prepare_suite(void);
@@ -29,6 +31,45 @@ START_TEST(unwrap_crossing_180_repeatedly) {
     sw_angles_unwrap(s, 3, 2);
     ck_assert_double_eq_tol(s[2], 190.0, 1e-12);
     ck_assert_double_eq_tol(s[4], 175.0, 1e-12);
+}
+END_TEST
+
+/* The rule shared by the fit and the runtime's binding: whole turns into (near - 180, near +
+ * 180], a half turn ending at +180; every result the input plus an exact multiple of 360 (so
+ * compared exactly); unwrapping twice gives what unwrapping once gave, ties included. */
+START_TEST(angle_rule_and_ties) {
+    const double d[][2] = {{180, 180},   {-180, 180},   {540, 180},      {-540, 180}, {179.5, 179.5},
+                           {-179.5, -179.5}, {190, -170}, {-190, 170},   {0.25, 0.25}, {1e6, 1e6 - 2778.0 * 360.0}};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+        ck_assert_msg(sw__angle_wrap(d[i][0]) == d[i][1], "wrap(%g) = %.17g, want %g", d[i][0], sw__angle_wrap(d[i][0]),
+                      d[i][1]);
+    ck_assert(sw__angle_near(10.0, 370.0) == 370.0);
+    ck_assert(sw__angle_near(-170.0, 10.0) == 190.0); /* exactly half a turn below 10: up to 10 + 180 */
+    ck_assert(sw__angle_near(190.0, 10.0) == 190.0);  /* exactly half a turn above: stays */
+    ck_assert(!signbit(sw__angle_near(-0.0, 0.0)));   /* a -0 comes back as +0, as documented */
+
+    /* half-turn jumps in a row: 0, 180, 0, -180 becomes 0, 180, 360, 540 */
+    double v[4] = {0.0, 180.0, 0.0, -180.0}, again[4];
+    sw__angles_unwrap(v, 4, 1);
+    const double want[4] = {0.0, 180.0, 360.0, 540.0};
+    for (int i = 0; i < 4; i++) ck_assert_msg(v[i] == want[i], "v[%d] = %g", i, v[i]);
+    memcpy(again, v, sizeof v);
+    sw__angles_unwrap(again, 4, 1);
+    ck_assert(memcmp(again, v, sizeof v) == 0);
+    /* the public unwrap is the same rule */
+    double pub[4] = {0.0, 180.0, 0.0, -180.0};
+    sw_angles_unwrap(pub, 4, 1);
+    ck_assert(memcmp(pub, v, sizeof v) == 0);
+
+    /* the branch: a mean of 190 is exactly a half turn above target 10, so it stays; against
+     * target -350 it comes down one turn; a mean of -170 against 910 goes up three */
+    double b[2] = {189.0, 191.0};
+    sw__angles_to_branch(b, 2, 1, 10.0);
+    ck_assert(b[0] == 189.0 && b[1] == 191.0);
+    sw__angles_to_branch(b, 2, 1, -350.0);
+    ck_assert(b[0] == -171.0 && b[1] == -169.0);
+    sw__angles_to_branch(b, 2, 1, 190.0 + 720.0);
+    ck_assert(b[0] == 909.0 && b[1] == 911.0);
 }
 END_TEST
 
@@ -254,6 +295,7 @@ END_TEST
 Suite *sw_prepare_suite(void) {
     Suite *s = suite_create("prepare");
     TCase *tc = tcase_create("angles");
+    tcase_add_test(tc, angle_rule_and_ties);
     tcase_add_test(tc, unwrap_crossing_180_repeatedly);
     tcase_add_loop_test(tc, euler_round_trip_all_orders, 0, SW_ORDER_COUNT_);
     tcase_add_test(tc, branch_shift_to_the_reference);

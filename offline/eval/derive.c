@@ -8,6 +8,7 @@
 
 #include "slopewalk/offline/derive.h"
 #include "slopewalk/offline/motion.h"
+#include "angle.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 
@@ -137,7 +138,7 @@ sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_
             for (int k = 0; k < joint->channel_count; k++) {
                 int c = joint->first_channel + k;
                 double d = rb[c] - ra[c];
-                if (joint->channels[k] >= SW_CHANNEL_XROTATION) d -= 360.0 * floor(d / 360.0 + 0.5);
+                if (joint->channels[k] >= SW_CHANNEL_XROTATION) d = sw__angle_wrap(d);
                 o[c] = u == 0.0 ? ra[c] : ra[c] + u * d; /* exact frames stay exact (and -0 stays -0) */
             }
         }

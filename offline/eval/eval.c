@@ -10,6 +10,7 @@
 #include "slopewalk/offline/eval.h"
 #include "slopewalk/offline/json.h"
 #include "slopewalk/offline/synth.h"
+#include "angle.h"
 #include "io/error_internal.h"
 
 const char *sw_eval_kind_name(sw_eval_kind kind) {
@@ -206,8 +207,6 @@ static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int firs
     return r;
 }
 
-static double wrap180(double d) { return d - 360.0 * floor(d / 360.0 + 0.5); }
-
 static void compare(const fold_context *fc, const double *a, const double *b, double t_predicted, double t_captured,
                     sw_eval_errors *out) {
     const int C = fc->fit->channels;
@@ -216,7 +215,7 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
     for (int m = 0; m < fc->fit->frames; m++)
         for (int c = 0; c < C; c++) {
             if (!fc->rotation[c]) continue;
-            double d = wrap180(a[(size_t)m * (size_t)C + (size_t)c] - b[(size_t)m * (size_t)C + (size_t)c]);
+            double d = sw__angle_wrap(a[(size_t)m * (size_t)C + (size_t)c] - b[(size_t)m * (size_t)C + (size_t)c]);
             all += d * d;
             n_all++;
             if (fc->legs[c] > 0) {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/fit.h"
+#include "angle.h"
 #include "io/error_internal.h"
 #include "fit/fit_stats.h"
 
@@ -231,20 +232,16 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     return SW_OK;
 }
 
-/* Shifts every rotation channel of a prepared cycle by a multiple of 360 so its mean lies
- * within 180 of the reference's mean (sw_cycle_prepare did this against 0). */
+/* Puts every rotation channel of a prepared cycle on the reference's branch (sw_cycle_prepare
+ * did this against 0): the rule the runtime's binding applies to a character's cycle
+ * (shared/angle.h), so both align the same numbers. */
 static void to_reference_branch(const sw_skeleton *s, double *cycle, int frames, const double *reference_means) {
     for (int j = 0; j < s->joint_count; j++) {
         const sw_joint *joint = &s->joints[j];
         for (int k = 0; k < joint->channel_count; k++) {
             if (joint->channels[k] < SW_CHANNEL_XROTATION) continue;
             int c = joint->first_channel + k;
-            double mean = 0;
-            for (int f = 0; f < frames; f++) mean += cycle[(size_t)f * (size_t)s->channel_count + (size_t)c];
-            mean /= frames;
-            double shift = 360.0 * floor((reference_means[c] - mean + 180.0) / 360.0);
-            if (shift != 0)
-                for (int f = 0; f < frames; f++) cycle[(size_t)f * (size_t)s->channel_count + (size_t)c] += shift;
+            sw__angles_to_branch(cycle + c, frames, (size_t)s->channel_count, reference_means[c]);
         }
     }
 }

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/motion.h"
+#include "angle.h"
 #include "io/error_internal.h"
 
 /* ------------------------------------------------------------------------------------------
@@ -364,9 +365,7 @@ static double sample_at(const sw_bvh *bvh, int c0, int c1, int c, double u) {
     double t = x - f;
     size_t nc = (size_t)bvh->skeleton.channel_count;
     double a = bvh->values[(size_t)f * nc + (size_t)c], b = bvh->values[(size_t)(f + 1) * nc + (size_t)c];
-    double d = b - a;
-    d -= 360.0 * floor((d + 180.0) / 360.0);
-    return a + t * d;
+    return a + t * sw__angle_wrap(b - a);
 }
 
 sw_result sw_gait_representative(const sw_bvh *bvh, const sw_gait *gait, const double *weights,
@@ -432,8 +431,7 @@ sw_result sw_gait_representative(const sw_bvh *bvh, const sw_gait *gait, const d
             for (int c = 0; c < nc; c++) {
                 if (weights[c] == 0.0) continue;
                 for (int m = 0; m < SW_CYCLE_RESAMPLE; m++, k++) {
-                    double e = rs[(size_t)i * per + k] - rs[(size_t)j * per + k];
-                    e -= 360.0 * floor((e + 180.0) / 360.0);
+                    double e = sw__angle_wrap(rs[(size_t)i * per + k] - rs[(size_t)j * per + k]);
                     d += weights[c] * e * e;
                 }
             }

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/motion.h"
+#include "angle.h"
 #include "io/error_internal.h"
 #include "motion/mat3.h"
 
@@ -24,9 +25,6 @@ void sw_euler_to_rotation(const double xyz_deg[3], sw_rotation_order order, doub
     m3 ab = m3_mul(&a, &b), r = m3_mul(&ab, &c);
     memcpy(out_m, r.a, sizeof r.a);
 }
-
-/* v shifted by a multiple of 360 to lie within 180 of near */
-static double nearest_turn(double v, double near) { return v + 360.0 * round((near - v) / 360.0); }
 
 void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const double *near_xyz_deg,
                           double out_xyz_deg[3]) {
@@ -69,7 +67,7 @@ void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const d
     for (int s = 0; s < 2; s++) {
         double cand[3], d = 0.0;
         for (int q = 0; q < 3; q++) {
-            cand[q] = nearest_turn(sol[s][q], near_xyz_deg[q]);
+            cand[q] = sw__angle_near(sol[s][q], near_xyz_deg[q]);
             d += (cand[q] - near_xyz_deg[q]) * (cand[q] - near_xyz_deg[q]);
         }
         if (d < best) {
@@ -81,10 +79,7 @@ void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const d
 
 void sw_angles_unwrap(double *values, int count, int stride) {
     if (!values || count < 2 || stride < 1) return;
-    for (int f = 1; f < count; f++) {
-        double *v = &values[(size_t)f * (size_t)stride];
-        *v = nearest_turn(*v, values[(size_t)(f - 1) * (size_t)stride]);
-    }
+    sw__angles_unwrap(values, count, (size_t)stride);
 }
 
 /* ------------------------------------------------------------------------------------------
@@ -238,14 +233,7 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
         for (int c = 0; c < jt->channel_count; c++) {
             if (!is_rotation(jt->channels[c])) continue;
             size_t ch_i = (size_t)(jt->first_channel + c);
-            sw_angles_unwrap(frames_out + ch_i, frame_count, (int)nc);
-            double mean = 0.0;
-            for (size_t f = 0; f < n; f++) mean += frames_out[f * nc + ch_i];
-            mean /= (double)n;
-            double target = reference ? reference[ch_i] : 0.0;
-            double shift = 360.0 * round((target - mean) / 360.0);
-            if (shift != 0.0)
-                for (size_t f = 0; f < n; f++) frames_out[f * nc + ch_i] += shift;
+            sw__angles_to_branch(frames_out + ch_i, frame_count, nc, reference ? reference[ch_i] : 0.0);
         }
     }
 

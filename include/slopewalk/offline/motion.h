@@ -112,7 +112,7 @@ sw_result sw_leg_weights(const sw_skeleton *skeleton, int right_foot, int left_f
 /*
  * The cycle that represents a clip: the medoid, the cycle whose summed distance to the other
  * cycles is least, each cycle resampled to SW_CYCLE_RESAMPLE frames, the distance being the
- * weighted sum of squared angle differences (wrapped to +-180) over the channels. weights:
+ * weighted sum of squared angle differences (wrapped into (-180, 180]) over the channels. weights:
  * channel_count values, NULL for sw_leg_weights of the gait's feet. Ties go to the earlier
  * cycle (so a clip with two cycles gives cycle 0). *out_cycle: i, the cycle spanning
  * gait->contacts[i]..contacts[i+1]. Errors: SW_ERROR_INVALID_ARGUMENT (NULL, contacts
@@ -145,7 +145,9 @@ void sw_rotation_to_euler(const double m[3][3], sw_rotation_order order, const d
                           double out_xyz_deg[3]);
 
 /* Makes a channel of angles continuous in place: each value is shifted by a multiple of 360
- * so that it lies within 180 of the previous one. values[i * stride], count values. */
+ * into (previous - 180, previous + 180], the previous value already shifted (a value exactly
+ * a half turn below the previous one moves up to +180). values[i * stride], count values.
+ * The rule the runtime's binding applies too. Does nothing for NULL, count < 2 or stride < 1. */
 void sw_angles_unwrap(double *values, int count, int stride);
 
 /* What sw_cycle_prepare removed, so that synthesis can put it back. The heading frame is the
@@ -171,7 +173,7 @@ typedef struct sw_cycle_travel {
  * 2. travel: the mean velocity times time, then the mean x and z, are subtracted from the
  *    root's x and z, so the root oscillates about the origin; height and sway are kept;
  * 3. every rotation channel is unwrapped (sw_angles_unwrap) and shifted by a multiple of 360
- *    so that its mean lies within 180 of reference[channel] (reference NULL: of 0).
+ *    so that its mean lies in (r - 180, r + 180], r = reference[channel] (reference NULL: 0).
  * Exactly: x_out(f) = x'(f) - velocity[0] * f * frame_time - offset[0], the same for z, y_out =
  * y', where (x', y', z') is the input position turned by -heading_deg; a walk already facing
  * +Z on a treadmill (the generator's) has heading_deg ~ 1e-12 and passes through unchanged but
