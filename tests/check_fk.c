@@ -109,6 +109,48 @@ START_TEST(rotations_compose_down_a_chain) {
 }
 END_TEST
 
+START_TEST(long_chain_past_the_kept_joints) {
+    /* 300 joints in a chain, each turned 1.2 deg about X with a unit offset: joint n's world
+     * rotation is Rx(1.2 (n + 1)) and its position sum_{k=1..n} Rx(1.2 k) (0, 1, 0). sw_fk_frame
+     * keeps 128 joints' double placements and places the rest down their chains, which must
+     * give the same numbers. Positions reach about 48: their float rounding is 4e-6, the double
+     * sum's error far smaller, so 1e-4 has room and still catches a joint placed one link off
+     * (about 1 unit). The rotation of joint 299 is a whole turn: the quaternion -1, returned
+     * with w >= 0 as (0, 0, 0, 1). */
+    enum { N = 300 };
+    sw_joint *j = calloc(N, sizeof *j);
+    double *frame = malloc(N * sizeof *frame);
+    sw_joint_world *w = malloc(N * sizeof *w);
+    ck_assert(j && frame && w);
+    for (int i = 0; i < N; i++) {
+        snprintf(j[i].name, sizeof j[i].name, "j%d", i);
+        j[i].parent = i - 1;
+        j[i].channel_count = 1;
+        j[i].channels[0] = SW_CHANNEL_XROTATION;
+        j[i].first_channel = i;
+        if (i) j[i].offset[1] = 1;
+        frame[i] = 1.2;
+    }
+    sw_skeleton s = {N, N, j};
+    ck_assert_int_eq(sw_fk_frame(&s, frame, w), SW_OK);
+    double y = 0.0, z = 0.0;
+    for (int n = 1; n < N; n++) {
+        y += cos(1.2 * n * M_PI / 180);
+        z += sin(1.2 * n * M_PI / 180);
+        ck_assert_msg(fabs(w[n].position[1] - y) < 1e-4 && fabs(w[n].position[2] - z) < 1e-4,
+                      "joint %d at (%g, %g), want (%g, %g)", n, w[n].position[1], w[n].position[2], y, z);
+    }
+    const float third[4] = {(float)sin(M_PI / 3), 0, 0, 0.5f}, whole[4] = {0, 0, 0, 1};
+    for (int k = 0; k < 4; k++) {
+        ck_assert_float_eq_tol(w[99].rotation[k], third[k], 1e-6f); /* 120 deg */
+        ck_assert_float_eq_tol(w[299].rotation[k], whole[k], 1e-6f);
+    }
+    free(j);
+    free(frame);
+    free(w);
+}
+END_TEST
+
 START_TEST(rejects_malformed_skeletons) {
     sw_joint j[2];
     memset(j, 0, sizeof j);
@@ -200,6 +242,7 @@ Suite *sw_fk_suite(void) {
     tcase_add_loop_test(tc, each_order_hand_computed, 0, 6);
     tcase_add_test(tc, six_channel_root_any_position);
     tcase_add_test(tc, rotations_compose_down_a_chain);
+    tcase_add_test(tc, long_chain_past_the_kept_joints);
     tcase_add_test(tc, rejects_malformed_skeletons);
     suite_add_tcase(s, tc);
     TCase *cmu = tcase_create("cmu");

@@ -1,59 +1,129 @@
-/* Forward kinematics: world placement of every joint from one frame of channel values. */
+/* Forward kinematics: world placement of every joint from one frame of channel values. One
+ * computation, in double with rotation matrices (fk_internal.h); the public calls round it to
+ * cglm's floats. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cglm/cglm.h>
-
 #include "slopewalk/offline/motion.h"
+#include "motion/fk_internal.h"
 
+#define RAD (3.14159265358979323846 / 180.0)
 
-/* The local rotation of a joint: its rotation channels in listed order, R = R1 * R2 * R3.
- * Composing per channel (not through sw_rotation_order) also serves joints with one, two or
- * repeated rotation channels, which BVH allows. */
-static void local_transform(const sw_joint *joint, const double *frame, vec3 out_translation,
-                            versor out_rotation) {
-    for (int k = 0; k < 3; k++) out_translation[k] = (float)joint->offset[k];
-    glm_quat_identity(out_rotation);
-    for (int c = 0; c < joint->channel_count; c++) {
-        double v = frame[joint->first_channel + c];
-        sw_channel_type t = joint->channels[c];
-        if (t <= SW_CHANNEL_ZPOSITION) {
-            out_translation[t - SW_CHANNEL_XPOSITION] += (float)v;
-        } else {
-            int axis = (int)(t - SW_CHANNEL_XROTATION);
-            float half = (float)(v * (GLM_PI / 360.0)); /* degrees to radians, halved */
-            versor q = {0.0f, 0.0f, 0.0f, cosf(half)};
-            q[axis] = sinf(half);
-            glm_quat_mul(out_rotation, q, out_rotation);
-        }
+static m3 identity(void) {
+    m3 r;
+    memset(&r, 0, sizeof r);
+    r.a[0][0] = r.a[1][1] = r.a[2][2] = 1.0;
+    return r;
+}
+
+/* m = m x R, R the right-handed rotation by (c, s) = (cos, sin) of an angle about `axis`: only
+ * the two columns R turns change, each entry the sum m3_mul would form, without its zero
+ * terms. */
+static void turn_columns(m3 *m, int axis, double c, double s) {
+    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    for (int r = 0; r < 3; r++) {
+        double a = m->a[r][i], b = m->a[r][j];
+        m->a[r][i] = a * c + b * s;
+        m->a[r][j] = a * -s + b * c;
     }
 }
 
+void sw__fk_place(const sw_joint *joint, const double *frame, const sw__fk_state *parent, sw__fk_state *out) {
+    /* The local transform. Composing per channel (not through sw_rotation_order) also serves
+     * joints with one, two or repeated rotation channels, which BVH allows. */
+    double t[3] = {joint->offset[0], joint->offset[1], joint->offset[2]};
+    m3 local = identity();
+    for (int c = 0; c < joint->channel_count; c++) {
+        double v = frame[joint->first_channel + c];
+        sw_channel_type type = joint->channels[c];
+        if (type >= SW_CHANNEL_XROTATION && type <= SW_CHANNEL_ZROTATION) {
+            double angle = v * RAD;
+            turn_columns(&local, (int)(type - SW_CHANNEL_XROTATION), cos(angle), sin(angle));
+        } else if ((unsigned)type <= SW_CHANNEL_ZPOSITION) {
+            t[type] += v;
+        }
+    }
+    if (!parent) { /* the root: placed from the identity */
+        memcpy(out->position, t, sizeof t);
+        out->rotation = local;
+        return;
+    }
+    double moved[3];
+    m3_apply(&parent->rotation, 0, t, moved);
+    for (int k = 0; k < 3; k++) out->position[k] = parent->position[k] + moved[k];
+    out->rotation = m3_mul(&parent->rotation, &local);
+}
+
+void sw__fk_joint(const sw_skeleton *skeleton, const double *frame, int joint, sw__fk_state *out) {
+    int chain[SW_BVH_MAX_JOINTS], n = 0;
+    for (int j = joint; j >= 0 && n < SW_BVH_MAX_JOINTS; j = skeleton->joints[j].parent) chain[n++] = j;
+    sw__fk_place(&skeleton->joints[chain[n - 1]], frame, NULL, out);
+    for (int q = n - 2; q >= 0; q--) {
+        sw__fk_state parent = *out;
+        sw__fk_place(&skeleton->joints[chain[q]], frame, &parent, out);
+    }
+}
+
+/* A rotation matrix (row-major, for column vectors) as a unit quaternion x, y, z, w with
+ * w >= 0 (Shepperd's method: the largest of the four squares first, for accuracy). */
+static void matrix_to_quat(const m3 *m, float out[4]) {
+    const double(*a)[3] = m->a;
+    double tr = a[0][0] + a[1][1] + a[2][2], q[4];
+    if (tr > 0.0) {
+        double s = 2.0 * sqrt(tr + 1.0);
+        q[3] = 0.25 * s;
+        q[0] = (a[2][1] - a[1][2]) / s;
+        q[1] = (a[0][2] - a[2][0]) / s;
+        q[2] = (a[1][0] - a[0][1]) / s;
+    } else if (a[0][0] > a[1][1] && a[0][0] > a[2][2]) {
+        double s = 2.0 * sqrt(1.0 + a[0][0] - a[1][1] - a[2][2]);
+        q[3] = (a[2][1] - a[1][2]) / s;
+        q[0] = 0.25 * s;
+        q[1] = (a[0][1] + a[1][0]) / s;
+        q[2] = (a[0][2] + a[2][0]) / s;
+    } else if (a[1][1] > a[2][2]) {
+        double s = 2.0 * sqrt(1.0 + a[1][1] - a[0][0] - a[2][2]);
+        q[3] = (a[0][2] - a[2][0]) / s;
+        q[0] = (a[0][1] + a[1][0]) / s;
+        q[1] = 0.25 * s;
+        q[2] = (a[1][2] + a[2][1]) / s;
+    } else {
+        double s = 2.0 * sqrt(1.0 + a[2][2] - a[0][0] - a[1][1]);
+        q[3] = (a[1][0] - a[0][1]) / s;
+        q[0] = (a[0][2] + a[2][0]) / s;
+        q[1] = (a[1][2] + a[2][1]) / s;
+        q[2] = 0.25 * s;
+    }
+    /* unit to about 1e-15 already, far below float's precision: only the sign is chosen */
+    double sign = q[3] < 0.0 ? -1.0 : 1.0;
+    for (int k = 0; k < 4; k++) out[k] = (float)(sign * q[k]);
+}
+
+/* The joints whose double placement one sw_fk_frame call keeps on the stack (12 KB): more than
+ * any capture in use (CMU 31-43 joints, the generator's 21, Mixamo's up to 65). A joint past
+ * them is placed down its chain from the root instead, which gives the same numbers. */
+#define KEPT_JOINTS 128
 
 /* Parents precede children (checked), so one pass from the root outwards suffices. */
 static void fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out) {
+    sw__fk_state kept[KEPT_JOINTS];
     for (int j = 0; j < skeleton->joint_count; j++) {
         const sw_joint *joint = &skeleton->joints[j];
-        vec3 t;
-        versor r;
-        local_transform(joint, frame, t, r);
+        sw__fk_state st;
+        if (joint->parent < 0) sw__fk_place(joint, frame, NULL, &st);
+        else if (joint->parent < KEPT_JOINTS) sw__fk_place(joint, frame, &kept[joint->parent], &st);
+        else sw__fk_joint(skeleton, frame, j, &st);
+        if (j < KEPT_JOINTS) kept[j] = st;
         sw_joint_world *w = &out[j];
-        if (joint->parent < 0) {
-            glm_vec3_copy(t, w->position);
-            glm_quat_copy(r, w->rotation);
-        } else {
-            sw_joint_world *p = &out[joint->parent]; /* cglm takes no const */
-            glm_quat_rotatev(p->rotation, t, w->position);
-            glm_vec3_add(w->position, p->position, w->position);
-            glm_quat_mul(p->rotation, r, w->rotation);
-            glm_quat_normalize(w->rotation);
-        }
+        for (int k = 0; k < 3; k++) w->position[k] = (float)st.position[k];
+        matrix_to_quat(&st.rotation, w->rotation);
         if (joint->has_end_site) {
-            vec3 e = {(float)joint->end_site[0], (float)joint->end_site[1], (float)joint->end_site[2]};
-            glm_quat_rotatev(w->rotation, e, w->end_site);
-            glm_vec3_add(w->end_site, w->position, w->end_site);
+            double e[3];
+            m3_apply(&st.rotation, 0, joint->end_site, e);
+            for (int k = 0; k < 3; k++) w->end_site[k] = (float)(st.position[k] + e[k]);
         } else {
-            glm_vec3_copy(w->position, w->end_site);
+            memcpy(w->end_site, w->position, sizeof w->end_site);
         }
     }
 }

@@ -1,7 +1,7 @@
 /*
  * Channel preparation: Euler angles in double for all six orders (and back), unwrapping and
- * branch alignment of angle channels, and the removal of the heading and of the root's
- * travel from one gait cycle. See docs/cycles.md.
+ * branch alignment of angle channels (the shared rule, angle.h), and the removal of the
+ * heading and of the root's travel from one gait cycle. See docs/cycles.md.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -10,6 +10,7 @@
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
 #include "io/error_internal.h"
+#include "motion/fk_internal.h"
 #include "motion/mat3.h"
 
 #define PI 3.14159265358979323846
@@ -82,40 +83,7 @@ void sw_angles_unwrap(double *values, int count, int stride) {
     sw__angles_unwrap(values, count, (size_t)stride);
 }
 
-/* ------------------------------------------------------------------------------------------
- * Double-precision forward kinematics of one joint (for the treadmill heading)
- * ---------------------------------------------------------------------------------------- */
-
 static int is_rotation(sw_channel_type t) { return t >= SW_CHANNEL_XROTATION && t <= SW_CHANNEL_ZROTATION; }
-
-static void joint_world_position(const sw_skeleton *s, const double *frame, int joint, double out[3]) {
-    int chain[SW_BVH_MAX_JOINTS], n = 0;
-    for (int j = joint; j >= 0 && n < SW_BVH_MAX_JOINTS; j = s->joints[j].parent) chain[n++] = j;
-    m3 rot;
-    memset(&rot, 0, sizeof rot);
-    rot.a[0][0] = rot.a[1][1] = rot.a[2][2] = 1.0;
-    double pos[3] = {0, 0, 0};
-    for (int q = n - 1; q >= 0; q--) {
-        const sw_joint *jt = &s->joints[chain[q]];
-        double t[3] = {jt->offset[0], jt->offset[1], jt->offset[2]}, wt[3];
-        m3 local;
-        memset(&local, 0, sizeof local);
-        local.a[0][0] = local.a[1][1] = local.a[2][2] = 1.0;
-        for (int c = 0; c < jt->channel_count; c++) {
-            double v = frame[jt->first_channel + c];
-            if (is_rotation(jt->channels[c])) {
-                m3 r = m3_axis((int)(jt->channels[c] - SW_CHANNEL_XROTATION), v * RAD);
-                local = m3_mul(&local, &r);
-            } else if ((unsigned)jt->channels[c] <= SW_CHANNEL_ZPOSITION) {
-                t[jt->channels[c]] += v;
-            }
-        }
-        m3_apply(&rot, 0, t, wt);
-        for (int k = 0; k < 3; k++) pos[k] += wt[k];
-        rot = m3_mul(&rot, &local);
-    }
-    memcpy(out, pos, sizeof pos);
-}
 
 /* ------------------------------------------------------------------------------------------
  * sw_cycle_prepare
@@ -171,12 +139,12 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
          * at rest overground, riding the belt backward on a treadmill */
         int fa = (int)lround(0.12 * (frame_count - 1)), fb = (int)lround(0.30 * (frame_count - 1));
         if (fb > fa) {
-            double pa[3], pb[3];
-            joint_world_position(skeleton, frames_in + (size_t)fa * nc, rf, pa);
-            joint_world_position(skeleton, frames_in + (size_t)fb * nc, rf, pb);
+            sw__fk_state pa, pb; /* in double, by the one forward kinematics (fk.c) */
+            sw__fk_joint(skeleton, frames_in + (size_t)fa * nc, rf, &pa);
+            sw__fk_joint(skeleton, frames_in + (size_t)fb * nc, rf, &pb);
             double dt = (fb - fa) * frame_time;
-            foot_v[0] = (pb[0] - pa[0]) / dt;
-            foot_v[1] = (pb[2] - pa[2]) / dt;
+            foot_v[0] = (pb.position[0] - pa.position[0]) / dt;
+            foot_v[1] = (pb.position[2] - pa.position[2]) / dt;
         }
     }
     double root_speed = hypot(root_v[0], root_v[1]), foot_speed = hypot(foot_v[0], foot_v[1]);

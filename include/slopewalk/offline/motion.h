@@ -21,13 +21,15 @@ extern "C" {
 #endif
 
 /* ---------------------------------------------------------------------------------------
- * Forward kinematics (offline/motion/fk.c; cglm, single precision)
+ * Forward kinematics (offline/motion/fk.c): computed in double, returned in cglm's floats.
+ * The cycle preparation's treadmill heading uses the same computation in double.
  * ------------------------------------------------------------------------------------- */
 
 /* A joint's placement in world space. */
 typedef struct sw_joint_world {
     vec3 position;   /* world position of the joint */
-    versor rotation; /* world orientation (the product of the local rotations from the root) */
+    versor rotation; /* world orientation (the product of the local rotations from the root), a
+                        unit quaternion x, y, z, w with w >= 0 */
     vec3 end_site;   /* world position of the End Site, when the joint has one; else = position */
 } sw_joint_world;
 
@@ -37,7 +39,9 @@ typedef struct sw_joint_world {
  * channels, then its rotation channels applied in the listed order (R = R1 * R2 * R3, so the
  * last listed axis turns a vector first), which is the BVH convention for every order and for
  * 6-channel joints wherever their position channels stand. out: joint_count entries.
- * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, malformed skeleton). Allocates nothing.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, malformed skeleton). Allocates nothing (it keeps
+ * the double placements of up to 128 joints on the stack, about 12 KB; joints past them are
+ * placed down their chains, to the same numbers, in time proportional to their depth).
  */
 sw_result sw_fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out);
 
