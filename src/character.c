@@ -27,6 +27,25 @@ static double duration_ratio(const sw_model *model, float slope) {
     return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
 }
 
+/* A character's block (sw__layout): the struct, then the limits (lo and hi, C each) when asked,
+ * then its own walk when it binds one. With memory NULL it only measures; else the character
+ * stands at memory and its limits are pointed into the block, and *out_walk gets where its own
+ * walk goes (NULL without one). Returns the block's size. */
+static size_t character_layout(const sw_model *model, const sw_character_desc *desc, void *memory,
+                               sw_walk **out_walk) {
+    const size_t c = (size_t)model->info.channel_count;
+    sw__layout l = {memory, 0};
+    sw_character *ch = sw__layout_take(&l, sizeof(sw_character));
+    float *limits = desc->limits ? sw__layout_take(&l, 2 * c * sizeof(float)) : NULL;
+    sw_walk *walk = desc->cycle ? sw__layout_take(&l, sw__walk_size(model, desc->frame_count)) : NULL;
+    if (ch && limits) {
+        ch->lo = limits;
+        ch->hi = limits + c;
+    }
+    if (out_walk) *out_walk = walk;
+    return l.size;
+}
+
 sw_result sw_character_create(const sw_model *model, const sw_character_desc *desc, sw_character **out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     *out = NULL;
@@ -45,22 +64,16 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
     }
     const int C = model->info.channel_count;
     sw_allocator a = sw__allocator_or_default(desc->allocator);
-    size_t own_walk = desc->cycle ? sw__walk_size(model, desc->frame_count) : 0;
-    size_t size = sw__align16(sizeof(sw_character)) + (desc->limits ? sw__align16(2 * (size_t)C * sizeof(float)) : 0) + own_walk;
-    unsigned char *block = a.alloc(size, a.user);
+    size_t size = character_layout(model, desc, NULL, NULL);
+    void *block = a.alloc(size, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, size);
-    sw_character *ch = (sw_character *)(void *)block;
-    size_t at = sw__align16(sizeof(sw_character));
-    if (desc->limits) {
-        ch->lo = (float *)(void *)(block + at);
-        ch->hi = ch->lo + C;
-        at += sw__align16(2 * (size_t)C * sizeof(float));
-    }
-    if (desc->cycle) {
-        sw_walk *walk = (sw_walk *)(void *)(block + at);
+    sw_character *ch = block;
+    sw_walk *walk;
+    character_layout(model, desc, block, &walk);
+    if (walk) {
         walk->allocator = a;
-        sw_result r = sw__walk_bind(model, &wd, walk, walk);
+        sw_result r = sw__walk_bind(model, &wd, walk);
         if (r != SW_OK) {
             a.free(block, a.user);
             return r;

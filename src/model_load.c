@@ -242,6 +242,41 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
 }
 
 
+/* Where a loaded model's pieces stand in its one block. */
+typedef struct model_pieces {
+    sw_model *model;
+    sw_model_joint *joints;
+    char *names;
+    unsigned char *types;
+    float *reference, *mean, *weights, *ranges;
+    int *pca_index;
+    double *r, *intercept, *slope;
+    float *components, *directions;
+} model_pieces;
+
+/* The model's block (sw__layout), from the validated counts: every count is capped and the file
+ * (<= 1 GiB) bounds the arrays, so no size overflows. With memory NULL it only measures; else
+ * *out gets where each piece stands. Returns the block's size. */
+static size_t model_layout(const parsed *m, void *memory, model_pieces *out) {
+    size_t mc = (size_t)m->frames * m->channels, k = (size_t)m->component_count[0] + m->component_count[1];
+    sw__layout l = {memory, 0};
+    out->model = sw__layout_take(&l, sizeof(sw_model));
+    out->joints = sw__layout_take(&l, m->joints * sizeof(sw_model_joint));
+    out->names = sw__layout_take(&l, (size_t)m->name_bytes);
+    out->types = sw__layout_take(&l, m->channels);
+    out->reference = sw__layout_take(&l, mc * sizeof(float));
+    out->mean = sw__layout_take(&l, mc * sizeof(float));
+    out->weights = sw__layout_take(&l, m->channels * sizeof(float));
+    out->ranges = sw__layout_take(&l, 2 * (size_t)m->channels * sizeof(float));
+    out->pca_index = sw__layout_take(&l, k * sizeof(int));
+    out->r = sw__layout_take(&l, k * sizeof(double));
+    out->intercept = sw__layout_take(&l, k * sizeof(double));
+    out->slope = sw__layout_take(&l, k * sizeof(double));
+    out->components = sw__layout_take(&l, k * mc * sizeof(float));
+    out->directions = sw__layout_take(&l, 2 * mc * sizeof(float));
+    return l.size;
+}
+
 static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
 }
@@ -259,32 +294,24 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     sw_result r = validate(data, size, &m);
     if (r != SW_OK) return r;
 
-    /* Sizes: every count is capped, and the file (<= 1 GiB) bounds the arrays. */
-    size_t mc = (size_t)m.frames * m.channels, k_total = (size_t)m.component_count[0] + m.component_count[1];
-    size_t total = sw__align16(sizeof(sw_model)) + sw__align16(m.joints * sizeof(sw_model_joint)) +
-                   sw__align16((size_t)m.name_bytes) + sw__align16(m.channels) + 2 * sw__align16(mc * sizeof(float)) +
-                   sw__align16(m.channels * sizeof(float)) + sw__align16(2 * m.channels * sizeof(float)) +
-                   sw__align16(k_total * sizeof(int)) + 3 * sw__align16(k_total * sizeof(double)) +
-                   sw__align16(k_total * mc * sizeof(float)) + 2 * sw__align16(mc * sizeof(float));
-    unsigned char *block = a.alloc(total, a.user);
+    model_pieces pc;
+    size_t total = model_layout(&m, NULL, &pc), mc = (size_t)m.frames * m.channels;
+    void *block = a.alloc(total, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, total);
-    size_t at = 0;
-#define SW_TAKE(type, count) ((type *)(void *)(block + (at += sw__align16((count) * sizeof(type))) - sw__align16((count) * sizeof(type))))
-    sw_model *model = SW_TAKE(sw_model, 1);
+    model_layout(&m, block, &pc);
+    sw_model *model = pc.model;
     model->allocator = a;
-    model->joints = SW_TAKE(sw_model_joint, m.joints);
-    char *names = SW_TAKE(char, (size_t)m.name_bytes);
-    unsigned char *types = SW_TAKE(unsigned char, m.channels);
-    model->reference = SW_TAKE(float, mc);
-    model->mean = SW_TAKE(float, mc);
-    model->weights = SW_TAKE(float, m.channels);
-    model->ranges = SW_TAKE(float, 2 * (size_t)m.channels);
-    int *pca_index = SW_TAKE(int, k_total);
-    double *rs = SW_TAKE(double, k_total), *intercepts = SW_TAKE(double, k_total), *slopes = SW_TAKE(double, k_total);
-    float *components = SW_TAKE(float, k_total * mc);
-    float *directions = SW_TAKE(float, 2 * mc);
-#undef SW_TAKE
+    model->joints = pc.joints;
+    char *names = pc.names;
+    unsigned char *types = pc.types;
+    model->reference = pc.reference;
+    model->mean = pc.mean;
+    model->weights = pc.weights;
+    model->ranges = pc.ranges;
+    int *pca_index = pc.pca_index;
+    double *rs = pc.r, *intercepts = pc.intercept, *slopes = pc.slope;
+    float *components = pc.components, *directions = pc.directions;
 
     parse_skel(&m, model, names, types, NULL); /* validated above: cannot fail */
     read_f32s(model->reference, m.refc.body, mc);

@@ -8,10 +8,48 @@
 #include "dtw_core.h"
 #include "walk_internal.h"
 
-size_t sw__walk_size(const sw_model *model, int frames) {
+/* A walk's block (sw__layout): the struct, then own (N x C), tau (M), ref_at (N), own_range
+ * (C x 2). With memory NULL it only measures; else the walk stands at memory and its arrays
+ * are pointed into the block. Returns the block's size. */
+static size_t walk_layout(const sw_model *model, int frames, void *memory) {
     size_t n = (size_t)frames, c = (size_t)model->info.channel_count, m = (size_t)model->info.frame_count;
-    return sw__align16(sizeof(sw_walk)) + sw__align16(n * c * sizeof(float)) + sw__align16(m * sizeof(double)) +
-           sw__align16(n * sizeof(int)) + sw__align16(2 * c * sizeof(float));
+    sw__layout l = {memory, 0};
+    sw_walk *walk = sw__layout_take(&l, sizeof(sw_walk));
+    float *own = sw__layout_take(&l, n * c * sizeof(float));
+    double *tau = sw__layout_take(&l, m * sizeof(double));
+    int *ref_at = sw__layout_take(&l, n * sizeof(int));
+    float *own_range = sw__layout_take(&l, 2 * c * sizeof(float));
+    if (walk) {
+        walk->own = own;
+        walk->tau = tau;
+        walk->ref_at = ref_at;
+        walk->own_range = own_range;
+    }
+    return l.size;
+}
+
+size_t sw__walk_size(const sw_model *model, int frames) { return walk_layout(model, frames, NULL); }
+
+/* The binding's scratch block (sw__layout): the DTW core's work, the reference and the own
+ * cycle in double ((M + N) x C), the weights (C), the path (2 (M + N)), lo_n and hi_n (M each).
+ * With memory NULL it only measures. Returns the block's size. */
+typedef struct bind_scratch {
+    void *work;
+    double *ref, *own, *weights;
+    int *path, *lo_n, *hi_n;
+} bind_scratch;
+
+static size_t scratch_layout(int M, int N, int C, size_t work, void *memory, bind_scratch *out) {
+    size_t m = (size_t)M, n = (size_t)N, c = (size_t)C;
+    sw__layout l = {memory, 0};
+    out->work = sw__layout_take(&l, work);
+    out->ref = sw__layout_take(&l, (m + n) * c * sizeof(double));
+    out->own = out->ref ? out->ref + m * c : NULL;
+    out->weights = sw__layout_take(&l, c * sizeof(double));
+    out->path = sw__layout_take(&l, 2 * (m + n) * sizeof(int));
+    out->lo_n = sw__layout_take(&l, 2 * m * sizeof(int));
+    out->hi_n = out->lo_n ? out->lo_n + m : NULL;
+    return l.size;
 }
 
 sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
@@ -26,23 +64,15 @@ sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
     return SW_OK;
 }
 
-sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory) {
+sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk) {
     const int N = desc->frame_count, C = model->info.channel_count, M = model->info.frame_count;
-    unsigned char *p = memory;
-    size_t at = sw__align16(sizeof(sw_walk));
+    walk_layout(model, N, walk);
     walk->model = model;
     walk->frames = N;
     walk->channels = C;
     walk->ref_frames = M;
     walk->duration = (double)(N - 1) / (double)desc->frame_rate;
     walk->ground_speed = desc->ground_speed;
-    walk->own = (float *)(void *)(p + at);
-    at += sw__align16((size_t)N * (size_t)C * sizeof(float));
-    walk->tau = (double *)(void *)(p + at);
-    at += sw__align16((size_t)M * sizeof(double));
-    walk->ref_at = (int *)(void *)(p + at);
-    at += sw__align16((size_t)N * sizeof(int));
-    walk->own_range = (float *)(void *)(p + at);
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) walk->own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) {
         float lo = INFINITY, hi = -INFINITY;
@@ -63,20 +93,12 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     int W = 0;
     for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
     size_t work = sw__dtw_work_size(M, N, W, &limits);
-    size_t scratch = sw__align16(work) + sw__align16((size_t)(M + N) * (size_t)C * sizeof(double)) +
-                     sw__align16((size_t)C * sizeof(double)) + sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int)) +
-                     sw__align16(2 * (size_t)M * sizeof(int));
+    bind_scratch sc;
     sw_allocator a = sw__allocator_or_default(desc->allocator);
-    unsigned char *s = a.alloc(scratch, a.user);
+    void *s = a.alloc(scratch_layout(M, N, C, work, NULL, &sc), a.user);
     if (!s) return SW_ERROR_OUT_OF_MEMORY;
-    size_t sat = sw__align16(work);
-    double *ref = (double *)(void *)(s + sat), *own = ref + (size_t)M * (size_t)C;
-    sat += sw__align16((size_t)(M + N) * (size_t)C * sizeof(double));
-    double *weights = (double *)(void *)(s + sat);
-    sat += sw__align16((size_t)C * sizeof(double));
-    int *path = (int *)(void *)(s + sat);
-    sat += sw__align16(2 * ((size_t)M + (size_t)N) * sizeof(int));
-    int *lo_n = (int *)(void *)(s + sat), *hi_n = lo_n + M;
+    scratch_layout(M, N, C, work, s, &sc);
+    double *ref = sc.ref, *own = sc.own, *weights = sc.weights;
     for (size_t i = 0; i < (size_t)M * (size_t)C; i++) ref[i] = model->reference[i];
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) weights[c] = model->weights[c];
@@ -93,7 +115,8 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     }
     int length = 0;
     double total = 0.0;
-    int status = sw__dtw_core(ref, M, own, N, C, weights, &limits, s, path, &length, walk->tau, lo_n, hi_n, &total);
+    int status =
+        sw__dtw_core(ref, M, own, N, C, weights, &limits, sc.work, sc.path, &length, walk->tau, sc.lo_n, sc.hi_n, &total);
     a.free(s, a.user);
     if (status != SW__DTW_OK) return status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
     walk->dtw_cost = total / (double)(M + N - 1);
@@ -116,7 +139,7 @@ sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_wal
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     sw_walk *walk = block;
     walk->allocator = a;
-    r = sw__walk_bind(model, desc, walk, block);
+    r = sw__walk_bind(model, desc, walk);
     if (r != SW_OK) {
         a.free(block, a.user);
         return r;

@@ -35,10 +35,12 @@ struct sw_character {
     int clamped;
 };
 
-/* Binds desc's cycle into `walk` (whose arrays the caller has laid out for desc's sizes).
- * scratch: sw__walk_scratch_size bytes, aligned for double. */
+/* The bytes of a walk's block for `frames` frames: the struct and its arrays. */
 size_t sw__walk_size(const sw_model *model, int frames);
-sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory);
+/* Binds desc's cycle into `walk`, the start of a 16-aligned block of sw__walk_size(model,
+ * desc->frame_count) bytes: lays out the walk's arrays there and fills everything but the
+ * allocator. Allocates scratch through desc's allocator and frees it before returning. */
+sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk);
 sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc);
 
 #endif
