@@ -291,128 +291,129 @@ static sw_result fit_sides(sw_fit *fit, const char *manifest_path, sw_error *err
     return SW_OK;
 }
 
-sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, sw_fit *out, sw_error *err) {
-    sw__error_clear(err);
-    if (!out) return SW_ERROR_INVALID_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    if (!manifest_path) return SW_ERROR_INVALID_ARGUMENT;
-    sw_fit_options o = options ? *options : (sw_fit_options){0};
-    if (o.frames == 0) o.frames = SW_FIT_DEFAULT_FRAMES;
-    if (o.components == 0) o.components = SW_PCA_DEFAULT_COMPONENTS;
-    if (o.min_corr == 0) o.min_corr = SW_FIT_DEFAULT_MIN_CORR;
-    if (o.frames < 8 || o.frames > SW_MODEL_MAX_FRAMES || o.components < 1 || o.components > SW_MODEL_MAX_COMPONENTS ||
-        !(o.min_corr > 0 && o.min_corr <= 1) || !(o.dtw_band >= 0 && o.dtw_band <= 1) || o.dtw_max_run < 0 ||
-        !(o.dtw_slope_factor == 0 || (o.dtw_slope_factor >= 1 && o.dtw_slope_factor <= 1000)))
-        return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
-                    "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "
-                    "slope factor [1, 1000])");
-    sw_fit *fit = out;
-    fit->frames = o.frames;
-    fit->min_corr = o.min_corr;
+/* The options with their defaults filled in; 0 when one is out of range. */
+static int resolve_options(const sw_fit_options *options, sw_fit_options *o) {
+    *o = options ? *options : (sw_fit_options){0};
+    if (o->frames == 0) o->frames = SW_FIT_DEFAULT_FRAMES;
+    if (o->components == 0) o->components = SW_PCA_DEFAULT_COMPONENTS;
+    if (o->min_corr == 0) o->min_corr = SW_FIT_DEFAULT_MIN_CORR;
+    return !(o->frames < 8 || o->frames > SW_MODEL_MAX_FRAMES || o->components < 1 ||
+             o->components > SW_MODEL_MAX_COMPONENTS || !(o->min_corr > 0 && o->min_corr <= 1) ||
+             !(o->dtw_band >= 0 && o->dtw_band <= 1) || o->dtw_max_run < 0 ||
+             !(o->dtw_slope_factor == 0 || (o->dtw_slope_factor >= 1 && o->dtw_slope_factor <= 1000)));
+}
 
-    PROGRESS(&o, "reading the manifest %s\n", manifest_path);
+/* The manifest, its design checked, and room for one sample per row. */
+static sw_result read_design(sw_fit *fit, const sw_fit_options *o, const char *manifest_path, sw_error *err) {
+    PROGRESS(o, "reading the manifest %s\n", manifest_path);
     sw_result r = sw_manifest_read(manifest_path, &fit->manifest, err);
     if (r != SW_OK) return r;
     snprintf(fit->parameter, sizeof fit->parameter, "%s", fit->manifest.parameter);
     r = check_design(fit, manifest_path, err);
-    if (r != SW_OK) {
-        sw_fit_free(fit);
-        return r;
-    }
+    if (r != SW_OK) return r;
     fit->sample_count = fit->manifest.row_count;
     fit->samples = calloc((size_t)fit->sample_count, sizeof *fit->samples);
-    if (!fit->samples) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
-
-    /* The common character: --skeleton, or the first file. */
-    {
-        const char *path = o.skeleton_path ? o.skeleton_path : fit->manifest.rows[0].path;
-        sw_bvh first;
-        r = sw_bvh_read_file(path, NULL, &first, err);
-        if (r != SW_OK) {
-            sw_fit_free(fit);
-            return r;
-        }
-        fit->skeleton = first.skeleton;
-        first.skeleton = (sw_skeleton){0};
-        sw_bvh_free(&first);
+    if (!fit->samples) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
     }
+    return SW_OK;
+}
+
+/* The common character (--skeleton, or the first file), its feet and the DTW weights. */
+static sw_result read_common_character(sw_fit *fit, const sw_fit_options *o, const char *manifest_path,
+                                       int *out_right, sw_error *err) {
+    const char *path = o->skeleton_path ? o->skeleton_path : fit->manifest.rows[0].path;
+    sw_bvh first;
+    sw_result r = sw_bvh_read_file(path, NULL, &first, err);
+    if (r != SW_OK) return r;
+    fit->skeleton = first.skeleton;
+    first.skeleton = (sw_skeleton){0};
+    sw_bvh_free(&first);
     fit->channels = fit->skeleton.channel_count;
-    int right = o.right_foot ? sw_skeleton_find_joint(&fit->skeleton, o.right_foot) : sw_skeleton_find_foot(&fit->skeleton, 1);
-    int left = o.left_foot ? sw_skeleton_find_joint(&fit->skeleton, o.left_foot) : sw_skeleton_find_foot(&fit->skeleton, 0);
-    if (right <= 0 || left <= 0)
-        return fail(fit, err, SW_ERROR_INVALID_ARGUMENT, o.skeleton_path ? o.skeleton_path : fit->manifest.rows[0].path,
-                    right <= 0 ? "no right foot joint found by name (or --right-foot names no joint); name it with --right-foot JOINT"
-                               : "no left foot joint found by name (or --left-foot names no joint); name it with --left-foot JOINT");
+    int right = o->right_foot ? sw_skeleton_find_joint(&fit->skeleton, o->right_foot) : sw_skeleton_find_foot(&fit->skeleton, 1);
+    int left = o->left_foot ? sw_skeleton_find_joint(&fit->skeleton, o->left_foot) : sw_skeleton_find_foot(&fit->skeleton, 0);
+    if (right <= 0 || left <= 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, path, 0, 0, "%s",
+                      right <= 0 ? "no right foot joint found by name (or --right-foot names no joint); name it with --right-foot JOINT"
+                                 : "no left foot joint found by name (or --left-foot names no joint); name it with --left-foot JOINT");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     fit->weights = malloc((size_t)fit->channels * sizeof *fit->weights);
-    if (!fit->weights) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
-    r = o.weights ? parse_weights(&fit->skeleton, o.weights, fit->weights, err)
-                  : sw_leg_weights(&fit->skeleton, right, left, fit->weights);
-    if (r != SW_OK) {
-        sw_fit_free(fit);
-        return r;
+    if (!fit->weights) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
     }
-    double common_leg = sw_skeleton_leg_length(&fit->skeleton, right);
+    *out_right = right;
+    return o->weights ? parse_weights(&fit->skeleton, o->weights, fit->weights, err)
+                      : sw_leg_weights(&fit->skeleton, right, left, fit->weights);
+}
 
-    /* 1-2. One prepared cycle per clip. */
-    double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);
-    int *frames = calloc((size_t)fit->sample_count, sizeof *frames);
-    if (!cycles || !frames) {
-        free(cycles);
-        free(frames);
-        return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
-    }
-    for (int i = 0; i < fit->sample_count && r == SW_OK; i++)
-        r = load_sample(fit, &o, i, right, common_leg, &cycles[i], &frames[i], err);
-
-    /* 3. The reference (the medoid level walk), every sample on its branch, DTW. */
+/* Step 3: the reference (the medoid level walk, resampled to M frames), then every sample on
+ * the reference's branch and aligned onto it. */
+static sw_result align_samples(sw_fit *fit, const sw_fit_options *o, double **cycles, const int *frames,
+                               sw_error *err) {
     /* The DTW defaults resolved here, so the model stores what was used and the runtime's
      * binding repeats exactly this alignment. */
-    sw_dtw_options dopt = {o.dtw_band > 0 ? o.dtw_band : 0.2, o.dtw_slope_factor > 0 ? o.dtw_slope_factor : 2.0,
-                           o.dtw_max_run, SW_DTW_MERGE_DEFAULT};
+    sw_dtw_options dopt = {o->dtw_band > 0 ? o->dtw_band : 0.2, o->dtw_slope_factor > 0 ? o->dtw_slope_factor : 2.0,
+                           o->dtw_max_run, SW_DTW_MERGE_DEFAULT};
     fit->dtw = dopt;
+    PROGRESS(o, "choosing the reference level walk\n");
+    sw_result r = choose_reference(fit, cycles, frames, &dopt, err);
+    if (r != SW_OK) return r;
     size_t mc = (size_t)fit->frames * (size_t)fit->channels;
-    if (r == SW_OK) {
-        PROGRESS(&o, "choosing the reference level walk\n");
-        r = choose_reference(fit, cycles, frames, &dopt, err);
-    }
-    if (r == SW_OK) {
-        fit->reference = malloc(mc * sizeof *fit->reference);
-        fit->aligned = malloc((size_t)fit->sample_count * mc * sizeof *fit->aligned);
-        fit->time_maps = malloc((size_t)fit->sample_count * (size_t)fit->frames * sizeof *fit->time_maps);
-        double *means = calloc((size_t)fit->channels, sizeof *means);
-        if (!fit->reference || !fit->aligned || !fit->time_maps || !means) {
-            r = SW_ERROR_OUT_OF_MEMORY;
-        } else {
-            int ref = fit->reference_sample;
-            r = sw_resample_cycle(cycles[ref], frames[ref], fit->channels, fit->frames, fit->reference);
-            for (int f = 0; f < fit->frames; f++)
-                for (int c = 0; c < fit->channels; c++) means[c] += fit->reference[(size_t)f * (size_t)fit->channels + (size_t)c] / fit->frames;
-            PROGRESS(&o, "aligning %d samples to %s (DTW, %d frames)\n", fit->sample_count, fit->samples[ref].path, fit->frames);
-            for (int i = 0; i < fit->sample_count && r == SW_OK; i++) {
-                to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
-                sw_dtw_result d;
-                r = sw_dtw_align(fit->reference, fit->frames, cycles[i], frames[i], fit->channels, fit->weights, &dopt, &d, err);
-                if (r != SW_OK) break;
-                memcpy(fit->aligned + (size_t)i * mc, d.aligned, mc * sizeof *d.aligned);
-                memcpy(fit->time_maps + (size_t)i * (size_t)fit->frames, d.time_map, (size_t)fit->frames * sizeof *d.time_map);
-                fit->samples[i].dtw_cost = d.cost;
-                sw_dtw_result_free(&d);
-            }
-        }
+    fit->reference = malloc(mc * sizeof *fit->reference);
+    fit->aligned = malloc((size_t)fit->sample_count * mc * sizeof *fit->aligned);
+    fit->time_maps = malloc((size_t)fit->sample_count * (size_t)fit->frames * sizeof *fit->time_maps);
+    double *means = calloc((size_t)fit->channels, sizeof *means);
+    if (!fit->reference || !fit->aligned || !fit->time_maps || !means) {
         free(means);
+        return SW_ERROR_OUT_OF_MEMORY;
     }
-    for (int i = 0; i < fit->sample_count; i++) free(cycles[i]);
+    int ref = fit->reference_sample;
+    r = sw_resample_cycle(cycles[ref], frames[ref], fit->channels, fit->frames, fit->reference);
+    for (int f = 0; f < fit->frames; f++)
+        for (int c = 0; c < fit->channels; c++) means[c] += fit->reference[(size_t)f * (size_t)fit->channels + (size_t)c] / fit->frames;
+    PROGRESS(o, "aligning %d samples to %s (DTW, %d frames)\n", fit->sample_count, fit->samples[ref].path, fit->frames);
+    for (int i = 0; i < fit->sample_count && r == SW_OK; i++) {
+        to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
+        sw_dtw_result d;
+        r = sw_dtw_align(fit->reference, fit->frames, cycles[i], frames[i], fit->channels, fit->weights, &dopt, &d, err);
+        if (r != SW_OK) break;
+        memcpy(fit->aligned + (size_t)i * mc, d.aligned, mc * sizeof *d.aligned);
+        memcpy(fit->time_maps + (size_t)i * (size_t)fit->frames, d.time_map, (size_t)fit->frames * sizeof *d.time_map);
+        fit->samples[i].dtw_cost = d.cost;
+        sw_dtw_result_free(&d);
+    }
+    free(means);
+    return r;
+}
+
+/* Steps 1-3: one prepared cycle per clip (load_sample), aligned onto the reference. The
+ * cycles live only for these steps. */
+static sw_result prepare_and_align(sw_fit *fit, const sw_fit_options *o, const char *manifest_path, int right,
+                                   sw_error *err) {
+    double common_leg = sw_skeleton_leg_length(&fit->skeleton, right);
+    double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);
+    int *frames = calloc((size_t)fit->sample_count, sizeof *frames);
+    sw_result r = cycles && frames ? SW_OK : SW_ERROR_OUT_OF_MEMORY;
+    for (int i = 0; i < fit->sample_count && r == SW_OK; i++)
+        r = load_sample(fit, o, i, right, common_leg, &cycles[i], &frames[i], err);
+    if (r == SW_OK) r = align_samples(fit, o, cycles, frames, err);
+    for (int i = 0; cycles && i < fit->sample_count; i++) free(cycles[i]);
     free(cycles);
     free(frames);
-    if (r != SW_OK) {
-        if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, r, manifest_path, 0, 0, "out of memory");
-        sw_fit_free(fit);
-        return r;
-    }
+    if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, r, manifest_path, 0, 0, "out of memory");
+    return r;
+}
 
-    /* Channel ranges over every aligned sample, for the runtime's optional limits. */
+/* Channel ranges over every aligned sample, for the runtime's optional limits. */
+static sw_result channel_ranges(sw_fit *fit, const char *manifest_path, sw_error *err) {
     fit->ranges = malloc(2 * (size_t)fit->channels * sizeof *fit->ranges);
-    if (!fit->ranges) return fail(fit, err, SW_ERROR_OUT_OF_MEMORY, manifest_path, "out of memory");
+    if (!fit->ranges) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
     for (int c = 0; c < fit->channels; c++) {
         fit->ranges[2 * c] = INFINITY;
         fit->ranges[2 * c + 1] = -INFINITY;
@@ -423,34 +424,54 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
             if (v < fit->ranges[2 * c]) fit->ranges[2 * c] = v;
             if (v > fit->ranges[2 * c + 1]) fit->ranges[2 * c + 1] = v;
         }
+    return SW_OK;
+}
 
-    /* 4. PCA. */
-    PROGRESS(&o, "PCA of %d samples x %zu values\n", fit->sample_count, mc);
-    r = sw_pca_fit(fit->aligned, fit->sample_count, (int)mc, o.components, &fit->pca, err);
-    if (r != SW_OK) {
-        sw_fit_free(fit);
-        return r;
-    }
-
-    /* 5-7. Slope components, lines and cycle time, per side. */
+/* Steps 5-7: the parameter's range, then slope components, lines and cycle time per side. */
+static sw_result fit_lines(sw_fit *fit, const sw_fit_options *o, const char *manifest_path, sw_error *err) {
     fit->parameter_min = INFINITY;
     fit->parameter_max = -INFINITY;
     for (int i = 0; i < fit->sample_count; i++) {
         if (fit->samples[i].value < fit->parameter_min) fit->parameter_min = fit->samples[i].value;
         if (fit->samples[i].value > fit->parameter_max) fit->parameter_max = fit->samples[i].value;
     }
-    r = fit_sides(fit, manifest_path, err);
-    if (r != SW_OK) {
-        sw_fit_free(fit);
-        return r;
-    }
+    sw_result r = fit_sides(fit, manifest_path, err);
+    if (r != SW_OK) return r;
     for (int s = 0; s < fit->side_count; s++) {
         const sw_fit_side *side = &fit->sides[s];
-        PROGRESS(&o, "%s: %d of %d components with |r| >= %.2f; cycle %.3f s %+.4f s/unit\n",
+        PROGRESS(o, "%s: %d of %d components with |r| >= %.2f; cycle %.3f s %+.4f s/unit\n",
                  side->side ? "downhill" : "uphill", side->selected_count, fit->pca.component_count, fit->min_corr,
                  side->cycle_intercept, side->cycle_slope);
     }
     return SW_OK;
+}
+
+sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, sw_fit *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!manifest_path) return SW_ERROR_INVALID_ARGUMENT;
+    sw_fit_options o;
+    if (!resolve_options(options, &o))
+        return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
+                    "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "
+                    "slope factor [1, 1000])");
+    sw_fit *fit = out;
+    fit->frames = o.frames;
+    fit->min_corr = o.min_corr;
+    int right = 0;
+    sw_result r = read_design(fit, &o, manifest_path, err);
+    if (r == SW_OK) r = read_common_character(fit, &o, manifest_path, &right, err);
+    if (r == SW_OK) r = prepare_and_align(fit, &o, manifest_path, right, err);
+    if (r == SW_OK) r = channel_ranges(fit, manifest_path, err);
+    if (r == SW_OK) {
+        /* 4. PCA */
+        PROGRESS(&o, "PCA of %d samples x %zu values\n", fit->sample_count, (size_t)fit->frames * (size_t)fit->channels);
+        r = sw_pca_fit(fit->aligned, fit->sample_count, fit->frames * fit->channels, o.components, &fit->pca, err);
+    }
+    if (r == SW_OK) r = fit_lines(fit, &o, manifest_path, err);
+    if (r != SW_OK) sw_fit_free(fit);
+    return r;
 }
 
 void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {

@@ -109,167 +109,188 @@ typedef struct figure {
     const char *file, *caption;
 } figure;
 
-sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
-    sw__error_clear(err);
-    if (!fit || !dir) return SW_ERROR_INVALID_ARGUMENT;
-    sw_result r = sw__mkdir_p(dir, err);
-    if (r != SW_OK) return r;
-    char path[4096], label_x[96], title[320];
-    snprintf(label_x, sizeof label_x, "%s", fit->parameter);
-    if (strcmp(fit->parameter, "slope_deg") == 0) snprintf(label_x, sizeof label_x, "slope (deg)");
-
-    if (!sw__path_join(path, sizeof path, dir, "report.json")) return SW_ERROR_INVALID_ARGUMENT;
-    r = write_json(fit, path, err);
-    if (r != SW_OK) return r;
-
-    const sw_pca *pca = &fit->pca;
-    int k = pca->component_count, n = fit->sample_count, people = fit->person_count;
-    /* Buffers big enough for any figure: one series per person (+ averages and lines). */
-    sw_plot_series *series = calloc((size_t)people + 8, sizeof *series);
-    double *xs = calloc(((size_t)people + 8) * ((size_t)n + 2), sizeof *xs);
-    double *ys = calloc(((size_t)people + 8) * ((size_t)n + 2), sizeof *ys);
-    char (*labels)[SW_NAME_MAX + 16] = calloc((size_t)people + 8, sizeof *labels);
-    if (!series || !xs || !ys || !labels) {
-        free(series);
-        free(xs);
-        free(ys);
-        free(labels);
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, dir, 0, 0, "out of memory");
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-#define SX(i) (xs + (size_t)(i) * ((size_t)n + 2))
-#define SY(i) (ys + (size_t)(i) * ((size_t)n + 2))
+/* What the figures share: the fit, the folder, the parameter's axis label, buffers big
+ * enough for any figure (one series per person, plus averages and lines, each of up to
+ * samples + 2 points) and the figures written so far, for index.html. */
+typedef struct report {
+    const sw_fit *fit;
+    const char *dir;
+    char label_x[96];
+    int points;                              /* per series buffer: samples + 2 */
+    sw_plot_series *series;
+    double *xs, *ys;
+    char (*labels)[SW_NAME_MAX + 16];
     figure figures[8];
-    int figure_count = 0;
+    int figure_count;
+    sw_error *err;
+} report;
 
-    /* Fig. 6: scores on components 1 and 2, one colour per person. */
-    if (k >= 2 && r == SW_OK) {
-        for (int p = 0; p < people; p++) {
-            int m = 0;
-            for (int i = 0; i < n; i++) {
-                if (fit->samples[i].person != p) continue;
-                SX(p)[m] = pca->scores[(size_t)i * (size_t)k];
-                SY(p)[m] = pca->scores[(size_t)i * (size_t)k + 1];
-                m++;
-            }
-            series[p] = (sw_plot_series){fit->people[p], SX(p), SY(p), m, SW_PLOT_POINTS, NULL, 0};
+static double *series_x(report *rp, int i) { return rp->xs + (size_t)i * (size_t)rp->points; }
+static double *series_y(report *rp, int i) { return rp->ys + (size_t)i * (size_t)rp->points; }
+
+static void report_free(report *rp) {
+    free(rp->series);
+    free(rp->xs);
+    free(rp->ys);
+    free(rp->labels);
+}
+
+static sw_result report_init(report *rp, const sw_fit *fit, const char *dir, sw_error *err) {
+    memset(rp, 0, sizeof *rp);
+    rp->fit = fit;
+    rp->dir = dir;
+    rp->err = err;
+    snprintf(rp->label_x, sizeof rp->label_x, "%s", fit->parameter);
+    if (strcmp(fit->parameter, "slope_deg") == 0) snprintf(rp->label_x, sizeof rp->label_x, "slope (deg)");
+    size_t series = (size_t)fit->person_count + 8;
+    rp->points = fit->sample_count + 2;
+    rp->series = calloc(series, sizeof *rp->series);
+    rp->xs = calloc(series * (size_t)rp->points, sizeof *rp->xs);
+    rp->ys = calloc(series * (size_t)rp->points, sizeof *rp->ys);
+    rp->labels = calloc(series, sizeof *rp->labels);
+    if (rp->series && rp->xs && rp->ys && rp->labels) return SW_OK;
+    report_free(rp);
+    sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, dir, 0, 0, "out of memory");
+    return SW_ERROR_OUT_OF_MEMORY;
+}
+
+/* Writes one figure into the folder and lists it for index.html. */
+static sw_result report_plot(report *rp, const sw_plot *plot, const char *file, const char *caption) {
+    char path[4096];
+    sw__path_join(path, sizeof path, rp->dir, file);
+    sw_result r = sw_plot_write_svg(plot, path, rp->err);
+    rp->figures[rp->figure_count++] = (figure){file, caption};
+    return r;
+}
+
+/* Fig. 6: scores on components 1 and 2, one colour per person. */
+static sw_result fig06_scores(report *rp) {
+    const sw_fit *fit = rp->fit;
+    const sw_pca *pca = &fit->pca;
+    int k = pca->component_count, people = fit->person_count;
+    for (int p = 0; p < people; p++) {
+        int m = 0;
+        for (int i = 0; i < fit->sample_count; i++) {
+            if (fit->samples[i].person != p) continue;
+            series_x(rp, p)[m] = pca->scores[(size_t)i * (size_t)k];
+            series_y(rp, p)[m] = pca->scores[(size_t)i * (size_t)k + 1];
+            m++;
         }
-        sw_plot plot = {"Scores on components 1 and 2, by person (paper Fig. 6)", "component 1 score",
-                        "component 2 score", 0, 0, series, people, NULL, 0, 0, 0, 0, 0, 0, 0, 0};
-        sw__path_join(path, sizeof path, dir, "fig06_scores_pc1_pc2.svg");
-        r = sw_plot_write_svg(&plot, path, err);
-        figures[figure_count++] = (figure){"fig06_scores_pc1_pc2.svg",
-                                           "Fig. 6: every sample's scores on the first two components. Samples of one "
-                                           "person cluster: the largest variation is between people, not slopes."};
+        rp->series[p] = (sw_plot_series){fit->people[p], series_x(rp, p), series_y(rp, p), m, SW_PLOT_POINTS, NULL, 0};
     }
-    /* Fig. 7: cumulative contribution. */
-    if (r == SW_OK) {
+    sw_plot plot = {"Scores on components 1 and 2, by person (paper Fig. 6)", "component 1 score",
+                    "component 2 score", 0, 0, rp->series, people, NULL, 0, 0, 0, 0, 0, 0, 0, 0};
+    return report_plot(rp, &plot, "fig06_scores_pc1_pc2.svg",
+                       "Fig. 6: every sample's scores on the first two components. Samples of one "
+                       "person cluster: the largest variation is between people, not slopes.");
+}
+
+/* Fig. 7: cumulative contribution. */
+static sw_result fig07_cumulative(report *rp) {
+    const sw_pca *pca = &rp->fit->pca;
+    int k = pca->component_count;
+    for (int i = 0; i < k; i++) {
+        series_x(rp, 0)[i] = i + 1;
+        series_y(rp, 0)[i] = sw_pca_cumulative_ratio(pca, i + 1);
+    }
+    rp->series[0] = (sw_plot_series){"cumulative", series_x(rp, 0), series_y(rp, 0), k, SW_PLOT_LINE_POINTS, NULL, 0};
+    sw_plot plot = {"Cumulative contribution (paper Fig. 7)", "components kept", "share of the variance",
+                    0, 0, rp->series, 1, NULL, 0, 1, 0, 0, 0, 1, 0, 1};
+    return report_plot(rp, &plot, "fig07_cumulative_contribution.svg",
+                       "Fig. 7: the share of the total variance the first components explain.");
+}
+
+/* Fig. 8: r per component, with the threshold. */
+static sw_result fig08_r(report *rp) {
+    const sw_fit *fit = rp->fit;
+    int k = fit->pca.component_count;
+    for (int s = 0; s < fit->side_count; s++) {
         for (int i = 0; i < k; i++) {
-            SX(0)[i] = i + 1;
-            SY(0)[i] = sw_pca_cumulative_ratio(pca, i + 1);
+            series_x(rp, s)[i] = i + 1;
+            series_y(rp, s)[i] = fit->sides[s].r[i];
         }
-        series[0] = (sw_plot_series){"cumulative", SX(0), SY(0), k, SW_PLOT_LINE_POINTS, NULL, 0};
-        sw_plot plot = {"Cumulative contribution (paper Fig. 7)", "components kept", "share of the variance",
-                        0, 0, series, 1, NULL, 0, 1, 0, 0, 0, 1, 0, 1};
-        sw__path_join(path, sizeof path, dir, "fig07_cumulative_contribution.svg");
-        r = sw_plot_write_svg(&plot, path, err);
-        figures[figure_count++] = (figure){"fig07_cumulative_contribution.svg",
-                                           "Fig. 7: the share of the total variance the first components explain."};
+        rp->series[s] = (sw_plot_series){side_name(&fit->sides[s]), series_x(rp, s), series_y(rp, s), k, SW_PLOT_BARS, NULL, 0};
     }
-    /* Fig. 8: r per component, with the threshold. */
-    if (r == SW_OK) {
-        for (int s = 0; s < fit->side_count; s++) {
-            for (int i = 0; i < k; i++) {
-                SX(s)[i] = i + 1;
-                SY(s)[i] = fit->sides[s].r[i];
-            }
-            series[s] = (sw_plot_series){side_name(&fit->sides[s]), SX(s), SY(s), k, SW_PLOT_BARS, NULL, 0};
-        }
-        double hl[2] = {-fit->min_corr, fit->min_corr};
-        snprintf(title, sizeof title, "Pearson r of the people-averaged scores against %s (paper Fig. 8)", label_x);
-        sw_plot plot = {title, "component", "r", 0, 0, series, fit->side_count, hl, 2, 1, 0, 0, -1, 1, 0, 1};
-        sw__path_join(path, sizeof path, dir, "fig08_r_per_component.svg");
-        r = sw_plot_write_svg(&plot, path, err);
-        figures[figure_count++] = (figure){"fig08_r_per_component.svg",
-                                           "Fig. 8: the correlation of each component's people-averaged score with the "
-                                           "parameter; components beyond the dashed threshold are the slope components."};
-    }
-    /* Fig. 9 / 10: the highest-r and the lowest-r component of the first side. */
-    const sw_fit_side *main_side = &fit->sides[0];
-    int sign = main_side->side ? -1 : 1;
-    int high = 0, low = 0;
-    for (int i = 1; i < k; i++) {
-        if (fabs(main_side->r[i]) > fabs(main_side->r[high])) high = i;
-        if (fabs(main_side->r[i]) < fabs(main_side->r[low])) low = i;
-    }
-    for (int which = 0; which < 2 && r == SW_OK && k > 0; which++) {
-        int c = which ? low : high;
-        for (int p = 0; p < people; p++) {
-            int m = person_series(fit, p, sign, c, SX(p), SY(p));
-            series[p] = (sw_plot_series){fit->people[p], SX(p), SY(p), m, SW_PLOT_LINE_POINTS, NULL, 1};
-        }
-        int a = people, l = people + 1;
-        for (int v = 0; v < main_side->value_count; v++) {
-            SX(a)[v] = main_side->values[v];
-            SY(a)[v] = main_side->average_scores[(size_t)v * (size_t)k + (size_t)c];
-        }
-        series[a] = (sw_plot_series){"average over people", SX(a), SY(a), main_side->value_count, SW_PLOT_POINTS, "#000000", 0};
-        double x0 = main_side->values[0], x1 = main_side->values[main_side->value_count - 1];
-        SX(l)[0] = x0;
-        SX(l)[1] = x1;
-        SY(l)[0] = main_side->intercept[c] + main_side->slope[c] * x0;
-        SY(l)[1] = main_side->intercept[c] + main_side->slope[c] * x1;
-        snprintf(labels[0], sizeof labels[0], "line (r = %.2f)", main_side->r[c]);
-        series[l] = (sw_plot_series){labels[0], SX(l), SY(l), 2, SW_PLOT_LINE, "#000000", 0};
-        snprintf(title, sizeof title, "Component %d score against %s: the %s-r component (paper Fig. %d)", c + 1,
-                 label_x, which ? "lowest" : "highest", which ? 10 : 9);
-        char ylab[48];
-        snprintf(ylab, sizeof ylab, "component %d score", c + 1);
-        sw_plot plot = {title, label_x, ylab, 760, 440, series, people + 2, NULL, 0, 0, 0, 0, 0, 0, 0, 0};
-        const char *file = which ? "fig10_low_r_component.svg" : "fig09_high_r_component.svg";
-        sw__path_join(path, sizeof path, dir, file);
-        r = sw_plot_write_svg(&plot, path, err);
-        figures[figure_count++] = (figure){file, which ? "Fig. 10: a low-r component: people's scores do not follow "
-                                                         "the parameter together, the average stays flat."
-                                                       : "Fig. 9: the highest-r component: each person's score (dashed) "
-                                                         "and their average (black) follow the parameter."};
-    }
-    /* Fig. 14: cycle duration against the parameter, with the line of each side. */
-    if (r == SW_OK) {
-        for (int p = 0; p < people; p++) {
-            int m = person_series(fit, p, 0, -1, SX(p), SY(p));
-            series[p] = (sw_plot_series){fit->people[p], SX(p), SY(p), m, SW_PLOT_POINTS, NULL, 0};
-        }
-        for (int s = 0; s < fit->side_count; s++) {
-            const sw_fit_side *side = &fit->sides[s];
-            int l = people + s;
-            SX(l)[0] = side->values[0];
-            SX(l)[1] = side->values[side->value_count - 1];
-            for (int e = 0; e < 2; e++) SY(l)[e] = side->cycle_intercept + side->cycle_slope * SX(l)[e];
-            snprintf(labels[1 + s], sizeof labels[1 + s], "%s line (%+.4f s/unit)", side_name(side), side->cycle_slope);
-            series[l] = (sw_plot_series){labels[1 + s], SX(l), SY(l), 2, SW_PLOT_LINE, "#000000", s == 1};
-        }
-        snprintf(title, sizeof title, "Gait cycle duration against %s (paper Fig. 14)", label_x);
-        sw_plot plot = {title, label_x, "cycle duration (s)", 760, 440, series, people + fit->side_count, NULL, 0, 0,
-                        0, 0, 0, 0, 0, 0};
-        sw__path_join(path, sizeof path, dir, "fig14_cycle_duration.svg");
-        r = sw_plot_write_svg(&plot, path, err);
-        figures[figure_count++] = (figure){"fig14_cycle_duration.svg",
-                                           "Fig. 14: each sample's cycle duration and the least-squares line the "
-                                           "runtime stretches the cycle by."};
-    }
-#undef SX
-#undef SY
-    free(series);
-    free(xs);
-    free(ys);
-    free(labels);
-    if (r != SW_OK) return r;
+    double hl[2] = {-fit->min_corr, fit->min_corr};
+    char title[320];
+    snprintf(title, sizeof title, "Pearson r of the people-averaged scores against %s (paper Fig. 8)", rp->label_x);
+    sw_plot plot = {title, "component", "r", 0, 0, rp->series, fit->side_count, hl, 2, 1, 0, 0, -1, 1, 0, 1};
+    return report_plot(rp, &plot, "fig08_r_per_component.svg",
+                       "Fig. 8: the correlation of each component's people-averaged score with the "
+                       "parameter; components beyond the dashed threshold are the slope components.");
+}
 
-    sw__path_join(path, sizeof path, dir, "index.html");
+/* Fig. 9 (lowest = 0) and Fig. 10 (lowest = 1): component c's score against the parameter on
+ * the first side, per person, their average and its line. */
+static sw_result fig09_10_component(report *rp, int c, int lowest) {
+    const sw_fit *fit = rp->fit;
+    const sw_fit_side *side = &fit->sides[0];
+    int k = fit->pca.component_count, people = fit->person_count;
+    for (int p = 0; p < people; p++) {
+        int m = person_series(fit, p, side->side ? -1 : 1, c, series_x(rp, p), series_y(rp, p));
+        rp->series[p] = (sw_plot_series){fit->people[p], series_x(rp, p), series_y(rp, p), m, SW_PLOT_LINE_POINTS, NULL, 1};
+    }
+    int a = people, l = people + 1;
+    for (int v = 0; v < side->value_count; v++) {
+        series_x(rp, a)[v] = side->values[v];
+        series_y(rp, a)[v] = side->average_scores[(size_t)v * (size_t)k + (size_t)c];
+    }
+    rp->series[a] = (sw_plot_series){"average over people", series_x(rp, a), series_y(rp, a), side->value_count,
+                                     SW_PLOT_POINTS, "#000000", 0};
+    double x0 = side->values[0], x1 = side->values[side->value_count - 1];
+    series_x(rp, l)[0] = x0;
+    series_x(rp, l)[1] = x1;
+    series_y(rp, l)[0] = side->intercept[c] + side->slope[c] * x0;
+    series_y(rp, l)[1] = side->intercept[c] + side->slope[c] * x1;
+    snprintf(rp->labels[0], sizeof rp->labels[0], "line (r = %.2f)", side->r[c]);
+    rp->series[l] = (sw_plot_series){rp->labels[0], series_x(rp, l), series_y(rp, l), 2, SW_PLOT_LINE, "#000000", 0};
+    char title[320], ylab[48];
+    snprintf(title, sizeof title, "Component %d score against %s: the %s-r component (paper Fig. %d)", c + 1,
+             rp->label_x, lowest ? "lowest" : "highest", lowest ? 10 : 9);
+    snprintf(ylab, sizeof ylab, "component %d score", c + 1);
+    sw_plot plot = {title, rp->label_x, ylab, 760, 440, rp->series, people + 2, NULL, 0, 0, 0, 0, 0, 0, 0, 0};
+    return report_plot(rp, &plot, lowest ? "fig10_low_r_component.svg" : "fig09_high_r_component.svg",
+                       lowest ? "Fig. 10: a low-r component: people's scores do not follow "
+                                "the parameter together, the average stays flat."
+                              : "Fig. 9: the highest-r component: each person's score (dashed) "
+                                "and their average (black) follow the parameter.");
+}
+
+/* Fig. 14: cycle duration against the parameter, with the line of each side. */
+static sw_result fig14_duration(report *rp) {
+    const sw_fit *fit = rp->fit;
+    int people = fit->person_count;
+    for (int p = 0; p < people; p++) {
+        int m = person_series(fit, p, 0, -1, series_x(rp, p), series_y(rp, p));
+        rp->series[p] = (sw_plot_series){fit->people[p], series_x(rp, p), series_y(rp, p), m, SW_PLOT_POINTS, NULL, 0};
+    }
+    for (int s = 0; s < fit->side_count; s++) {
+        const sw_fit_side *side = &fit->sides[s];
+        int l = people + s;
+        series_x(rp, l)[0] = side->values[0];
+        series_x(rp, l)[1] = side->values[side->value_count - 1];
+        for (int e = 0; e < 2; e++) series_y(rp, l)[e] = side->cycle_intercept + side->cycle_slope * series_x(rp, l)[e];
+        snprintf(rp->labels[1 + s], sizeof rp->labels[1 + s], "%s line (%+.4f s/unit)", side_name(side), side->cycle_slope);
+        rp->series[l] = (sw_plot_series){rp->labels[1 + s], series_x(rp, l), series_y(rp, l), 2, SW_PLOT_LINE, "#000000", s == 1};
+    }
+    char title[320];
+    snprintf(title, sizeof title, "Gait cycle duration against %s (paper Fig. 14)", rp->label_x);
+    sw_plot plot = {title, rp->label_x, "cycle duration (s)", 760, 440, rp->series, people + fit->side_count, NULL, 0, 0,
+                    0, 0, 0, 0, 0, 0};
+    return report_plot(rp, &plot, "fig14_cycle_duration.svg",
+                       "Fig. 14: each sample's cycle duration and the least-squares line the "
+                       "runtime stretches the cycle by.");
+}
+
+/* index.html: the fit in numbers (one table per side) and every figure with its caption. */
+static sw_result write_index(const report *rp) {
+    const sw_fit *fit = rp->fit;
+    int k = fit->pca.component_count;
+    char path[4096];
+    sw__path_join(path, sizeof path, rp->dir, "index.html");
     FILE *f = fopen(path, "w");
     if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
+        sw__error_set(rp->err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
         return SW_ERROR_IO;
     }
     fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>slopewalk fit report</title>\n"
@@ -291,13 +312,45 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
         fprintf(f, "</table>\n<p>cycle duration: %.4f s %+.5f s per unit (r = %.3f)</p>\n", side->cycle_intercept,
                 side->cycle_slope, side->cycle_r);
     }
-    for (int i = 0; i < figure_count; i++)
+    for (int i = 0; i < rp->figure_count; i++)
         fprintf(f, "<figure><img src=\"%s\" alt=\"%s\" width=\"760\"><figcaption>%s</figcaption></figure>\n",
-                figures[i].file, figures[i].file, figures[i].caption);
+                rp->figures[i].file, rp->figures[i].file, rp->figures[i].caption);
     fprintf(f, "</body></html>\n");
     if (ferror(f) | (fclose(f) != 0)) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
+        sw__error_set(rp->err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
         return SW_ERROR_IO;
     }
     return SW_OK;
+}
+
+sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
+    sw__error_clear(err);
+    if (!fit || !dir) return SW_ERROR_INVALID_ARGUMENT;
+    sw_result r = sw__mkdir_p(dir, err);
+    if (r != SW_OK) return r;
+    char path[4096];
+    if (!sw__path_join(path, sizeof path, dir, "report.json")) return SW_ERROR_INVALID_ARGUMENT;
+    r = write_json(fit, path, err);
+    if (r != SW_OK) return r;
+
+    report rp;
+    r = report_init(&rp, fit, dir, err);
+    if (r != SW_OK) return r;
+    int k = fit->pca.component_count;
+    if (k >= 2) r = fig06_scores(&rp);
+    if (r == SW_OK) r = fig07_cumulative(&rp);
+    if (r == SW_OK) r = fig08_r(&rp);
+    /* Fig. 9 and 10: the highest-r and the lowest-r component of the first side */
+    const sw_fit_side *side = &fit->sides[0];
+    int high = 0, low = 0;
+    for (int i = 1; i < k; i++) {
+        if (fabs(side->r[i]) > fabs(side->r[high])) high = i;
+        if (fabs(side->r[i]) < fabs(side->r[low])) low = i;
+    }
+    if (r == SW_OK && k > 0) r = fig09_10_component(&rp, high, 0);
+    if (r == SW_OK && k > 0) r = fig09_10_component(&rp, low, 1);
+    if (r == SW_OK) r = fig14_duration(&rp);
+    if (r == SW_OK) r = write_index(&rp);
+    report_free(&rp);
+    return r;
 }
