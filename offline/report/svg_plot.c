@@ -286,15 +286,10 @@ static sw_result bar_slot(const sw_plot *plot, double *out_slot, sw_error *err) 
     return SW_OK;
 }
 
-static sw_result compute_layout(const sw_plot *plot, layout *L, sw_error *err) {
-    memset(L, 0, sizeof *L);
-    L->width = plot->width ? plot->width : DEFAULT_WIDTH;
-    L->height = plot->height ? plot->height : DEFAULT_HEIGHT;
-
-    sw_result res = bar_slot(plot, &L->slot, err);
-    if (res != SW_OK) return res;
-
-    range rx = {0}, ry = {0}, data_x = {0};
+/* The axis ranges (into L->x, L->y) from the finite data, bars and reference lines, or the
+ * fixed ranges; counts the legend entries and bar series; data_x: the data's own x extent. */
+static sw_result axis_ranges(const sw_plot *plot, layout *L, range *data_x, sw_error *err) {
+    range rx = {0}, ry = {0};
     int has_bars = 0;
     for (int i = 0; i < plot->series_count; i++) {
         const sw_plot_series *s = &plot->series[i];
@@ -306,7 +301,7 @@ static sw_result compute_layout(const sw_plot *plot, layout *L, sw_error *err) {
         for (int k = 0; k < s->count; k++) {
             double x = s->x[k], y = s->y[k];
             if (!isfinite(x) || !isfinite(y)) continue;
-            range_add(&data_x, x);
+            range_add(data_x, x);
             if (s->style == SW_PLOT_BARS) {
                 range_add(&rx, x - 0.5 * L->slot);
                 range_add(&rx, x + 0.5 * L->slot);
@@ -335,6 +330,63 @@ static sw_result compute_layout(const sw_plot *plot, layout *L, sw_error *err) {
     L->x.hi = rx.hi;
     L->y.lo = ry.lo;
     L->y.hi = ry.hi;
+    return SW_OK;
+}
+
+/* Places the legend at the right when more than one series has a label and a plot area of
+ * 60 px is left beside it; returns the right edge left for the plot. */
+static double place_legend(const sw_plot *plot, layout *L, double right) {
+    if (L->legend_count <= 1) return right;
+    size_t chars = 0;
+    for (int i = 0; i < plot->series_count; i++) {
+        size_t n = has_text(plot->series[i].label) ? utf8_length(plot->series[i].label) : 0;
+        if (n > chars) chars = n;
+    }
+    /* The legend never takes more than a third of the width; longer labels are cut. */
+    double cap = L->width / 3.0 - 40.0;
+    size_t max_chars = cap > CHAR_WIDTH * 4.0 ? (size_t)(cap / CHAR_WIDTH) : 4;
+    if (chars > max_chars) {
+        chars = max_chars;
+        L->legend_chars = max_chars;
+    }
+    double legend_width = 16.0 + 28.0 + CHAR_WIDTH * (double)chars;
+    if (right - legend_width - L->px0 < 60.0) return right;
+    L->legend_x = right - legend_width + 16.0;
+    L->show_legend = 1;
+    return right - legend_width;
+}
+
+/* The x ticks for a plot area plot_width wide; with x_integer_ticks, whole numbers only and
+ * only within the data's extent. */
+static void x_ticks(const sw_plot *plot, layout *L, double plot_width, const range *data_x) {
+    int x_target = clamp_int((int)(plot_width / 90.0), 3, 10);
+    /* Whole numbers that fit at ~40 px apart are all labelled (every component index). */
+    if (plot->x_integer_ticks && L->x.hi - L->x.lo <= plot_width / 30.0) x_target = (int)ceil(L->x.hi - L->x.lo) + 1;
+    sw__plot_ticks(L->x.lo, L->x.hi, x_target, plot->x_integer_ticks, &L->x.first, &L->x.step, &L->x.tick_count);
+    if (!plot->x_integer_ticks || !data_x->any) return;
+    /* Only indices the data has: no component 0 or 11 in the padding of 1..10. */
+    double first = L->x.first, eps = 1e-9 * L->x.step;
+    int count = L->x.tick_count;
+    while (count > 0 && first < data_x->lo - eps) {
+        first += L->x.step;
+        count--;
+    }
+    while (count > 0 && first + (count - 1) * L->x.step > data_x->hi + eps) count--;
+    if (count > 0) {
+        L->x.first = first;
+        L->x.tick_count = count;
+    }
+}
+
+static sw_result compute_layout(const sw_plot *plot, layout *L, sw_error *err) {
+    memset(L, 0, sizeof *L);
+    L->width = plot->width ? plot->width : DEFAULT_WIDTH;
+    L->height = plot->height ? plot->height : DEFAULT_HEIGHT;
+    sw_result res = bar_slot(plot, &L->slot, err);
+    if (res != SW_OK) return res;
+    range data_x = {0};
+    res = axis_ranges(plot, L, &data_x, err);
+    if (res != SW_OK) return res;
 
     /* Vertical: title band, plot, tick labels and x label. */
     L->py0 = has_text(plot->title) ? 40.0 : 16.0;
@@ -361,52 +413,10 @@ static sw_result compute_layout(const sw_plot *plot, layout *L, sw_error *err) {
     }
     if (hline_chars > 0) right -= 6.0 + 6.5 * (double)hline_chars;
     L->hline_label_x = right + 4.0;
-    if (L->legend_count > 1) {
-        size_t chars = 0;
-        for (int i = 0; i < plot->series_count; i++) {
-            size_t n = has_text(plot->series[i].label) ? utf8_length(plot->series[i].label) : 0;
-            if (n > chars) chars = n;
-        }
-        /* The legend never takes more than a third of the width; longer labels are cut. */
-        double cap = L->width / 3.0 - 40.0;
-        size_t max_chars = cap > CHAR_WIDTH * 4.0 ? (size_t)(cap / CHAR_WIDTH) : 4;
-        if (chars > max_chars) {
-            chars = max_chars;
-            L->legend_chars = max_chars;
-        }
-        double legend_width = 16.0 + 28.0 + CHAR_WIDTH * (double)chars;
-        if (right - legend_width - L->px0 >= 60.0) {
-            L->legend_x = right - legend_width + 16.0;
-            right -= legend_width;
-            L->show_legend = 1;
-        }
-    }
+    right = place_legend(plot, L, right);
     /* A tiny figure keeps a plot area of at least 20 x 20 px, even if labels then overlap. */
     L->px1 = fmax(right, L->px0 + 20.0);
-    double plot_width = L->px1 - L->px0;
-    int x_target = clamp_int((int)(plot_width / 90.0), 3, 10);
-    /* Whole numbers that fit at ~40 px apart are all labelled (every component index). */
-    if (plot->x_integer_ticks && L->x.hi - L->x.lo <= plot_width / 30.0)
-        {
-        double whole = ceil(L->x.hi - L->x.lo);
-        x_target = (int)whole + 1;
-    }
-    sw__plot_ticks(L->x.lo, L->x.hi, x_target, plot->x_integer_ticks, &L->x.first, &L->x.step,
-                   &L->x.tick_count);
-    if (plot->x_integer_ticks && data_x.any) {
-        /* Only indices the data has: no component 0 or 11 in the padding of 1..10. */
-        double first = L->x.first, eps = 1e-9 * L->x.step;
-        int count = L->x.tick_count;
-        while (count > 0 && first < data_x.lo - eps) {
-            first += L->x.step;
-            count--;
-        }
-        while (count > 0 && first + (count - 1) * L->x.step > data_x.hi + eps) count--;
-        if (count > 0) {
-            L->x.first = first;
-            L->x.tick_count = count;
-        }
-    }
+    x_ticks(plot, L, L->px1 - L->px0, &data_x);
     return SW_OK;
 }
 
@@ -589,8 +599,8 @@ static void draw_legend(FILE *f, const sw_plot *plot, const layout *L) {
     fputs("</g>\n", f);
 }
 
-static void draw(FILE *f, const sw_plot *plot, const layout *L) {
-    double pw = L->px1 - L->px0, ph = L->py1 - L->py0;
+/* The root element, the plot area's clip path and the white background. */
+static void draw_background(FILE *f, const layout *L) {
     fprintf(f,
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\""
             " font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n",
@@ -598,12 +608,14 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
     fputs("<defs><clipPath id=\"sw-plot-clip\"><rect", f);
     put_attr(f, "x", L->px0);
     put_attr(f, "y", L->py0);
-    put_attr(f, "width", pw);
-    put_attr(f, "height", ph);
+    put_attr(f, "width", L->px1 - L->px0);
+    put_attr(f, "height", L->py1 - L->py0);
     fputs("/></clipPath></defs>\n", f);
     fputs("<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n", f);
+}
 
-    /* Grid at the ticks. */
+/* The grid at the ticks and the zero line. */
+static void draw_grid(FILE *f, const layout *L) {
     fputs("<path class=\"grid\" fill=\"none\" stroke=\"#e3e3e3\" stroke-width=\"1\" d=\"", f);
     for (int i = 0; i < L->x.tick_count; i++) {
         fputs(i ? " M" : "M", f);
@@ -622,7 +634,6 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
         put_num(f, L->px1);
     }
     fputs("\"/>\n", f);
-
     if (L->y.lo <= 0.0 && 0.0 <= L->y.hi) {
         double y0 = round2(map_y(L, 0.0));
         fputs("<line id=\"zero-line\"", f);
@@ -632,23 +643,23 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
         put_attr(f, "y2", y0);
         fputs(" stroke=\"#777777\" stroke-width=\"1.5\"/>\n", f);
     }
+}
 
-    fputs("<g clip-path=\"url(#sw-plot-clip)\">\n", f);
-    draw_series(f, plot, L);
+/* The dashed reference lines (labels = 0, inside the clip) or their labels in the right
+ * margin (labels = 1); lines outside the y range are left out. */
+static void draw_hlines(FILE *f, const sw_plot *plot, const layout *L, int labels) {
     for (int i = 0; i < plot->hline_count; i++) {
         double v = plot->hlines[i];
         if (!isfinite(v) || v < L->y.lo || v > L->y.hi) continue;
-        fputs("<line class=\"hline\"", f);
-        put_attr(f, "x1", L->px0);
-        put_attr(f, "y1", map_y(L, v));
-        put_attr(f, "x2", L->px1);
-        put_attr(f, "y2", map_y(L, v));
-        fputs(" stroke=\"#444444\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n", f);
-    }
-    fputs("</g>\n", f);
-    for (int i = 0; i < plot->hline_count; i++) {
-        double v = plot->hlines[i];
-        if (!isfinite(v) || v < L->y.lo || v > L->y.hi) continue;
+        if (!labels) {
+            fputs("<line class=\"hline\"", f);
+            put_attr(f, "x1", L->px0);
+            put_attr(f, "y1", map_y(L, v));
+            put_attr(f, "x2", L->px1);
+            put_attr(f, "y2", map_y(L, v));
+            fputs(" stroke=\"#444444\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n", f);
+            continue;
+        }
         char buf[64];
         snprintf(buf, sizeof buf, "%.4g", v == 0.0 ? 0.0 : v);
         fputs("<text class=\"hline-label\" fill=\"#444444\"", f);
@@ -656,13 +667,15 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
         put_attr(f, "y", map_y(L, v) + 4.0);
         fprintf(f, ">%s</text>\n", buf);
     }
+}
 
-    /* Frame, tick marks and tick labels. */
+/* The plot area's frame, the tick marks and the tick labels. */
+static void draw_frame_and_ticks(FILE *f, const layout *L) {
     fputs("<rect id=\"plot-area\"", f);
     put_attr(f, "x", L->px0);
     put_attr(f, "y", L->py0);
-    put_attr(f, "width", pw);
-    put_attr(f, "height", ph);
+    put_attr(f, "width", L->px1 - L->px0);
+    put_attr(f, "height", L->py1 - L->py0);
     fputs(" fill=\"none\" stroke=\"#333333\" stroke-width=\"1.5\"/>\n", f);
     if (L->x.tick_count + L->y.tick_count > 0) {
         fputs("<path class=\"ticks\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1.5\" d=\"", f);
@@ -703,8 +716,11 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
         fprintf(f, ">%s</text>\n", buf);
     }
     fputs("</g>\n", f);
+}
 
-    /* Axis labels and title. */
+/* The axis labels and the title. */
+static void draw_labels(FILE *f, const sw_plot *plot, const layout *L) {
+    double pw = L->px1 - L->px0, ph = L->py1 - L->py0;
     if (has_text(plot->x_label)) {
         fputs("<text class=\"x-label\" text-anchor=\"middle\" font-size=\"13\"", f);
         put_attr(f, "x", L->px0 + 0.5 * pw);
@@ -730,6 +746,18 @@ static void draw(FILE *f, const sw_plot *plot, const layout *L) {
         put_text(f, plot->title, 0);
         fputs("</text>\n", f);
     }
+}
+
+static void draw(FILE *f, const sw_plot *plot, const layout *L) {
+    draw_background(f, L);
+    draw_grid(f, L);
+    fputs("<g clip-path=\"url(#sw-plot-clip)\">\n", f);
+    draw_series(f, plot, L);
+    draw_hlines(f, plot, L, 0);
+    fputs("</g>\n", f);
+    draw_hlines(f, plot, L, 1);
+    draw_frame_and_ticks(f, L);
+    draw_labels(f, plot, L);
     if (L->show_legend) draw_legend(f, plot, L);
     fputs("</svg>\n", f);
 }
