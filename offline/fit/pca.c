@@ -310,14 +310,9 @@ static sw_result fit_fail(sw_pca *out, sw_error *err, sw_result r, const char *m
     return r;
 }
 
-sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_components,
-                           sw__pca_path path, sw_pca *out, sw_error *err) {
-    sw__error_clear(err);
-    if (!out) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0, "sw_pca_fit needs an output");
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-    memset(out, 0, sizeof *out);
+/* The arguments checked (counts, caps, finite data) and the eigenproblem chosen (*path). */
+static sw_result check_input(const double *data, int rows, int cols, int max_components, sw__pca_path *path,
+                             sw_error *err) {
     if (!data || rows < 2 || cols < 1 || max_components < 0) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0,
                       "sw_pca_fit needs data, at least 2 rows and 1 column and max_components >= 0 "
@@ -330,22 +325,110 @@ sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_compo
                       (size_t)SW_PCA_MAX_VALUES);
         return SW_ERROR_LIMIT_EXCEEDED;
     }
-    if (path == SW__PCA_PATH_AUTO) path = rows <= cols ? SW__PCA_PATH_GRAM : SW__PCA_PATH_COVARIANCE;
-    int n = path == SW__PCA_PATH_GRAM ? rows : cols;
+    if (*path == SW__PCA_PATH_AUTO) *path = rows <= cols ? SW__PCA_PATH_GRAM : SW__PCA_PATH_COVARIANCE;
+    int n = *path == SW__PCA_PATH_GRAM ? rows : cols;
     if (n > SW_EIGEN_MAX_N) {
         sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, NULL, 0, 0,
                       "a %d x %d PCA needs a %d x %d eigenproblem, over the cap of %d",
                       rows, cols, n, n, SW_EIGEN_MAX_N);
         return SW_ERROR_LIMIT_EXCEEDED;
     }
-    size_t R = (size_t)rows, C = (size_t)cols, N = (size_t)n;
+    size_t R = (size_t)rows, C = (size_t)cols;
     for (size_t k = 0; k < R * C; k++)
         if (!isfinite(data[k])) {
             sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0,
                           "data value at row %zu, column %zu is not finite", k / C, k % C);
             return SW_ERROR_INVALID_ARGUMENT;
         }
+    return SW_OK;
+}
 
+/* The column means into mean (zeroed), the centred data into x; returns the sum of the
+ * squared deviations. Two passes (mean, then deviations) keep the centring accurate. */
+static double centre(const double *data, size_t R, size_t C, double *mean, double *x) {
+    for (size_t i = 0; i < R; i++)
+        for (size_t j = 0; j < C; j++) mean[j] += data[i * C + j];
+    for (size_t j = 0; j < C; j++) mean[j] /= (double)R;
+    double sum_squares = 0.0;
+    for (size_t i = 0; i < R; i++)
+        for (size_t j = 0; j < C; j++) {
+            double v = data[i * C + j] - mean[j];
+            x[i * C + j] = v;
+            sum_squares += v * v;
+        }
+    return sum_squares;
+}
+
+/* m (N x N) = X X^T (Gram, N = R) or X^T X (covariance, N = C) of the centred data x. */
+static void scatter_matrix(const double *x, size_t R, size_t C, sw__pca_path path, double *m) {
+    if (path == SW__PCA_PATH_GRAM) {
+        /* G = X X^T: rows^2 / 2 dot products of contiguous rows; no cols x cols matrix. */
+        for (size_t i = 0; i < R; i++)
+            for (size_t j = i; j < R; j++) {
+                const double *xi = x + i * C, *xj = x + j * C;
+                double s = 0.0;
+                for (size_t k = 0; k < C; k++) s += xi[k] * xj[k];
+                m[i * R + j] = m[j * R + i] = s;
+            }
+        return;
+    }
+    /* C = X^T X as a sum of outer products of the rows (contiguous access). */
+    memset(m, 0, C * C * sizeof *m);
+    for (size_t i = 0; i < R; i++) {
+        const double *xi = x + i * C;
+        for (size_t j = 0; j < C; j++) {
+            double f = xi[j];
+            double *mj = m + j * C;
+            for (size_t k = j; k < C; k++) mj[k] += f * xi[k];
+        }
+    }
+    for (size_t j = 0; j < C; j++)
+        for (size_t k = j + 1; k < C; k++) m[k * C + j] = m[j * C + k];
+}
+
+/* Keeps up to `want` leading eigenpairs (values d, vectors the rows of m, N x N) above the rank
+ * tolerance, the rest being rounding noise: their variances and unit components in data space
+ * (on the Gram path e = X^T u / |X^T u|). */
+static void keep_components(sw_pca *out, const double *m, const double *d, const double *x, size_t R, size_t C,
+                            size_t N, int want, sw__pca_path path) {
+    int kept = 0;
+    while (kept < want && d[kept] > 0.0 && d[kept] > SW_PCA_RANK_TOLERANCE * d[0]) kept++;
+    out->component_count = kept;
+    for (int k = 0; k < kept; k++) {
+        double *comp = out->components + (size_t)k * C;
+        out->variances[k] = d[k] / (double)(R - 1);
+        if (path != SW__PCA_PATH_GRAM) {
+            memcpy(comp, m + (size_t)k * N, C * sizeof *comp); /* already unit, sign fixed */
+            continue;
+        }
+        /* |X^T u| = sqrt(l) in exact arithmetic, but dividing by the computed norm keeps the
+         * component unit length to rounding. */
+        const double *u = m + (size_t)k * N;
+        memset(comp, 0, C * sizeof *comp);
+        for (size_t i = 0; i < R; i++) {
+            const double *xi = x + i * C;
+            for (size_t j = 0; j < C; j++) comp[j] += u[i] * xi[j];
+        }
+        double norm = 0.0;
+        for (size_t j = 0; j < C; j++) norm += comp[j] * comp[j];
+        norm = sqrt(norm);
+        for (size_t j = 0; j < C; j++) comp[j] /= norm;
+        fix_sign(comp, C);
+    }
+}
+
+sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_components,
+                           sw__pca_path path, sw_pca *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0, "sw_pca_fit needs an output");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    memset(out, 0, sizeof *out);
+    sw_result r = check_input(data, rows, cols, max_components, &path, err);
+    if (r != SW_OK) return r;
+    int n = path == SW__PCA_PATH_GRAM ? rows : cols;
+    size_t R = (size_t)rows, C = (size_t)cols, N = (size_t)n;
     int want = max_components == 0 ? SW_PCA_DEFAULT_COMPONENTS : max_components;
     if (want > rows - 1) want = rows - 1;
     if (want > cols) want = cols;
@@ -360,86 +443,26 @@ sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_compo
     out->components = malloc((size_t)want * C * sizeof *out->components); /* want >= 1 */
     out->variances = malloc((size_t)want * sizeof *out->variances);
     out->scores = malloc(R * (size_t)want * sizeof *out->scores);
-    sw_result r = SW_OK;
     if (!out->mean || !x || !m || !d || !e || !out->components || !out->variances || !out->scores) {
         r = fit_fail(out, err, SW_ERROR_OUT_OF_MEMORY, "out of memory for the PCA");
         goto done;
     }
-
-    /* Two passes (mean, then deviations) keep the centring accurate. */
-    for (size_t i = 0; i < R; i++)
-        for (size_t j = 0; j < C; j++) out->mean[j] += data[i * C + j];
-    for (size_t j = 0; j < C; j++) out->mean[j] /= (double)rows;
-    double sum_squares = 0.0;
-    for (size_t i = 0; i < R; i++)
-        for (size_t j = 0; j < C; j++) {
-            double v = data[i * C + j] - out->mean[j];
-            x[i * C + j] = v;
-            sum_squares += v * v;
-        }
+    double sum_squares = centre(data, R, C, out->mean, x);
     if (!isfinite(sum_squares)) {
         r = fit_fail(out, err, SW_ERROR_INVALID_ARGUMENT,
                      "the data are too large: their squared deviations overflow a double");
         goto done;
     }
     out->total_variance = sum_squares / (double)(rows - 1);
-
-    if (path == SW__PCA_PATH_GRAM) {
-        /* G = X X^T: rows^2 / 2 dot products of contiguous rows; no cols x cols matrix. */
-        for (size_t i = 0; i < R; i++)
-            for (size_t j = i; j < R; j++) {
-                const double *xi = x + i * C, *xj = x + j * C;
-                double s = 0.0;
-                for (size_t k = 0; k < C; k++) s += xi[k] * xj[k];
-                m[i * N + j] = m[j * N + i] = s;
-            }
-    } else {
-        /* C = X^T X as a sum of outer products of the rows (contiguous access). */
-        memset(m, 0, N * N * sizeof *m);
-        for (size_t i = 0; i < R; i++) {
-            const double *xi = x + i * C;
-            for (size_t j = 0; j < C; j++) {
-                double f = xi[j];
-                double *mj = m + j * N;
-                for (size_t k = j; k < C; k++) mj[k] += f * xi[k];
-            }
-        }
-        for (size_t j = 0; j < C; j++)
-            for (size_t k = j + 1; k < C; k++) m[k * N + j] = m[j * N + k];
-    }
+    scatter_matrix(x, R, C, path, m);
     r = eigen_in_place(n, m, d, e, err);
     if (r != SW_OK) {
         sw_pca_free(out);
         goto done;
     }
-
-    /* Keep the leading eigenvalues above the rank tolerance (the rest is rounding noise). */
-    int kept = 0;
-    while (kept < want && d[kept] > 0.0 && d[kept] > SW_PCA_RANK_TOLERANCE * d[0]) kept++;
-    out->component_count = kept;
-    for (int k = 0; k < kept; k++) {
-        double *comp = out->components + (size_t)k * C;
-        out->variances[k] = d[k] / (double)(rows - 1);
-        if (path == SW__PCA_PATH_GRAM) {
-            /* e = X^T u / |X^T u|; |X^T u| = sqrt(l) in exact arithmetic, but dividing by
-             * the computed norm keeps the component unit length to rounding. */
-            const double *u = m + (size_t)k * N;
-            memset(comp, 0, C * sizeof *comp);
-            for (size_t i = 0; i < R; i++) {
-                const double *xi = x + i * C;
-                for (size_t j = 0; j < C; j++) comp[j] += u[i] * xi[j];
-            }
-            double norm = 0.0;
-            for (size_t j = 0; j < C; j++) norm += comp[j] * comp[j];
-            norm = sqrt(norm);
-            for (size_t j = 0; j < C; j++) comp[j] /= norm;
-            fix_sign(comp, C);
-        } else {
-            memcpy(comp, m + (size_t)k * N, C * sizeof *comp); /* already unit, sign fixed */
-        }
-    }
+    keep_components(out, m, d, x, R, C, N, want, path);
     /* Scores by projection, so they equal sw_pca_project of the same rows bit for bit. */
-    for (size_t i = 0; i < R; i++) sw_pca_project(out, data + i * C, out->scores + i * (size_t)kept);
+    for (size_t i = 0; i < R; i++) sw_pca_project(out, data + i * C, out->scores + i * (size_t)out->component_count);
 
 done:
     free(x);
