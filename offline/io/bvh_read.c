@@ -273,6 +273,91 @@ static sw_result check_header(reader *r, const open_joint *o, const char *at) {
     return SW_OK;
 }
 
+/* One item of an open End Site (the top of the stack): its OFFSET, then '}'. */
+static sw_result end_site_item(reader *r, open_joint *stack, int *depth, const char *t) {
+    open_joint *o = &stack[*depth - 1];
+    if (token_is(t, "OFFSET") && !o->has_offset) {
+        take_token(r);
+        sw_joint *parent = &r->joints[stack[*depth - 2].index];
+        char owner[SW_NAME_MAX + 32];
+        snprintf(owner, sizeof owner, "the End Site of '%s'", parent->name);
+        sw_result res = read_offset(r, owner, parent->end_site);
+        if (res != SW_OK) return res;
+        parent->has_end_site = 1;
+        o->has_offset = 1;
+        return SW_OK;
+    }
+    if (token_is(t, "}") && o->has_offset) {
+        take_token(r);
+        (*depth)--;
+        return SW_OK;
+    }
+    return fail(r, SW_ERROR_SYNTAX, t, "an End Site holds just an OFFSET and '}', found %s", quote(t).s);
+}
+
+/* "End Site {" inside joint j, after check_header; pushes the End Site. */
+static sw_result open_end_site(reader *r, open_joint *stack, int *depth, const sw_joint *j, const char *t) {
+    if (j->has_end_site) return fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second End Site", j->name);
+    take_token(r);
+    const char *site = next_token(r);
+    if (!token_is(site, "Site"))
+        return fail(r, SW_ERROR_SYNTAX, site, "expected 'Site' after 'End', found %s", quote(site).s);
+    take_token(r);
+    sw_result res = expect_open_brace(r, "End Site");
+    if (res != SW_OK) return res;
+    stack[*depth - 1].has_children = 1;
+    stack[(*depth)++] = (open_joint){-1, 0, 0, 0};
+    return SW_OK;
+}
+
+/* One item of an open joint (the top of the stack): OFFSET, CHANNELS, JOINT, End Site or '}'. */
+static sw_result joint_item(reader *r, open_joint *stack, int *depth, const char *t) {
+    open_joint *o = &stack[*depth - 1];
+    sw_joint *j = &r->joints[o->index];
+    sw_result res;
+    if (token_is(t, "OFFSET")) {
+        if (o->has_offset || o->has_children)
+            return fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second OFFSET or one after its children", j->name);
+        take_token(r);
+        char owner[SW_NAME_MAX + 16];
+        snprintf(owner, sizeof owner, "joint '%s'", j->name);
+        if ((res = read_offset(r, owner, j->offset)) != SW_OK) return res;
+        o->has_offset = 1;
+    } else if (token_is(t, "CHANNELS")) {
+        if (o->has_channels || o->has_children)
+            return fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second CHANNELS line or one after its children",
+                        j->name);
+        take_token(r);
+        if ((res = read_channels(r, j)) != SW_OK) return res;
+        o->has_channels = 1;
+    } else if (token_is(t, "JOINT")) {
+        if ((res = check_header(r, o, t)) != SW_OK) return res;
+        o->has_children = 1;
+        take_token(r);
+        if ((res = add_joint(r, o->index, "JOINT")) != SW_OK) return res;
+        if ((res = expect_open_brace(r, "the JOINT name")) != SW_OK) return res;
+        stack[(*depth)++] = (open_joint){r->joint_count - 1, 0, 0, 0};
+    } else if (token_is(t, "End")) {
+        if ((res = check_header(r, o, t)) != SW_OK) return res;
+        return open_end_site(r, stack, depth, j, t);
+    } else if (token_is(t, "}")) {
+        if ((res = check_header(r, o, t)) != SW_OK) return res;
+        take_token(r);
+        (*depth)--;
+    } else if (*t == '\0' || token_is(t, "MOTION") || token_is(t, "ROOT")) {
+        return fail(r, SW_ERROR_SYNTAX, t, "a '}' is missing: joint '%s' is still open at %s", j->name, quote(t).s);
+    } else if (channel_from_token(t) >= 0) {
+        return fail(r, SW_ERROR_BAD_CHANNEL, t, "channel name %s outside a CHANNELS line in joint '%s'",
+                    quote(t).s, j->name);
+    } else {
+        return fail(r, SW_ERROR_SYNTAX, t,
+                    "unknown keyword %s in joint '%s'; expected OFFSET, CHANNELS, JOINT, End Site "
+                    "or '}'",
+                    quote(t).s, j->name);
+    }
+    return SW_OK;
+}
+
 static sw_result read_hierarchy(reader *r) {
     /* One level per open joint plus one for an End Site; add_joint enforces the joint cap
      * before anything is pushed, so depth never exceeds max_depth. */
@@ -281,105 +366,19 @@ static sw_result read_hierarchy(reader *r) {
     if (!stack) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for the joint stack");
     int depth = 0;
     sw_result res = SW_OK;
-
     const char *t = next_token(r);
     if (!token_is(t, "ROOT")) {
         res = fail(r, SW_ERROR_SYNTAX, t, "expected ROOT after HIERARCHY, found %s", quote(t).s);
-        goto done;
+    } else {
+        take_token(r);
+        res = add_joint(r, -1, "ROOT");
+        if (res == SW_OK) res = expect_open_brace(r, "ROOT");
+        if (res == SW_OK) stack[depth++] = (open_joint){0, 0, 0, 0};
     }
-    take_token(r);
-    if ((res = add_joint(r, -1, "ROOT")) != SW_OK) goto done;
-    if ((res = expect_open_brace(r, "ROOT")) != SW_OK) goto done;
-    stack[depth++] = (open_joint){0, 0, 0, 0};
-
-    while (depth > 0) {
-        open_joint *o = &stack[depth - 1];
+    while (res == SW_OK && depth > 0) {
         t = next_token(r);
-        if (o->index < 0) { /* End Site: OFFSET then '}' */
-            if (token_is(t, "OFFSET") && !o->has_offset) {
-                take_token(r);
-                sw_joint *parent = &r->joints[stack[depth - 2].index];
-                char owner[SW_NAME_MAX + 32];
-                snprintf(owner, sizeof owner, "the End Site of '%s'", parent->name);
-                if ((res = read_offset(r, owner, parent->end_site)) != SW_OK) goto done;
-                parent->has_end_site = 1;
-                o->has_offset = 1;
-            } else if (token_is(t, "}") && o->has_offset) {
-                take_token(r);
-                depth--;
-            } else {
-                res = fail(r, SW_ERROR_SYNTAX, t, "an End Site holds just an OFFSET and '}', found %s",
-                           quote(t).s);
-                goto done;
-            }
-            continue;
-        }
-        sw_joint *j = &r->joints[o->index];
-        if (token_is(t, "OFFSET")) {
-            if (o->has_offset || o->has_children) {
-                res = fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second OFFSET or one after its children",
-                           j->name);
-                goto done;
-            }
-            take_token(r);
-            char owner[SW_NAME_MAX + 16];
-            snprintf(owner, sizeof owner, "joint '%s'", j->name);
-            if ((res = read_offset(r, owner, j->offset)) != SW_OK) goto done;
-            o->has_offset = 1;
-        } else if (token_is(t, "CHANNELS")) {
-            if (o->has_channels || o->has_children) {
-                res = fail(r, SW_ERROR_SYNTAX, t,
-                           "joint '%s' has a second CHANNELS line or one after its children", j->name);
-                goto done;
-            }
-            take_token(r);
-            if ((res = read_channels(r, j)) != SW_OK) goto done;
-            o->has_channels = 1;
-        } else if (token_is(t, "JOINT")) {
-            if ((res = check_header(r, o, t)) != SW_OK) goto done;
-            o->has_children = 1;
-            take_token(r);
-            int parent = o->index;
-            if ((res = add_joint(r, parent, "JOINT")) != SW_OK) goto done;
-            if ((res = expect_open_brace(r, "the JOINT name")) != SW_OK) goto done;
-            stack[depth++] = (open_joint){r->joint_count - 1, 0, 0, 0};
-        } else if (token_is(t, "End")) {
-            if ((res = check_header(r, o, t)) != SW_OK) goto done;
-            if (j->has_end_site) {
-                res = fail(r, SW_ERROR_SYNTAX, t, "joint '%s' has a second End Site", j->name);
-                goto done;
-            }
-            take_token(r);
-            const char *site = next_token(r);
-            if (!token_is(site, "Site")) {
-                res = fail(r, SW_ERROR_SYNTAX, site, "expected 'Site' after 'End', found %s", quote(site).s);
-                goto done;
-            }
-            take_token(r);
-            if ((res = expect_open_brace(r, "End Site")) != SW_OK) goto done;
-            o->has_children = 1;
-            stack[depth++] = (open_joint){-1, 0, 0, 0};
-        } else if (token_is(t, "}")) {
-            if ((res = check_header(r, o, t)) != SW_OK) goto done;
-            take_token(r);
-            depth--;
-        } else if (*t == '\0' || token_is(t, "MOTION") || token_is(t, "ROOT")) {
-            res = fail(r, SW_ERROR_SYNTAX, t, "a '}' is missing: joint '%s' is still open at %s", j->name,
-                       quote(t).s);
-            goto done;
-        } else if (channel_from_token(t) >= 0) {
-            res = fail(r, SW_ERROR_BAD_CHANNEL, t, "channel name %s outside a CHANNELS line in joint '%s'",
-                       quote(t).s, j->name);
-            goto done;
-        } else {
-            res = fail(r, SW_ERROR_SYNTAX, t,
-                       "unknown keyword %s in joint '%s'; expected OFFSET, CHANNELS, JOINT, End Site "
-                       "or '}'",
-                       quote(t).s, j->name);
-            goto done;
-        }
+        res = stack[depth - 1].index < 0 ? end_site_item(r, stack, &depth, t) : joint_item(r, stack, &depth, t);
     }
-done:
     free(stack);
     return res;
 }
@@ -416,7 +415,9 @@ static int count_rest_of_line(const char *p) {
     }
 }
 
-static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_bvh *out) {
+/* MOTION, "Frames: N" and "Frame Time: T" (each keyword's colon may stand apart). */
+static sw_result read_motion_header(reader *r, long long *out_frames, const char **out_frames_at,
+                                    double *out_frame_time) {
     const char *t = next_token(r);
     if (!token_is(t, "MOTION"))
         return fail(r, SW_ERROR_SYNTAX, t, "expected MOTION after the hierarchy, found %s", quote(t).s);
@@ -425,13 +426,12 @@ static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_b
     if (!take_colon_keyword(r, "Frames:", "Frames"))
         return fail(r, SW_ERROR_SYNTAX, t, "expected 'Frames:' after MOTION, found %s", quote(t).s);
     t = next_token(r);
-    const char *frames_at = t;
-    long long frames = 0;
-    int k = parse_count(t, (long long)1 << 40, &frames);
+    *out_frames_at = t;
+    int k = parse_count(t, (long long)1 << 40, out_frames);
     if (k == 0)
         return fail(r, SW_ERROR_BAD_NUMBER, t, "'Frames:' needs a whole number of frames, found %s",
                     quote(t).s);
-    if (k == 2 || frames > SW_BVH_MAX_FRAMES)
+    if (k == 2 || *out_frames > SW_BVH_MAX_FRAMES)
         return fail(r, SW_ERROR_LIMIT_EXCEEDED, t, "'Frames:' declares %s frames, over the cap of %d",
                     quote(t).s, SW_BVH_MAX_FRAMES);
     take_token(r);
@@ -445,17 +445,21 @@ static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_b
     if (!take_colon_keyword(r, "Time:", "Time"))
         return fail(r, SW_ERROR_SYNTAX, t, "expected 'Time:' after 'Frame', found %s", quote(t).s);
     t = next_token(r);
-    double frame_time = 0.0;
-    sw_result res = read_number(r, "'Frame Time:' needs the seconds per frame", &frame_time);
+    sw_result res = read_number(r, "'Frame Time:' needs the seconds per frame", out_frame_time);
     if (res != SW_OK) return res;
-    if (!(frame_time > 0.0) || frame_time > 1e6)
+    if (!(*out_frame_time > 0.0) || *out_frame_time > 1e6)
         return fail(r, SW_ERROR_BAD_FRAME_TIME, t,
                     "the frame time %s is not a duration: it must be above 0 and at most 1e6 seconds",
                     quote(t).s);
+    return SW_OK;
+}
 
-    /* Caps first, then an allocation no larger than the rest of the text can fill: every value
-     * takes a digit and a separator, so F frames of C values need >= 2*F*C - 1 bytes. A file
-     * that declares more frames than that is short, whatever it holds. */
+/* The values array for `frames` declared frames: caps first, then an allocation no larger
+ * than the rest of the text can fill: every value takes a digit and a separator, so F frames
+ * of C values need >= 2*F*C - 1 bytes. A file that declares more frames than that is short,
+ * whatever it holds. */
+static sw_result alloc_values(reader *r, long long frames, const char *frames_at, double **out_values,
+                              size_t *out_alloc_frames) {
     const size_t channels = (size_t)r->channel_count;
     if (channels && (size_t)frames > SW_BVH_MAX_VALUES / channels)
         return fail(r, SW_ERROR_LIMIT_EXCEEDED, frames_at,
@@ -468,88 +472,104 @@ static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_b
     if (channels && alloc_frames > (rest + 1) / (2 * channels) + 1)
         alloc_frames = (rest + 1) / (2 * channels) + 1;
     size_t alloc_values = alloc_frames * channels;
-    double *values = malloc((alloc_values ? alloc_values : 1) * sizeof *values);
-    if (!values) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for %zu values", alloc_values);
+    *out_values = malloc((alloc_values ? alloc_values : 1) * sizeof **out_values);
+    if (!*out_values) return fail(r, SW_ERROR_OUT_OF_MEMORY, NULL, "out of memory for %zu values", alloc_values);
+    *out_alloc_frames = alloc_frames;
+    return SW_OK;
+}
 
+/* Frame f's line at *p (white space before it already skipped): C numbers into v, then the end
+ * of the line. *cut: the text ended inside the line and options allow that (the line is
+ * dropped). Advances *p. */
+static sw_result read_frame_line(reader *r, const sw_bvh_read_options *options, long long f, double *v,
+                                 const char **p_io, int *cut) {
+    const int C = r->channel_count;
+    const char *p = *p_io;
+    for (int c = 0; c < C; c++) {
+        while (is_blank((unsigned char)*p)) p++;
+        if (*p == '\0' || is_newline((unsigned char)*p)) {
+            if (*p == '\0' && options->allow_missing_frames) {
+                *cut = 1; /* a cut-off last line: drop it */
+                *p_io = p;
+                return SW_OK;
+            }
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld has %d numbers, the hierarchy declares %d", f + 1,
+                        c, C);
+        }
+        const char *end;
+        sw__number_status s = sw__number_parse(p, &end, v + c);
+        if (s == SW__NUMBER_OUT_OF_MEMORY)
+            return fail(r, SW_ERROR_OUT_OF_MEMORY, p, "frame %lld, channel %d: out of memory reading the "
+                        "%zu-byte number %s", f + 1, c + 1, (size_t)(end - p), quote(p).s);
+        if (s != SW__NUMBER_OK)
+            return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1, quote(p).s,
+                        s == SW__NUMBER_NOT_FINITE ? "is too large for a double" : "is not a number");
+        p = end;
+    }
+    while (is_blank((unsigned char)*p)) p++;
+    if (*p != '\0' && !is_newline((unsigned char)*p))
+        return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld has %d numbers, the hierarchy declares %d", f + 1,
+                    C + count_rest_of_line(p), C);
+    *p_io = p;
+    return SW_OK;
+}
+
+/* The frame lines after the Frame Time line: *out_count complete frames into values, and
+ * nothing but white space after the declared count. */
+static sw_result read_frames(reader *r, const sw_bvh_read_options *options, long long frames, double *values,
+                             size_t alloc_frames, long long *out_count) {
     const int C = r->channel_count;
     const char *p = r->p;
     /* The rest of the Frame Time line must be blank. */
     while (is_blank((unsigned char)*p)) p++;
-    if (*p != '\0' && !is_newline((unsigned char)*p)) {
-        free(values);
-        return fail(r, SW_ERROR_SYNTAX, p,
-                    "unexpected %s after the frame time; frames start on the next line", quote(p).s);
-    }
+    if (*p != '\0' && !is_newline((unsigned char)*p))
+        return fail(r, SW_ERROR_SYNTAX, p, "unexpected %s after the frame time; frames start on the next line",
+                    quote(p).s);
     long long f = 0;
-    int cut = 0; /* the text ended inside a frame line */
     if (C == 0) {
         /* Frame lines of a skeleton without channels are empty: nothing to count. */
         while (is_space((unsigned char)*p)) p++;
-        if (*p != '\0') {
-            free(values);
-            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
-                        "a frame line holds %s, but the hierarchy declares no channels", quote(p).s);
-        }
+        if (*p != '\0')
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "a frame line holds %s, but the hierarchy declares no channels",
+                        quote(p).s);
         f = frames;
     }
-    double *v = values;
+    int cut = 0; /* the text ended inside a frame line */
     for (; f < frames; f++) {
         while (is_space((unsigned char)*p)) p++; /* line breaks and blank lines between frames */
         if (*p == '\0') break;
-        if ((size_t)f >= alloc_frames) { /* cannot happen (the bound above); guards the buffer */
-            free(values);
+        if ((size_t)f >= alloc_frames) /* cannot happen (alloc_values' bound); guards the buffer */
             return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld cannot be complete", f + 1);
-        }
-        for (int c = 0; c < C; c++) {
-            while (is_blank((unsigned char)*p)) p++;
-            if (*p == '\0' || is_newline((unsigned char)*p)) {
-                if (*p == '\0' && options->allow_missing_frames) {
-                    cut = 1; /* a cut-off last line: drop it */
-                    break;
-                }
-                free(values);
-                return fail(r, SW_ERROR_FRAME_MISMATCH, p,
-                            "frame %lld has %d numbers, the hierarchy declares %d", f + 1, c, C);
-            }
-            const char *end;
-            sw__number_status s = sw__number_parse(p, &end, v);
-            if (s == SW__NUMBER_OUT_OF_MEMORY) {
-                free(values);
-                return fail(r, SW_ERROR_OUT_OF_MEMORY, p, "frame %lld, channel %d: out of memory reading the "
-                            "%zu-byte number %s", f + 1, c + 1, (size_t)(end - p), quote(p).s);
-            }
-            if (s != SW__NUMBER_OK) {
-                free(values);
-                return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1,
-                            quote(p).s,
-                            s == SW__NUMBER_NOT_FINITE ? "is too large for a double" : "is not a number");
-            }
-            v++;
-            p = end;
-        }
+        sw_result res = read_frame_line(r, options, f, values + (size_t)f * (size_t)C, &p, &cut);
+        if (res != SW_OK) return res;
         if (cut) break;
-        while (is_blank((unsigned char)*p)) p++;
-        if (*p != '\0' && !is_newline((unsigned char)*p)) {
-            free(values);
-            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld has %d numbers, the hierarchy declares %d",
-                        f + 1, C + count_rest_of_line(p), C);
-        }
     }
     if (f < frames) {
-        if (!options->allow_missing_frames) {
-            free(values);
-            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
-                        "the file ends after %lld frame lines, 'Frames:' declares %lld", f, frames);
-        }
+        if (!options->allow_missing_frames)
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "the file ends after %lld frame lines, 'Frames:' declares %lld",
+                        f, frames);
     } else {
         while (is_space((unsigned char)*p)) p++;
-        if (*p != '\0') {
-            free(values);
-            return fail(r, SW_ERROR_FRAME_MISMATCH, p,
-                        "more frame lines than the %lld that 'Frames:' declares", frames);
-        }
+        if (*p != '\0')
+            return fail(r, SW_ERROR_FRAME_MISMATCH, p, "more frame lines than the %lld that 'Frames:' declares", frames);
     }
-    out->frame_count = (int)f;
+    *out_count = f;
+    return SW_OK;
+}
+
+static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_bvh *out) {
+    long long frames = 0, count = 0;
+    const char *frames_at = NULL;
+    double frame_time = 0.0, *values = NULL;
+    size_t alloc_frames = 0;
+    sw_result res = read_motion_header(r, &frames, &frames_at, &frame_time);
+    if (res == SW_OK) res = alloc_values(r, frames, frames_at, &values, &alloc_frames);
+    if (res == SW_OK) res = read_frames(r, options, frames, values, alloc_frames, &count);
+    if (res != SW_OK) {
+        free(values);
+        return res;
+    }
+    out->frame_count = (int)count;
     out->frame_time = frame_time;
     out->values = values;
     return SW_OK;
