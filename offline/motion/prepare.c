@@ -90,15 +90,17 @@ static int is_rotation(sw_channel_type t) { return t >= SW_CHANNEL_XROTATION && 
  * ---------------------------------------------------------------------------------------- */
 
 
-sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
-                           double frame_time, const double *reference,
-                           const sw_cycle_options *options, double *frames_out,
-                           sw_cycle_travel *out_travel, sw_error *err) {
-    static const sw_cycle_options defaults;
-    const sw_cycle_options *o = options ? options : &defaults;
-    const char *clip = o->name ? o->name : "<bvh>";
-    sw__error_clear(err);
-    if (out_travel) memset(out_travel, 0, sizeof *out_travel);
+/* The root's layout: the index of its position (pos) and rotation (rot) channel of each axis. */
+typedef struct root_layout {
+    int pos[3], rot[3];
+    sw_rotation_order order;
+} root_layout;
+
+/* Checks the arguments, the root's channels (one position and one rotation of each axis) and
+ * that every input value is finite. */
+static sw_result check_input(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
+                             double frame_time, const double *frames_out, const sw_cycle_travel *out_travel,
+                             const char *clip, root_layout *root_out, sw_error *err) {
     if (!frames_in || !frames_out || !out_travel || !sw_skeleton_valid(skeleton) || frame_count < 2 ||
         frame_count > SW_BVH_MAX_FRAMES || !(frame_time > 0.0) || !isfinite(frame_time)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
@@ -107,14 +109,13 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
         return SW_ERROR_INVALID_ARGUMENT;
     }
     const sw_joint *root = &skeleton->joints[0];
-    int pos[3] = {-1, -1, -1}, rot[3] = {-1, -1, -1};
+    root_layout L = {{-1, -1, -1}, {-1, -1, -1}, SW_ORDER_ZXY};
     for (int c = 0; c < root->channel_count; c++) {
         int t = (int)root->channels[c];
-        int *slot = t <= SW_CHANNEL_ZPOSITION ? &pos[t] : &rot[t - SW_CHANNEL_XROTATION];
+        int *slot = t <= SW_CHANNEL_ZPOSITION ? &L.pos[t] : &L.rot[t - SW_CHANNEL_XROTATION];
         *slot = *slot < 0 ? root->first_channel + c : -2; /* -2: repeated */
     }
-    sw_rotation_order order;
-    if (pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || !sw_joint_rotation_order(root, &order)) {
+    if (L.pos[0] < 0 || L.pos[1] < 0 || L.pos[2] < 0 || !sw_joint_rotation_order(root, &L.order)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
                       "root joint '%s' needs one position and one rotation channel of each axis", root->name);
         return SW_ERROR_INVALID_ARGUMENT;
@@ -127,21 +128,29 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
                           "frame %zu channel %zu is not a finite number", q / nc, q % nc);
             return SW_ERROR_INVALID_ARGUMENT;
         }
-    int rf = o->right_foot ? sw_skeleton_find_joint(skeleton, o->right_foot) : sw_skeleton_find_foot(skeleton, 1);
+    *root_out = L;
+    return SW_OK;
+}
 
-    /* 1. The heading, from the input before anything is written (frames_out may alias it). */
-    const double *first = frames_in, *last = frames_in + (n - 1) * nc;
+/* Step 1 (from the input, before anything is written: frames_out may alias it): the walking
+ * direction, the root's net horizontal travel, or on a treadmill the opposite of the right
+ * stance foot's travel on the belt; fills heading (radians about +Y from +Z to +X), the
+ * ground speed and the treadmill flag of *travel. */
+static double measure_heading(const sw_skeleton *skeleton, const double *frames, int frame_count, double frame_time,
+                              const root_layout *L, int right_foot, sw_cycle_travel *travel) {
+    size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
+    const double *first = frames, *last = frames + (n - 1) * nc;
     double duration = (double)(frame_count - 1) * frame_time;
-    double root_v[2] = {(last[pos[0]] - first[pos[0]]) / duration, (last[pos[2]] - first[pos[2]]) / duration};
+    double root_v[2] = {(last[L->pos[0]] - first[L->pos[0]]) / duration, (last[L->pos[2]] - first[L->pos[2]]) / duration};
     double foot_v[2] = {0.0, 0.0};
-    if (rf > 0) {
+    if (right_foot > 0) {
         /* the right foot is flat on the ground 12-30 % into a cycle that starts at its contact:
          * at rest overground, riding the belt backward on a treadmill */
         int fa = (int)lround(0.12 * (frame_count - 1)), fb = (int)lround(0.30 * (frame_count - 1));
         if (fb > fa) {
             sw__fk_state pa, pb; /* in double, by the one forward kinematics (fk.c) */
-            sw__fk_joint(skeleton, frames_in + (size_t)fa * nc, rf, &pa);
-            sw__fk_joint(skeleton, frames_in + (size_t)fb * nc, rf, &pb);
+            sw__fk_joint(skeleton, frames + (size_t)fa * nc, right_foot, &pa);
+            sw__fk_joint(skeleton, frames + (size_t)fb * nc, right_foot, &pb);
             double dt = (fb - fa) * frame_time;
             foot_v[0] = (pb.position[0] - pa.position[0]) / dt;
             foot_v[1] = (pb.position[2] - pa.position[2]) / dt;
@@ -151,49 +160,82 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
     int treadmill = foot_speed > root_speed;
     double hx = treadmill ? -foot_v[0] : root_v[0], hz = treadmill ? -foot_v[1] : root_v[1];
     double heading = (hx == 0.0 && hz == 0.0) ? 0.0 : atan2(hx, hz); /* about +Y from +Z to +X */
-    double ch = cos(heading), sh = sin(heading);
     /* ground speed along the heading: the walk's own speed however the capture was made */
-    double ground = (root_v[0] - foot_v[0]) * sh + (root_v[1] - foot_v[1]) * ch;
+    travel->ground_speed = (root_v[0] - foot_v[0]) * sin(heading) + (root_v[1] - foot_v[1]) * cos(heading);
+    travel->treadmill = treadmill;
+    return heading;
+}
 
-    if (frames_out != frames_in) memmove(frames_out, frames_in, n * nc * sizeof *frames_out);
-
-    /* Turning by -heading about +Y: x' = cos(h) x - sin(h) z, z' = sin(h) x + cos(h) z. */
-    m3 unturn = m3_axis(1, -heading);
+/* Turns every frame by -heading about +Y: the root's x and z, and its orientation
+ * pre-multiplied by the inverse yaw and decomposed again in its own order. */
+static void unturn(double *frames, size_t n, size_t nc, const root_layout *L, double heading) {
+    double ch = cos(heading), sh = sin(heading);
+    /* x' = cos(h) x - sin(h) z, z' = sin(h) x + cos(h) z */
+    m3 unturn_m = m3_axis(1, -heading);
     double prev[3];
     for (size_t f = 0; f < n; f++) {
-        double *v = frames_out + f * nc;
-        double x = v[pos[0]], z = v[pos[2]];
-        v[pos[0]] = ch * x - sh * z;
-        v[pos[2]] = sh * x + ch * z;
-        double ang[3] = {v[rot[0]], v[rot[1]], v[rot[2]]}, r[3][3], out[3];
-        sw_euler_to_rotation(ang, order, r);
+        double *v = frames + f * nc;
+        double x = v[L->pos[0]], z = v[L->pos[2]];
+        v[L->pos[0]] = ch * x - sh * z;
+        v[L->pos[2]] = sh * x + ch * z;
+        double ang[3] = {v[L->rot[0]], v[L->rot[1]], v[L->rot[2]]}, r[3][3], out[3];
+        sw_euler_to_rotation(ang, L->order, r);
         m3 rm;
         memcpy(rm.a, r, sizeof r);
-        m3 turned = m3_mul(&unturn, &rm);
+        m3 turned = m3_mul(&unturn_m, &rm);
         /* the nearest angle set to the previous frame's keeps the root continuous; the first
          * frame stays nearest its own input */
-        sw_rotation_to_euler((const double(*)[3])turned.a, order, f ? prev : ang, out);
-        for (int k = 0; k < 3; k++) v[rot[k]] = prev[k] = out[k];
+        sw_rotation_to_euler((const double(*)[3])turned.a, L->order, f ? prev : ang, out);
+        for (int k = 0; k < 3; k++) v[L->rot[k]] = prev[k] = out[k];
     }
+}
 
-    /* 2. Travel: the mean velocity times time, then the mean position, on x and z. */
+/* Step 2: subtracts the mean velocity times time, then the mean position, from the root's x
+ * and z; records both in *travel. */
+static void remove_travel(double *frames, size_t n, size_t nc, const root_layout *L, double frame_time,
+                          double duration, sw_cycle_travel *travel) {
     double vel[2], off[2] = {0.0, 0.0};
-    const double *o0 = frames_out, *o1 = frames_out + (n - 1) * nc;
-    vel[0] = (o1[pos[0]] - o0[pos[0]]) / duration;
-    vel[1] = (o1[pos[2]] - o0[pos[2]]) / duration;
+    const double *o0 = frames, *o1 = frames + (n - 1) * nc;
+    vel[0] = (o1[L->pos[0]] - o0[L->pos[0]]) / duration;
+    vel[1] = (o1[L->pos[2]] - o0[L->pos[2]]) / duration;
     for (size_t f = 0; f < n; f++) {
         double t = (double)f * frame_time;
-        frames_out[f * nc + (size_t)pos[0]] -= vel[0] * t;
-        frames_out[f * nc + (size_t)pos[2]] -= vel[1] * t;
-        off[0] += frames_out[f * nc + (size_t)pos[0]];
-        off[1] += frames_out[f * nc + (size_t)pos[2]];
+        frames[f * nc + (size_t)L->pos[0]] -= vel[0] * t;
+        frames[f * nc + (size_t)L->pos[2]] -= vel[1] * t;
+        off[0] += frames[f * nc + (size_t)L->pos[0]];
+        off[1] += frames[f * nc + (size_t)L->pos[2]];
     }
     off[0] /= (double)n;
     off[1] /= (double)n;
     for (size_t f = 0; f < n; f++) {
-        frames_out[f * nc + (size_t)pos[0]] -= off[0];
-        frames_out[f * nc + (size_t)pos[2]] -= off[1];
+        frames[f * nc + (size_t)L->pos[0]] -= off[0];
+        frames[f * nc + (size_t)L->pos[2]] -= off[1];
     }
+    travel->velocity[0] = vel[0];
+    travel->velocity[2] = vel[1];
+    travel->offset[0] = off[0];
+    travel->offset[2] = off[1];
+}
+
+sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
+                           double frame_time, const double *reference,
+                           const sw_cycle_options *options, double *frames_out,
+                           sw_cycle_travel *out_travel, sw_error *err) {
+    static const sw_cycle_options defaults;
+    const sw_cycle_options *o = options ? options : &defaults;
+    const char *clip = o->name ? o->name : "<bvh>";
+    sw__error_clear(err);
+    if (out_travel) memset(out_travel, 0, sizeof *out_travel);
+    root_layout L;
+    sw_result r = check_input(skeleton, frames_in, frame_count, frame_time, frames_out, out_travel, clip, &L, err);
+    if (r != SW_OK) return r;
+    size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
+    int rf = o->right_foot ? sw_skeleton_find_joint(skeleton, o->right_foot) : sw_skeleton_find_foot(skeleton, 1);
+    double duration = (double)(frame_count - 1) * frame_time;
+    double heading = measure_heading(skeleton, frames_in, frame_count, frame_time, &L, rf, out_travel);
+    if (frames_out != frames_in) memmove(frames_out, frames_in, n * nc * sizeof *frames_out);
+    unturn(frames_out, n, nc, &L, heading);
+    remove_travel(frames_out, n, nc, &L, frame_time, duration, out_travel);
 
     /* 3. Every rotation channel continuous and on the reference's branch. */
     for (int j = 0; j < skeleton->joint_count; j++) {
@@ -204,14 +246,7 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
             sw__angles_to_branch(frames_out + ch_i, frame_count, nc, reference ? reference[ch_i] : 0.0);
         }
     }
-
     out_travel->heading_deg = heading * DEG;
-    out_travel->velocity[0] = vel[0];
-    out_travel->velocity[2] = vel[1];
-    out_travel->offset[0] = off[0];
-    out_travel->offset[2] = off[1];
-    out_travel->ground_speed = ground;
     out_travel->duration_s = duration;
-    out_travel->treadmill = treadmill;
     return SW_OK;
 }
