@@ -8,6 +8,7 @@
 #include "slopewalk/offline/synth.h"
 #include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
+#include "motion/root_layout.h"
 
 /* The first difference between a BVH skeleton and the model's, or 0. */
 static int differs_from_model(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {
@@ -38,34 +39,12 @@ static int differs_from_model(const sw_model *model, const sw_skeleton *s, char 
 
 
 
-/* Indices of the root's position channels (x, y, z) and rotation channels, and its order. */
-typedef struct root_layout {
-    int pos[3], rot[3];
-    sw_rotation_order order;
-} root_layout;
-
-static int root_layout_of(const sw_joint *root, root_layout *out) {
-    for (int k = 0; k < 3; k++) out->pos[k] = out->rot[k] = -1;
-    for (int c = 0; c < root->channel_count; c++) {
-        int t = (int)root->channels[c];
-        if (t < 3) out->pos[t] = root->first_channel + c;
-        else out->rot[t - 3] = root->first_channel + c;
-    }
-    for (int k = 0; k < 3; k++)
-        if (out->pos[k] < 0 || out->rot[k] < 0) return 0;
-    return sw_joint_rotation_order(root, &out->order);
-}
-
-sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
-                   sw_synth_result *result, sw_error *err) {
-    sw__error_clear(err);
-    if (!out) return SW_ERROR_INVALID_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    sw_synth_options o = options ? *options : (sw_synth_options){0};
-    const char *name = o.name ? o.name : "<bvh>";
-    if (!model || !level) return SW_ERROR_INVALID_ARGUMENT;
-    if (o.cycles == 0) o.cycles = 4;
-    if (!isfinite(o.slope) || o.cycles < 1 || o.cycles > 1000 || !(o.extrapolation == 0 || o.extrapolation >= 1)) {
+/* The options with defaults, the skeleton against the model's, the root's layout and the
+ * right foot. */
+static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synth_options *o, const char *name,
+                             sw__root_layout *root, int *out_foot, sw_error *err) {
+    if (o->cycles == 0) o->cycles = 4;
+    if (!isfinite(o->slope) || o->cycles < 1 || o->cycles > 1000 || !(o->extrapolation == 0 || o->extrapolation >= 1)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
                       "the slope must be finite, cycles 1 to 1000 and the extrapolation factor >= 1");
         return SW_ERROR_INVALID_ARGUMENT;
@@ -76,37 +55,90 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         return SW_ERROR_INVALID_ARGUMENT;
     }
     const sw_skeleton *s = &level->skeleton;
-    root_layout root;
-    if (!root_layout_of(&s->joints[0], &root)) {
+    if (!sw__root_layout_of(&s->joints[0], root)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
                       "the root needs one position and one rotation channel of each axis");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    int foot = o.right_foot ? sw_skeleton_find_joint(s, o.right_foot) : sw_skeleton_find_foot(s, 1);
-    if (foot <= 0) {
+    *out_foot = o->right_foot ? sw_skeleton_find_joint(s, o->right_foot) : sw_skeleton_find_foot(s, 1);
+    if (*out_foot <= 0) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "no right foot joint found; name it with --right-foot");
         return SW_ERROR_INVALID_ARGUMENT;
     }
+    return SW_OK;
+}
+
+/* The character that plays the level cycle at o->slope, through the runtime. */
+static sw_result bind(const sw_model *model, const sw_level_cycle *cycle, const sw_synth_options *o, const char *name,
+                      sw_character **out, sw_error *err) {
+    sw_character_desc cd = {0};
+    cd.cycle = cycle->values;
+    cd.frame_count = cycle->frame_count;
+    cd.frame_rate = (float)cycle->frame_rate;
+    cd.extrapolation = (float)o->extrapolation;
+    cd.limits = o->limits;
+    cd.start_slope = (float)o->slope;
+    sw_result r = sw_character_create(model, &cd, out);
+    if (r != SW_OK) sw__error_set(err, r, name, 0, 0, "the runtime cannot bind this walk: %s", sw_result_string(r));
+    return r;
+}
+
+/* What puts a posed frame back on the input's ground: the travel preparation removed (the
+ * stride kept, so over a longer cycle the root moves more slowly), the heading, and the
+ * character's scale. */
+typedef struct travel_back {
+    const sw_cycle_travel *travel;
+    sw__root_layout root;
+    double speed_ratio, scale, frame_time;
+    double cos_h, sin_h, turn[3][3];
+    double previous[3]; /* the last frame's root angles, for continuity */
+} travel_back;
+
+static void put_travel_back(travel_back *tb, int f, double *row) {
+    const sw_cycle_travel *tr = tb->travel;
+    const sw__root_layout *root = &tb->root;
+    double t = f * tb->frame_time;
+    double px = row[root->pos[0]] + tr->velocity[0] * tb->speed_ratio * t + tr->offset[0];
+    double pz = row[root->pos[2]] + tr->velocity[2] * tb->speed_ratio * t + tr->offset[2];
+    /* back to the input's heading: the inverse of prepare's turn by -heading */
+    row[root->pos[0]] = (tb->cos_h * px + tb->sin_h * pz) / tb->scale;
+    row[root->pos[1]] /= tb->scale;
+    row[root->pos[2]] = (-tb->sin_h * px + tb->cos_h * pz) / tb->scale;
+    if (tr->heading_deg == 0.0) return;
+    double angles[3] = {row[root->rot[0]], row[root->rot[1]], row[root->rot[2]]}, m[3][3], w[3][3];
+    sw_euler_to_rotation(angles, root->order, m);
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) w[a][b] = tb->turn[a][0] * m[0][b] + tb->turn[a][1] * m[1][b] + tb->turn[a][2] * m[2][b];
+    double near[3] = {f ? tb->previous[0] : angles[0], f ? tb->previous[1] : angles[1] + tr->heading_deg,
+                      f ? tb->previous[2] : angles[2]};
+    double back[3];
+    sw_rotation_to_euler((const double(*)[3])w, root->order, near, back);
+    for (int k = 0; k < 3; k++) row[root->rot[k]] = tb->previous[k] = back[k];
+}
+
+sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
+                   sw_synth_result *result, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    sw_synth_options o = options ? *options : (sw_synth_options){0};
+    const char *name = o.name ? o.name : "<bvh>";
+    if (!model || !level) return SW_ERROR_INVALID_ARGUMENT;
+    travel_back tb = {0};
+    int foot;
+    sw_result r = check_input(model, level, &o, name, &tb.root, &foot, err);
+    if (r != SW_OK) return r;
+    const sw_skeleton *s = &level->skeleton;
     /* The model's numbers are on its common character: scale this character's root travel
      * onto it, and back on the way out. */
-    double scale = sw_root_scale_to_model(model, s, foot);
-
+    tb.scale = sw_root_scale_to_model(model, s, foot);
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
     sw_level_cycle cycle;
-    sw_result r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
+    r = sw_level_cycle_from_bvh(level, &co, tb.scale, &cycle, err);
     if (r != SW_OK) return r;
-
-    sw_character_desc cd = {0};
-    cd.cycle = cycle.values;
-    cd.frame_count = cycle.frame_count;
-    cd.frame_rate = (float)cycle.frame_rate;
-    cd.extrapolation = (float)o.extrapolation;
-    cd.limits = o.limits;
-    cd.start_slope = (float)o.slope;
     sw_character *ch;
-    r = sw_character_create(model, &cd, &ch);
+    r = bind(model, &cycle, &o, name, &ch, err);
     if (r != SW_OK) {
-        sw__error_set(err, r, name, 0, 0, "the runtime cannot bind this walk: %s", sw_result_string(r));
         sw_level_cycle_free(&cycle);
         return r;
     }
@@ -128,36 +160,20 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %d frames", frames);
         return SW_ERROR_OUT_OF_MEMORY;
     }
-    /* Travel: the stride is kept, so over a longer cycle the root moves more slowly. */
-    const sw_cycle_travel *tr = &cycle.travel;
-    double speed_ratio = own / period, heading = tr->heading_deg;
-    const double pi = 3.14159265358979323846;
-    double ch_ = cos(heading * pi / 180.0), sh = sin(heading * pi / 180.0);
-    double yaw[3] = {0.0, heading, 0.0}, turn[3][3];
-    sw_euler_to_rotation(yaw, SW_ORDER_ZXY, turn);
-    double previous[3] = {0, 0, 0};
+    tb.travel = &cycle.travel;
+    tb.speed_ratio = own / period;
+    tb.frame_time = level->frame_time;
+    const double pi = 3.14159265358979323846, heading = cycle.travel.heading_deg;
+    tb.cos_h = cos(heading * pi / 180.0);
+    tb.sin_h = sin(heading * pi / 180.0);
+    double yaw[3] = {0.0, heading, 0.0};
+    sw_euler_to_rotation(yaw, SW_ORDER_ZXY, tb.turn);
     for (int f = 0; f < frames; f++) {
         if (f > 0) sw_character_update(ch, (float)level->frame_time, (float)o.slope);
         sw_character_pose(ch, pose);
         double *row = out->values + (size_t)f * (size_t)s->channel_count;
         for (int c = 0; c < s->channel_count; c++) row[c] = pose[c];
-        double t = f * level->frame_time;
-        double px = row[root.pos[0]] + tr->velocity[0] * speed_ratio * t + tr->offset[0];
-        double pz = row[root.pos[2]] + tr->velocity[2] * speed_ratio * t + tr->offset[2];
-        /* back to the input's heading: the inverse of prepare's turn by -heading */
-        row[root.pos[0]] = (ch_ * px + sh * pz) / scale;
-        row[root.pos[1]] /= scale;
-        row[root.pos[2]] = (-sh * px + ch_ * pz) / scale;
-        if (heading != 0.0) {
-            double angles[3] = {row[root.rot[0]], row[root.rot[1]], row[root.rot[2]]}, m[3][3], w[3][3];
-            sw_euler_to_rotation(angles, root.order, m);
-            for (int a = 0; a < 3; a++)
-                for (int b = 0; b < 3; b++) w[a][b] = turn[a][0] * m[0][b] + turn[a][1] * m[1][b] + turn[a][2] * m[2][b];
-            double near[3] = {f ? previous[0] : angles[0], f ? previous[1] : angles[1] + heading, f ? previous[2] : angles[2]};
-            double back[3];
-            sw_rotation_to_euler((const double(*)[3])w, root.order, near, back);
-            for (int k = 0; k < 3; k++) row[root.rot[k]] = previous[k] = back[k];
-        }
+        put_travel_back(&tb, f, row);
     }
     sw_character_get_state(ch, &state);
     if (result) {

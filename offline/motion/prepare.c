@@ -12,6 +12,7 @@
 #include "io/error_internal.h"
 #include "motion/fk_internal.h"
 #include "motion/mat3.h"
+#include "motion/root_layout.h"
 
 #define PI 3.14159265358979323846
 #define RAD (PI / 180.0)
@@ -90,17 +91,23 @@ static int is_rotation(sw_channel_type t) { return t >= SW_CHANNEL_XROTATION && 
  * ---------------------------------------------------------------------------------------- */
 
 
-/* The root's layout: the index of its position (pos) and rotation (rot) channel of each axis. */
-typedef struct root_layout {
-    int pos[3], rot[3];
-    sw_rotation_order order;
-} root_layout;
+int sw__root_layout_of(const sw_joint *root, sw__root_layout *out) {
+    sw__root_layout L = {{-1, -1, -1}, {-1, -1, -1}, SW_ORDER_ZXY};
+    for (int c = 0; c < root->channel_count; c++) {
+        int t = (int)root->channels[c];
+        int *slot = t <= SW_CHANNEL_ZPOSITION ? &L.pos[t] : &L.rot[t - SW_CHANNEL_XROTATION];
+        *slot = *slot < 0 ? root->first_channel + c : -2; /* -2: repeated */
+    }
+    if (L.pos[0] < 0 || L.pos[1] < 0 || L.pos[2] < 0 || !sw_joint_rotation_order(root, &L.order)) return 0;
+    *out = L;
+    return 1;
+}
 
 /* Checks the arguments, the root's channels (one position and one rotation of each axis) and
  * that every input value is finite. */
 static sw_result check_input(const sw_skeleton *skeleton, const double *frames_in, int frame_count,
                              double frame_time, const double *frames_out, const sw_cycle_travel *out_travel,
-                             const char *clip, root_layout *root_out, sw_error *err) {
+                             const char *clip, sw__root_layout *root_out, sw_error *err) {
     if (!frames_in || !frames_out || !out_travel || !sw_skeleton_valid(skeleton) || frame_count < 2 ||
         frame_count > SW_BVH_MAX_FRAMES || !(frame_time > 0.0) || !isfinite(frame_time)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
@@ -109,13 +116,7 @@ static sw_result check_input(const sw_skeleton *skeleton, const double *frames_i
         return SW_ERROR_INVALID_ARGUMENT;
     }
     const sw_joint *root = &skeleton->joints[0];
-    root_layout L = {{-1, -1, -1}, {-1, -1, -1}, SW_ORDER_ZXY};
-    for (int c = 0; c < root->channel_count; c++) {
-        int t = (int)root->channels[c];
-        int *slot = t <= SW_CHANNEL_ZPOSITION ? &L.pos[t] : &L.rot[t - SW_CHANNEL_XROTATION];
-        *slot = *slot < 0 ? root->first_channel + c : -2; /* -2: repeated */
-    }
-    if (L.pos[0] < 0 || L.pos[1] < 0 || L.pos[2] < 0 || !sw_joint_rotation_order(root, &L.order)) {
+    if (!sw__root_layout_of(root, root_out)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
                       "root joint '%s' needs one position and one rotation channel of each axis", root->name);
         return SW_ERROR_INVALID_ARGUMENT;
@@ -128,7 +129,6 @@ static sw_result check_input(const sw_skeleton *skeleton, const double *frames_i
                           "frame %zu channel %zu is not a finite number", q / nc, q % nc);
             return SW_ERROR_INVALID_ARGUMENT;
         }
-    *root_out = L;
     return SW_OK;
 }
 
@@ -137,7 +137,7 @@ static sw_result check_input(const sw_skeleton *skeleton, const double *frames_i
  * stance foot's travel on the belt; fills heading (radians about +Y from +Z to +X), the
  * ground speed and the treadmill flag of *travel. */
 static double measure_heading(const sw_skeleton *skeleton, const double *frames, int frame_count, double frame_time,
-                              const root_layout *L, int right_foot, sw_cycle_travel *travel) {
+                              const sw__root_layout *L, int right_foot, sw_cycle_travel *travel) {
     size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
     const double *first = frames, *last = frames + (n - 1) * nc;
     double duration = (double)(frame_count - 1) * frame_time;
@@ -168,7 +168,7 @@ static double measure_heading(const sw_skeleton *skeleton, const double *frames,
 
 /* Turns every frame by -heading about +Y: the root's x and z, and its orientation
  * pre-multiplied by the inverse yaw and decomposed again in its own order. */
-static void unturn(double *frames, size_t n, size_t nc, const root_layout *L, double heading) {
+static void unturn(double *frames, size_t n, size_t nc, const sw__root_layout *L, double heading) {
     double ch = cos(heading), sh = sin(heading);
     /* x' = cos(h) x - sin(h) z, z' = sin(h) x + cos(h) z */
     m3 unturn_m = m3_axis(1, -heading);
@@ -192,7 +192,7 @@ static void unturn(double *frames, size_t n, size_t nc, const root_layout *L, do
 
 /* Step 2: subtracts the mean velocity times time, then the mean position, from the root's x
  * and z; records both in *travel. */
-static void remove_travel(double *frames, size_t n, size_t nc, const root_layout *L, double frame_time,
+static void remove_travel(double *frames, size_t n, size_t nc, const sw__root_layout *L, double frame_time,
                           double duration, sw_cycle_travel *travel) {
     double vel[2], off[2] = {0.0, 0.0};
     const double *o0 = frames, *o1 = frames + (n - 1) * nc;
@@ -226,7 +226,7 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
     const char *clip = o->name ? o->name : "<bvh>";
     sw__error_clear(err);
     if (out_travel) memset(out_travel, 0, sizeof *out_travel);
-    root_layout L;
+    sw__root_layout L;
     sw_result r = check_input(skeleton, frames_in, frame_count, frame_time, frames_out, out_travel, clip, &L, err);
     if (r != SW_OK) return r;
     size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
