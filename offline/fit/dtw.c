@@ -89,20 +89,14 @@ static long first_non_finite(const double *x, size_t count) {
     return -1;
 }
 
-sw_result sw_dtw_align(const double *ref, int ref_frames, const double *sample, int sample_frames,
-                       int channels, const double *weights, const sw_dtw_options *options,
-                       sw_dtw_result *out, sw_error *err) {
-    sw__error_clear(err);
-    if (out) memset(out, 0, sizeof *out);
-    const sw_result bad = SW_ERROR_INVALID_ARGUMENT;
+/* The inputs: pointers, counts and caps, weights (finite, >= 0, not all 0; *out_weighted
+ * gets how many are > 0) and finite data. */
+static sw_result check_inputs(const double *ref, int M, const double *sample, int N, int C, const double *weights,
+                              const sw_dtw_result *out, int *out_weighted, sw_error *err) {
     if (!ref || !sample || !weights || !out) FAIL("ref, sample, weights and out must not be NULL");
-    if (ref_frames < 2 || sample_frames < 2 || ref_frames > SW_DTW_MAX_FRAMES ||
-        sample_frames > SW_DTW_MAX_FRAMES)
-        FAIL("%d reference and %d sample frames; each cycle needs 2 to %d frames", ref_frames,
-             sample_frames, SW_DTW_MAX_FRAMES);
-    if (channels < 1 || channels > SW_DTW_MAX_CHANNELS)
-        FAIL("%d channels; needs 1 to %d", channels, SW_DTW_MAX_CHANNELS);
-    const int M = ref_frames, N = sample_frames, C = channels;
+    if (M < 2 || N < 2 || M > SW_DTW_MAX_FRAMES || N > SW_DTW_MAX_FRAMES)
+        FAIL("%d reference and %d sample frames; each cycle needs 2 to %d frames", M, N, SW_DTW_MAX_FRAMES);
+    if (C < 1 || C > SW_DTW_MAX_CHANNELS) FAIL("%d channels; needs 1 to %d", C, SW_DTW_MAX_CHANNELS);
     if ((size_t)M * (size_t)N > SW_DTW_MAX_CELLS)
         FAIL("%d x %d cells exceed the cap of %zu; shorten the cycles", M, N, SW_DTW_MAX_CELLS);
     int wcount = 0;
@@ -113,29 +107,64 @@ sw_result sw_dtw_align(const double *ref, int ref_frames, const double *sample, 
     }
     if (wcount == 0) FAIL("all %d weights are 0; give at least one channel a weight", C);
     long at = first_non_finite(ref, (size_t)M * (size_t)C);
-    if (at >= 0)
-        FAIL("reference frame %ld channel %ld is %g; data must be finite", at / C, at % C, ref[at]);
+    if (at >= 0) FAIL("reference frame %ld channel %ld is %g; data must be finite", at / C, at % C, ref[at]);
     at = first_non_finite(sample, (size_t)N * (size_t)C);
-    if (at >= 0)
-        FAIL("sample frame %ld channel %ld is %g; data must be finite", at / C, at % C, sample[at]);
+    if (at >= 0) FAIL("sample frame %ld channel %ld is %g; data must be finite", at / C, at % C, sample[at]);
+    *out_weighted = wcount;
+    return SW_OK;
+}
 
-    sw_dtw_options o = options ? *options : (sw_dtw_options){0};
-    if (!isfinite(o.band) || o.band < 0.0)
-        FAIL("band %g; needs a finite value >= 0 (0: the default %g)", o.band, DEFAULT_BAND);
-    if (!isfinite(o.slope_factor) || (o.slope_factor != 0.0 && o.slope_factor < 1.0))
-        FAIL("slope_factor %g; needs 0 (the default %g) or a finite value >= 1", o.slope_factor,
+/* The options checked and resolved into the core's limits for an M x N alignment. */
+static sw_result resolve_options(const sw_dtw_options *options, int M, int N, sw_dtw_options *o,
+                                 sw__dtw_limits *limits, sw_error *err) {
+    *o = options ? *options : (sw_dtw_options){0};
+    if (!isfinite(o->band) || o->band < 0.0)
+        FAIL("band %g; needs a finite value >= 0 (0: the default %g)", o->band, DEFAULT_BAND);
+    if (!isfinite(o->slope_factor) || (o->slope_factor != 0.0 && o->slope_factor < 1.0))
+        FAIL("slope_factor %g; needs 0 (the default %g) or a finite value >= 1", o->slope_factor,
              DEFAULT_SLOPE_FACTOR);
-    if (o.max_run < 0) FAIL("max_run %d; needs 0 (from slope_factor) or a positive run", o.max_run);
-    if ((unsigned)o.merge > (unsigned)SW_DTW_MERGE_AVERAGE)
-        FAIL("merge %d is not an sw_dtw_merge", (int)o.merge);
-    double band = o.band == 0.0 ? DEFAULT_BAND : o.band;
-    sw__dtw_limits limits;
-    if (!sw__dtw_limits_resolve(M, N, o.band, o.slope_factor, o.max_run, &limits)) {
+    if (o->max_run < 0) FAIL("max_run %d; needs 0 (from slope_factor) or a positive run", o->max_run);
+    if ((unsigned)o->merge > (unsigned)SW_DTW_MERGE_AVERAGE) FAIL("merge %d is not an sw_dtw_merge", (int)o->merge);
+    if (!sw__dtw_limits_resolve(M, N, o->band, o->slope_factor, o->max_run, limits)) {
         double rho = (double)(N - 1) / (double)(M - 1);
         FAIL("runs of at most %d steps cannot warp %d reference onto %d sample frames; "
              "raise max_run to at least %d",
-             o.max_run, M, N, (int)ceil((N > M ? rho : 1.0 / rho) - 1e-9) - 1);
+             o->max_run, M, N, (int)ceil((N > M ? rho : 1.0 / rho) - 1e-9) - 1);
     }
+    return SW_OK;
+}
+
+/* The aligned sample from the time map (interpolated) or, with SW_DTW_MERGE_AVERAGE, the mean
+ * of the sample frames lo_n[m]..hi_n[m] a reference frame is matched to. */
+static void form_aligned(sw_dtw_result *out, const double *sample, int N, int C, const int *lo_n, const int *hi_n,
+                         sw_dtw_merge merge) {
+    for (int m = 0; m < out->ref_frames; m++) {
+        double *row = out->aligned + (size_t)m * (size_t)C;
+        int a = lo_n[m], b = hi_n[m];
+        if (merge == SW_DTW_MERGE_AVERAGE && b > a) {
+            for (int c = 0; c < C; c++) row[c] = 0.0;
+            for (int n = a; n <= b; n++)
+                for (int c = 0; c < C; c++) row[c] += sample[(size_t)n * (size_t)C + (size_t)c];
+            for (int c = 0; c < C; c++) row[c] /= (double)(b - a + 1);
+        } else {
+            cycle_at(sample, N, C, out->time_map[m], row);
+        }
+    }
+}
+
+sw_result sw_dtw_align(const double *ref, int ref_frames, const double *sample, int sample_frames,
+                       int channels, const double *weights, const sw_dtw_options *options,
+                       sw_dtw_result *out, sw_error *err) {
+    sw__error_clear(err);
+    if (out) memset(out, 0, sizeof *out);
+    const int M = ref_frames, N = sample_frames, C = channels;
+    int wcount = 0;
+    sw_result r = check_inputs(ref, M, sample, N, C, weights, out, &wcount, err);
+    if (r != SW_OK) return r;
+    sw_dtw_options o;
+    sw__dtw_limits limits;
+    r = resolve_options(options, M, N, &o, &limits, err);
+    if (r != SW_OK) return r;
 
     /* One work block for the core; the packed channels are no larger than the inputs, the
      * check only matters where size_t is 32 bits. */
@@ -157,36 +186,21 @@ sw_result sw_dtw_align(const double *ref, int ref_frames, const double *sample, 
     int status = sw__dtw_core(ref, M, sample, N, C, weights, &limits, work, out->path, &out->path_length,
                               out->time_map, lo_n, hi_n, &total);
     free(work);
-    if (status == SW__DTW_OVERFLOW) {
+    if (status != SW__DTW_OK) {
         free(lo_n);
         sw_dtw_result_free(out);
-        FAIL("weighted values would overflow the path costs; rescale the data or weights");
-    }
-    if (status == SW__DTW_NO_PATH) {
-        free(lo_n);
-        sw_dtw_result_free(out);
-        sw__error_set(err, bad, NULL, 0, 0,
+        if (status == SW__DTW_OVERFLOW) FAIL("weighted values would overflow the path costs; rescale the data or weights");
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0,
                       "sw_dtw_align: no warping path fits band %g with runs of at most %d sample / "
                       "%d reference steps; widen the band or allow longer runs",
-                      band, limits.run_sample, limits.run_ref);
-        return bad;
+                      o.band == 0.0 ? DEFAULT_BAND : o.band, limits.run_sample, limits.run_ref);
+        return SW_ERROR_INVALID_ARGUMENT;
     }
-    for (int m = 0; m < M; m++) {
-        double *row = out->aligned + (size_t)m * (size_t)C;
-        int a = lo_n[m], b = hi_n[m];
-        if (o.merge == SW_DTW_MERGE_AVERAGE && b > a) {
-            for (int c = 0; c < C; c++) row[c] = 0.0;
-            for (int n = a; n <= b; n++)
-                for (int c = 0; c < C; c++) row[c] += sample[(size_t)n * (size_t)C + (size_t)c];
-            for (int c = 0; c < C; c++) row[c] /= (double)(b - a + 1);
-        } else {
-            cycle_at(sample, N, C, out->time_map[m], row);
-        }
-    }
-    free(lo_n);
     out->ref_frames = M;
     out->sample_frames = N;
     out->channels = C;
+    form_aligned(out, sample, N, C, lo_n, hi_n, o.merge);
+    free(lo_n);
     out->cost = total / (double)(M + N - 1);
     return SW_OK;
 }
