@@ -49,46 +49,35 @@ static int cmp_double(const void *a, const void *b) {
     return (x > y) - (x < y);
 }
 
-sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
-    const int k_count = fit->pca.component_count, n = fit->sample_count;
-    const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
+/* The side's distinct parameter values (samples with value * sign >= 0), ascending. */
+static sw_result side_values(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
     side->value_count = 0;
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < fit->sample_count; i++) {
         double v = fit->samples[i].value;
         if (v * sign < 0) continue;
         int seen = 0;
         for (int q = 0; q < side->value_count; q++) seen |= side->values[q] == v;
-        if (!seen) {
-            if (side->value_count == SW_FIT_MAX_SIDE_VALUES) {
-                sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, "", 0, 0, "more than %d parameter values on one side",
-                              SW_FIT_MAX_SIDE_VALUES);
-                return SW_ERROR_LIMIT_EXCEEDED;
-            }
-            side->values[side->value_count++] = v;
+        if (seen) continue;
+        if (side->value_count == SW_FIT_MAX_SIDE_VALUES) {
+            sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, "", 0, 0, "more than %d parameter values on one side",
+                          SW_FIT_MAX_SIDE_VALUES);
+            return SW_ERROR_LIMIT_EXCEEDED;
         }
+        side->values[side->value_count++] = v;
     }
     qsort(side->values, (size_t)side->value_count, sizeof side->values[0], cmp_double);
-    const int vc = side->value_count;
+    return SW_OK;
+}
 
-    side->average_scores = calloc((size_t)vc * (size_t)(k_count ? k_count : 1), sizeof *side->average_scores);
-    side->r = calloc((size_t)(k_count ? k_count : 1), sizeof *side->r);
-    side->intercept = calloc((size_t)(k_count ? k_count : 1), sizeof *side->intercept);
-    side->slope = calloc((size_t)(k_count ? k_count : 1), sizeof *side->slope);
-    side->selected = calloc((size_t)(k_count ? k_count : 1), sizeof *side->selected);
-    double *column = calloc((size_t)vc, sizeof *column), *x = calloc((size_t)n, sizeof *x),
-           *y = calloc((size_t)n, sizeof *y);
-    if (!side->average_scores || !side->r || !side->intercept || !side->slope || !side->selected || !column || !x || !y) {
-        free(column);
-        free(x);
-        free(y);
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "", 0, 0, "out of memory");
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-
-    /* The average over people per value removes the people's own variation (METHOD.md 3). */
+/* Steps 5-6 per component: the people-averaged score per value (the average over people
+ * removes the people's own variation, METHOD.md 3), Pearson's r and the least-squares line
+ * against the values, and the selection |r| >= min_corr. column: value_count doubles of
+ * scratch. Returns the component of largest |r| (-1 without components). */
+static int correlate_components(const sw_fit *fit, sw_fit_side *side, double *column) {
+    const int k_count = fit->pca.component_count, vc = side->value_count;
     for (int q = 0; q < vc; q++) {
         int count = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < fit->sample_count; i++) {
             if (fit->samples[i].value != side->values[q]) continue;
             for (int k = 0; k < k_count; k++)
                 side->average_scores[(size_t)q * (size_t)k_count + (size_t)k] += fit->pca.scores[(size_t)i * (size_t)k_count + (size_t)k];
@@ -104,11 +93,14 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
         if (fabs(side->r[k]) >= fit->min_corr) side->selected[side->selected_count++] = k;
         if (best < 0 || fabs(side->r[k]) > fabs(side->r[best])) best = k;
     }
-    free(column);
+    return best;
+}
 
-    /* Cycle duration against the parameter, over every sample of the side. */
+/* Step 7: cycle duration against the parameter, over every sample of the side. x, y:
+ * sample_count doubles of scratch. */
+static void cycle_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x, double *y) {
     int m = 0;
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < fit->sample_count; i++) {
         if (fit->samples[i].value * sign < 0) continue;
         x[m] = fit->samples[i].value;
         y[m] = fit->samples[i].duration;
@@ -116,17 +108,11 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
     }
     sw__line_fit(x, y, m, &side->cycle_intercept, &side->cycle_slope);
     side->cycle_r = sw__pearson(x, y, m);
-    free(x);
-    free(y);
+}
 
-    if (side->selected_count == 0) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0,
-                      "no component has |r| >= %.2f against %s on the %s side; the best is component %d with r = %.3f "
-                      "(lower --min-corr, or add people or values)",
-                      fit->min_corr, fit->parameter, side->side ? "downhill" : "uphill", best + 1,
-                      best >= 0 ? side->r[best] : 0.0);
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
+/* The selected components, their r, intercepts and slopes, packed for the model. */
+static sw_result pack_selected(const sw_fit *fit, sw_fit_side *side, sw_error *err) {
+    const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
     const int ks = side->selected_count;
     side->selected_components = malloc((size_t)ks * mc * sizeof *side->selected_components);
     side->selected_r = malloc((size_t)ks * sizeof *side->selected_r);
@@ -144,4 +130,38 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
         side->selected_slope[q] = side->slope[k];
     }
     return SW_OK;
+}
+
+sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
+    const int k_count = fit->pca.component_count, n = fit->sample_count;
+    sw_result r = side_values(fit, side, sign, err);
+    if (r != SW_OK) return r;
+    const size_t vc = (size_t)side->value_count, kc = (size_t)(k_count ? k_count : 1);
+    side->average_scores = calloc(vc * kc, sizeof *side->average_scores);
+    side->r = calloc(kc, sizeof *side->r);
+    side->intercept = calloc(kc, sizeof *side->intercept);
+    side->slope = calloc(kc, sizeof *side->slope);
+    side->selected = calloc(kc, sizeof *side->selected);
+    double *column = calloc(vc, sizeof *column), *x = calloc((size_t)n, sizeof *x), *y = calloc((size_t)n, sizeof *y);
+    if (!side->average_scores || !side->r || !side->intercept || !side->slope || !side->selected || !column || !x || !y) {
+        free(column);
+        free(x);
+        free(y);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "", 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    int best = correlate_components(fit, side, column);
+    cycle_line(fit, side, sign, x, y);
+    free(column);
+    free(x);
+    free(y);
+    if (side->selected_count == 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0,
+                      "no component has |r| >= %.2f against %s on the %s side; the best is component %d with r = %.3f "
+                      "(lower --min-corr, or add people or values)",
+                      fit->min_corr, fit->parameter, side->side ? "downhill" : "uphill", best + 1,
+                      best >= 0 ? side->r[best] : 0.0);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    return pack_selected(fit, side, err);
 }

@@ -156,6 +156,77 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     return SW_OK;
 }
 
+/* The META section: counts, the parameter's range, the reference's duration, the DTW options,
+ * the parameter's name. */
+static void put_meta(bytes *b, const sw_model_data *d) {
+    const sw_skeleton *s = d->skeleton;
+    size_t at = open_section(b, SW_TAG_META);
+    put_u32(b, (uint32_t)s->channel_count);
+    put_u32(b, (uint32_t)d->frame_count);
+    put_u32(b, (uint32_t)s->joint_count);
+    put_u32(b, (uint32_t)d->people_count);
+    put_u32(b, (uint32_t)d->sample_count);
+    put_u32(b, (uint32_t)d->side_count);
+    put_f64(b, d->parameter_min);
+    put_f64(b, d->parameter_max);
+    put_f64(b, d->reference_duration);
+    put_f64(b, d->dtw_band);
+    put_f64(b, d->dtw_slope_factor);
+    put_u32(b, (uint32_t)d->dtw_max_run);
+    put_name(b, d->parameter, 1);
+    close_section(b, at);
+}
+
+/* The SKEL section: every joint's name, parent, offset, channels and End Site. */
+static void put_skeleton(bytes *b, const sw_skeleton *s) {
+    size_t at = open_section(b, SW_TAG_SKEL);
+    for (int j = 0; j < s->joint_count; j++) {
+        const sw_joint *joint = &s->joints[j];
+        put_name(b, joint->name, 0);
+        put_u32(b, (uint32_t)joint->parent);
+        for (int k = 0; k < 3; k++) put_f64(b, joint->offset[k]);
+        put_u8(b, (unsigned)joint->channel_count);
+        for (int k = 0; k < joint->channel_count; k++) put_u8(b, (unsigned)joint->channels[k]);
+        put_u8(b, joint->has_end_site ? 1u : 0u);
+        if (joint->has_end_site)
+            for (int k = 0; k < 3; k++) put_f64(b, joint->end_site[k]);
+    }
+    close_section(b, at);
+}
+
+/* One SIDE section: its number, the cycle line, each selected component's index, r and line,
+ * then the components themselves (mc floats each). */
+static void put_side(bytes *b, const sw_model_side_data *side, size_t mc) {
+    size_t at = open_section(b, SW_TAG_SIDE);
+    put_u32(b, (uint32_t)side->side);
+    put_u32(b, (uint32_t)side->component_count);
+    put_f64(b, side->cycle_intercept);
+    put_f64(b, side->cycle_slope);
+    for (int q = 0; q < side->component_count; q++) {
+        put_u32(b, (uint32_t)side->pca_index[q]);
+        put_f64(b, side->r[q]);
+        put_f64(b, side->intercept[q]);
+        put_f64(b, side->slope[q]);
+    }
+    put_f32s(b, side->components, (size_t)side->component_count * mc);
+    close_section(b, at);
+}
+
+/* The header (docs/model-format.md) over the first SW_MODEL_HEADER_SIZE bytes, the CRC-32 of
+ * the payload after it. */
+static void put_header(bytes *b, const sw_model_data *d) {
+    int downhill = d->side_count == 2;
+    unsigned char *h = b->data;
+    memcpy(h, sw__model_magic, sizeof sw__model_magic);
+    sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
+    sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
+    sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
+    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
+    sw__wr_u64(h + 24, (uint64_t)(b->size - SW_MODEL_HEADER_SIZE));
+    sw__wr_u32(h + 32, sw_crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
+    sw__wr_u32(h + 36, 0);
+}
+
 sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_bytes, size_t *out_size,
                                 sw_error *err) {
     sw__error_clear(err);
@@ -170,36 +241,8 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
 
     bytes b = {0};
     grow(&b, SW_MODEL_HEADER_SIZE);
-    size_t at = open_section(&b, SW_TAG_META);
-    put_u32(&b, (uint32_t)s->channel_count);
-    put_u32(&b, (uint32_t)d->frame_count);
-    put_u32(&b, (uint32_t)s->joint_count);
-    put_u32(&b, (uint32_t)d->people_count);
-    put_u32(&b, (uint32_t)d->sample_count);
-    put_u32(&b, (uint32_t)d->side_count);
-    put_f64(&b, d->parameter_min);
-    put_f64(&b, d->parameter_max);
-    put_f64(&b, d->reference_duration);
-    put_f64(&b, d->dtw_band);
-    put_f64(&b, d->dtw_slope_factor);
-    put_u32(&b, (uint32_t)d->dtw_max_run);
-    put_name(&b, d->parameter, 1);
-    close_section(&b, at);
-
-    at = open_section(&b, SW_TAG_SKEL);
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        put_name(&b, joint->name, 0);
-        put_u32(&b, (uint32_t)joint->parent);
-        for (int k = 0; k < 3; k++) put_f64(&b, joint->offset[k]);
-        put_u8(&b, (unsigned)joint->channel_count);
-        for (int k = 0; k < joint->channel_count; k++) put_u8(&b, (unsigned)joint->channels[k]);
-        put_u8(&b, joint->has_end_site ? 1u : 0u);
-        if (joint->has_end_site)
-            for (int k = 0; k < 3; k++) put_f64(&b, joint->end_site[k]);
-    }
-    close_section(&b, at);
-
+    put_meta(&b, d);
+    put_skeleton(&b, s);
     const struct {
         uint32_t tag;
         const double *v;
@@ -209,43 +252,17 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
                   {SW_TAG_MEAN, d->mean, mc},
                   {SW_TAG_RANG, d->ranges, 2 * (size_t)s->channel_count}};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
-        at = open_section(&b, arrays[i].tag);
+        size_t at = open_section(&b, arrays[i].tag);
         put_f32s(&b, arrays[i].v, arrays[i].n);
         close_section(&b, at);
     }
-
-    for (int i = 0; i < d->side_count; i++) {
-        const sw_model_side_data *side = &d->sides[i];
-        at = open_section(&b, SW_TAG_SIDE);
-        put_u32(&b, (uint32_t)side->side);
-        put_u32(&b, (uint32_t)side->component_count);
-        put_f64(&b, side->cycle_intercept);
-        put_f64(&b, side->cycle_slope);
-        for (int q = 0; q < side->component_count; q++) {
-            put_u32(&b, (uint32_t)side->pca_index[q]);
-            put_f64(&b, side->r[q]);
-            put_f64(&b, side->intercept[q]);
-            put_f64(&b, side->slope[q]);
-        }
-        put_f32s(&b, side->components, (size_t)side->component_count * mc);
-        close_section(&b, at);
-    }
+    for (int i = 0; i < d->side_count; i++) put_side(&b, &d->sides[i], mc);
     if (b.failed) {
         free(b.data);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");
         return SW_ERROR_OUT_OF_MEMORY;
     }
-
-    int downhill = d->side_count == 2;
-    unsigned char *h = b.data;
-    memcpy(h, sw__model_magic, sizeof sw__model_magic);
-    sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
-    sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
-    sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
-    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
-    sw__wr_u64(h + 24, (uint64_t)(b.size - SW_MODEL_HEADER_SIZE));
-    sw__wr_u32(h + 32, sw_crc32(0, h + SW_MODEL_HEADER_SIZE, b.size - SW_MODEL_HEADER_SIZE));
-    sw__wr_u32(h + 36, 0);
+    put_header(&b, d);
     *out_bytes = b.data;
     *out_size = b.size;
     return SW_OK;
