@@ -431,36 +431,15 @@ static void leg_solve(const m3 *pelvis, const double hip[3], const foot_pose *fp
 /* Writes the 66 channels of the frame at time t (s). kr, jl: the current right cycle and
  * left stride, advanced here, so frames must be made in time order. walk_plan leaves cycles
  * past the end, so cycle k + 1 and stride j + 1 always exist. */
-static void frame_make(const walk *wk, double t, int *kr, int *jl, double *out) {
-    const person *p = wk->p;
-    const gait *g = &wk->g;
-    while (*kr + 1 < wk->n_cycles && wk->right[*kr + 1].t_hs <= t) (*kr)++;
-    while (*jl + 1 < wk->n_cycles && wk->left[*jl + 1].t_hs <= t) (*jl)++;
-    int k = *kr;
-    double phi = (t - wk->right[k].t_hs) / wk->right[k].dur; /* right-foot cycle phase */
-    double c1 = cos(2 * PI * phi), s1 = sin(2 * PI * phi), s2 = sin(4 * PI * phi);
-    double blend = ease(phi);
-    double arm = wk->extra[k].arm + (wk->extra[k + 1].arm - wk->extra[k].arm) * blend;
-    double trunk = wk->extra[k].trunk + (wk->extra[k + 1].trunk - wk->extra[k].trunk) * blend;
-
-    /* pelvis: sway toward the stance leg, fore-aft surge twice a cycle, yaw that brings the
-     * leading hip forward, list that drops the swing side, tilt that rocks a little */
-    double yaw = p->yaw_deg * c1, list = -p->list_deg * s1;
-    double tilt = g->tilt + 1.0 * sin(4 * PI * phi + 0.6);
-    m3 pelvis = m3_zxy(list * RAD, tilt * RAD, yaw * RAD);
-    double root[3] = {-p->sway_cm * s1, 0.0, p->surge_cm * s2};
-
-    foot_pose fp[2];
-    double floor_k[2];
-    floor_k[0] = foot_at(wk, wk->left, *jl, 0, t, &fp[0]);
-    floor_k[1] = foot_at(wk, wk->right, k, 1, t, &fp[1]);
-
-    /* height: the highest root that lets each leg reach its ankle with at least the designed
-     * knee flexion; a soft minimum over the legs keeps the path smooth (0.6 cm scale) */
-    double hips[2][3], ylim[2];
+/* The root's height: the highest that lets each leg reach its ankle with at least the
+ * designed knee flexion; a soft minimum over the legs keeps the path smooth (0.6 cm scale).
+ * Fills both hips' world positions. */
+static double root_height(const m3 *pelvis, const double root[3], const foot_pose fp[2], const double floor_k[2],
+                          double hips[2][3]) {
+    double ylim[2];
     for (int side = 0; side < 2; side++) {
         double off[3] = {(side ? -1.0 : 1.0) * SW__GEN_HIP_HALF_WIDTH, -SW__GEN_HIP_DROP, 0.0}, o[3];
-        m3_apply(&pelvis, 0, off, o);
+        m3_apply(pelvis, 0, off, o);
         for (int i = 0; i < 3; i++) hips[side][i] = root[i] + o[i];
         double r = leg_reach(floor_k[side] * RAD);
         double dx = hips[side][0] - fp[side].ankle[0], dz = hips[side][2] - fp[side].ankle[2];
@@ -469,26 +448,14 @@ static void frame_make(const walk *wk, double t, int *kr, int *jl, double *out) 
     }
     const double soft = 0.6;
     double lo = ylim[0] < ylim[1] ? ylim[0] : ylim[1];
-    root[1] = lo - soft * log(exp(-(ylim[0] - lo) / soft) + exp(-(ylim[1] - lo) / soft));
-    for (int side = 0; side < 2; side++) hips[side][1] += root[1];
+    double height = lo - soft * log(exp(-(ylim[0] - lo) / soft) + exp(-(ylim[1] - lo) / soft));
+    for (int side = 0; side < 2; side++) hips[side][1] += height;
+    return height;
+}
 
-    memset(out, 0, 66 * sizeof *out);
-    out[0] = root[0];
-    out[1] = root[1];
-    out[2] = root[2];
-    out[3] = list;
-    out[4] = tilt;
-    out[5] = yaw;
-
-    /* legs */
-    leg_solve(&pelvis, hips[0], &fp[0], out + CH(SW__J_LUPLEG), out + CH(SW__J_LLEG),
-              out + CH(SW__J_LFOOT), out + CH(SW__J_LTOE));
-    leg_solve(&pelvis, hips[1], &fp[1], out + CH(SW__J_RUPLEG), out + CH(SW__J_RLEG),
-              out + CH(SW__J_RFOOT), out + CH(SW__J_RTOE));
-
-    /* trunk: forward lean split over spine and chest, the list mostly undone, the thorax
-     * counter-rotating against the pelvis; neck and head keep the gaze level */
-    double lean = trunk + 0.8 * sin(4 * PI * phi + 1.2);
+/* The trunk: forward lean split over spine and chest, the list mostly undone, the thorax
+ * counter-rotating against the pelvis; neck and head keep the gaze level. */
+static void trunk_pose(const person *p, double lean, double list, double tilt, double yaw, double *out) {
     out[CH(SW__J_SPINE) + 0] = -0.5 * list + p->spine_side_deg;
     out[CH(SW__J_SPINE) + 1] = 0.5 * lean;
     out[CH(SW__J_SPINE) + 2] = -0.4 * yaw;
@@ -502,8 +469,11 @@ static void frame_make(const walk *wk, double t, int *kr, int *jl, double *out) 
     out[CH(SW__J_HEAD) + 0] = p->head_side_deg - p->spine_side_deg;
     out[CH(SW__J_HEAD) + 1] = 0.35 * gaze;
     out[CH(SW__J_HEAD) + 2] = -0.05 * yaw + p->head_turn_deg;
+}
 
-    /* arms swing against the legs with a small lag; the elbow bends more on the forward swing */
+/* The arms swing against the legs with a small lag; the elbow bends more on the forward
+ * swing. phi: the right-foot cycle phase; arm: the swing amplitude. */
+static void arms_pose(const person *p, const gait *g, double phi, double arm, double tilt, double lean, double *out) {
     double lag = 2 * PI * 0.04;
     double ca = cos(2 * PI * phi - lag);
     double hang = 0.5 * (tilt + lean); /* keeps the arms near vertical when the trunk leans */
@@ -524,6 +494,47 @@ static void frame_make(const walk *wk, double t, int *kr, int *jl, double *out) 
         out[CH(fa) + 2] = out_sign * (10.0 + p->forearm_twist_deg);
         out[CH(hd) + 1] = p->hand_deg;
     }
+}
+
+static void frame_make(const walk *wk, double t, int *kr, int *jl, double *out) {
+    const person *p = wk->p;
+    const gait *g = &wk->g;
+    while (*kr + 1 < wk->n_cycles && wk->right[*kr + 1].t_hs <= t) (*kr)++;
+    while (*jl + 1 < wk->n_cycles && wk->left[*jl + 1].t_hs <= t) (*jl)++;
+    int k = *kr;
+    double phi = (t - wk->right[k].t_hs) / wk->right[k].dur; /* right-foot cycle phase */
+    double c1 = cos(2 * PI * phi), s1 = sin(2 * PI * phi), s2 = sin(4 * PI * phi);
+    double blend = ease(phi);
+    double arm = wk->extra[k].arm + (wk->extra[k + 1].arm - wk->extra[k].arm) * blend;
+    double trunk = wk->extra[k].trunk + (wk->extra[k + 1].trunk - wk->extra[k].trunk) * blend;
+
+    /* pelvis: sway toward the stance leg, fore-aft surge twice a cycle, yaw that brings the
+     * leading hip forward, list that drops the swing side, tilt that rocks a little */
+    double yaw = p->yaw_deg * c1, list = -p->list_deg * s1;
+    double tilt = g->tilt + 1.0 * sin(4 * PI * phi + 0.6);
+    m3 pelvis = m3_zxy(list * RAD, tilt * RAD, yaw * RAD);
+    double root[3] = {-p->sway_cm * s1, 0.0, p->surge_cm * s2};
+
+    foot_pose fp[2];
+    double floor_k[2], hips[2][3];
+    floor_k[0] = foot_at(wk, wk->left, *jl, 0, t, &fp[0]);
+    floor_k[1] = foot_at(wk, wk->right, k, 1, t, &fp[1]);
+    root[1] = root_height(&pelvis, root, fp, floor_k, hips);
+
+    memset(out, 0, 66 * sizeof *out);
+    out[0] = root[0];
+    out[1] = root[1];
+    out[2] = root[2];
+    out[3] = list;
+    out[4] = tilt;
+    out[5] = yaw;
+    leg_solve(&pelvis, hips[0], &fp[0], out + CH(SW__J_LUPLEG), out + CH(SW__J_LLEG),
+              out + CH(SW__J_LFOOT), out + CH(SW__J_LTOE));
+    leg_solve(&pelvis, hips[1], &fp[1], out + CH(SW__J_RUPLEG), out + CH(SW__J_RLEG),
+              out + CH(SW__J_RFOOT), out + CH(SW__J_RTOE));
+    double lean = trunk + 0.8 * sin(4 * PI * phi + 1.2);
+    trunk_pose(p, lean, list, tilt, yaw, out);
+    arms_pose(p, g, phi, arm, tilt, lean, out);
 }
 
 /* ------------------------------------------------------------------------------------------
