@@ -56,6 +56,72 @@ static sw_result fail(sw_manifest *out, sw_error *err, sw_result r, const char *
     return r;
 }
 
+/* What went wrong on a line: the sentence and a detail copied out of the line. */
+typedef struct line_error {
+    const char *what;
+    char detail[512];
+} line_error;
+
+/* The header line's three fields: subject<TAB>PARAMETER<TAB>path. */
+static sw_result read_header(sw_manifest *out, char **f, line_error *e) {
+    if (strcmp(f[0], "subject") != 0 || strcmp(f[2], "path") != 0 || !f[1][0] || strlen(f[1]) >= SW_NAME_MAX ||
+        !text_ok(f[1])) {
+        e->what = "the header must be subject<TAB>PARAMETER<TAB>path, e.g. subject\tslope_deg\tpath";
+        return SW_ERROR_SYNTAX;
+    }
+    snprintf(out->parameter, sizeof out->parameter, "%s", f[1]);
+    return SW_OK;
+}
+
+/* A data row's three fields checked (text, a finite value, no repeat of a subject and value,
+ * the row cap) and appended, its path resolved against the manifest's directory. */
+static sw_result add_row(sw_manifest *out, const char *path, int line_no, char **f, int *capacity, line_error *e) {
+    if (!f[0][0] || strlen(f[0]) >= SW_NAME_MAX || !text_ok(f[0]) || !f[2][0] || !text_ok(f[2])) {
+        e->what = "the subject (1 to 63 characters) and the path must be non-empty text";
+        return SW_ERROR_SYNTAX;
+    }
+    char *end;
+    errno = 0;
+    double v = strtod(f[1], &end);
+    if (end == f[1] || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+        e->what = "the parameter value is not a finite number: ";
+        snprintf(e->detail, sizeof e->detail, "%s", f[1]);
+        return SW_ERROR_BAD_NUMBER;
+    }
+    for (int i = 0; i < out->row_count; i++) {
+        if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
+            e->what = "a second row for ";
+            snprintf(e->detail, sizeof e->detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
+            return SW_ERROR_DUPLICATE_NAME;
+        }
+    }
+    if (out->row_count == SW_MANIFEST_MAX_ROWS) {
+        e->what = "more than 100000 rows";
+        return SW_ERROR_LIMIT_EXCEEDED;
+    }
+    if (out->row_count == *capacity) {
+        int grown = *capacity ? *capacity * 2 : 32;
+        sw_manifest_row *rows = realloc(out->rows, (size_t)grown * sizeof *rows);
+        if (!rows) {
+            e->what = "out of memory";
+            return SW_ERROR_OUT_OF_MEMORY;
+        }
+        out->rows = rows;
+        *capacity = grown;
+    }
+    sw_manifest_row *row = &out->rows[out->row_count];
+    snprintf(row->subject, sizeof row->subject, "%s", f[0]);
+    row->value = v;
+    row->line = line_no;
+    row->path = resolve(path, f[2]);
+    if (!row->path) {
+        e->what = "out of memory";
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    out->row_count++;
+    return SW_OK;
+}
+
 sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
     sw__error_clear(err);
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
@@ -68,7 +134,6 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
     if (memchr(data, '\0', size)) {
         return fail(out, err, SW_ERROR_BINARY_DATA, path, 0, "the manifest holds a NUL byte; it must be text", NULL, data);
     }
-
     int capacity = 0, have_header = 0, line_no = 0;
     char *next = data;
     while (next && *next) {
@@ -79,67 +144,25 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
         if (nl) *nl = '\0';
         size_t len = strlen(line);
         if (len && line[len - 1] == '\r') line[--len] = '\0';
-        if (len >= SW_MANIFEST_MAX_LINE) {
-            return fail(out, err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, "the line is longer than 8191 bytes", NULL, data);
-        }
-        if (len == 0 || line[0] == '#') continue;
+        line_error e = {NULL, ""};
         char *f[3];
-        int n = split_tabs(line, f, 3);
-        if (n != 3) {
-            char detail[96];
-            snprintf(detail, sizeof detail, " (found %s%d)", n > 3 ? "more than " : "", n > 3 ? 3 : n);
-            return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
-                        "expected 3 tab-separated columns: subject, parameter value, path", detail, data);
-        }
-        if (!have_header) {
-            if (strcmp(f[0], "subject") != 0 || strcmp(f[2], "path") != 0 || !f[1][0] ||
-                strlen(f[1]) >= SW_NAME_MAX || !text_ok(f[1])) {
-                return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
-                            "the header must be subject<TAB>PARAMETER<TAB>path, e.g. subject\tslope_deg\tpath",
-                            NULL, data);
-            }
-            snprintf(out->parameter, sizeof out->parameter, "%s", f[1]);
-            have_header = 1;
+        int n = 3;
+        if (len >= SW_MANIFEST_MAX_LINE) {
+            r = SW_ERROR_LIMIT_EXCEEDED;
+            e.what = "the line is longer than 8191 bytes";
+        } else if (len == 0 || line[0] == '#') {
             continue;
+        } else if ((n = split_tabs(line, f, 3)) != 3) {
+            r = SW_ERROR_SYNTAX;
+            e.what = "expected 3 tab-separated columns: subject, parameter value, path";
+            snprintf(e.detail, sizeof e.detail, " (found %s%d)", n > 3 ? "more than " : "", n > 3 ? 3 : n);
+        } else if (!have_header) {
+            r = read_header(out, f, &e);
+            have_header = 1;
+        } else {
+            r = add_row(out, path, line_no, f, &capacity, &e);
         }
-        if (!f[0][0] || strlen(f[0]) >= SW_NAME_MAX || !text_ok(f[0]) || !f[2][0] || !text_ok(f[2])) {
-            return fail(out, err, SW_ERROR_SYNTAX, path, line_no,
-                        "the subject (1 to 63 characters) and the path must be non-empty text", NULL, data);
-        }
-        char *end;
-        errno = 0;
-        double v = strtod(f[1], &end);
-        if (end == f[1] || *end != '\0' || errno == ERANGE || !isfinite(v)) {
-            return fail(out, err, SW_ERROR_BAD_NUMBER, path, line_no, "the parameter value is not a finite number: ", f[1], data);
-        }
-        for (int i = 0; i < out->row_count; i++) {
-            if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
-                char detail[128];
-                snprintf(detail, sizeof detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
-                return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, line_no, "a second row for ", detail, data);
-            }
-        }
-        if (out->row_count == SW_MANIFEST_MAX_ROWS) {
-            return fail(out, err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, "more than 100000 rows", NULL, data);
-        }
-        if (out->row_count == capacity) {
-            int grown = capacity ? capacity * 2 : 32;
-            sw_manifest_row *rows = realloc(out->rows, (size_t)grown * sizeof *rows);
-            if (!rows) {
-                return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
-            }
-            out->rows = rows;
-            capacity = grown;
-        }
-        sw_manifest_row *row = &out->rows[out->row_count];
-        snprintf(row->subject, sizeof row->subject, "%s", f[0]);
-        row->value = v;
-        row->line = line_no;
-        row->path = resolve(path, f[2]);
-        if (!row->path) {
-            return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
-        }
-        out->row_count++;
+        if (r != SW_OK) return fail(out, err, r, path, line_no, e.what, e.detail, data);
     }
     free(data);
     if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);

@@ -257,6 +257,53 @@ static int resolve_foot(const sw_skeleton *s, const char *name, int right, const
     return -1;
 }
 
+/* The arguments checked and the feet resolved (options' names or by name). */
+static sw_result check_clip(const sw_bvh *bvh, const sw_cycle_options *o, const char *clip, int *out_rf, int *out_lf,
+                            sw_error *err) {
+    if (!bvh || !sw_skeleton_valid(&bvh->skeleton) || bvh->frame_count < 2 || !bvh->values ||
+        !(bvh->frame_time > 0.0)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                      "not a clip with a valid skeleton, at least 2 frames and a frame time");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    *out_rf = resolve_foot(&bvh->skeleton, o->right_foot, 1, clip, err);
+    if (*out_rf < 0) return SW_ERROR_INVALID_ARGUMENT;
+    *out_lf = resolve_foot(&bvh->skeleton, o->left_foot, 0, clip, err);
+    if (*out_lf < 0) return SW_ERROR_INVALID_ARGUMENT;
+    if (o->first_frame < -1 || o->first_frame >= bvh->frame_count - 1) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                      "first frame %d is outside the clip's %d frames", o->first_frame, bvh->frame_count);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    return SW_OK;
+}
+
+/* One foot's signals from frame `first` on: sig, its position ahead of the root along the
+ * walking direction; ground, its position along that direction; height. The walking
+ * direction at f is the root's travel over about a cycle around f, or the facing direction
+ * where the root stays in place (treadmill, standing). */
+static void foot_signals(const sw_bvh *bvh, const sw_joint_world *w, int first, int foot, double leg,
+                         const double facing[2], double *sig, double *ground, double *height) {
+    int n = bvh->frame_count, nj = bvh->skeleton.joint_count;
+    double fps = 1.0 / bvh->frame_time;
+    int half = (int)lround(DIR_HALF_WINDOW_S * fps);
+    if (half < 1) half = 1;
+    for (int f = first; f < n; f++) {
+        int a = f - half < first ? first : f - half, b = f + half >= n ? n - 1 : f + half;
+        const float *ra = w[(size_t)a * (size_t)nj].position, *rb = w[(size_t)b * (size_t)nj].position;
+        double dist = hdist(ra, rb), dir[2] = {facing[0], facing[1]};
+        if (b > a && dist > TRAVEL_MIN_LEGS_S * leg * (b - a) / fps) {
+            dir[0] = ((double)rb[0] - (double)ra[0]) / dist;
+            dir[1] = ((double)rb[2] - (double)ra[2]) / dist;
+        }
+        const sw_joint_world *wf = w + (size_t)f * (size_t)nj;
+        sig[f] = ((double)wf[foot].position[0] - (double)wf[0].position[0]) * dir[0] +
+                 ((double)wf[foot].position[2] - (double)wf[0].position[2]) * dir[1];
+        ground[f] = (double)wf[foot].position[0] * dir[0] + (double)wf[foot].position[2] * dir[1];
+        height[f] = wf[foot].position[1];
+    }
+}
+
 sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_gait *out,
                        sw_error *err) {
     static const sw_cycle_options defaults;
@@ -268,30 +315,17 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
         return SW_ERROR_INVALID_ARGUMENT;
     }
     memset(out, 0, sizeof *out);
-    if (!bvh || !sw_skeleton_valid(&bvh->skeleton) || bvh->frame_count < 2 || !bvh->values ||
-        !(bvh->frame_time > 0.0)) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
-                      "not a clip with a valid skeleton, at least 2 frames and a frame time");
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
+    int rf, lf;
+    sw_result r = check_clip(bvh, o, clip, &rf, &lf, err);
+    if (r != SW_OK) return r;
     const sw_skeleton *sk = &bvh->skeleton;
-    int rf = resolve_foot(sk, o->right_foot, 1, clip, err);
-    if (rf < 0) return SW_ERROR_INVALID_ARGUMENT;
-    int lf = resolve_foot(sk, o->left_foot, 0, clip, err);
-    if (lf < 0) return SW_ERROR_INVALID_ARGUMENT;
-    if (o->first_frame < -1 || o->first_frame >= bvh->frame_count - 1) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
-                      "first frame %d is outside the clip's %d frames", o->first_frame, bvh->frame_count);
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-
     sw_joint_world *w = NULL;
-    sw_result r = sw_fk_bvh(bvh, &w);
+    r = sw_fk_bvh(bvh, &w);
     if (r != SW_OK) {
         sw__error_set(err, r, clip, 0, 0, "forward kinematics failed: %s", sw_result_string(r));
         return r;
     }
-    int n = bvh->frame_count, nj = sk->joint_count;
+    int n = bvh->frame_count;
     double fps = 1.0 / bvh->frame_time;
     double leg = 0.5 * (chain_length(sk, rf) + chain_length(sk, lf));
     if (!(leg > 0.0)) leg = 1.0;
@@ -310,27 +344,9 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
     double *height = sig + n, *ground = sig + 2 * (size_t)n, *tilts = sig + 3 * (size_t)n;
     double facing[2];
     facing_direction(bvh, w, first, rf, lf, facing);
-    int half = (int)lround(DIR_HALF_WINDOW_S * fps);
-    if (half < 1) half = 1;
     int counts[2];
     for (int side = 0; side < 2; side++) {
-        int foot = side ? lf : rf;
-        for (int f = first; f < n; f++) {
-            /* the walking direction at f: the root's travel over about a cycle around f, or the
-             * facing direction where the root stays in place (treadmill, standing) */
-            int a = f - half < first ? first : f - half, b = f + half >= n ? n - 1 : f + half;
-            const float *ra = w[(size_t)a * (size_t)nj].position, *rb = w[(size_t)b * (size_t)nj].position;
-            double dist = hdist(ra, rb), dir[2] = {facing[0], facing[1]};
-            if (b > a && dist > TRAVEL_MIN_LEGS_S * leg * (b - a) / fps) {
-                dir[0] = ((double)rb[0] - (double)ra[0]) / dist;
-                dir[1] = ((double)rb[2] - (double)ra[2]) / dist;
-            }
-            const sw_joint_world *wf = w + (size_t)f * (size_t)nj;
-            sig[f] = ((double)wf[foot].position[0] - (double)wf[0].position[0]) * dir[0] +
-                     ((double)wf[foot].position[2] - (double)wf[0].position[2]) * dir[1];
-            ground[f] = (double)wf[foot].position[0] * dir[0] + (double)wf[foot].position[2] * dir[1];
-            height[f] = wf[foot].position[1];
-        }
+        foot_signals(bvh, w, first, side ? lf : rf, leg, facing, sig, ground, height);
         counts[side] = find_contacts(sig, ground, height, first, n, fps, leg, side ? lc : rc, tilts);
     }
     free(w);
