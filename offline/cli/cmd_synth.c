@@ -21,85 +21,104 @@ static void help(FILE *out) {
                  "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n");
 }
 
-int sw_cmd_synth(int argc, char **argv) {
-    sw_synth_options o = {0};
-    const char *model_path = NULL, *input = NULL, *output = NULL;
+/* The command line: the options, the model, the level walk, the output. */
+typedef struct synth_args {
+    sw_synth_options o;
+    const char *model_path, *input, *output;
+} synth_args;
+
+/* Reads the arguments into *a; returns -1 to go on, else the exit status (help shown, or a
+ * usage error already reported). */
+static int parse_args(int argc, char **argv, synth_args *a) {
+    memset(a, 0, sizeof *a);
+    sw_synth_options *o = &a->o;
     int have_slope = 0;
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = NULL;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        const char *arg = argv[i], *v = NULL;
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
-        } else if (strcmp(a, "--slope") == 0) {
-            if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_double("synth", a, v, -1e6, 1e6, &o.slope))
+        } else if (strcmp(arg, "--slope") == 0) {
+            if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_double("synth", arg, v, -1e6, 1e6, &o->slope))
                 return SW_EXIT_USAGE;
             have_slope = 1;
-        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            if (!(output = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--cycles") == 0) {
-            if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_int("synth", a, v, 1, 1000, &o.cycles))
+        } else if (strcmp(arg, "-o") == 0 || strcmp(arg, "--output") == 0) {
+            if (!(a->output = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--cycles") == 0) {
+            if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_int("synth", arg, v, 1, 1000, &o->cycles))
                 return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--extrapolation") == 0) {
+        } else if (strcmp(arg, "--extrapolation") == 0) {
             if (!(v = sw_arg_value("synth", argc, argv, &i)) ||
-                !sw_arg_double("synth", a, v, 1.0, 100.0, &o.extrapolation))
+                !sw_arg_double("synth", arg, v, 1.0, 100.0, &o->extrapolation))
                 return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--limits") == 0) {
-            o.limits = 1;
-        } else if (strcmp(a, "--right-foot") == 0) {
-            if (!(o.right_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--left-foot") == 0) {
-            if (!(o.left_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (a[0] == '-' && a[1] != '\0' && !(a[1] >= '0' && a[1] <= '9')) {
-            fprintf(stderr, "slopewalk synth: unknown option '%s' (see slopewalk synth --help)\n", a);
+        } else if (strcmp(arg, "--limits") == 0) {
+            o->limits = 1;
+        } else if (strcmp(arg, "--right-foot") == 0) {
+            if (!(o->right_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--left-foot") == 0) {
+            if (!(o->left_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (arg[0] == '-' && arg[1] != '\0' && !(arg[1] >= '0' && arg[1] <= '9')) {
+            fprintf(stderr, "slopewalk synth: unknown option '%s' (see slopewalk synth --help)\n", arg);
             return SW_EXIT_USAGE;
-        } else if (!model_path) {
-            model_path = a;
-        } else if (!input) {
-            input = a;
+        } else if (!a->model_path) {
+            a->model_path = arg;
+        } else if (!a->input) {
+            a->input = arg;
         } else {
-            fprintf(stderr, "slopewalk synth: unexpected argument '%s'\n", a);
+            fprintf(stderr, "slopewalk synth: unexpected argument '%s'\n", arg);
             return SW_EXIT_USAGE;
         }
     }
-    if (!model_path || !input || !output || !have_slope) {
+    if (!a->model_path || !a->input || !a->output || !have_slope) {
         fprintf(stderr, "slopewalk synth: MODEL, LEVEL.bvh, --slope and -o are required (see slopewalk synth --help)\n");
         return SW_EXIT_USAGE;
     }
+    return -1;
+}
+
+/* Writes the synthesized walk; says on stderr what was written, and when the slope was
+ * clamped. */
+static int write_result(const sw_model *model, const synth_args *a, const sw_bvh *out, const sw_synth_result *res) {
+    if (res->clamped) {
+        sw_model_info info;
+        sw_model_get_info(model, &info);
+        fprintf(stderr, "slopewalk synth: %s = %g is beyond the extrapolation limit (data %g to %g); clamped to %g\n",
+                info.parameter, a->o.slope, info.parameter_min, info.parameter_max, res->slope_used);
+    }
+    sw_error err;
+    if (sw_bvh_write_file(out, a->output, NULL, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    fprintf(stderr, "wrote %s: %d frames, %d cycles of %.3f s (level %.3f s) at %g\n", a->output, res->frames,
+            a->o.cycles ? a->o.cycles : 4, res->cycle_duration, res->own_duration, res->slope_used);
+    return SW_EXIT_OK;
+}
+
+int sw_cmd_synth(int argc, char **argv) {
+    synth_args a;
+    int status = parse_args(argc, argv, &a);
+    if (status >= 0) return status;
     sw_model *model;
-    sw_result r = sw_model_load_file(model_path, NULL, &model);
+    sw_result r = sw_model_load_file(a.model_path, NULL, &model);
     if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(r));
+        fprintf(stderr, "%s: cannot load the model: %s\n", a.model_path, sw_result_string(r));
         return SW_EXIT_FAILURE;
     }
     sw_bvh level, out;
     sw_error err;
-    if (sw_bvh_read_file(input, NULL, &level, &err) != SW_OK) {
+    if (sw_bvh_read_file(a.input, NULL, &level, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         sw_model_destroy(model);
         return SW_EXIT_FAILURE;
     }
-    o.name = input;
+    a.o.name = a.input;
     sw_synth_result res;
-    r = sw_synth(model, &level, &o, &out, &res, &err);
-    int status = SW_EXIT_OK;
-    if (r != SW_OK) {
+    if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         status = SW_EXIT_FAILURE;
     } else {
-        if (res.clamped) {
-            sw_model_info info;
-            sw_model_get_info(model, &info);
-            fprintf(stderr,
-                    "slopewalk synth: %s = %g is beyond the extrapolation limit (data %g to %g); clamped to %g\n",
-                    info.parameter, o.slope, info.parameter_min, info.parameter_max, res.slope_used);
-        }
-        if (sw_bvh_write_file(&out, output, NULL, &err) != SW_OK) {
-            sw_error_print(&err, stderr);
-            status = SW_EXIT_FAILURE;
-        } else {
-            fprintf(stderr, "wrote %s: %d frames, %d cycles of %.3f s (level %.3f s) at %g\n", output, res.frames,
-                    o.cycles ? o.cycles : 4, res.cycle_duration, res.own_duration, res.slope_used);
-        }
+        status = write_result(model, &a, &out, &res);
         sw_bvh_free(&out);
     }
     sw_bvh_free(&level);

@@ -61,6 +61,54 @@ static int x_rotation_channel(const sw_skeleton *s, const char *joint) {
     return -1;
 }
 
+/* The slope-proportional, phase-dependent offsets on hip and knee flexion, ankle
+ * dorsiflexion and trunk lean, applied in place to frames w0.. of v (N x C). ch: the Xrotation
+ * channels of rThigh, rShin, rFoot, lThigh, lShin, lFoot, abdomen. */
+static void offset_joints(double *v, int N, int C, int w0, const int ch[7], const sw_gait *gait,
+                          const sw_derive_gains *g, double th) {
+    for (int f = w0; f < N; f++) {
+        double *row = v + (size_t)f * (size_t)C;
+        for (int leg = 0; leg < 2; leg++) {
+            double p = phase_of(f, gait->contacts, gait->contact_count);
+            if (leg == 1) /* the left leg's own phase, or half a cycle after the right one */
+                p = gait->left_contact_count >= 2 ? phase_of(f, gait->left_contacts, gait->left_contact_count)
+                                                  : fmod(p + 0.5, 1.0);
+            double c = contact_bump(p), sw = swing_bump(p);
+            row[ch[3 * leg + 0]] -= th * g->hip * (SW_DERIVE_HIP_BASE + SW_DERIVE_HIP_CONTACT * c + SW_DERIVE_HIP_SWING * sw);
+            row[ch[3 * leg + 1]] +=
+                th * g->knee * (SW_DERIVE_KNEE_BASE + SW_DERIVE_KNEE_CONTACT * c + SW_DERIVE_KNEE_SWING * sw);
+            row[ch[3 * leg + 2]] -= th * g->ankle * (SW_DERIVE_ANKLE_BASE + SW_DERIVE_ANKLE_SWING * sw);
+        }
+        row[ch[6]] += th * g->trunk * SW_DERIVE_TRUNK;
+    }
+}
+
+/* Longer cycles: frames w0.. of v (N x C) resampled by `stretch` into out's frames w0.. (the
+ * root's positions too, so the stride is kept and the speed falls), angles interpolated the
+ * short way round; frames before w0 copied. out holds w0 + walk_out frames. */
+static void stretch_walk(const sw_skeleton *s, const double *v, int N, int w0, double stretch, int walk_out,
+                         sw_bvh *out) {
+    const int C = s->channel_count, walk = N - w0;
+    memcpy(out->values, v, (size_t)w0 * (size_t)C * sizeof *v);
+    for (int i = 0; i < walk_out; i++) {
+        double t = i / stretch;
+        if (t > walk - 1) t = walk - 1;
+        int a = (int)floor(t), b = a + 1 < walk ? a + 1 : a;
+        double u = t - a;
+        const double *ra = v + (size_t)(w0 + a) * (size_t)C, *rb = v + (size_t)(w0 + b) * (size_t)C;
+        double *o = out->values + (size_t)(w0 + i) * (size_t)C;
+        for (int j = 0; j < s->joint_count; j++) {
+            const sw_joint *joint = &s->joints[j];
+            for (int k = 0; k < joint->channel_count; k++) {
+                int c = joint->first_channel + k;
+                double d = rb[c] - ra[c];
+                if (joint->channels[k] >= SW_CHANNEL_XROTATION) d = sw__angle_wrap(d);
+                o[c] = u == 0.0 ? ra[c] : ra[c] + u * d; /* exact frames stay exact (and -0 stays -0) */
+            }
+        }
+    }
+}
+
 sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_deg, sw_bvh *out, sw_error *err) {
     sw__error_clear(err);
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
@@ -97,52 +145,18 @@ sw_result sw_derive_walk(const sw_bvh *level, const char *subject, double slope_
     memcpy(v, level->values, (size_t)N * (size_t)C * sizeof *v);
     sw_derive_gains g;
     sw_derive_gains_of(subject, &g);
-    const double th = slope_deg;
-    for (int f = w0; f < N; f++) {
-        double *row = v + (size_t)f * (size_t)C;
-        for (int leg = 0; leg < 2; leg++) {
-            double p = phase_of(f, gait.contacts, gait.contact_count);
-            if (leg == 1) /* the left leg's own phase, or half a cycle after the right one */
-                p = gait.left_contact_count >= 2 ? phase_of(f, gait.left_contacts, gait.left_contact_count)
-                                                 : fmod(p + 0.5, 1.0);
-            double c = contact_bump(p), sw = swing_bump(p);
-            row[ch[3 * leg + 0]] -= th * g.hip * (SW_DERIVE_HIP_BASE + SW_DERIVE_HIP_CONTACT * c + SW_DERIVE_HIP_SWING * sw);
-            row[ch[3 * leg + 1]] +=
-                th * g.knee * (SW_DERIVE_KNEE_BASE + SW_DERIVE_KNEE_CONTACT * c + SW_DERIVE_KNEE_SWING * sw);
-            row[ch[3 * leg + 2]] -= th * g.ankle * (SW_DERIVE_ANKLE_BASE + SW_DERIVE_ANKLE_SWING * sw);
-        }
-        row[ch[6]] += th * g.trunk * SW_DERIVE_TRUNK;
-    }
+    offset_joints(v, N, C, w0, ch, &gait, &g, slope_deg);
     sw_gait_free(&gait);
 
-    /* Longer cycles: the walking part resampled by the stretch (the root's positions too, so
-     * the stride is kept and the speed falls). Angles are interpolated the short way round. */
-    double stretch = 1.0 + SW_DERIVE_CYCLE * g.cycle * th;
-    int walk = N - w0, walk_out = 1 + (int)lround((walk - 1) * stretch);
+    double stretch = 1.0 + SW_DERIVE_CYCLE * g.cycle * slope_deg;
+    int walk_out = 1 + (int)lround((N - w0 - 1) * stretch);
     r = sw_bvh_create(s, w0 + walk_out, level->frame_time, out);
     if (r != SW_OK) {
         free(v);
         sw__error_set(err, r, subject, 0, 0, "derive: out of memory");
         return r;
     }
-    memcpy(out->values, v, (size_t)w0 * (size_t)C * sizeof *v);
-    for (int i = 0; i < walk_out; i++) {
-        double t = i / stretch;
-        if (t > walk - 1) t = walk - 1;
-        int a = (int)floor(t), b = a + 1 < walk ? a + 1 : a;
-        double u = t - a;
-        const double *ra = v + (size_t)(w0 + a) * (size_t)C, *rb = v + (size_t)(w0 + b) * (size_t)C;
-        double *o = out->values + (size_t)(w0 + i) * (size_t)C;
-        for (int j = 0; j < s->joint_count; j++) {
-            const sw_joint *joint = &s->joints[j];
-            for (int k = 0; k < joint->channel_count; k++) {
-                int c = joint->first_channel + k;
-                double d = rb[c] - ra[c];
-                if (joint->channels[k] >= SW_CHANNEL_XROTATION) d = sw__angle_wrap(d);
-                o[c] = u == 0.0 ? ra[c] : ra[c] + u * d; /* exact frames stay exact (and -0 stays -0) */
-            }
-        }
-    }
+    stretch_walk(s, v, N, w0, stretch, walk_out, out);
     free(v);
     return SW_OK;
 }
