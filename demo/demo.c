@@ -105,43 +105,107 @@ static void camera(const app *a, float aspect, mat4 out) {
     glm_mat4_mul(proj, view, out);
 }
 
-int main(int argc, char **argv) {
-    const char *model_path = "build/default.swm", *walk_path = "build/default-set/p1_0.bvh";
-    const char *other_path = "build/default-set/x1_0.bvh";
-    long frames = -1;
+/* The command line; defaults are the main job's outputs. */
+typedef struct demo_args {
+    const char *model_path, *walk_path, *other_path;
+    long frames; /* -1: until the window closes */
+} demo_args;
+
+/* Returns -1 to go on, else the exit status (help shown, or a bad option reported). */
+static int parse_args(int argc, char **argv, demo_args *out) {
+    *out = (demo_args){"build/default.swm", "build/default-set/p1_0.bvh", "build/default-set/x1_0.bvh", -1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
             return 0;
-        } else if (v && strcmp(a, "--model") == 0) model_path = argv[++i];
-        else if (v && strcmp(a, "--walk") == 0) walk_path = argv[++i];
-        else if (v && strcmp(a, "--other") == 0) other_path = argv[++i];
-        else if (v && strcmp(a, "--frames") == 0) frames = strtol(argv[++i], NULL, 10);
+        } else if (v && strcmp(a, "--model") == 0) out->model_path = argv[++i];
+        else if (v && strcmp(a, "--walk") == 0) out->walk_path = argv[++i];
+        else if (v && strcmp(a, "--other") == 0) out->other_path = argv[++i];
+        else if (v && strcmp(a, "--frames") == 0) out->frames = strtol(argv[++i], NULL, 10);
         else {
             fprintf(stderr, "slopewalk-demo: unknown option or missing value '%s'\n", a);
             usage(stderr);
             return 2;
         }
     }
+    return -1;
+}
+
+/* What the window draws with, created once the context is current. */
+typedef struct gfx {
+    demo_shader shader;
+    demo_shapes shapes;
+    demo_text text;
+    demo_terrain terrain;
+} gfx;
+
+/* A 1280 x 720 window with an OpenGL 3.3 core context, current and synchronised to the
+ * display; NULL when there is none. */
+static GLFWwindow *open_window(void) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow *win = glfwCreateWindow(1280, 720, "slopewalk-demo", NULL, NULL);
+    if (!win) return NULL;
+    glfwMakeContextCurrent(win);
+    glfwSwapInterval(1);
+    return win;
+}
+
+/* One frame: the scene from the orbit camera, then the overlay of both walkers' state. */
+static void draw_frame(const app *a, gfx *g, int w, int h, double frame_ms) {
+    const demo_scene *sc = a->scene;
+    glViewport(0, 0, w, h);
+    glClearColor(0.55f, 0.66f, 0.78f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    mat4 vp;
+    camera(a, h > 0 ? (float)w / (float)h : 1, vp);
+    demo_shader_use(&g->shader, vp);
+    demo_scene_draw(sc, &g->shader, &g->shapes);
+
+    sw_character_state st, lst;
+    demo_walker_state(&sc->slope, &st);
+    demo_walker_state(&sc->level, &lst);
+    char overlay[768];
+    snprintf(overlay, sizeof overlay,
+             "%s   slope %+.1f deg (%s%s)   in use %+.1f deg\n"
+             "cyan:   cycle %.3f s   phase %.2f   speed %.2f m/s\n"
+             "yellow: cycle %.3f s   phase %.2f   (level walk, unchanged)\n"
+             "smoothing %s   limits %s   playback x%.3g%s   frame %.1f ms\n"
+             "[Space] pause [N] step [ ] speed [Up/Down] slope [T] terrain [S] smooth [L] limits [P] person",
+             sc->person->name, (double)sc->slope_in, sc->manual ? "by hand" : "terrain",
+             st.clamped ? ", clamped" : "", (double)st.slope, (double)st.cycle_duration, (double)st.phase,
+             (double)st.root_speed / 100, (double)lst.cycle_duration, (double)lst.phase,
+             sc->smoothing ? "on" : "off", sc->limits ? "on" : "off", (double)a->speed,
+             a->paused ? " (paused)" : "", frame_ms);
+    const float white[3] = {0.95f, 0.96f, 0.97f};
+    demo_text_draw(&g->text, &g->shader, w, h, 12, 12, 2, white, 1, overlay);
+}
+
+int main(int argc, char **argv) {
+    demo_args args;
+    int status = parse_args(argc, argv, &args);
+    if (status >= 0) return status;
 
     /* Initialise: the model and people, the window, what is drawn. */
     sw_model *model = NULL;
-    sw_result r = sw_model_load_file(model_path, NULL, &model);
+    sw_result r = sw_model_load_file(args.model_path, NULL, &model);
     if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s (make one: see README, \"Demo\")\n", model_path,
+        fprintf(stderr, "%s: cannot load the model: %s (make one: see README, \"Demo\")\n", args.model_path,
                 sw_result_string(r));
         return 1;
     }
     demo_person people[2];
-    int have_other = 0;
-    if (demo_person_load(model, walk_path, &people[0]) != SW_OK) {
+    if (demo_person_load(model, args.walk_path, &people[0]) != SW_OK) {
         sw_model_destroy(model);
         return 1;
     }
-    have_other = demo_person_load(model, other_path, &people[1]) == SW_OK;
+    int have_other = demo_person_load(model, args.other_path, &people[1]) == SW_OK;
     if (!have_other) fprintf(stderr, "slopewalk-demo: no second person; P does nothing\n");
-
     if (!glfwInit()) {
         fprintf(stderr, "slopewalk-demo: cannot initialise GLFW (no display?)\n");
         if (have_other) demo_person_free(&people[1]);
@@ -149,24 +213,11 @@ int main(int argc, char **argv) {
         sw_model_destroy(model);
         return 1;
     }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
-    GLFWwindow *win = glfwCreateWindow(1280, 720, "slopewalk-demo", NULL, NULL);
-    demo_shader shader = {0};
-    demo_shapes shapes = {0};
-    demo_text text = {0};
-    demo_terrain terrain = {0};
+    GLFWwindow *win = open_window();
+    gfx g = {0};
     demo_scene scene = {0};
-    int ok = win != NULL;
-    if (ok) {
-        glfwMakeContextCurrent(win);
-        glfwSwapInterval(1);
-        ok = demo_shader_create(1, &shader) && demo_shapes_create(&shapes) && demo_text_create(&text) &&
-             demo_terrain_create(1, &terrain) && demo_scene_create(model, &terrain, &people[0], 1, 1, &scene) == SW_OK;
-    }
+    int ok = win && demo_shader_create(1, &g.shader) && demo_shapes_create(&g.shapes) && demo_text_create(&g.text) &&
+             demo_terrain_create(1, &g.terrain) && demo_scene_create(model, &g.terrain, &people[0], 1, 1, &scene) == SW_OK;
     if (!ok) fprintf(stderr, "slopewalk-demo: cannot open a window with OpenGL 3.3 core\n");
     app a = {.yaw = 34, .pitch = 8, .distance = 520, .speed = 1, .scene = &scene};
     a.people[0] = &people[0];
@@ -181,7 +232,7 @@ int main(int argc, char **argv) {
 
     /* Loop: update, then draw. */
     double last = ok ? glfwGetTime() : 0, frame_ms = 0;
-    for (long frame = 0; ok && !glfwWindowShouldClose(win) && frame != frames; frame++) {
+    for (long frame = 0; ok && !glfwWindowShouldClose(win) && frame != args.frames; frame++) {
         double now = glfwGetTime();
         float dt = (float)(now - last);
         frame_ms = 0.9 * frame_ms + 0.1 * (now - last) * 1000;
@@ -189,45 +240,19 @@ int main(int argc, char **argv) {
         if (dt > 0.1f) dt = 0.1f;
         if (!a.paused) demo_scene_step(&scene, dt * a.speed);
         else if (a.steps > 0) demo_scene_step(&scene, 1.0f / 60), a.steps--;
-
         int w, h;
         glfwGetFramebufferSize(win, &w, &h);
-        glViewport(0, 0, w, h);
-        glClearColor(0.55f, 0.66f, 0.78f, 1);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_DEPTH_TEST);
-        mat4 vp;
-        camera(&a, h > 0 ? (float)w / (float)h : 1, vp);
-        demo_shader_use(&shader, vp);
-        demo_scene_draw(&scene, &shader, &shapes);
-
-        sw_character_state st, lst;
-        demo_walker_state(&scene.slope, &st);
-        demo_walker_state(&scene.level, &lst);
-        char overlay[768];
-        snprintf(overlay, sizeof overlay,
-                 "%s   slope %+.1f deg (%s%s)   in use %+.1f deg\n"
-                 "cyan:   cycle %.3f s   phase %.2f   speed %.2f m/s\n"
-                 "yellow: cycle %.3f s   phase %.2f   (level walk, unchanged)\n"
-                 "smoothing %s   limits %s   playback x%.3g%s   frame %.1f ms\n"
-                 "[Space] pause [N] step [ ] speed [Up/Down] slope [T] terrain [S] smooth [L] limits [P] person",
-                 scene.person->name, (double)scene.slope_in, scene.manual ? "by hand" : "terrain",
-                 st.clamped ? ", clamped" : "", (double)st.slope, (double)st.cycle_duration, (double)st.phase,
-                 (double)st.root_speed / 100, (double)lst.cycle_duration, (double)lst.phase,
-                 scene.smoothing ? "on" : "off", scene.limits ? "on" : "off", (double)a.speed,
-                 a.paused ? " (paused)" : "", frame_ms);
-        const float white[3] = {0.95f, 0.96f, 0.97f};
-        demo_text_draw(&text, &shader, w, h, 12, 12, 2, white, 1, overlay);
+        draw_frame(&a, &g, w, h, frame_ms);
         glfwSwapBuffers(win);
         glfwPollEvents();
     }
 
     /* Shut down. */
     demo_scene_destroy(&scene);
-    demo_terrain_destroy(&terrain);
-    demo_text_destroy(&text);
-    demo_shapes_destroy(&shapes);
-    demo_shader_destroy(&shader);
+    demo_terrain_destroy(&g.terrain);
+    demo_text_destroy(&g.text);
+    demo_shapes_destroy(&g.shapes);
+    demo_shader_destroy(&g.shader);
     if (win) glfwDestroyWindow(win);
     glfwTerminate();
     if (have_other) demo_person_free(&people[1]);

@@ -198,97 +198,129 @@ static OSMesaContext create_context(int want_core, int *core) {
     return ctx;
 }
 
-int main(int argc, char **argv) {
-    const char *model_path = "build/default.swm", *walk_path = "build/default-set/p1_0.bvh";
-    const char *other_path = "build/default-set/x1_0.bvh", *dir = ".";
-    float phase = 0.75f;
-    int frames = 0, want_core = 1;
+/* The command line; defaults are the main job's outputs. */
+typedef struct render_args {
+    const char *model_path, *walk_path, *other_path, *dir;
+    float phase;
+    int frames, want_core;
+} render_args;
+
+/* Returns -1 to go on, else the exit status (help shown, or a bad option reported). */
+static int parse_args(int argc, char **argv, render_args *out) {
+    *out = (render_args){"build/default.swm", "build/default-set/p1_0.bvh", "build/default-set/x1_0.bvh", ".",
+                         0.75f, 0, 1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
             return 0;
-        } else if (v && strcmp(a, "--model") == 0) model_path = argv[++i];
-        else if (v && strcmp(a, "--walk") == 0) walk_path = argv[++i];
-        else if (v && strcmp(a, "--other") == 0) other_path = argv[++i];
-        else if (v && strcmp(a, "-o") == 0) dir = argv[++i];
-        else if (v && strcmp(a, "--phase") == 0) phase = strtof(argv[++i], NULL);
-        else if (v && strcmp(a, "--video") == 0) frames = atoi(argv[++i]);
-        else if (strcmp(a, "--compat") == 0) want_core = 0;
+        } else if (v && strcmp(a, "--model") == 0) out->model_path = argv[++i];
+        else if (v && strcmp(a, "--walk") == 0) out->walk_path = argv[++i];
+        else if (v && strcmp(a, "--other") == 0) out->other_path = argv[++i];
+        else if (v && strcmp(a, "-o") == 0) out->dir = argv[++i];
+        else if (v && strcmp(a, "--phase") == 0) out->phase = strtof(argv[++i], NULL);
+        else if (v && strcmp(a, "--video") == 0) out->frames = atoi(argv[++i]);
+        else if (strcmp(a, "--compat") == 0) out->want_core = 0;
         else {
             fprintf(stderr, "slopewalk-render: unknown option or missing value '%s'\n", a);
             usage(stderr);
             return 2;
         }
     }
-    if (!(phase >= 0 && phase < 1) || frames < 0 || frames > 100000) {
+    if (!(out->phase >= 0 && out->phase < 1) || out->frames < 0 || out->frames > 100000) {
         fprintf(stderr, "slopewalk-render: --phase takes [0, 1), --video 0..100000\n");
         return 2;
     }
-    mkdir(dir, 0777);
+    return -1;
+}
+
+/* The pixel buffers, the OSMesa context and what is drawn; 0 (with a message) when any is
+ * missing. */
+static int renderer_create(renderer *r, int want_core) {
+    size_t pixels = (size_t)DEMO_SHEET_TILE_WIDTH * DEMO_SHEET_COLUMNS * DEMO_SHEET_TILE_HEIGHT * DEMO_SHEET_ROWS;
+    r->big = malloc(pixels * 4 * SS * SS);
+    r->small = malloc(pixels * 4);
+    r->ctx = create_context(want_core, &r->core);
+    int ok = r->big && r->small && r->ctx && begin(r, 64, 64);
+    ok = ok && demo_shader_create(r->core, &r->shader) && demo_shapes_create(&r->shapes) &&
+         demo_text_create(&r->text) && demo_terrain_create(1, &r->terrain);
+    if (!ok) fprintf(stderr, "slopewalk-render: cannot set up OSMesa and the scene\n");
+    else fprintf(stderr, "slopewalk-render: %s context, %s\n", r->core ? "core 3.3" : "compatibility",
+                 (const char *)glGetString(GL_RENDERER));
+    return ok;
+}
+
+static void renderer_destroy(renderer *r) {
+    if (r->ctx) {
+        demo_terrain_destroy(&r->terrain);
+        demo_text_destroy(&r->text);
+        demo_shapes_destroy(&r->shapes);
+        demo_shader_destroy(&r->shader);
+        OSMesaMakeCurrent(NULL, NULL, 0, 0, 0); /* unbind first, or the framebuffer outlives the context */
+        OSMesaDestroyContext(r->ctx);
+    }
+    free(r->big);
+    free(r->small);
+}
+
+/* The images: both people's slope figures, the contact sheet over the hills and, when asked,
+ * the video frames (starting from the beginning of the path again). */
+static int render_all(renderer *r, const sw_model *model, const demo_person *in_set, const demo_person *out_of_set,
+                      const render_args *args) {
+    char path[1024], title[256];
+    snprintf(path, sizeof path, "%s/slopes-in-set.png", args->dir);
+    snprintf(title, sizeof title, "%s (in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
+             in_set->name);
+    int ok = slopes_figure(r, model, in_set, args->phase, title, path);
+    snprintf(path, sizeof path, "%s/slopes-out-of-set.png", args->dir);
+    snprintf(title, sizeof title, "%s (not in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
+             out_of_set->name);
+    ok = ok && slopes_figure(r, model, out_of_set, args->phase, title, path);
+    demo_scene sc;
+    if (ok && demo_scene_create(model, &r->terrain, in_set, 1, 1, &sc) == SW_OK) {
+        snprintf(path, sizeof path, "%s/hills-contact-sheet.png", args->dir);
+        ok = contact_sheet(r, &sc, path);
+        demo_scene_destroy(&sc);
+    } else ok = 0;
+    if (ok && args->frames > 0) {
+        ok = demo_scene_create(model, &r->terrain, in_set, 1, 1, &sc) == SW_OK;
+        ok = ok && video(r, &sc, args->frames, args->dir);
+        demo_scene_destroy(&sc);
+    }
+    return ok;
+}
+
+int main(int argc, char **argv) {
+    render_args args;
+    int status = parse_args(argc, argv, &args);
+    if (status >= 0) return status;
+    mkdir(args.dir, 0777);
 
     /* Initialise: the model, the two people, the GL context and what is drawn. */
     sw_model *model = NULL;
-    sw_result res = sw_model_load_file(model_path, NULL, &model);
+    sw_result res = sw_model_load_file(args.model_path, NULL, &model);
     if (res != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(res));
+        fprintf(stderr, "%s: cannot load the model: %s\n", args.model_path, sw_result_string(res));
         return 1;
     }
     demo_person in_set, out_of_set;
-    if (demo_person_load(model, walk_path, &in_set) != SW_OK) {
+    if (demo_person_load(model, args.walk_path, &in_set) != SW_OK) {
         sw_model_destroy(model);
         return 1;
     }
-    if (demo_person_load(model, other_path, &out_of_set) != SW_OK) {
+    if (demo_person_load(model, args.other_path, &out_of_set) != SW_OK) {
         demo_person_free(&in_set);
         sw_model_destroy(model);
         return 1;
     }
     renderer r = {0};
-    size_t pixels = (size_t)DEMO_SHEET_TILE_WIDTH * DEMO_SHEET_COLUMNS * DEMO_SHEET_TILE_HEIGHT * DEMO_SHEET_ROWS;
-    r.big = malloc(pixels * 4 * SS * SS);
-    r.small = malloc(pixels * 4);
-    r.ctx = create_context(want_core, &r.core);
-    int ok = r.big && r.small && r.ctx && begin(&r, 64, 64);
-    ok = ok && demo_shader_create(r.core, &r.shader) && demo_shapes_create(&r.shapes) && demo_text_create(&r.text) &&
-         demo_terrain_create(1, &r.terrain);
-    if (!ok) fprintf(stderr, "slopewalk-render: cannot set up OSMesa and the scene\n");
-    else fprintf(stderr, "slopewalk-render: %s context, %s\n", r.core ? "core 3.3" : "compatibility",
-                 (const char *)glGetString(GL_RENDERER));
+    int ok = renderer_create(&r, args.want_core);
 
     /* The images. */
-    char path[1024], title[256];
-    snprintf(path, sizeof path, "%s/slopes-in-set.png", dir);
-    snprintf(title, sizeof title, "%s (in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
-             in_set.name);
-    ok = ok && slopes_figure(&r, model, &in_set, phase, title, path);
-    snprintf(path, sizeof path, "%s/slopes-out-of-set.png", dir);
-    snprintf(title, sizeof title, "%s (not in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
-             out_of_set.name);
-    ok = ok && slopes_figure(&r, model, &out_of_set, phase, title, path);
-    demo_scene sc;
-    if (ok && demo_scene_create(model, &r.terrain, &in_set, 1, 1, &sc) == SW_OK) {
-        snprintf(path, sizeof path, "%s/hills-contact-sheet.png", dir);
-        ok = contact_sheet(&r, &sc, path);
-        demo_scene_destroy(&sc);
-    } else ok = 0;
-    if (ok && frames > 0) { /* the video starts from the beginning of the path again */
-        ok = demo_scene_create(model, &r.terrain, &in_set, 1, 1, &sc) == SW_OK;
-        ok = ok && video(&r, &sc, frames, dir);
-        demo_scene_destroy(&sc);
-    }
+    ok = ok && render_all(&r, model, &in_set, &out_of_set, &args);
 
     /* Shut down. */
-    if (r.ctx) {
-        demo_terrain_destroy(&r.terrain);
-        demo_text_destroy(&r.text);
-        demo_shapes_destroy(&r.shapes);
-        demo_shader_destroy(&r.shader);
-        OSMesaMakeCurrent(NULL, NULL, 0, 0, 0); /* unbind first, or the framebuffer outlives the context */
-        OSMesaDestroyContext(r.ctx);
-    }
-    free(r.big);
-    free(r.small);
+    renderer_destroy(&r);
     demo_person_free(&out_of_set);
     demo_person_free(&in_set);
     sw_model_destroy(model);
