@@ -35,73 +35,74 @@ static int fail(const char *what, const sw_error *err) {
     return 0;
 }
 
-/* The fit's steps 1-4 by hand (as offline/fit.c runs them), timed one by one. */
-static int time_phases(const char *manifest_path, phases *out) {
-    sw_manifest m;
+/* What the phases share: every clip's prepared cycle and the DTW weights. */
+typedef struct clips {
+    int n, channels;
+    double **cycles;
+    int *frames;
+    double *weights;
+} clips;
+
+/* Steps 1-2 for clip i: read it (timed into out->read), find and prepare its representative
+ * cycle (into out->cycles). */
+static int time_clip(const sw_manifest *m, int i, clips *c, phases *out) {
     sw_error err;
-    if (sw_manifest_read(manifest_path, &m, &err) != SW_OK) return fail("manifest", &err);
-    const int n = m.row_count, mf = SW_FIT_DEFAULT_FRAMES;
-    double **cycles = calloc((size_t)n, sizeof *cycles);
-    int *frames = calloc((size_t)n, sizeof *frames);
-    double *weights = NULL;
-    int channels = 0, ok = 1;
-    out->samples = n;
-    for (int i = 0; i < n && ok; i++) {
-        double t0 = now();
-        sw_bvh bvh;
-        if (sw_bvh_read_file(m.rows[i].path, NULL, &bvh, &err) != SW_OK) {
-            ok = fail("read", &err);
-            break;
-        }
-        double t1 = now();
-        FILE *f = fopen(m.rows[i].path, "rb");
-        if (f) {
-            fseek(f, 0, SEEK_END);
-            out->bytes += ftell(f);
-            fclose(f);
-        }
-        channels = bvh.skeleton.channel_count;
-        int right = sw_skeleton_find_foot(&bvh.skeleton, 1), left = sw_skeleton_find_foot(&bvh.skeleton, 0);
-        if (!weights) {
-            weights = malloc((size_t)channels * sizeof *weights);
-            sw_leg_weights(&bvh.skeleton, right, left, weights);
-        }
-        sw_gait gait;
-        int chosen = 0;
-        sw_cycle_options co = {NULL, NULL, 0, m.rows[i].path};
-        if (sw_gait_find(&bvh, &co, &gait, &err) != SW_OK ||
-            sw_gait_representative(&bvh, &gait, weights, &chosen, &err) != SW_OK) {
-            sw_bvh_free(&bvh);
-            ok = fail("cycle", &err);
-            break;
-        }
-        int first = gait.contacts[chosen];
-        frames[i] = gait.contacts[chosen + 1] - first + 1;
-        sw_gait_free(&gait);
-        cycles[i] = malloc((size_t)frames[i] * (size_t)channels * sizeof(double));
-        memcpy(cycles[i], bvh.values + (size_t)first * (size_t)channels,
-               (size_t)frames[i] * (size_t)channels * sizeof(double));
-        sw_cycle_travel travel;
-        if (sw_cycle_prepare(&bvh.skeleton, cycles[i], frames[i], bvh.frame_time, NULL, &co, cycles[i], &travel,
-                             &err) != SW_OK)
-            ok = fail("prepare", &err);
-        sw_bvh_free(&bvh);
-        double t2 = now();
-        out->read += t1 - t0;
-        out->cycles += t2 - t1;
+    double t0 = now();
+    sw_bvh bvh;
+    if (sw_bvh_read_file(m->rows[i].path, NULL, &bvh, &err) != SW_OK) return fail("read", &err);
+    double t1 = now();
+    FILE *f = fopen(m->rows[i].path, "rb");
+    if (f) {
+        fseek(f, 0, SEEK_END);
+        out->bytes += ftell(f);
+        fclose(f);
     }
-    sw_dtw_options dopt = {0.2, 2.0, 0, SW_DTW_MERGE_DEFAULT};
-    /* the reference: the level cycle with the least summed DTW cost to the other level cycles */
+    c->channels = bvh.skeleton.channel_count;
+    int right = sw_skeleton_find_foot(&bvh.skeleton, 1), left = sw_skeleton_find_foot(&bvh.skeleton, 0);
+    if (!c->weights) {
+        c->weights = malloc((size_t)c->channels * sizeof *c->weights);
+        sw_leg_weights(&bvh.skeleton, right, left, c->weights);
+    }
+    sw_gait gait;
+    int chosen = 0;
+    sw_cycle_options co = {NULL, NULL, 0, m->rows[i].path};
+    if (sw_gait_find(&bvh, &co, &gait, &err) != SW_OK ||
+        sw_gait_representative(&bvh, &gait, c->weights, &chosen, &err) != SW_OK) {
+        sw_bvh_free(&bvh);
+        return fail("cycle", &err);
+    }
+    int first = gait.contacts[chosen];
+    c->frames[i] = gait.contacts[chosen + 1] - first + 1;
+    sw_gait_free(&gait);
+    size_t values = (size_t)c->frames[i] * (size_t)c->channels;
+    c->cycles[i] = malloc(values * sizeof(double));
+    memcpy(c->cycles[i], bvh.values + (size_t)first * (size_t)c->channels, values * sizeof(double));
+    sw_cycle_travel travel;
+    int ok = sw_cycle_prepare(&bvh.skeleton, c->cycles[i], c->frames[i], bvh.frame_time, NULL, &co, c->cycles[i],
+                              &travel, &err) == SW_OK || fail("prepare", &err);
+    sw_bvh_free(&bvh);
+    out->read += t1 - t0;
+    out->cycles += now() - t1;
+    return ok;
+}
+
+/* Step 3a: the reference, the level cycle with the least summed DTW cost to the other level
+ * cycles (timed into out->reference); -1 on failure. */
+static int time_reference(const sw_manifest *m, const clips *c, const sw_dtw_options *dopt, phases *out) {
+    sw_error err;
     int best = -1;
     double best_cost = INFINITY, t0 = now();
-    for (int i = 0; i < n && ok; i++) {
-        if (m.rows[i].value != 0.0) continue;
+    for (int i = 0; i < c->n; i++) {
+        if (m->rows[i].value != 0.0) continue;
         double cost = 0;
-        for (int k = 0; k < n && ok; k++) {
-            if (k == i || m.rows[k].value != 0.0) continue;
+        for (int k = 0; k < c->n; k++) {
+            if (k == i || m->rows[k].value != 0.0) continue;
             sw_dtw_result d;
-            if (sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], channels, weights, &dopt, &d, &err) != SW_OK)
-                ok = fail("dtw", &err);
+            if (sw_dtw_align(c->cycles[i], c->frames[i], c->cycles[k], c->frames[k], c->channels, c->weights, dopt,
+                             &d, &err) != SW_OK) {
+                fail("dtw", &err);
+                return -1;
+            }
             cost += d.cost;
             sw_dtw_result_free(&d);
         }
@@ -111,13 +112,22 @@ static int time_phases(const char *manifest_path, phases *out) {
         }
     }
     out->reference = now() - t0;
-    size_t mc = (size_t)mf * (size_t)channels;
-    double *reference = malloc(mc * sizeof *reference), *aligned = malloc((size_t)n * mc * sizeof *aligned);
-    t0 = now();
-    if (ok) sw_resample_cycle(cycles[best], frames[best], channels, mf, reference);
-    for (int i = 0; i < n && ok; i++) {
+    return best;
+}
+
+/* Steps 3b-4: every sample aligned onto the resampled reference (out->dtw), then the PCA
+ * (out->pca). */
+static int time_align_and_pca(const clips *c, int ref, const sw_dtw_options *dopt, phases *out) {
+    sw_error err;
+    const int mf = SW_FIT_DEFAULT_FRAMES;
+    size_t mc = (size_t)mf * (size_t)c->channels;
+    double *reference = malloc(mc * sizeof *reference), *aligned = malloc((size_t)c->n * mc * sizeof *aligned);
+    int ok = 1;
+    double t0 = now();
+    sw_resample_cycle(c->cycles[ref], c->frames[ref], c->channels, mf, reference);
+    for (int i = 0; i < c->n && ok; i++) {
         sw_dtw_result d;
-        if (sw_dtw_align(reference, mf, cycles[i], frames[i], channels, weights, &dopt, &d, &err) != SW_OK) {
+        if (sw_dtw_align(reference, mf, c->cycles[i], c->frames[i], c->channels, c->weights, dopt, &d, &err) != SW_OK) {
             ok = fail("dtw", &err);
             break;
         }
@@ -127,15 +137,31 @@ static int time_phases(const char *manifest_path, phases *out) {
     out->dtw = now() - t0;
     t0 = now();
     sw_pca pca;
-    if (ok && sw_pca_fit(aligned, n, (int)mc, 0, &pca, &err) != SW_OK) ok = fail("pca", &err);
+    if (ok && sw_pca_fit(aligned, c->n, (int)mc, 0, &pca, &err) != SW_OK) ok = fail("pca", &err);
     out->pca = now() - t0;
     if (ok) sw_pca_free(&pca);
-    for (int i = 0; i < n; i++) free(cycles[i]);
-    free(cycles);
-    free(frames);
-    free(weights);
     free(reference);
     free(aligned);
+    return ok;
+}
+
+/* The fit's steps 1-4 by hand (as offline/fit/fit.c runs them), timed one by one. */
+static int time_phases(const char *manifest_path, phases *out) {
+    sw_manifest m;
+    sw_error err;
+    if (sw_manifest_read(manifest_path, &m, &err) != SW_OK) return fail("manifest", &err);
+    clips c = {m.row_count, 0, calloc((size_t)m.row_count, sizeof(double *)), calloc((size_t)m.row_count, sizeof(int)),
+               NULL};
+    out->samples = c.n;
+    int ok = 1;
+    for (int i = 0; i < c.n && ok; i++) ok = time_clip(&m, i, &c, out);
+    sw_dtw_options dopt = {0.2, 2.0, 0, SW_DTW_MERGE_DEFAULT};
+    int ref = ok ? time_reference(&m, &c, &dopt, out) : -1;
+    ok = ref >= 0 && time_align_and_pca(&c, ref, &dopt, out);
+    for (int i = 0; i < c.n; i++) free(c.cycles[i]);
+    free(c.cycles);
+    free(c.frames);
+    free(c.weights);
     sw_manifest_free(&m);
     return ok;
 }

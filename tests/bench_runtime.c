@@ -298,6 +298,114 @@ static double naive_agreement(const sw_model *model, const sw_walk *walk, const 
     return worst;
 }
 
+/* Binding (sw_walk_create) timed 200 times: best and median. Returns the last walk (its
+ * allocations counted into *walk_bytes). */
+static sw_walk *bench_bind(const sw_model *model, const sw_level_cycle *cycle, counting *walk_bytes) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    sw_walk_desc wd = {cycle->values, cycle->frame_count, (float)cycle->frame_rate, 0.0f,
+                       {count_alloc, count_free, walk_bytes}};
+    enum { BINDS = 200 };
+    double bind[BINDS];
+    sw_walk *walk = NULL;
+    for (int i = 0; i < BINDS; i++) {
+        *walk_bytes = (counting){{0, 0}, 0};
+        double t0 = now_s();
+        sw_result r = sw_walk_create(model, &wd, &walk);
+        bind[i] = (now_s() - t0) * 1e6;
+        if (r != SW_OK) fail("sw_walk_create", r, NULL);
+        sw_walk_info wi;
+        sw_walk_get_info(walk, &wi);
+        checksum += wi.dtw_cost;
+        if (i + 1 < BINDS) sw_walk_destroy(walk);
+    }
+    for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
+        for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
+            double t = bind[j];
+            bind[j] = bind[j - 1];
+            bind[j - 1] = t;
+        }
+    printf("bind (sw_walk_create, N = %d onto M = %d): best %.1f us, median %.1f us\n", cycle->frame_count,
+           info.frame_count, bind[0], bind[BINDS / 2]);
+    return walk;
+}
+
+/* Memory: the blocks' sizes as the runtime asks its allocator for them. */
+static void bench_memory(const sw_model *model, const sw_walk *walk, const sw_level_cycle *cycle,
+                         const counting *walk_bytes) {
+    counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0}, lim_bytes = {{0, 0}, 0};
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &ch_bytes};
+    sw_character *probe;
+    sw_result r;
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    cd.limits = 1;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &lim_bytes};
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    sw_character_desc od = {0};
+    od.cycle = cycle->values;
+    od.frame_count = cycle->frame_count;
+    od.frame_rate = (float)cycle->frame_rate;
+    od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
+    if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
+           "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
+           ch_bytes.size[0], lim_bytes.size[0], walk_bytes->size[0], walk_bytes->size[1], own_bytes.size[0]);
+}
+
+/* ns per character-frame for 1, 100 and 10,000 characters over a shared walk and 100 with their
+ * own walks, each output kind against the straightforward version; then the goals. */
+static void bench_frames(const sw_model *model, const sw_walk *walk, const sw_level_cycle *cycle, const naive_model *nm) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
+    printf("%-28s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "job", "straightforward", "ratio");
+    const struct {
+        const char *name;
+        int count, own;
+    } cases[] = {{"1, shared walk", 1, 0}, {"100, shared walk", 100, 0}, {"10000, shared walk", 10000, 0},
+                 {"100, own walks", 100, 1}};
+    double worst_channels = 0.0, worst_ratio = INFINITY;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        crowd cr;
+        crowd_make(&cr, model, walk, cycle, cases[k].count, cases[k].own);
+        double best[4];
+        run_all(&cr, nm, best);
+        double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
+        printf("%-28s %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat, job, naive,
+               naive / channels);
+        worst_channels = fmax(worst_channels, channels);
+        worst_ratio = fmin(worst_ratio, naive / channels);
+        crowd_free(&cr);
+    }
+    printf("\ngoal: <= 150 ns per character-frame with channel output (%d channels): worst %.1f ns, %s\n",
+           info.channel_count, worst_channels, worst_channels <= 150.0 ? "met" : "NOT met");
+    printf("goal: >= 3x faster than straightforward: worst %.1fx, %s\n", worst_ratio,
+           worst_ratio >= 3.0 ? "met" : "NOT met");
+}
+
+/* Person 0's level walk of the default generator, prepared: the bound cycle. */
+static void bench_cycle(const sw_model_info *info, sw_level_cycle *out) {
+    sw_gen_desc gen = {0};
+    gen.duration_s = 6.0;
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(&gen, 0, 0.0, &bvh, NULL);
+    if (r != SW_OK) fail("sw_gen_walk", r, NULL);
+    if (bvh.skeleton.channel_count != info->channel_count) {
+        fprintf(stderr, "bench_runtime: the model has %d channels, the generator's character %d\n",
+                info->channel_count, bvh.skeleton.channel_count);
+        exit(EXIT_FAILURE);
+    }
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, out, &err);
+    if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
+    sw_bvh_free(&bvh);
+}
+
 int main(int argc, char **argv) {
     if (argc > 2) {
         fprintf(stderr, "usage: bench_runtime [MODEL.swm]\n");
@@ -313,23 +421,8 @@ int main(int argc, char **argv) {
     }
     sw_model_info info;
     sw_model_get_info(model, &info);
-
-    /* Person 0's level walk of the default generator: the bound cycle. */
-    sw_gen_desc gen = {0};
-    gen.duration_s = 6.0;
-    sw_bvh bvh;
-    sw_result r = sw_gen_walk(&gen, 0, 0.0, &bvh, NULL);
-    if (r != SW_OK) fail("sw_gen_walk", r, NULL);
-    if (bvh.skeleton.channel_count != info.channel_count) {
-        fprintf(stderr, "bench_runtime: the model has %d channels, the generator's character %d\n",
-                info.channel_count, bvh.skeleton.channel_count);
-        return EXIT_FAILURE;
-    }
     sw_level_cycle cycle;
-    sw_error err;
-    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err);
-    if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
-    sw_bvh_free(&bvh);
+    bench_cycle(&info, &cycle);
     sw_model_side side;
     if (!sw_model_get_side(model, 0, &side)) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
     printf("model: C = %d channels, J = %d joints, M = %d reference frames, K = %d uphill components, %g..%g\n",
@@ -337,88 +430,16 @@ int main(int argc, char **argv) {
            info.parameter_max);
     printf("cycle: N = %d frames at %g Hz\n", cycle.frame_count, cycle.frame_rate);
 
-    /* Binding: best and median of 200. */
     counting walk_bytes = {{0, 0}, 0};
-    sw_walk_desc wd = {cycle.values, cycle.frame_count, (float)cycle.frame_rate, 0.0f,
-                       {count_alloc, count_free, &walk_bytes}};
-    enum { BINDS = 200 };
-    double bind[BINDS];
-    sw_walk *walk = NULL;
-    for (int i = 0; i < BINDS; i++) {
-        walk_bytes = (counting){{0, 0}, 0};
-        double t0 = now_s();
-        r = sw_walk_create(model, &wd, &walk);
-        bind[i] = (now_s() - t0) * 1e6;
-        if (r != SW_OK) fail("sw_walk_create", r, NULL);
-        sw_walk_info wi;
-        sw_walk_get_info(walk, &wi);
-        checksum += wi.dtw_cost;
-        if (i + 1 < BINDS) sw_walk_destroy(walk);
-    }
-    for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
-        for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
-            double t = bind[j];
-            bind[j] = bind[j - 1];
-            bind[j - 1] = t;
-        }
-    printf("bind (sw_walk_create, N = %d onto M = %d): best %.1f us, median %.1f us\n", cycle.frame_count,
-           info.frame_count, bind[0], bind[BINDS / 2]);
-
-    /* Memory: the blocks' sizes as the runtime asks its allocator for them. */
-    counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0};
-    sw_character_desc cd = {0};
-    cd.walk = walk;
-    cd.allocator = (sw_allocator){count_alloc, count_free, &ch_bytes};
-    sw_character *probe;
-    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    cd.limits = 1;
-    counting lim_bytes = {{0, 0}, 0};
-    cd.allocator = (sw_allocator){count_alloc, count_free, &lim_bytes};
-    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    sw_character_desc od = {0};
-    od.cycle = cycle.values;
-    od.frame_count = cycle.frame_count;
-    od.frame_rate = (float)cycle.frame_rate;
-    od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
-    if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
-           "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
-           ch_bytes.size[0], lim_bytes.size[0], walk_bytes.size[0], walk_bytes.size[1], own_bytes.size[0]);
-
+    sw_walk *walk = bench_bind(model, &cycle, &walk_bytes);
+    bench_memory(model, walk, &cycle, &walk_bytes);
     /* The straightforward implementation's view of the same walk. */
     sw_walk_info wi;
     sw_walk_get_info(walk, &wi);
     naive_model nm = {info.channel_count, info.frame_count, cycle.frame_count, wi.duration, side};
     printf("straightforward vs runtime: max |difference| %.2g deg (the same method)\n",
            naive_agreement(model, walk, cycle.values, &nm));
-
-    printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
-    printf("%-28s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "job", "straightforward", "ratio");
-    const struct {
-        const char *name;
-        int count, own;
-    } cases[] = {{"1, shared walk", 1, 0}, {"100, shared walk", 100, 0}, {"10000, shared walk", 10000, 0},
-                 {"100, own walks", 100, 1}};
-    double worst_channels = 0.0, worst_ratio = INFINITY;
-    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-        crowd cr;
-        crowd_make(&cr, model, walk, &cycle, cases[k].count, cases[k].own);
-        double best[4];
-        run_all(&cr, &nm, best);
-        double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
-        printf("%-28s %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat, job, naive,
-               naive / channels);
-        worst_channels = fmax(worst_channels, channels);
-        worst_ratio = fmin(worst_ratio, naive / channels);
-        crowd_free(&cr);
-    }
-    printf("\ngoal: <= 150 ns per character-frame with channel output (%d channels): worst %.1f ns, %s\n",
-           info.channel_count, worst_channels, worst_channels <= 150.0 ? "met" : "NOT met");
-    printf("goal: >= 3x faster than straightforward: worst %.1fx, %s\n", worst_ratio,
-           worst_ratio >= 3.0 ? "met" : "NOT met");
+    bench_frames(model, walk, &cycle, &nm);
     printf("checksum %.6e\n", checksum);
 
     sw_walk_destroy(walk);
