@@ -1,7 +1,7 @@
 #!/bin/sh
 # Regenerates the two evaluation tables the README quotes (docs/evaluation.md), in Markdown:
 # the default generated set (slopewalk gen defaults: 6 people x 0-20 deg x 20 s) and the
-# CMU-derived set (4 real walkers, slope walks derived by offline/derive.c).
+# CMU-derived set (4 real walkers, slope walks derived by offline/eval/derive.c).
 # usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR]
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,5 +1,5 @@
 /* The whole pipeline on real captures (../shared/data/cmu): cycles, binding, synthesis, the
- * CMU-derived slope set (offline/derive.c), a fit on three people predicting the fourth, the
+ * CMU-derived slope set (offline/eval/derive.c), a fit on three people predicting the fourth, the
  * report, and what happens to the run and the uneven-ground walk. Skips without the data. */
 #include <math.h>
 #include <stdio.h>

@@ -1,4 +1,4 @@
-/* The evaluation (offline/eval.c, docs/evaluation.md) on a small generated set: the method
+/* The evaluation (offline/eval/eval.c, docs/evaluation.md) on a small generated set: the method
  * beats the unchanged level walk by a stated margin, the JSON has its keys, --holdout and bad
  * arguments behave. */
 #include <math.h>
