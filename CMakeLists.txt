@@ -84,6 +84,7 @@ endforeach()
 add_library(slopewalk_offline
   offline/io/error.c
   offline/io/fs.c
+  offline/io/finite.c
   offline/io/skeleton.c
   offline/io/bvh_number.c
   offline/io/bvh_read.c

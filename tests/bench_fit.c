@@ -90,19 +90,17 @@ static int time_clip(const sw_manifest *m, int i, clips *c, phases *out) {
  * cycles (timed into out->reference); -1 on failure. */
 static int time_reference(const sw_manifest *m, const clips *c, const sw_dtw_options *dopt, phases *out) {
     sw_error err;
-    int best = -1;
+    int best = -1, ok = 1;
     double best_cost = INFINITY, t0 = now();
-    for (int i = 0; i < c->n; i++) {
+    for (int i = 0; i < c->n && ok; i++) {
         if (m->rows[i].value != 0.0) continue;
         double cost = 0;
-        for (int k = 0; k < c->n; k++) {
+        for (int k = 0; k < c->n && ok; k++) {
             if (k == i || m->rows[k].value != 0.0) continue;
             sw_dtw_result d;
             if (sw_dtw_align(c->cycles[i], c->frames[i], c->cycles[k], c->frames[k], c->channels, c->weights, dopt,
-                             &d, &err) != SW_OK) {
-                fail("dtw", &err);
-                return -1;
-            }
+                             &d, &err) != SW_OK)
+                ok = fail("dtw", &err);
             cost += d.cost;
             sw_dtw_result_free(&d);
         }
@@ -112,7 +110,7 @@ static int time_reference(const sw_manifest *m, const clips *c, const sw_dtw_opt
         }
     }
     out->reference = now() - t0;
-    return best;
+    return ok ? best : -1;
 }
 
 /* Steps 3b-4: every sample aligned onto the resampled reference (out->dtw), then the PCA

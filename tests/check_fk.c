@@ -80,20 +80,25 @@ START_TEST(six_channel_root_any_position) {
 }
 END_TEST
 
-START_TEST(rotations_compose_down_a_chain) {
-    /* Three joints, each turned 30 deg about X: the last one's world rotation is 90 deg about
-     * X, and the chain's points follow the accumulated angles 30, 60. */
-    sw_joint j[3];
-    memset(j, 0, sizeof j);
-    for (int i = 0; i < 3; i++) {
+/* n joints in a chain, each below the last at (0, length, 0) with one Xrotation channel. */
+static sw_skeleton x_chain(sw_joint *j, int n, double length) {
+    memset(j, 0, (size_t)n * sizeof *j);
+    for (int i = 0; i < n; i++) {
         snprintf(j[i].name, sizeof j[i].name, "j%d", i);
         j[i].parent = i - 1;
         j[i].channel_count = 1;
         j[i].channels[0] = SW_CHANNEL_XROTATION;
         j[i].first_channel = i;
-        if (i) j[i].offset[1] = 10;
+        if (i) j[i].offset[1] = length;
     }
-    sw_skeleton s = {3, 3, j};
+    return (sw_skeleton){n, n, j};
+}
+
+START_TEST(rotations_compose_down_a_chain) {
+    /* Three joints, each turned 30 deg about X: the last one's world rotation is 90 deg about
+     * X, and the chain's points follow the accumulated angles 30, 60. */
+    sw_joint j[3];
+    sw_skeleton s = x_chain(j, 3, 10);
     const double frame[3] = {30, 30, 30};
     sw_joint_world w[3];
     ck_assert_int_eq(sw_fk_frame(&s, frame, w), SW_OK);
@@ -122,16 +127,8 @@ START_TEST(long_chain_past_the_kept_joints) {
     double *frame = malloc(N * sizeof *frame);
     sw_joint_world *w = malloc(N * sizeof *w);
     ck_assert(j && frame && w);
-    for (int i = 0; i < N; i++) {
-        snprintf(j[i].name, sizeof j[i].name, "j%d", i);
-        j[i].parent = i - 1;
-        j[i].channel_count = 1;
-        j[i].channels[0] = SW_CHANNEL_XROTATION;
-        j[i].first_channel = i;
-        if (i) j[i].offset[1] = 1;
-        frame[i] = 1.2;
-    }
-    sw_skeleton s = {N, N, j};
+    sw_skeleton s = x_chain(j, N, 1);
+    for (int i = 0; i < N; i++) frame[i] = 1.2;
     ck_assert_int_eq(sw_fk_frame(&s, frame, w), SW_OK);
     double y = 0.0, z = 0.0;
     for (int n = 1; n < N; n++) {

@@ -11,6 +11,7 @@
 #include "slopewalk/offline/dtw.h"
 #include "dtw_core.h"
 #include "io/error_internal.h"
+#include "io/finite.h"
 
 #define DEFAULT_BAND SW__DTW_DEFAULT_BAND
 #define DEFAULT_SLOPE_FACTOR SW__DTW_DEFAULT_SLOPE_FACTOR
@@ -72,23 +73,6 @@ sw_result sw_resample_cycle(const double *cycle, int frames, int channels, int o
         return SW_ERROR_INVALID_ARGUMENT;                                                      \
     } while (0)
 
-/* Index of the first non-finite value, or -1. x * 0 is 0 for every finite x and NaN
- * otherwise, so one pass of independent sums answers the common case; only a failure looks
- * for the index. */
-static long first_non_finite(const double *x, size_t count) {
-    double s0 = 0.0, s1 = 0.0;
-    size_t i = 0;
-    for (; i + 2 <= count; i += 2) {
-        s0 += x[i] * 0.0;
-        s1 += x[i + 1] * 0.0;
-    }
-    if (i < count) s0 += x[i] * 0.0;
-    if (s0 + s1 == 0.0) return -1;
-    for (i = 0; i < count; i++)
-        if (!isfinite(x[i])) return (long)i;
-    return -1;
-}
-
 /* The inputs: pointers, counts and caps, weights (finite, >= 0, not all 0; *out_weighted
  * gets how many are > 0) and finite data. */
 static sw_result check_inputs(const double *ref, int M, const double *sample, int N, int C, const double *weights,
@@ -106,9 +90,9 @@ static sw_result check_inputs(const double *ref, int M, const double *sample, in
         if (weights[c] > 0.0) wcount++;
     }
     if (wcount == 0) FAIL("all %d weights are 0; give at least one channel a weight", C);
-    long at = first_non_finite(ref, (size_t)M * (size_t)C);
+    long at = sw__first_non_finite(ref, (size_t)M * (size_t)C);
     if (at >= 0) FAIL("reference frame %ld channel %ld is %g; data must be finite", at / C, at % C, ref[at]);
-    at = first_non_finite(sample, (size_t)N * (size_t)C);
+    at = sw__first_non_finite(sample, (size_t)N * (size_t)C);
     if (at >= 0) FAIL("sample frame %ld channel %ld is %g; data must be finite", at / C, at % C, sample[at]);
     *out_weighted = wcount;
     return SW_OK;

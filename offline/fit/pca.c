@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "io/error_internal.h"
+#include "io/finite.h"
 
 /* QL sweeps allowed per eigenvalue; two or three are typical, LAPACK allows 30. */
 #define MAX_SWEEPS 60
@@ -333,13 +334,12 @@ static sw_result check_input(const double *data, int rows, int cols, int max_com
                       rows, cols, n, n, SW_EIGEN_MAX_N);
         return SW_ERROR_LIMIT_EXCEEDED;
     }
-    size_t R = (size_t)rows, C = (size_t)cols;
-    for (size_t k = 0; k < R * C; k++)
-        if (!isfinite(data[k])) {
-            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0,
-                          "data value at row %zu, column %zu is not finite", k / C, k % C);
-            return SW_ERROR_INVALID_ARGUMENT;
-        }
+    long at = sw__first_non_finite(data, (size_t)rows * (size_t)cols);
+    if (at >= 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, NULL, 0, 0, "data value at row %ld, column %ld is not finite",
+                      at / cols, at % cols);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     return SW_OK;
 }
 

@@ -19,6 +19,7 @@
 #include "slopewalk/offline/bvh.h"
 #include "io/bvh_number.h"
 #include "io/error_internal.h"
+#include "io/finite.h"
 #include "io/fs.h"
 
 /* Output state: a line buffer flushed with fwrite, and the locale's decimal point. */
@@ -158,11 +159,10 @@ static sw_result validate(const sw_bvh *bvh, sw_error *err) {
     }
     if (total != sk->channel_count)
         INVALID("the joints have %d channels in all, the skeleton says %d", total, sk->channel_count);
-    size_t n = (size_t)bvh->frame_count * (size_t)sk->channel_count;
-    for (size_t i = 0; i < n; i++)
-        if (!isfinite(bvh->values[i]))
-            INVALID("value %zu (frame %zu, channel %zu) is not finite", i, i / (size_t)sk->channel_count,
-                    i % (size_t)sk->channel_count);
+    long at = sw__first_non_finite(bvh->values, (size_t)bvh->frame_count * (size_t)sk->channel_count);
+    if (at >= 0)
+        INVALID("value %zu (frame %zu, channel %zu) is not finite", (size_t)at, (size_t)at / (size_t)sk->channel_count,
+                (size_t)at % (size_t)sk->channel_count);
     free(used);
     return SW_OK;
 }

@@ -10,6 +10,7 @@
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
 #include "io/error_internal.h"
+#include "io/finite.h"
 #include "motion/fk_internal.h"
 #include "motion/mat3.h"
 #include "motion/root_layout.h"
@@ -123,12 +124,12 @@ static sw_result check_input(const sw_skeleton *skeleton, const double *frames_i
     }
     size_t nc = (size_t)skeleton->channel_count, n = (size_t)frame_count;
     if (nc == 0 || n > SW_BVH_MAX_VALUES / nc) return SW_ERROR_INVALID_ARGUMENT;
-    for (size_t q = 0; q < n * nc; q++)
-        if (!isfinite(frames_in[q])) {
-            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
-                          "frame %zu channel %zu is not a finite number", q / nc, q % nc);
-            return SW_ERROR_INVALID_ARGUMENT;
-        }
+    long at = sw__first_non_finite(frames_in, n * nc);
+    if (at >= 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0, "frame %ld channel %ld is not a finite number",
+                      at / (long)nc, at % (long)nc);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     return SW_OK;
 }
 
