@@ -3,8 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../derive.h"
-#include "../eval.h"
 #include "cli.h"
 
 static void help(FILE *out) {
