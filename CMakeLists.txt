@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(slopewalk VERSION 0.1.0 LANGUAGES C)
+project(slopewalk VERSION 0.2.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -50,16 +50,29 @@ set(SW_RUNTIME_SOURCES
   src/rotation.c
   src/crc32.c
   src/model_load.c
+  src/layout.c
   src/dtw_core.c
   src/walk.c
   src/character.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
 add_library(slopewalk_static STATIC ${SW_RUNTIME_SOURCES})
-set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# While the major version is 0 every minor version may break the ABI, so the soname carries
+# MAJOR.MINOR (libslopewalk.so.0.2); from 1.0 on, MAJOR alone.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(SW_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(SW_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${SW_SOVERSION})
 set_target_properties(slopewalk_static PROPERTIES OUTPUT_NAME slopewalk POSITION_INDEPENDENT_CODE ON)
+# Only what slopewalk.h marks SW_API is exported; the sw__ helpers the files share stay inside.
+# SW_BUILD_SHARED selects dllexport on Windows; users of the static library get SW_STATIC.
+target_compile_definitions(slopewalk PRIVATE SW_BUILD_SHARED)
+target_compile_definitions(slopewalk_static PUBLIC SW_STATIC)
 foreach(t slopewalk slopewalk_static)
   sw_target_defaults(${t})
   target_include_directories(${t} PRIVATE src)
+  set_target_properties(${t} PROPERTIES C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 # The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.

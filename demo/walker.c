@@ -23,15 +23,21 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
         sw_error_print(&err, stderr);
         return r;
     }
-    sw_model_info info;
-    sw_model_get_info(model, &info);
     const sw_skeleton *s = &out->bvh.skeleton;
+    sw_layout layout;
+    void *memory;
+    sw_layout_mismatch mismatch = {0};
+    r = sw_skeleton_layout(s, &layout, &memory);
+    if (r == SW_OK) {
+        r = sw_model_check_layout(model, (size_t)s->channel_count, &layout, &mismatch);
+        free(memory);
+    }
     int foot = sw_skeleton_find_foot(s, 1);
-    if (s->channel_count != info.channel_count || foot <= 0) {
-        fprintf(stderr, "%s: not the model's skeleton (%d channels, the model has %d)\n", path, s->channel_count,
-                info.channel_count);
+    if (r != SW_OK || foot <= 0) {
+        fprintf(stderr, "%s: not the model's skeleton: %s\n", path,
+                r != SW_OK ? mismatch.message : "no right foot joint found");
         sw_bvh_free(&out->bvh);
-        return SW_ERROR_INVALID_ARGUMENT;
+        return r != SW_OK ? r : SW_ERROR_INVALID_ARGUMENT;
     }
     out->root_scale = sw_root_scale_to_model(model, s, foot);
     for (int k = 0; k < 3; k++) out->root_pos[k] = -1;
@@ -55,11 +61,15 @@ sw_result demo_walker_create(const sw_model *model, const demo_person *person, c
                              demo_walker *out) {
     memset(out, 0, sizeof *out);
     out->person = person;
+    sw_walk_desc bind = {0};
+    bind.cycle = person->cycle.values;
+    bind.channel_count = (size_t)person->cycle.channel_count;
+    bind.frame_count = person->cycle.frame_count;
+    bind.frame_rate = (float)person->cycle.frame_rate;
+    bind.ground_speed = (float)person->cycle.travel.ground_speed;
+    bind.layout = &person->cycle.layout;
     sw_character_desc cd = {0};
-    cd.cycle = person->cycle.values;
-    cd.frame_count = person->cycle.frame_count;
-    cd.frame_rate = (float)person->cycle.frame_rate;
-    cd.ground_speed = (float)person->cycle.travel.ground_speed;
+    cd.bind = &bind;
     cd.smoothing_time = o->smoothing_time;
     cd.limits = o->limits;
     cd.start_phase = o->start_phase;
@@ -93,7 +103,7 @@ void demo_walker_update(demo_walker *w, float dt, float slope) {
     const demo_person *p = w->person;
     const sw_skeleton *s = &p->bvh.skeleton;
     sw_character_update(w->ch, dt, slope);
-    sw_character_pose(w->ch, w->pose);
+    sw_character_pose(w->ch, w->pose, (size_t)s->channel_count);
     for (int c = 0; c < s->channel_count; c++) w->frame[c] = w->pose[c];
     for (int k = 0; k < 3; k++)
         if (p->root_pos[k] >= 0) w->frame[p->root_pos[k]] /= p->root_scale;

@@ -29,31 +29,41 @@ static void local_transform(const sw_joint *joint, const double *frame, vec3 out
 }
 
 
-/* Parents precede children (checked), so one pass from the root outwards suffices. */
+/* Parents precede children (checked), so one pass from the root outwards suffices. The
+ * placements are plain floats with float alignment; cglm's SIMD paths load versors as
+ * 16-byte aligned, so each is worked on in aligned locals and copied out. */
 static void fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out) {
     for (int j = 0; j < skeleton->joint_count; j++) {
         const sw_joint *joint = &skeleton->joints[j];
-        vec3 t;
-        versor r;
+        vec3 t, position;
+        versor r, rotation;
         local_transform(joint, frame, t, r);
-        sw_joint_world *w = &out[j];
         if (joint->parent < 0) {
-            glm_vec3_copy(t, w->position);
-            glm_quat_copy(r, w->rotation);
+            glm_vec3_copy(t, position);
+            glm_quat_copy(r, rotation);
         } else {
-            sw_joint_world *p = &out[joint->parent]; /* cglm takes no const */
-            glm_quat_rotatev(p->rotation, t, w->position);
-            glm_vec3_add(w->position, p->position, w->position);
-            glm_quat_mul(p->rotation, r, w->rotation);
-            glm_quat_normalize(w->rotation);
+            const sw_joint_world *p = &out[joint->parent];
+            versor parent = {p->rotation[0], p->rotation[1], p->rotation[2], p->rotation[3]};
+            vec3 at = {p->position[0], p->position[1], p->position[2]};
+            glm_quat_rotatev(parent, t, position);
+            glm_vec3_add(position, at, position);
+            glm_quat_mul(parent, r, rotation);
+            glm_quat_normalize(rotation);
         }
+        vec3 end;
         if (joint->has_end_site) {
             vec3 e = {(float)joint->end_site[0], (float)joint->end_site[1], (float)joint->end_site[2]};
-            glm_quat_rotatev(w->rotation, e, w->end_site);
-            glm_vec3_add(w->end_site, w->position, w->end_site);
+            glm_quat_rotatev(rotation, e, end);
+            glm_vec3_add(end, position, end);
         } else {
-            glm_vec3_copy(w->position, w->end_site);
+            glm_vec3_copy(position, end);
         }
+        sw_joint_world *w = &out[j];
+        for (int k = 0; k < 3; k++) {
+            w->position[k] = position[k];
+            w->end_site[k] = end[k];
+        }
+        for (int k = 0; k < 4; k++) w->rotation[k] = rotation[k];
     }
 }
 

@@ -8,6 +8,7 @@
 void sw_level_cycle_free(sw_level_cycle *cycle) {
     if (!cycle) return;
     free(cycle->values);
+    free(cycle->layout_memory);
     memset(cycle, 0, sizeof *cycle);
 }
 
@@ -33,7 +34,8 @@ sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *opt
     int n = last - first + 1;
     double *cycle = malloc((size_t)n * (size_t)C * sizeof *cycle);
     out->values = malloc((size_t)n * (size_t)C * sizeof *out->values);
-    if (!cycle || !out->values) {
+    r = sw_skeleton_layout(&bvh->skeleton, &out->layout, &out->layout_memory);
+    if (!cycle || !out->values || r != SW_OK) {
         free(cycle);
         sw_level_cycle_free(out);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, options && options->name ? options->name : "", 0, 0, "out of memory");
@@ -54,6 +56,7 @@ sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *opt
     for (size_t i = 0; i < (size_t)n * (size_t)C; i++) out->values[i] = (float)cycle[i];
     free(cycle);
     out->frame_count = n;
+    out->channel_count = C;
     out->frame_rate = 1.0 / bvh->frame_time;
     out->first_frame = first;
     return SW_OK;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/crc32.h"
 #include "../src/model_format.h"
 #include "error.h"
 
@@ -243,7 +244,7 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
     sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
     sw__wr_u64(h + 24, (uint64_t)(b.size - SW_MODEL_HEADER_SIZE));
-    sw__wr_u32(h + 32, sw_crc32(0, h + SW_MODEL_HEADER_SIZE, b.size - SW_MODEL_HEADER_SIZE));
+    sw__wr_u32(h + 32, sw__crc32(0, h + SW_MODEL_HEADER_SIZE, b.size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);
     *out_bytes = b.data;
     *out_size = b.size;

@@ -39,7 +39,7 @@ double sw_skeleton_leg_length(const sw_skeleton *s, int foot) {
 double sw_root_scale_to_model(const sw_model *model, const sw_skeleton *skeleton, int foot) {
     double mine = sw_skeleton_leg_length(skeleton, foot), theirs = 0.0;
     sw_model_joint mj;
-    for (int j = foot; j > 0 && sw_model_get_joint(model, j, &mj); j = mj.parent)
+    for (int j = foot; j > 0 && sw_model_get_joint(model, j, &mj) == SW_OK; j = mj.parent)
         theirs += sqrt(mj.offset[0] * mj.offset[0] + mj.offset[1] * mj.offset[1] + mj.offset[2] * mj.offset[2]);
     return mine > 0.0 && theirs > 0.0 ? theirs / mine : 1.0;
 }
@@ -70,6 +70,36 @@ int sw_joint_rotation_order(const sw_joint *joint, sw_rotation_order *out_order)
         }
     }
     return 0;
+}
+
+sw_result sw_skeleton_layout(const sw_skeleton *skeleton, sw_layout *out, void **out_memory) {
+    if (!out || !out_memory) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    *out_memory = NULL;
+    if (!sw_skeleton_valid(skeleton)) return SW_ERROR_INVALID_ARGUMENT;
+    /* One block: the name pointers, the parents, the names, the channel counts and types. */
+    const size_t J = (size_t)skeleton->joint_count, C = (size_t)skeleton->channel_count;
+    unsigned char *block = malloc(J * (sizeof(char *) + sizeof(int) + SW_NAME_MAX + 1) + C);
+    if (!block) return SW_ERROR_OUT_OF_MEMORY;
+    const char **names = (const char **)(void *)block;
+    int *parents = (int *)(void *)(block + J * sizeof(char *));
+    char *text = (char *)(parents + J);
+    uint8_t *counts = (uint8_t *)(text + J * SW_NAME_MAX), *types = counts + J;
+    for (size_t j = 0; j < J; j++) {
+        const sw_joint *joint = &skeleton->joints[j];
+        memcpy(text + j * SW_NAME_MAX, joint->name, SW_NAME_MAX);
+        names[j] = text + j * SW_NAME_MAX;
+        parents[j] = joint->parent;
+        counts[j] = (uint8_t)joint->channel_count;
+        for (int k = 0; k < joint->channel_count; k++) types[joint->first_channel + k] = (uint8_t)joint->channels[k];
+    }
+    out->joint_count = J;
+    out->joint_names = names;
+    out->joint_parents = parents;
+    out->joint_channel_counts = counts;
+    out->channel_types = types;
+    *out_memory = block;
+    return SW_OK;
 }
 
 sw_result sw_skeleton_copy(const sw_skeleton *src, sw_skeleton *out) {

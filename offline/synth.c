@@ -7,34 +7,21 @@
 
 #include "error.h"
 
-/* The first difference between a BVH skeleton and the model's, or 0. */
-static int differs_from_model(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {
-    sw_model_info info;
-    sw_model_get_info(model, &info);
-    /* joint by joint first, so the message names the first joint that differs */
-    int joints = s->joint_count < info.joint_count ? s->joint_count : info.joint_count;
-    for (int j = 0; j < joints; j++) {
-        sw_model_joint mj;
-        sw_model_get_joint(model, j, &mj);
-        const sw_joint *joint = &s->joints[j];
-        int same = strcmp(mj.name, joint->name) == 0 && mj.parent == joint->parent &&
-                   mj.channel_count == joint->channel_count;
-        for (int c = 0; same && c < mj.channel_count; c++) same = mj.channels[c] == (unsigned char)joint->channels[c];
-        if (!same) {
-            snprintf(why, size, "joint %d ('%s') differs from the model's ('%s') in name, parent or channels", j,
-                     joint->name, mj.name);
-            return 1;
-        }
+/* The runtime's own layout check on the skeleton: SW_OK, or the first difference in why. */
+static sw_result check_layout(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {
+    sw_layout layout;
+    void *memory;
+    sw_result r = sw_skeleton_layout(s, &layout, &memory);
+    if (r != SW_OK) {
+        snprintf(why, size, "%s", sw_result_string(r));
+        return r;
     }
-    if (s->joint_count != info.joint_count || s->channel_count != info.channel_count) {
-        snprintf(why, size, "it has %d joints and %d channels, the model %d and %d", s->joint_count, s->channel_count,
-                 info.joint_count, info.channel_count);
-        return 1;
-    }
-    return 0;
+    sw_layout_mismatch mismatch;
+    r = sw_model_check_layout(model, (size_t)s->channel_count, &layout, &mismatch);
+    snprintf(why, size, "%s", mismatch.message);
+    free(memory);
+    return r;
 }
-
-
 
 /* Indices of the root's position channels (x, y, z) and rotation channels, and its order. */
 typedef struct root_layout {
@@ -68,10 +55,11 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
                       "the slope must be finite, cycles 1 to 1000 and the extrapolation factor >= 1");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    char why[256];
-    if (differs_from_model(model, &level->skeleton, why, sizeof why)) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the skeleton is not the model's: %s", why);
-        return SW_ERROR_INVALID_ARGUMENT;
+    char why[SW_LAYOUT_MESSAGE_MAX];
+    sw_result r = check_layout(model, &level->skeleton, why, sizeof why);
+    if (r != SW_OK) {
+        sw__error_set(err, r, name, 0, 0, "the skeleton is not the model's: %s", why);
+        return r;
     }
     const sw_skeleton *s = &level->skeleton;
     root_layout root;
@@ -91,13 +79,17 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
 
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
     sw_level_cycle cycle;
-    sw_result r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
+    r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
     if (r != SW_OK) return r;
 
+    sw_walk_desc bind = {0};
+    bind.cycle = cycle.values;
+    bind.channel_count = (size_t)cycle.channel_count;
+    bind.frame_count = cycle.frame_count;
+    bind.frame_rate = (float)cycle.frame_rate;
+    bind.layout = &cycle.layout;
     sw_character_desc cd = {0};
-    cd.cycle = cycle.values;
-    cd.frame_count = cycle.frame_count;
-    cd.frame_rate = (float)cycle.frame_rate;
+    cd.bind = &bind;
     cd.extrapolation = (float)o.extrapolation;
     cd.limits = o.limits;
     cd.start_slope = (float)o.slope;
@@ -136,7 +128,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     double previous[3] = {0, 0, 0};
     for (int f = 0; f < frames; f++) {
         if (f > 0) sw_character_update(ch, (float)level->frame_time, (float)o.slope);
-        sw_character_pose(ch, pose);
+        sw_character_pose(ch, pose, (size_t)s->channel_count);
         double *row = out->values + (size_t)f * (size_t)s->channel_count;
         for (int c = 0; c < s->channel_count; c++) row[c] = pose[c];
         double t = f * level->frame_time;

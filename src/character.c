@@ -4,11 +4,9 @@
 #include <math.h>
 #include <string.h>
 
-#include <cglm/cglm.h>
-
 #include "allocator.h"
+#include "desc.h"
 #include "walk_internal.h"
-
 
 /* The side a slope uses (downhill below 0), or NULL when the model lacks it. */
 static const sw_model_side *side_of(const sw_model *model, float slope) {
@@ -27,58 +25,85 @@ static double duration_ratio(const sw_model *model, float slope) {
     return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
 }
 
+/* Reads and checks a character desc under the growth rule: *out the caller's desc, *bind its
+ * binding desc when it binds one (the cycle's values not yet read). */
+static sw_result read_desc(const sw_model *model, const sw_character_desc *desc, sw_character_desc *out,
+                           sw_walk_desc *bind) {
+    if (!model || !desc || !SW__DESC_READ(out, desc)) return SW_ERROR_INVALID_ARGUMENT;
+    if ((!out->walk) == (!out->bind)) return SW_ERROR_INVALID_ARGUMENT;
+    if (out->walk && out->walk->model != model) return SW_ERROR_INVALID_ARGUMENT;
+    int margin_ok = out->limit_margin == SW_LIMIT_MARGIN_NONE || (isfinite(out->limit_margin) && out->limit_margin >= 0.0f);
+    if (!isfinite(out->smoothing_time) || out->smoothing_time < 0.0f || out->smoothing_time > 60.0f ||
+        !isfinite(out->extrapolation) || (out->extrapolation != 0.0f && out->extrapolation < 1.0f) ||
+        out->extrapolation > 100.0f || !margin_ok || !isfinite(out->start_phase) || out->start_phase < 0.0f ||
+        out->start_phase >= 1.0f || !isfinite(out->start_slope) || !out->allocator.alloc != !out->allocator.free)
+        return SW_ERROR_INVALID_ARGUMENT;
+    return out->bind ? sw__walk_read_desc(model, out->bind, bind) : SW_OK;
+}
+
+/* The character's block: the struct, the limits' ranges, then its own walk when it binds. */
+static size_t character_size(const sw_model *model, const sw_character_desc *d, const sw_walk_desc *bind) {
+    const size_t C = (size_t)model->info.channel_count;
+    return sw__align16(sizeof(sw_character)) + (d->limits ? sw__align16(2 * C * sizeof(float)) : 0) +
+           (d->bind ? sw__walk_size(model, bind->frame_count) : 0);
+}
+
+sw_result sw_character_memory_size(const sw_model *model, const sw_character_desc *desc, size_t *out_bytes,
+                                   size_t *out_scratch_bytes) {
+    sw_character_desc d;
+    sw_walk_desc bind;
+    sw_result r = read_desc(model, desc, &d, &bind);
+    if (r != SW_OK) return r;
+    size_t scratch = 0;
+    if (d.bind) sw__walk_scratch_size(model, bind.frame_count, &scratch); /* checked by read_desc */
+    if (out_bytes) *out_bytes = character_size(model, &d, &bind);
+    if (out_scratch_bytes) *out_scratch_bytes = scratch;
+    return SW_OK;
+}
+
 sw_result sw_character_create(const sw_model *model, const sw_character_desc *desc, sw_character **out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     *out = NULL;
-    if (!model || !desc || (!desc->walk) == (!desc->cycle)) return SW_ERROR_INVALID_ARGUMENT;
-    if (desc->walk && desc->walk->model != model) return SW_ERROR_INVALID_ARGUMENT;
-    if (!isfinite(desc->smoothing_time) || desc->smoothing_time < 0.0f || desc->smoothing_time > 60.0f ||
-        !isfinite(desc->extrapolation) || (desc->extrapolation != 0.0f && desc->extrapolation < 1.0f) ||
-        desc->extrapolation > 100.0f || !isfinite(desc->limit_margin) || desc->limit_margin < 0.0f ||
-        !isfinite(desc->start_phase) || desc->start_phase < 0.0f || desc->start_phase >= 1.0f ||
-        !isfinite(desc->start_slope) || !desc->allocator.alloc != !desc->allocator.free)
-        return SW_ERROR_INVALID_ARGUMENT;
-    sw_walk_desc wd = {desc->cycle, desc->frame_count, desc->frame_rate, desc->ground_speed, desc->allocator};
-    if (desc->cycle) {
-        sw_result r = sw__walk_check_desc(model, &wd);
-        if (r != SW_OK) return r;
-    }
+    sw_character_desc d;
+    sw_walk_desc bind;
+    sw_result r = read_desc(model, desc, &d, &bind);
+    if (r == SW_OK && d.bind) r = sw__walk_check_values(&bind);
+    if (r != SW_OK) return r;
     const int C = model->info.channel_count;
-    sw_allocator a = sw__allocator_or_default(desc->allocator);
-    size_t own_walk = desc->cycle ? sw__walk_size(model, desc->frame_count) : 0;
-    size_t size = sw__align16(sizeof(sw_character)) + (desc->limits ? sw__align16(2 * (size_t)C * sizeof(float)) : 0) + own_walk;
+    sw_allocator a = sw__allocator_or_default(d.allocator);
+    size_t size = character_size(model, &d, &bind);
     unsigned char *block = a.alloc(size, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, size);
     sw_character *ch = (sw_character *)(void *)block;
     size_t at = sw__align16(sizeof(sw_character));
-    if (desc->limits) {
+    if (d.limits) {
         ch->lo = (float *)(void *)(block + at);
         ch->hi = ch->lo + C;
         at += sw__align16(2 * (size_t)C * sizeof(float));
     }
-    if (desc->cycle) {
+    if (d.bind) {
         sw_walk *walk = (sw_walk *)(void *)(block + at);
         walk->allocator = a;
-        sw_result r = sw__walk_bind(model, &wd, walk, walk);
+        r = sw__walk_bind(model, &bind, a, walk, walk);
         if (r != SW_OK) {
             a.free(block, a.user);
             return r;
         }
         ch->walk = walk;
     } else {
-        ch->walk = desc->walk;
+        ch->walk = d.walk;
     }
     ch->allocator = a;
     ch->model = model;
-    ch->smoothing_time = desc->smoothing_time;
-    ch->limits = desc->limits;
-    double factor = desc->extrapolation > 0.0f ? (double)desc->extrapolation : 1.5;
+    ch->smoothing_time = d.smoothing_time;
+    ch->limits = d.limits != 0;
+    double factor = d.extrapolation > 0.0f ? (double)d.extrapolation : 1.5;
     const sw_model_info *info = &model->info;
     ch->slope_max = model->has_side[0] && info->parameter_max > 0 ? (float)(factor * info->parameter_max) : 0.0f;
     ch->slope_min = model->has_side[1] && info->parameter_min < 0 ? (float)(factor * info->parameter_min) : 0.0f;
-    if (desc->limits) {
-        float margin = desc->limit_margin > 0.0f ? desc->limit_margin : 10.0f;
+    if (d.limits) {
+        float margin = d.limit_margin == SW_LIMIT_MARGIN_NONE ? 0.0f : d.limit_margin > 0.0f ? d.limit_margin : 10.0f;
         for (int c = 0; c < C; c++) {
             float lo = fminf(model->ranges[2 * c], ch->walk->own_range[2 * c]);
             float hi = fmaxf(model->ranges[2 * c + 1], ch->walk->own_range[2 * c + 1]);
@@ -86,8 +111,8 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
             ch->hi[c] = hi + margin;
         }
     }
-    ch->phase = desc->start_phase;
-    float start = desc->start_slope;
+    ch->phase = d.start_phase;
+    float start = d.start_slope;
     ch->clamped = start > ch->slope_max || start < ch->slope_min;
     ch->requested = start;
     ch->slope = fminf(fmaxf(start, ch->slope_min), ch->slope_max);
@@ -99,14 +124,15 @@ void sw_character_destroy(sw_character *ch) {
     if (ch) ch->allocator.free(ch, ch->allocator.user);
 }
 
-void sw_character_update(sw_character *ch, float dt, float slope) {
-    if (!ch) return;
+/* The slope part of an update: the requested slope, clamped, through the filter. Returns 1
+ * when dt is a valid step of time (the phase may then advance by it), 0 otherwise. */
+static int step_slope(sw_character *ch, float dt, float slope) {
     if (isfinite(slope)) ch->requested = slope;
     float target = ch->requested;
     ch->clamped = target > ch->slope_max || target < ch->slope_min;
     target = fminf(fmaxf(target, ch->slope_min), ch->slope_max);
     if (ch->smoothing_time <= 0.0f) ch->slope = target; /* unsmoothed: applies even when paused */
-    if (!(dt > 0.0f) || !isfinite(dt)) return;
+    if (!(dt > 0.0f) || !isfinite(dt)) return 0;
     if (ch->smoothing_time > 0.0f) {
         /* Critically damped spring toward the target, integrated exactly for a constant
          * target over dt (the Pade form of exp(-w dt), Game Programming Gems 4, 1.10): no
@@ -122,10 +148,54 @@ void sw_character_update(sw_character *ch, float dt, float slope) {
             ch->slope_velocity = 0.0f;
         }
     }
-    double period = ch->walk->duration * duration_ratio(ch->model, ch->slope);
-    ch->phase += (double)dt / period;
+    return 1;
+}
+
+/* Moves the phase by `cycles`, modulo 1, keeping it in [0, 1). */
+static void advance(sw_character *ch, double cycles) {
+    ch->phase += cycles;
     ch->phase -= floor(ch->phase);
     if (!(ch->phase >= 0.0 && ch->phase < 1.0)) ch->phase = 0.0;
+}
+
+/* The whole update: the slope, then the phase by dt / T(slope). */
+static void update(sw_character *ch, float dt, float slope) {
+    if (step_slope(ch, dt, slope)) advance(ch, (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope)));
+}
+
+static void set_phase(sw_character *ch, float phase) {
+    ch->phase = 0.0;
+    advance(ch, (double)phase);
+}
+
+sw_result sw_character_update(sw_character *ch, float dt, float slope) {
+    if (!ch) return SW_ERROR_INVALID_ARGUMENT;
+    update(ch, dt, slope);
+    return SW_OK;
+}
+
+sw_result sw_character_update_slope(sw_character *ch, float dt, float slope) {
+    if (!ch) return SW_ERROR_INVALID_ARGUMENT;
+    step_slope(ch, dt, slope);
+    return SW_OK;
+}
+
+sw_result sw_character_set_phase(sw_character *ch, float phase) {
+    if (!ch || !isfinite(phase)) return SW_ERROR_INVALID_ARGUMENT;
+    set_phase(ch, phase);
+    return SW_OK;
+}
+
+sw_result sw_character_advance_phase(sw_character *ch, float delta) {
+    if (!ch || !isfinite(delta)) return SW_ERROR_INVALID_ARGUMENT;
+    advance(ch, (double)delta);
+    return SW_OK;
+}
+
+sw_result sw_character_sync(sw_character *follower, const sw_character *leader) {
+    if (!follower || !leader) return SW_ERROR_INVALID_ARGUMENT;
+    follower->phase = leader->phase;
+    return SW_OK;
 }
 
 /* The reference time (0..M-1) that own frame time t (0..N-1) stands for: tau^-1(t), starting
@@ -139,33 +209,74 @@ static double reference_time(const sw_walk *w, double t, int i) {
     return r < 0.0 ? 0.0 : r > (double)(w->ref_frames - 1) ? (double)(w->ref_frames - 1) : r;
 }
 
-void sw_character_pose(const sw_character *ch, float *out) {
-    if (!ch || !out) return;
+/* Where the pose at the current phase is sampled: the own frames around t = p (N - 1) and
+ * the difference vector's reference frames around tau^-1(t), with their weights. */
+typedef struct sample_at {
+    const float *a, *b;   /* own frames i and i + 1 */
+    const float *da, *db; /* D at reference frames m and m + 1; NULL when the slope adds nothing */
+    float f, g, slope;
+} sample_at;
+
+static void locate(const sw_character *ch, sample_at *s) {
     const sw_walk *w = ch->walk;
     const int C = w->channels, N = w->frames;
     double t = ch->phase * (double)(N - 1);
     int i = (int)t;
     if (i > N - 2) i = N - 2;
-    float f = (float)(t - (double)i);
-    const float *a = w->own + (size_t)i * (size_t)C, *b = a + C;
-    float slope = ch->slope;
-    const float *dir = slope > 0.0f ? ch->model->direction[0] : slope < 0.0f ? ch->model->direction[1] : NULL;
-    if (!dir) {
-        for (int c = 0; c < C; c++) out[c] = a[c] + f * (b[c] - a[c]);
-    } else {
+    s->f = (float)(t - (double)i);
+    s->a = w->own + (size_t)i * (size_t)C;
+    s->b = s->a + C;
+    s->slope = ch->slope;
+    const float *dir = s->slope > 0.0f ? ch->model->direction[0] : s->slope < 0.0f ? ch->model->direction[1] : NULL;
+    s->da = s->db = NULL;
+    s->g = 0.0f;
+    if (dir) {
         double r = reference_time(w, t, i);
         int m = (int)r;
         if (m > w->ref_frames - 2) m = w->ref_frames - 2;
-        float g = (float)(r - (double)m);
-        const float *da = dir + (size_t)m * (size_t)C, *db = da + C;
-        for (int c = 0; c < C; c++) {
-            float own = a[c] + f * (b[c] - a[c]);
-            float delta = da[c] + g * (db[c] - da[c]);
-            out[c] = own + slope * delta;
+        s->g = (float)(r - (double)m);
+        s->da = dir + (size_t)m * (size_t)C;
+        s->db = s->da + C;
+    }
+}
+
+/* The level pose (the own cycle alone) of channels [c0, c0 + n) into out[0 .. n). */
+static inline void sample_level(const sample_at *s, int c0, int n, float *out) {
+    const float *a = s->a + c0, *b = s->b + c0;
+    const float f = s->f;
+    for (int k = 0; k < n; k++) out[k] = a[k] + f * (b[k] - a[k]);
+}
+
+/* The pose of channels [c0, c0 + n) into out[0 .. n): own(t) + slope D(tau^-1(t)), limited. */
+static inline void sample_channels(const sw_character *ch, const sample_at *s, int c0, int n, float *out) {
+    if (!s->da) {
+        sample_level(s, c0, n, out);
+    } else {
+        const float *a = s->a + c0, *b = s->b + c0, *da = s->da + c0, *db = s->db + c0;
+        const float f = s->f, g = s->g, slope = s->slope;
+        for (int k = 0; k < n; k++) {
+            float own = a[k] + f * (b[k] - a[k]);
+            float delta = da[k] + g * (db[k] - da[k]);
+            out[k] = own + slope * delta;
         }
     }
-    if (ch->limits)
-        for (int c = 0; c < C; c++) out[c] = fminf(fmaxf(out[c], ch->lo[c]), ch->hi[c]);
+    if (ch->limits) {
+        const float *lo = ch->lo + c0, *hi = ch->hi + c0;
+        for (int k = 0; k < n; k++) out[k] = fminf(fmaxf(out[k], lo[k]), hi[k]);
+    }
+}
+
+static void pose_channels(const sw_character *ch, float *out) {
+    sample_at s;
+    locate(ch, &s);
+    sample_channels(ch, &s, 0, ch->walk->channels, out);
+}
+
+sw_result sw_character_pose(const sw_character *ch, float *out_channels, size_t capacity) {
+    if (!ch || !out_channels) return SW_ERROR_INVALID_ARGUMENT;
+    if (capacity < (size_t)ch->walk->channels) return SW_ERROR_BUFFER_TOO_SMALL;
+    pose_channels(ch, out_channels);
+    return SW_OK;
 }
 
 /* sin and cos of n half-angles given in degrees, to about 1e-7: Cody-Waite reduction to
@@ -195,33 +306,40 @@ static void half_angle_sincos(const float *deg, int n, float *out_s, float *out_
         }
 }
 
-void sw_character_pose_quat(const sw_character *ch, float *scratch, versor *out_rotations, vec3 out_root_position) {
-    if (!ch || !scratch || !out_rotations || !out_root_position) return;
-    sw_character_pose(ch, scratch);
-    const sw_model *model = ch->model;
-    const int C = model->info.channel_count;
-    glm_vec3_zero(out_root_position);
-    /* The half-angle sines and cosines in blocks, then each joint's product R = R1 R2 R3 in
-     * listed order (as the forward kinematics composes it), kept in locals. */
-    enum { BLOCK = 96 };
+/* Channels and joints go through the quaternion output in blocks: whole joints, at most
+ * BLOCK channels and BLOCK joints, their values and half-angle sines on the stack. */
+enum { BLOCK = 96 };
+
+/* The block that starts at joint j: joints [j, *out_end), channels [returned, + *out_count). */
+static int next_block(const sw_model *model, int j, int *out_end, int *out_count) {
+    const sw_model_joint *joints = model->joints;
+    const int J = model->info.joint_count, c0 = joints[j].first_channel;
+    if (j == 0 && J <= BLOCK && model->info.channel_count <= BLOCK) { /* most skeletons: one block */
+        *out_end = J;
+        *out_count = model->info.channel_count;
+        return 0;
+    }
+    int e = j;
+    while (e < J && e - j < BLOCK && joints[e].first_channel + joints[e].channel_count - c0 <= BLOCK) e++;
+    *out_end = e;
+    *out_count = joints[e - 1].first_channel + joints[e - 1].channel_count - c0;
+    return c0;
+}
+
+/* Local rotations of joints [j0, j1) from their channel values (vals[0] is channel c0, n
+ * values): each joint's product R = R1 R2 R3 in listed order (as the forward kinematics
+ * composes it), 4 floats (x, y, z, w) per joint into q. */
+static void joint_rotations(const sw_model *model, int j0, int j1, int c0, const float *vals, int n, float *q) {
     float sn[BLOCK], cs[BLOCK];
-    int block_start = 0, block_end = 0;
-    for (int j = 0; j < model->info.joint_count; j++) {
+    half_angle_sincos(vals, n, sn, cs);
+    for (int j = j0; j < j1; j++) {
         const sw_model_joint *joint = &model->joints[j];
-        if (joint->first_channel + joint->channel_count > block_end) {
-            block_start = joint->first_channel;
-            block_end = block_start + BLOCK < C ? block_start + BLOCK : C;
-            half_angle_sincos(scratch + block_start, block_end - block_start, sn, cs);
-        }
         float x = 0.0f, y = 0.0f, z = 0.0f, w = 1.0f;
         for (int k = 0; k < joint->channel_count; k++) {
-            int c = joint->first_channel + k, type = joint->channels[k];
-            if (type < 3) {
-                if (j == 0) out_root_position[type] = scratch[c];
-                continue;
-            }
-            float s = sn[c - block_start], o = cs[c - block_start], nx, ny, nz, nw;
-            /* (x, y, z, w) * (s e_axis, o), Hamilton product, cglm's (x, y, z, w) order */
+            int c = joint->first_channel + k - c0, type = joint->channels[k];
+            if (type < 3) continue;
+            float s = sn[c], o = cs[c], nx, ny, nz, nw;
+            /* (x, y, z, w) * (s e_axis, o), Hamilton product */
             if (type == 3) {
                 nx = w * s + x * o, ny = y * o + z * s, nz = z * o - y * s, nw = w * o - x * s;
             } else if (type == 4) {
@@ -231,18 +349,107 @@ void sw_character_pose_quat(const sw_character *ch, float *scratch, versor *out_
             }
             x = nx, y = ny, z = nz, w = nw;
         }
-        out_rotations[j][0] = x;
-        out_rotations[j][1] = y;
-        out_rotations[j][2] = z;
-        out_rotations[j][3] = w;
+        float *out = q + 4 * (size_t)(j - j0);
+        out[0] = x;
+        out[1] = y;
+        out[2] = z;
+        out[3] = w;
     }
 }
 
-void sw_character_get_state(const sw_character *ch, sw_character_state *out) {
-    if (!out) return;
+/* The root's position channels from the first block's values (0 where it has none). */
+static void root_position(const sw_model *model, const float *vals, float out[3]) {
+    const sw_model_joint *root = &model->joints[0];
+    out[0] = out[1] = out[2] = 0.0f;
+    for (int k = 0; k < root->channel_count; k++)
+        if (root->channels[k] < 3) out[root->channels[k]] = vals[root->first_channel + k];
+}
+
+sw_result sw_character_pose_quat(const sw_character *ch, float *out_rotations, size_t capacity,
+                                 float out_root_position[3]) {
+    if (!ch || !out_rotations || !out_root_position) return SW_ERROR_INVALID_ARGUMENT;
+    const sw_model *model = ch->model;
+    const int J = model->info.joint_count;
+    if (capacity / 4 < (size_t)J) return SW_ERROR_BUFFER_TOO_SMALL;
+    sample_at s;
+    locate(ch, &s);
+    float vals[BLOCK], root[3];
+    for (int j = 0, end, n; j < J; j = end) {
+        int c0 = next_block(model, j, &end, &n);
+        sample_channels(ch, &s, c0, n, vals);
+        if (j == 0) root_position(model, vals, root);
+        joint_rotations(model, j, end, c0, vals, n, out_rotations + 4 * (size_t)j);
+    }
+    for (int k = 0; k < 3; k++) out_root_position[k] = root[k];
+    return SW_OK;
+}
+
+/* The delta between a joint's full rotation q and its level rotation b, in place in q:
+ * q * conj(b) (pre-multiplied) or conj(b) * q (post-multiplied), on the hemisphere w >= 0 so
+ * that an engine weighting it (a slerp from the identity) turns the short way. */
+static void delta_rotation(float q[4], const float b[4], int post) {
+    const float bx = -b[0], by = -b[1], bz = -b[2], bw = b[3]; /* conj(b) */
+    float x, y, z, w;
+    if (!post) { /* q * conj(b) */
+        x = q[3] * bx + q[0] * bw + q[1] * bz - q[2] * by;
+        y = q[3] * by - q[0] * bz + q[1] * bw + q[2] * bx;
+        z = q[3] * bz + q[0] * by - q[1] * bx + q[2] * bw;
+        w = q[3] * bw - q[0] * bx - q[1] * by - q[2] * bz;
+    } else { /* conj(b) * q */
+        x = bw * q[0] + bx * q[3] + by * q[2] - bz * q[1];
+        y = bw * q[1] - bx * q[2] + by * q[3] + bz * q[0];
+        z = bw * q[2] + bx * q[1] - by * q[0] + bz * q[3];
+        w = bw * q[3] - bx * q[0] - by * q[1] - bz * q[2];
+    }
+    float sign = w < 0.0f ? -1.0f : 1.0f;
+    q[0] = sign * x;
+    q[1] = sign * y;
+    q[2] = sign * z;
+    q[3] = sign * w;
+}
+
+sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mode, float *out_delta_rotations,
+                                     size_t capacity, float out_root_delta[3]) {
+    if (!ch || !out_delta_rotations || !out_root_delta ||
+        (mode != SW_ADDITIVE_PRE_MULTIPLY && mode != SW_ADDITIVE_POST_MULTIPLY))
+        return SW_ERROR_INVALID_ARGUMENT;
+    const sw_model *model = ch->model;
+    const int J = model->info.joint_count;
+    if (capacity / 4 < (size_t)J) return SW_ERROR_BUFFER_TOO_SMALL;
+    sample_at s;
+    locate(ch, &s);
+    if (!s.da) { /* the slope adds nothing: the full pose is the level pose */
+        for (int j = 0; j < J; j++) {
+            float *q = out_delta_rotations + 4 * (size_t)j;
+            q[0] = q[1] = q[2] = 0.0f;
+            q[3] = 1.0f;
+        }
+        out_root_delta[0] = out_root_delta[1] = out_root_delta[2] = 0.0f;
+        return SW_OK;
+    }
+    float full[BLOCK], level[BLOCK], base[4 * BLOCK], root_full[3], root_level[3];
+    for (int j = 0, end, n; j < J; j = end) {
+        int c0 = next_block(model, j, &end, &n);
+        sample_channels(ch, &s, c0, n, full);
+        sample_level(&s, c0, n, level);
+        if (j == 0) {
+            root_position(model, full, root_full);
+            root_position(model, level, root_level);
+        }
+        float *q = out_delta_rotations + 4 * (size_t)j;
+        joint_rotations(model, j, end, c0, full, n, q);
+        joint_rotations(model, j, end, c0, level, n, base);
+        for (int k = 0; k < end - j; k++) delta_rotation(q + 4 * k, base + 4 * k, mode == SW_ADDITIVE_POST_MULTIPLY);
+    }
+    for (int k = 0; k < 3; k++) out_root_delta[k] = root_full[k] - root_level[k];
+    return SW_OK;
+}
+
+sw_result sw_character_get_state(const sw_character *ch, sw_character_state *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
     if (!ch) {
         memset(out, 0, sizeof *out);
-        return;
+        return SW_ERROR_INVALID_ARGUMENT;
     }
     double ratio = duration_ratio(ch->model, ch->slope);
     /* Within 3e-8 of 1 the double phase rounds up to 1.0f: keep the float in [0, 1). */
@@ -250,29 +457,71 @@ void sw_character_get_state(const sw_character *ch, sw_character_state *out) {
     out->phase = phase < 1.0f ? phase : nextafterf(1.0f, 0.0f);
     out->slope = ch->slope;
     out->cycle_duration = (float)(ch->walk->duration * ratio);
+    out->time_scale = (float)(1.0 / ratio);
     out->root_speed = (float)((double)ch->walk->ground_speed / ratio);
     out->clamped = ch->clamped;
-}
-
-sw_result sw_pose_job_validate(const sw_pose_job *job) {
-    if (!job || job->count < 0 || (job->count > 0 && !job->characters)) return SW_ERROR_INVALID_ARGUMENT;
-    if (!isfinite(job->dt)) return SW_ERROR_INVALID_ARGUMENT;
-    if (job->count == 0) return SW_OK;
-    const sw_model *model = job->characters[0] ? job->characters[0]->model : NULL;
-    if (!model) return SW_ERROR_INVALID_ARGUMENT;
-    if (job->out_channels && job->stride < model->info.channel_count) return SW_ERROR_INVALID_ARGUMENT;
-    for (int i = 0; i < job->count; i++)
-        if (!job->characters[i] || job->characters[i]->model != model) return SW_ERROR_INVALID_ARGUMENT;
     return SW_OK;
 }
 
+/* Checks a job read under the growth rule. */
+static sw_result check_job(const sw_pose_job *job) {
+    if ((job->count > 0 && !job->characters) || !isfinite(job->dt)) return SW_ERROR_INVALID_ARGUMENT;
+    if (job->count == 0) return SW_OK;
+    const sw_model *model = job->characters[0] ? job->characters[0]->model : NULL;
+    if (!model) return SW_ERROR_INVALID_ARGUMENT;
+    for (size_t i = 0; i < job->count; i++)
+        if (!job->characters[i] || job->characters[i]->model != model) return SW_ERROR_INVALID_ARGUMENT;
+    if (job->phases)
+        for (size_t i = 0; i < job->count; i++)
+            if (!isfinite(job->phases[i])) return SW_ERROR_INVALID_ARGUMENT;
+    if (job->out_channels) {
+        const size_t C = (size_t)model->info.channel_count, rows = job->count - 1;
+        if (job->stride < C) return SW_ERROR_INVALID_ARGUMENT;
+        /* The last row starts at rows x stride and holds C floats. Below half the bits of
+         * size_t each, rows x stride + C cannot wrap (C is capped far below); only larger
+         * values pay for the division that proves it. */
+        const size_t half = (size_t)1 << (sizeof(size_t) * 4);
+        if ((rows >= half || job->stride >= half) && rows > (SIZE_MAX - C) / job->stride)
+            return SW_ERROR_BUFFER_TOO_SMALL;
+        if (job->out_capacity < rows * job->stride + C) return SW_ERROR_BUFFER_TOO_SMALL;
+    }
+    return SW_OK;
+}
+
+/* The job under the growth rule (in place when it has this library's layout) and checked:
+ * *out points to it, or the call fails. */
+static sw_result read_job(const sw_pose_job *job, sw_pose_job *local, const sw_pose_job **out) {
+    if (!job) return SW_ERROR_INVALID_ARGUMENT;
+    *out = sw__desc_view(job, local, sizeof *job, sizeof *job);
+    return *out ? check_job(*out) : SW_ERROR_INVALID_ARGUMENT;
+}
+
+sw_result sw_pose_job_validate(const sw_pose_job *job) {
+    sw_pose_job local;
+    const sw_pose_job *j;
+    return read_job(job, &local, &j);
+}
+
 sw_result sw_pose_job_run(const sw_pose_job *job) {
-    sw_result r = sw_pose_job_validate(job);
+    sw_pose_job local;
+    const sw_pose_job *j;
+    sw_result r = read_job(job, &local, &j);
     if (r != SW_OK) return r;
-    for (int i = 0; i < job->count; i++) {
-        sw_character *ch = job->characters[i];
-        sw_character_update(ch, job->dt, job->slopes ? job->slopes[i] : ch->requested);
-        if (job->out_channels) sw_character_pose(ch, job->out_channels + (size_t)i * (size_t)job->stride);
+    /* in locals: the characters' stores could otherwise alias the job and force reloads */
+    sw_character *const *characters = j->characters;
+    const float *slopes = j->slopes, *phases = j->phases, dt = j->dt;
+    float *out = j->out_channels;
+    const size_t count = j->count, stride = j->stride;
+    for (size_t i = 0; i < count; i++) {
+        sw_character *ch = characters[i];
+        float slope = slopes ? slopes[i] : ch->requested;
+        if (phases) {
+            step_slope(ch, dt, slope);
+            set_phase(ch, phases[i]);
+        } else {
+            update(ch, dt, slope);
+        }
+        if (out) pose_channels(ch, out + i * stride);
     }
     return SW_OK;
 }

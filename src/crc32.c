@@ -1,7 +1,7 @@
 /* CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320), as zlib computes it. */
-#include "slopewalk/slopewalk.h"
+#include "crc32.h"
 
-uint32_t sw_crc32(uint32_t crc, const void *data, size_t size) {
+uint32_t sw__crc32(uint32_t crc, const void *data, size_t size) {
     /* Nibble-wise: two lookups in a constant 16-entry table per byte. A 256-entry table built
      * on first use would need a lock or invite a race; a load is not per frame, so this is
      * fast enough and has no shared state. */

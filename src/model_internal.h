@@ -19,4 +19,10 @@ struct sw_model {
     int has_side[2];
 };
 
+/* The comparison behind sw_model_check_layout on a layout already read under the growth rule
+ * (or NULL): SW_OK, SW_ERROR_LAYOUT_MISMATCH (out, optional, gets the difference without its
+ * sentence) or SW_ERROR_INVALID_ARGUMENT. */
+sw_result sw__layout_compare(const sw_model *model, size_t channel_count, const sw_layout *layout,
+                             sw_layout_mismatch *out);
+
 #endif

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 
 #include "allocator.h"
+#include "crc32.h"
+#include "desc.h"
 #include "model_format.h"
 #include "model_internal.h"
 
@@ -232,7 +234,7 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (payload > size - header_size) return SW_ERROR_TRUNCATED; /* subtraction: cannot overflow */
     if (payload < size - header_size) return SW_ERROR_BAD_HEADER;
     const unsigned char *body = p + header_size;
-    if (sw_crc32(0, body, (size_t)payload) != sw__rd_u32(p + 32)) return SW_ERROR_CHECKSUM_MISMATCH;
+    if (sw__crc32(0, body, (size_t)payload) != sw__rd_u32(p + 32)) return SW_ERROR_CHECKSUM_MISMATCH;
     sw_result r = find_sections(body, payload, sections, m);
     if (r == SW_OK) r = parse_meta(m);
     if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0)) r = SW_ERROR_BAD_HEADER;
@@ -241,6 +243,16 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     return r;
 }
 
+
+/* The desc's allocator (malloc/free for no desc or a zeroed one). Returns 0 for a desc size
+ * this library does not know or half an allocator. */
+static int model_allocator(const sw_model_desc *desc, sw_allocator *out) {
+    sw_model_desc d = {0};
+    if (desc && !SW__DESC_READ(&d, desc)) return 0;
+    if (!d.allocator.alloc != !d.allocator.free) return 0;
+    *out = sw__allocator_or_default(d.allocator);
+    return 1;
+}
 
 static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
@@ -251,9 +263,8 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     *out = NULL;
     if (!data) return SW_ERROR_INVALID_ARGUMENT;
     if (size > SW_MODEL_MAX_SIZE) return SW_ERROR_FILE_TOO_LARGE;
-    sw_allocator a = desc ? desc->allocator : (sw_allocator){0};
-    if (!a.alloc != !a.free) return SW_ERROR_INVALID_ARGUMENT;
-    a = sw__allocator_or_default(a);
+    sw_allocator a;
+    if (!model_allocator(desc, &a)) return SW_ERROR_INVALID_ARGUMENT;
     parsed m;
     memset(&m, 0, sizeof m);
     sw_result r = validate(data, size, &m);
@@ -370,12 +381,11 @@ sw_result sw_model_load_file(const char *path, const sw_model_desc *desc, sw_mod
         fclose(f);
         return SW_ERROR_FILE_TOO_LARGE;
     }
-    sw_allocator a = desc ? desc->allocator : (sw_allocator){0};
-    if (!a.alloc != !a.free) {
+    sw_allocator a;
+    if (!model_allocator(desc, &a)) {
         fclose(f);
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    a = sw__allocator_or_default(a);
     size_t size = (size_t)length;
     unsigned char *buf = a.alloc(size ? size : 1, a.user);
     if (!buf) {
@@ -396,30 +406,32 @@ void sw_model_destroy(sw_model *model) {
     a.free(model, a.user);
 }
 
-void sw_model_get_info(const sw_model *model, sw_model_info *out) {
-    if (!out) return;
+sw_result sw_model_get_info(const sw_model *model, sw_model_info *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
     if (!model) {
         memset(out, 0, sizeof *out);
-        return;
+        return SW_ERROR_INVALID_ARGUMENT;
     }
     *out = model->info;
+    return SW_OK;
 }
 
-int sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out) {
-    if (!model || !out || joint < 0 || joint >= model->info.joint_count) return 0;
+sw_result sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
+    if (joint < 0 || joint >= model->info.joint_count) return SW_ERROR_INDEX_OUT_OF_RANGE;
     *out = model->joints[joint];
-    return 1;
+    return SW_OK;
 }
 
-int sw_model_get_side(const sw_model *model, int side, sw_model_side *out) {
-    if (!model || !out) return 0;
+sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
     for (int i = 0; i < model->side_count; i++) {
         if (model->sides[i].side == side) {
             *out = model->sides[i];
-            return 1;
+            return SW_OK;
         }
     }
-    return 0;
+    return SW_ERROR_INDEX_OUT_OF_RANGE;
 }
 
 const float *sw_model_reference(const sw_model *model) { return model ? model->reference : NULL; }

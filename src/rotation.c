@@ -15,10 +15,10 @@ static const int order_axes[SW_ORDER_COUNT_][3] = {
     {2, 1, 0}, /* ZYX */
 };
 
-int sw_rotation_order_axes(sw_rotation_order order, int out_axes[3]) {
-    if ((unsigned)order >= SW_ORDER_COUNT_ || !out_axes) return 0;
+sw_result sw_rotation_order_axes(sw_rotation_order order, int out_axes[3]) {
+    if ((unsigned)order >= SW_ORDER_COUNT_ || !out_axes) return SW_ERROR_INVALID_ARGUMENT;
     for (int i = 0; i < 3; i++) out_axes[i] = order_axes[order][i];
-    return 1;
+    return SW_OK;
 }
 
 const char *sw_rotation_order_name(sw_rotation_order order) {
@@ -27,7 +27,9 @@ const char *sw_rotation_order_name(sw_rotation_order order) {
     return names[order];
 }
 
-void sw_euler_to_quat(const float xyz_deg[3], sw_rotation_order order, versor out) {
+/* cglm's versor is 16-byte aligned and its SIMD paths load it so: the work is done in locals
+ * and copied out element by element, so out needs float alignment only. */
+static void euler_to_versor(const float xyz_deg[3], sw_rotation_order order, versor out) {
     glm_quat_identity(out);
     if (!isfinite(xyz_deg[0]) || !isfinite(xyz_deg[1]) || !isfinite(xyz_deg[2])) return;
     if ((unsigned)order >= SW_ORDER_COUNT_) order = SW_ORDER_ZXY;
@@ -42,8 +44,17 @@ void sw_euler_to_quat(const float xyz_deg[3], sw_rotation_order order, versor ou
     }
 }
 
-void sw_euler_to_mat3(const float xyz_deg[3], sw_rotation_order order, mat3 out) {
+void sw_euler_to_quat(const float xyz_deg[3], sw_rotation_order order, float out[4]) {
     versor q;
-    sw_euler_to_quat(xyz_deg, order, q);
-    glm_quat_mat3(q, out);
+    euler_to_versor(xyz_deg, order, q);
+    for (int k = 0; k < 4; k++) out[k] = q[k];
+}
+
+void sw_euler_to_mat3(const float xyz_deg[3], sw_rotation_order order, float out[3][3]) {
+    versor q;
+    mat3 m;
+    euler_to_versor(xyz_deg, order, q);
+    glm_quat_mat3(q, m);
+    for (int c = 0; c < 3; c++)
+        for (int r = 0; r < 3; r++) out[c][r] = m[c][r];
 }

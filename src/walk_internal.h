@@ -35,10 +35,18 @@ struct sw_character {
     int clamped;
 };
 
-/* Binds desc's cycle into `walk` (whose arrays the caller has laid out for desc's sizes).
- * scratch: sw__walk_scratch_size bytes, aligned for double. */
+/* Bytes of a walk's block for `frames` own frames (the struct, then its arrays). */
 size_t sw__walk_size(const sw_model *model, int frames);
-sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory);
-sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc);
+/* Bytes of the binding's scratch block into *out; 0 when the model's DTW run limit cannot
+ * stretch its reference onto that many frames. */
+int sw__walk_scratch_size(const sw_model *model, int frames, size_t *out);
+/* Reads a caller's binding desc under the growth rule into *out and checks everything but
+ * the cycle's values (the layout first): SW_OK or the error sw_walk_create returns. */
+sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw_walk_desc *out);
+/* The cycle's values of a desc read above: SW_OK or SW_ERROR_NON_FINITE. */
+sw_result sw__walk_check_values(const sw_walk_desc *desc);
+/* Binds a checked desc into `walk`, whose block `memory` (sw__walk_size bytes) it lays out;
+ * the scratch block comes from and goes back to `a`. */
+sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allocator a, sw_walk *walk, void *memory);
 
 #endif

@@ -6,9 +6,10 @@
  * 20 s), fits it in process and loads the model from memory; with one it loads that model
  * (which must be on the generator's standard character). It binds person 0's level cycle and
  * measures, best of several repetitions (CLOCK_MONOTONIC):
- * - ns per character-frame of sw_character_update + sw_character_pose (channels) and of
- *   update + sw_character_pose_quat, for 1, 100 and 10,000 characters sharing one walk, for 100
- *   characters each binding its own walk, and through sw_pose_job_run;
+ * - ns per character-frame of sw_character_update + sw_character_pose (channels), of
+ *   update + sw_character_pose_quat and of update + sw_character_pose_additive, for 1, 100 and
+ *   10,000 characters sharing one walk, for 100 characters each binding its own walk, and
+ *   through sw_pose_job_run;
  * - the same work done the straightforward way (below), in the same run, as a ratio;
  * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
  *   (the blocks' sizes, counted by the desc's allocator).
@@ -132,7 +133,7 @@ static void naive_pose(const naive_model *nm, const naive_character *ch, float *
 
 enum { REPS = 15, WORK = 200000 }; /* character-frames per repetition */
 
-typedef enum mode { MODE_CHANNELS, MODE_QUAT, MODE_JOB, MODE_NAIVE } mode;
+typedef enum mode { MODE_CHANNELS, MODE_QUAT, MODE_JOB, MODE_NAIVE, MODE_ADDITIVE, MODE_COUNT } mode;
 
 typedef struct crowd {
     int count, C, J;
@@ -141,9 +142,8 @@ typedef struct crowd {
     float *naive_data;  /* the straightforward characters' own copies (own walks), or NULL */
     float *slopes;
     float *out;        /* count x C */
-    versor *rotations; /* count x J */
-    vec3 *roots;       /* count */
-    float *scratch;    /* C */
+    float *rotations;  /* count x J x 4 */
+    float *roots;      /* count x 3 */
 } crowd;
 
 static double checksum;
@@ -155,20 +155,32 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
     double t0 = now_s();
     for (int f = 0; f < frames; f++) {
         if (how == MODE_JOB) {
-            sw_pose_job job = {cr->chars, cr->slopes, dt, cr->count, cr->out, cr->C};
+            sw_pose_job job = {0};
+            job.characters = cr->chars;
+            job.count = (size_t)cr->count;
+            job.slopes = cr->slopes;
+            job.dt = dt;
+            job.out_channels = cr->out;
+            job.out_capacity = (size_t)cr->count * (size_t)cr->C;
+            job.stride = (size_t)cr->C;
             if (sw_pose_job_run(&job) != SW_OK) fail("sw_pose_job_run", SW_ERROR_INVALID_ARGUMENT, NULL);
         } else {
             for (int i = 0; i < cr->count; i++) {
                 float *out = cr->out + (size_t)i * (size_t)cr->C;
+                float *rotations = cr->rotations + (size_t)i * (size_t)cr->J * 4, *root = cr->roots + 3 * (size_t)i;
                 switch (how) {
                 case MODE_CHANNELS:
                     sw_character_update(cr->chars[i], dt, cr->slopes[i]);
-                    sw_character_pose(cr->chars[i], out);
+                    sw_character_pose(cr->chars[i], out, (size_t)cr->C);
                     break;
                 case MODE_QUAT:
                     sw_character_update(cr->chars[i], dt, cr->slopes[i]);
-                    sw_character_pose_quat(cr->chars[i], cr->scratch, cr->rotations + (size_t)i * (size_t)cr->J,
-                                           cr->roots[i]);
+                    sw_character_pose_quat(cr->chars[i], rotations, (size_t)cr->J * 4, root);
+                    break;
+                case MODE_ADDITIVE:
+                    sw_character_update(cr->chars[i], dt, cr->slopes[i]);
+                    sw_character_pose_additive(cr->chars[i], SW_ADDITIVE_PRE_MULTIPLY, rotations, (size_t)cr->J * 4,
+                                               root);
                     break;
                 default:
                     naive_update(nm, &cr->naive[i], dt, cr->slopes[i]);
@@ -178,8 +190,9 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
             }
         }
         /* One value per frame keeps every frame's work observable. */
-        checksum += how == MODE_QUAT ? (double)cr->rotations[(size_t)(f % cr->count) * (size_t)cr->J][f & 3]
-                                     : (double)cr->out[(size_t)(f % cr->count) * (size_t)cr->C + (size_t)(f % cr->C)];
+        checksum += how == MODE_QUAT || how == MODE_ADDITIVE
+                        ? (double)cr->rotations[(size_t)(f % cr->count) * (size_t)cr->J * 4 + (size_t)(f & 3)]
+                        : (double)cr->out[(size_t)(f % cr->count) * (size_t)cr->C + (size_t)(f % cr->C)];
     }
     double ns = (now_s() - t0) * 1e9 / ((double)frames * cr->count);
     for (size_t i = 0; i < (size_t)cr->count * (size_t)cr->C; i++) checksum += (double)cr->out[i];
@@ -188,10 +201,10 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
 
 /* Best of REPS for every mode, the modes interleaved within each repetition so that a busy
  * machine slows them alike and the ratio stays fair. */
-static void run_all(crowd *cr, const naive_model *nm, double best[4]) {
-    for (int k = 0; k < 4; k++) best[k] = INFINITY;
+static void run_all(crowd *cr, const naive_model *nm, double best[MODE_COUNT]) {
+    for (int k = 0; k < MODE_COUNT; k++) best[k] = INFINITY;
     for (int rep = 0; rep < REPS; rep++)
-        for (int k = 0; k < 4; k++) best[k] = fmin(best[k], run_once(cr, nm, (mode)k));
+        for (int k = 0; k < MODE_COUNT; k++) best[k] = fmin(best[k], run_once(cr, nm, (mode)k));
 }
 
 typedef struct counting {
@@ -230,17 +243,20 @@ static void crowd_make(crowd *cr, const sw_model *model, const sw_walk *walk, co
     cr->naive = calloc((size_t)count, sizeof *cr->naive);
     cr->slopes = calloc((size_t)count, sizeof *cr->slopes);
     cr->out = calloc((size_t)count * (size_t)cr->C, sizeof *cr->out);
-    cr->rotations = calloc((size_t)count * (size_t)cr->J, sizeof *cr->rotations);
-    cr->roots = calloc((size_t)count, sizeof *cr->roots);
-    cr->scratch = calloc((size_t)cr->C, sizeof *cr->scratch);
-    if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots || !cr->scratch)
+    cr->rotations = calloc((size_t)count * (size_t)cr->J * 4, sizeof *cr->rotations);
+    cr->roots = calloc((size_t)count * 3, sizeof *cr->roots);
+    if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots)
         fail("calloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    sw_walk_desc bind = {0};
+    bind.cycle = cycle->values;
+    bind.channel_count = (size_t)cycle->channel_count;
+    bind.frame_count = cycle->frame_count;
+    bind.frame_rate = (float)cycle->frame_rate;
+    bind.layout = &cycle->layout;
     for (int i = 0; i < count; i++) {
         sw_character_desc cd = {0};
         if (own_walks) {
-            cd.cycle = cycle->values;
-            cd.frame_count = cycle->frame_count;
-            cd.frame_rate = (float)cycle->frame_rate;
+            cd.bind = &bind;
         } else {
             cd.walk = walk;
         }
@@ -271,7 +287,6 @@ static void crowd_free(crowd *cr) {
     free(cr->out);
     free(cr->rotations);
     free(cr->roots);
-    free(cr->scratch);
 }
 
 /* The straightforward pose against the runtime's, to show both compute the same thing. */
@@ -288,7 +303,7 @@ static double naive_agreement(const sw_model *model, const sw_walk *walk, const 
         sw_walk_info wi;
         sw_walk_get_info(walk, &wi);
         naive_character n = {cd.start_phase, cd.start_slope, own, wi.time_map};
-        sw_character_pose(ch, a);
+        sw_character_pose(ch, a, (size_t)nm->C);
         naive_pose(nm, &n, b);
         for (int c = 0; c < nm->C; c++) worst = fmax(worst, fabs((double)a[c] - (double)b[c]));
         sw_character_destroy(ch);
@@ -331,7 +346,7 @@ int main(int argc, char **argv) {
     if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
     sw_bvh_free(&bvh);
     sw_model_side side;
-    if (!sw_model_get_side(model, 0, &side)) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
+    if (sw_model_get_side(model, 0, &side) != SW_OK) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
     printf("model: C = %d channels, J = %d joints, M = %d reference frames, K = %d uphill components, %g..%g\n",
            info.channel_count, info.joint_count, info.frame_count, side.component_count, info.parameter_min,
            info.parameter_max);
@@ -339,8 +354,13 @@ int main(int argc, char **argv) {
 
     /* Binding: best and median of 200. */
     counting walk_bytes = {{0, 0}, 0};
-    sw_walk_desc wd = {cycle.values, cycle.frame_count, (float)cycle.frame_rate, 0.0f,
-                       {count_alloc, count_free, &walk_bytes}};
+    sw_walk_desc wd = {0};
+    wd.cycle = cycle.values;
+    wd.channel_count = (size_t)cycle.channel_count;
+    wd.frame_count = cycle.frame_count;
+    wd.frame_rate = (float)cycle.frame_rate;
+    wd.layout = &cycle.layout;
+    wd.allocator = (sw_allocator){count_alloc, count_free, &walk_bytes};
     enum { BINDS = 200 };
     double bind[BINDS];
     sw_walk *walk = NULL;
@@ -378,12 +398,20 @@ int main(int argc, char **argv) {
     if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
     sw_character_destroy(probe);
     sw_character_desc od = {0};
-    od.cycle = cycle.values;
-    od.frame_count = cycle.frame_count;
-    od.frame_rate = (float)cycle.frame_rate;
+    sw_walk_desc own_bind = wd;
+    own_bind.allocator = (sw_allocator){0};
+    od.bind = &own_bind;
     od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
     if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
     sw_character_destroy(probe);
+    size_t walk_size = 0, walk_scratch = 0;
+    if ((r = sw_walk_memory_size(model, cycle.frame_count, &walk_size, &walk_scratch)) != SW_OK)
+        fail("sw_walk_memory_size", r, NULL);
+    if (walk_size != walk_bytes.size[0] || walk_scratch != walk_bytes.size[1]) {
+        fprintf(stderr, "bench_runtime: sw_walk_memory_size says %zu + %zu bytes, the allocator saw %zu + %zu\n",
+                walk_size, walk_scratch, walk_bytes.size[0], walk_bytes.size[1]);
+        return EXIT_FAILURE;
+    }
     printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
            "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
            ch_bytes.size[0], lim_bytes.size[0], walk_bytes.size[0], walk_bytes.size[1], own_bytes.size[0]);
@@ -396,7 +424,8 @@ int main(int argc, char **argv) {
            naive_agreement(model, walk, cycle.values, &nm));
 
     printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
-    printf("%-28s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "job", "straightforward", "ratio");
+    printf("%-28s %10s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "additive", "job",
+           "straightforward", "ratio");
     const struct {
         const char *name;
         int count, own;
@@ -406,11 +435,11 @@ int main(int argc, char **argv) {
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         crowd cr;
         crowd_make(&cr, model, walk, &cycle, cases[k].count, cases[k].own);
-        double best[4];
+        double best[MODE_COUNT];
         run_all(&cr, &nm, best);
         double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
-        printf("%-28s %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat, job, naive,
-               naive / channels);
+        printf("%-28s %10.1f %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat,
+               best[MODE_ADDITIVE], job, naive, naive / channels);
         worst_channels = fmax(worst_channels, channels);
         worst_ratio = fmin(worst_ratio, naive / channels);
         crowd_free(&cr);

@@ -263,7 +263,7 @@ START_TEST(test_rotation_orders) {
     static const char *const axes = "XYZ";
     for (int o = 0; o < SW_ORDER_COUNT_; o++) {
         int a[3];
-        ck_assert(sw_rotation_order_axes((sw_rotation_order)o, a));
+        ck_assert_int_eq(sw_rotation_order_axes((sw_rotation_order)o, a), SW_OK);
         char text[1024];
         snprintf(text, sizeof text,
                  "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
@@ -666,7 +666,8 @@ static void check_outcome(const char *data, size_t n) {
         sw_bvh_free(&bvh);
         return;
     }
-    ck_assert(r > SW_OK && r < SW_RESULT_COUNT_);
+    /* a failure with a code the library names (not "SW_ERROR_UNKNOWN") */
+    ck_assert(r != SW_OK && strncmp(sw_result_string(r), "SW_ERROR_UNKNOWN", 16) != 0);
     ck_assert_int_eq(err.result, r);
     ck_assert(err.message[0] != '\0');
     ck_assert_int_ge(err.line, 0);

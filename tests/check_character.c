@@ -45,6 +45,8 @@ static struct fixture {
     sw_walk *up_walk, *two_walk; /* person 0's cycle bound to each model */
     int leg[256];             /* the leg rotation channels (DTW weight > 0 in the fit) */
     int leg_count;
+    sw_layout layout;         /* the generator's skeleton, as the runtime checks it */
+    void *layout_memory;
 } fx;
 
 
@@ -100,8 +102,20 @@ static void make_cycle(int person, double slope, cycle_data *out) {
     sw_bvh_free(&bvh);
 }
 
+/* The binding desc of a cycle: its values, the model's channel count and the layout. */
+static sw_walk_desc bind_desc(const cycle_data *cycle) {
+    sw_walk_desc wd = {0};
+    wd.cycle = cycle->values;
+    wd.channel_count = (size_t)fx.C;
+    wd.frame_count = cycle->frames;
+    wd.frame_rate = (float)cycle->rate;
+    wd.layout = &fx.layout;
+    return wd;
+}
+
 static sw_walk *make_walk(const sw_model *model, const cycle_data *cycle) {
-    sw_walk_desc wd = {cycle->values, cycle->frames, (float)cycle->rate, 120.0f, {0}};
+    sw_walk_desc wd = bind_desc(cycle);
+    wd.ground_speed = 120.0f;
     sw_walk *walk = NULL;
     sw_result r = sw_walk_create(model, &wd, &walk);
     if (r != SW_OK) die("sw_walk_create", r, NULL);
@@ -121,6 +135,11 @@ static void fixture_setup(void) {
     sw_model_get_info(fx.two, &fx.two_info);
     fx.C = fx.up_info.channel_count;
     fx.J = fx.up_info.joint_count;
+    sw_skeleton skeleton;
+    if (sw_gen_standard_skeleton(&skeleton) != SW_OK ||
+        sw_skeleton_layout(&skeleton, &fx.layout, &fx.layout_memory) != SW_OK)
+        die("the standard skeleton's layout", SW_ERROR_OUT_OF_MEMORY, NULL);
+    sw_skeleton_free(&skeleton);
     make_cycle(0, 0.0, &fx.own);
     make_cycle(PEOPLE, 0.0, &fx.extra_level);
     make_cycle(PEOPLE, 20.0, &fx.extra_true20);
@@ -160,7 +179,7 @@ static double max_abs_diff(const float *a, const float *b, int n) {
 
 /* The model's side for a slope's sign (side 1 below 0), or 0 when absent. */
 static int get_side(const sw_model *model, double slope, sw_model_side *out) {
-    return sw_model_get_side(model, slope < 0.0 ? 1 : 0, out);
+    return sw_model_get_side(model, slope < 0.0 ? 1 : 0, out) == SW_OK;
 }
 
 /* T(slope) = T_own * T_line(slope) / T_line(0) (METHOD.md 5), straight from the side's line. */
@@ -234,7 +253,7 @@ START_TEST(test_level_is_own_walk) {
                 /* Pose k is frame k: the interpolation weight is 0 (or 1 at the next frame)
                  * up to the phase error, 1e-6 x (N-1) frames x at most a few degrees per frame,
                  * plus float rounding of values under 360: far below 1e-4. */
-                sw_character_pose(ch, pose);
+                sw_character_pose(ch, pose, (size_t)fx.C);
                 double d = max_abs_diff(pose, fx.own.values + (size_t)k * C, C);
                 if (d > worst) worst = d;
             }
@@ -263,7 +282,7 @@ static double agreement(const sw_model *model, const sw_walk *walk, float slope)
     for (int j = 0; j < 1000 + N - 1; j++) {
         float p = j < 1000 ? (float)((j + 0.37) / 1000.0) : (float)((double)(j - 1000) / (N - 1));
         sw_character *ch = make_character(model, walk, p, slope);
-        sw_character_pose(ch, pose);
+        sw_character_pose(ch, pose, (size_t)fx.C);
         reference_pose(model, walk, &fx.own, (double)p, slope, want);
         for (int c = 0; c < C; c++) worst = fmax(worst, fabs(pose[c] - want[c]));
         sw_character_destroy(ch);
@@ -275,7 +294,7 @@ static double agreement(const sw_model *model, const sw_walk *walk, float slope)
         sw_character_state st;
         sw_character_get_state(ch, &st);
         ck_assert_float_eq(st.slope, slope);
-        sw_character_pose(ch, pose);
+        sw_character_pose(ch, pose, (size_t)fx.C);
         /* The state's float phase is within 6e-8 of the runtime's double one: 1e-5 frames,
          * 1e-4 degrees at the steepest channel's few degrees per frame at most. */
         reference_pose(model, walk, &fx.own, (double)st.phase, slope, want);
@@ -346,7 +365,7 @@ static double measure_period(const sw_model *model, const sw_walk *walk, float s
 
 START_TEST(test_cycle_duration) {
     sw_model_side side;
-    ck_assert(sw_model_get_side(fx.up, 0, &side));
+    ck_assert_int_eq(sw_model_get_side(fx.up, 0, &side), SW_OK);
     ck_assert_msg(side.cycle_slope > 0.0, "the generated walks take longer uphill (line %g + %g s/deg)",
                   side.cycle_intercept, side.cycle_slope);
     const float dt = 1e-3f;
@@ -474,13 +493,13 @@ static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothi
     float *prev = malloc((size_t)C * sizeof *prev), *pose = malloc((size_t)C * sizeof *pose);
     sw_character_state st;
     sw_character_get_state(ch, &st);
-    sw_character_pose(ch, prev);
+    sw_character_pose(ch, prev, (size_t)fx.C);
     double s0 = st.slope, p0 = st.phase, worst = 0.0;
     *largest = 0.0;
     for (int i = 1; i < frames; i++) {
         sw_character_update(ch, dt, slopes[i]);
         sw_character_get_state(ch, &st);
-        sw_character_pose(ch, pose);
+        sw_character_pose(ch, pose, (size_t)fx.C);
         double s1 = st.slope;
         ck_assert(s1 >= 0.0);
         double dt_frames = (N - 1) * (double)dt / expected_period(model, walk, s1);
@@ -562,7 +581,7 @@ END_TEST
  * 5. The slope policy
  * ------------------------------------------------------------------------------------- */
 
-static void pose_of(const sw_character *ch, float *out) { sw_character_pose(ch, out); }
+static void pose_of(const sw_character *ch, float *out) { sw_character_pose(ch, out, (size_t)fx.C); }
 
 START_TEST(test_policy_invalid_slope_keeps_last) {
     const int C = fx.C;
@@ -738,7 +757,7 @@ END_TEST
 START_TEST(test_policy_extreme_inputs_finite) {
     const int C = fx.C, J = fx.J;
     float *pose = malloc((size_t)C * sizeof *pose);
-    versor *q = malloc((size_t)J * sizeof *q);
+    float (*q)[4] = malloc((size_t)J * sizeof *q);
     const float slopes[] = {1e30f, -1e30f, FLT_MAX, -FLT_MAX, 1e-40f, -1e-40f, FLT_MIN, 0.0f, -0.0f, NAN, 29.999f};
     const float dts[] = {1e30f, FLT_MAX, 1e-40f, FLT_MIN, 1e-7f, 3600.0f, 0.016f, -1e30f};
     const sw_model *models[2] = {fx.up, fx.two};
@@ -762,12 +781,17 @@ START_TEST(test_policy_extreme_inputs_finite) {
                         ck_assert(st.phase >= 0.0f && st.phase < 1.0f);
                         ck_assert(isfinite(st.slope) && isfinite(st.cycle_duration) && isfinite(st.root_speed));
                         ck_assert(st.cycle_duration > 0.0f);
-                        sw_character_pose(ch, pose);
+                        sw_character_pose(ch, pose, (size_t)fx.C);
                         for (int c = 0; c < C; c++)
                             ck_assert_msg(isfinite(pose[c]), "model %d slope %g dt %g: channel %d is %g", m,
                                           (double)slopes[i], (double)dts[k], c, (double)pose[c]);
-                        vec3 root;
-                        sw_character_pose_quat(ch, pose, q, root);
+                        float root[3];
+                        ck_assert_int_eq(sw_character_pose_quat(ch, q[0], 4 * (size_t)J, root), SW_OK);
+                        for (int j = 0; j < J; j++)
+                            for (int e = 0; e < 4; e++) ck_assert(isfinite(q[j][e]));
+                        for (int e = 0; e < 3; e++) ck_assert(isfinite(root[e]));
+                        ck_assert_int_eq(
+                            sw_character_pose_additive(ch, SW_ADDITIVE_PRE_MULTIPLY, q[0], 4 * (size_t)J, root), SW_OK);
                         for (int j = 0; j < J; j++)
                             for (int e = 0; e < 4; e++) ck_assert(isfinite(q[j][e]));
                         for (int e = 0; e < 3; e++) ck_assert(isfinite(root[e]));
@@ -816,8 +840,8 @@ START_TEST(test_limits) {
         sw_character_state st;
         sw_character_get_state(a, &st);
         ck_assert_float_eq(st.slope, 1000.0f); /* 1000 < 100 x 20: extrapolated, not clamped */
-        sw_character_pose(a, on);
-        sw_character_pose(b, off);
+        sw_character_pose(a, on, (size_t)fx.C);
+        sw_character_pose(b, off, (size_t)fx.C);
         for (int c = 0; c < C; c++) {
             /* The bounds are formed in float in the runtime: 1e-4 covers their rounding. */
             double e_on = fmax(lo[c] - on[c], on[c] - hi[c]), e_off = fmax(lo[c] - off[c], off[c] - hi[c]);
@@ -848,8 +872,8 @@ START_TEST(test_limits) {
         ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
         cd.limits = 0;
         ck_assert_int_eq(sw_character_create(fx.up, &cd, &b), SW_OK);
-        sw_character_pose(a, on);
-        sw_character_pose(b, off);
+        sw_character_pose(a, on, (size_t)fx.C);
+        sw_character_pose(b, off, (size_t)fx.C);
         changed = fmax(changed, max_abs_diff(on, off, C));
         sw_character_destroy(a);
         sw_character_destroy(b);
@@ -865,15 +889,15 @@ START_TEST(test_limits) {
         ck_assert_double_gt(fx.own.values[shifted[k]] + 60.0, ranges[2 * shifted[k] + 1] + margin);
         for (int f = 0; f < N; f++) odd[(size_t)f * C + shifted[k]] += 60.0f;
     }
+    cycle_data odd_cycle = {N, fx.own.rate, odd};
+    sw_walk_desc bind = bind_desc(&odd_cycle);
     sw_character_desc cd = {0};
-    cd.cycle = odd;
-    cd.frame_count = N;
-    cd.frame_rate = (float)fx.own.rate;
+    cd.bind = &bind;
     cd.limits = 1;
     sw_character *ch = NULL;
     ck_assert_int_eq(sw_character_create(fx.up, &cd, &ch), SW_OK);
     for (int f = 0; f < N - 1; f++) {
-        sw_character_pose(ch, on);
+        sw_character_pose(ch, on, (size_t)fx.C);
         ck_assert_msg(max_abs_diff(on, odd + (size_t)f * C, C) < 1e-4, "frame %d: the own walk was clamped", f);
         sw_character_update(ch, (float)(1.0 / fx.own.rate), 0.0f);
     }
@@ -892,10 +916,12 @@ END_TEST
 
 typedef struct counting {
     long allocs, frees, fail_at; /* fail_at: the allocation (1-based) that returns NULL; 0 never */
+    size_t sizes[2];             /* the first two blocks' sizes */
 } counting;
 
 static void *count_alloc(size_t size, void *user) {
     counting *c = user;
+    if (c->allocs < 2) c->sizes[c->allocs] = size;
     c->allocs++;
     if (c->fail_at == c->allocs) return NULL;
     return malloc(size);
@@ -910,25 +936,43 @@ static void count_free(void *ptr, void *user) {
 START_TEST(test_no_allocation_per_frame) {
     const int C = fx.C, J = fx.J;
     counting own = {0}, shared = {0}, walk_count = {0};
+    sw_walk_desc bind = bind_desc(&fx.own);
     sw_character_desc cd = {0};
-    cd.cycle = fx.own.values;
-    cd.frame_count = fx.own.frames;
-    cd.frame_rate = (float)fx.own.rate;
+    cd.bind = &bind;
     cd.limits = 1;
     cd.smoothing_time = 0.1f;
     cd.allocator = (sw_allocator){count_alloc, count_free, &own};
     sw_character *a = NULL, *b = NULL;
     ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
-    /* The character block (with its walk) and the DTW scratch, freed before returning. */
+    /* The character block (with its walk) and the DTW scratch, freed before returning; the
+     * sizes are what sw_character_memory_size says. */
     ck_assert_int_eq(own.allocs, 2);
     ck_assert_int_eq(own.frees, 1);
+    size_t bytes = 0, scratch = 0;
+    ck_assert_int_eq(sw_character_memory_size(fx.up, &cd, &bytes, &scratch), SW_OK);
+    ck_assert_uint_eq(bytes, own.sizes[0]);
+    ck_assert_uint_eq(scratch, own.sizes[1]);
 
-    sw_walk_desc wd = {fx.own.values, fx.own.frames, (float)fx.own.rate, 100.0f,
-                       {count_alloc, count_free, &walk_count}};
+    sw_walk_desc wd = bind_desc(&fx.own);
+    wd.ground_speed = 100.0f;
+    wd.allocator = (sw_allocator){count_alloc, count_free, &walk_count};
     sw_walk *walk = NULL;
     ck_assert_int_eq(sw_walk_create(fx.up, &wd, &walk), SW_OK);
     ck_assert_int_eq(walk_count.allocs, 2);
     ck_assert_int_eq(walk_count.frees, 1);
+    ck_assert_int_eq(sw_walk_memory_size(fx.up, fx.own.frames, &bytes, &scratch), SW_OK);
+    ck_assert_uint_eq(bytes, walk_count.sizes[0]);
+    ck_assert_uint_eq(scratch, walk_count.sizes[1]);
+    /* The header's formula: 4 N C + 8 M + 4 N + 8 C, each array rounded up to 16, plus the
+     * walk's own struct (under 256 bytes). */
+    {
+        size_t N = (size_t)fx.own.frames, Cs = (size_t)C, M = (size_t)fx.up_info.frame_count;
+#define UP16(n) (((n) + 15u) & ~(size_t)15u)
+        size_t arrays = UP16(4 * N * Cs) + UP16(8 * M) + UP16(4 * N) + UP16(8 * Cs);
+#undef UP16
+        ck_assert_uint_gt(bytes, arrays);
+        ck_assert_uint_lt(bytes, arrays + 256);
+    }
 
     sw_character_desc sd = {0};
     sd.walk = walk;
@@ -937,20 +981,35 @@ START_TEST(test_no_allocation_per_frame) {
     ck_assert_int_eq(sw_character_create(fx.up, &sd, &b), SW_OK);
     ck_assert_int_eq(shared.allocs, 1);
     ck_assert_int_eq(shared.frees, 0);
+    ck_assert_int_eq(sw_character_memory_size(fx.up, &sd, &bytes, &scratch), SW_OK);
+    ck_assert_uint_eq(bytes, shared.sizes[0]);
+    ck_assert_uint_eq(scratch, 0);
 
     float *pose = malloc(2 * (size_t)C * sizeof *pose);
-    versor *q = malloc((size_t)J * sizeof *q);
+    float (*q)[4] = malloc((size_t)J * sizeof *q);
     sw_character *both[2] = {a, b};
     float slopes[2];
-    sw_pose_job job = {both, slopes, 1.0f / 60.0f, 2, pose, C};
+    sw_pose_job job = {0};
+    job.characters = both;
+    job.count = 2;
+    job.slopes = slopes;
+    job.dt = 1.0f / 60.0f;
+    job.out_channels = pose;
+    job.out_capacity = 2 * (size_t)C;
+    job.stride = (size_t)C;
     for (int i = 0; i < 10000; i++) {
         float slope = 15.0f + 20.0f * sinf(0.01f * (float)i);
         sw_character_update(a, 1.0f / 60.0f, slope);
         sw_character_update(b, 1.0f / 60.0f, -slope);
-        sw_character_pose(a, pose);
-        sw_character_pose(b, pose);
-        vec3 root;
-        sw_character_pose_quat(a, pose, q, root);
+        sw_character_pose(a, pose, (size_t)fx.C);
+        sw_character_pose(b, pose, (size_t)fx.C);
+        float root[3];
+        sw_character_pose_quat(a, q[0], 4 * (size_t)J, root);
+        sw_character_pose_additive(b, SW_ADDITIVE_POST_MULTIPLY, q[0], 4 * (size_t)J, root);
+        sw_character_set_phase(a, 0.001f * (float)i);
+        sw_character_advance_phase(b, 0.01f);
+        sw_character_update_slope(b, 1.0f / 60.0f, slope);
+        sw_character_sync(a, b);
         sw_character_state st;
         sw_character_get_state(b, &st);
         slopes[0] = slope;
@@ -1017,20 +1076,23 @@ static void *thread_run(void *arg) {
     thread_work *w = arg;
     const int C = fx.C, J = fx.J;
     float *pose = malloc((size_t)C * sizeof *pose);
-    versor *q = malloc((size_t)J * sizeof *q);
+    float (*q)[4] = malloc((size_t)J * sizeof *q);
     for (int f = 0; f < THREAD_FRAMES; f++) {
         float dt = (1.0f + 0.2f * sinf((float)f)) / 60.0f;
         for (int i = 0; i < w->count; i++) {
             sw_character *ch = w->characters[i];
             int id = w->first + i;
             sw_character_update(ch, dt, thread_slope(id, f));
-            sw_character_pose(ch, pose);
+            sw_character_pose(ch, pose, (size_t)fx.C);
             w->hashes[i] = fnv1a(w->hashes[i], pose, (size_t)C * sizeof *pose);
-            vec3 root;
-            sw_character_pose_quat(ch, pose, q, root);
+            float root[3];
+            sw_character_pose_quat(ch, q[0], 4 * (size_t)J, root);
             w->hashes[i] = fnv1a(w->hashes[i], q, (size_t)J * sizeof *q);
-            w->hashes[i] = fnv1a(w->hashes[i], root, sizeof(vec3));
-            if (f == THREAD_FRAMES - 1) sw_character_pose(ch, w->last + (size_t)i * C);
+            w->hashes[i] = fnv1a(w->hashes[i], root, sizeof root);
+            sw_character_pose_additive(ch, SW_ADDITIVE_PRE_MULTIPLY, q[0], 4 * (size_t)J, root);
+            w->hashes[i] = fnv1a(w->hashes[i], q, (size_t)J * sizeof *q);
+            w->hashes[i] = fnv1a(w->hashes[i], root, sizeof root);
+            if (f == THREAD_FRAMES - 1) sw_character_pose(ch, w->last + (size_t)i * C, (size_t)fx.C);
         }
     }
     free(pose);
@@ -1097,30 +1159,55 @@ END_TEST
  * 9. The batch job
  * ------------------------------------------------------------------------------------- */
 
+/* A job over count characters writing rows of stride floats into out (capacity floats). */
+static sw_pose_job make_job(sw_character *const *characters, size_t count, const float *slopes, float dt, float *out,
+                            size_t capacity, size_t stride) {
+    sw_pose_job job = {0};
+    job.characters = characters;
+    job.count = count;
+    job.slopes = slopes;
+    job.dt = dt;
+    job.out_channels = out;
+    job.out_capacity = capacity;
+    job.stride = stride;
+    return job;
+}
+
 START_TEST(test_job_equals_single_calls) {
     enum { COUNT = 16, PAD = 5 };
     const int C = fx.C, stride = C + PAD;
     sw_character *job_chars[COUNT], *single[COUNT];
     make_crowd(job_chars, COUNT);
     make_crowd(single, COUNT);
-    float *out = malloc((size_t)COUNT * stride * sizeof *out), *pose = malloc((size_t)C * sizeof *pose);
-    float slopes[COUNT], last[COUNT];
+    /* exactly the rows the job writes: the last row has no padding, so ASan sees any write past it */
+    const size_t capacity = (size_t)(COUNT - 1) * stride + C;
+    float *out = malloc(capacity * sizeof *out), *pose = malloc((size_t)C * sizeof *pose);
+    float slopes[COUNT], last[COUNT], phases[COUNT];
     for (int f = 0; f < 300; f++) {
         for (int i = 0; i < COUNT; i++) slopes[i] = thread_slope(i, f);
-        for (int i = 0; i < COUNT * stride; i++) out[i] = -12345.0f; /* the padding must survive */
-        /* Frames 100-149: no slopes (each keeps its last); 200-219: update only. */
-        int keep = f >= 100 && f < 150, update_only = f >= 200 && f < 220;
-        sw_pose_job job = {job_chars, keep ? NULL : slopes, 1.0f / 60.0f, COUNT, update_only ? NULL : out, stride};
+        for (size_t i = 0; i < capacity; i++) out[i] = -12345.0f; /* the padding must survive */
+        /* Frames 100-149: no slopes (each keeps its last); 200-219: update only; 250-269: the
+         * engine sets the phases. */
+        int keep = f >= 100 && f < 150, update_only = f >= 200 && f < 220, engine = f >= 250 && f < 270;
+        for (int i = 0; i < COUNT; i++) phases[i] = 0.37f * (float)i + 0.011f * (float)f;
+        sw_pose_job job = make_job(job_chars, COUNT, keep ? NULL : slopes, 1.0f / 60.0f, update_only ? NULL : out,
+                                   capacity, (size_t)stride);
+        job.phases = engine ? phases : NULL;
         ck_assert_int_eq(sw_pose_job_validate(&job), SW_OK);
         ck_assert_int_eq(sw_pose_job_run(&job), SW_OK);
         for (int i = 0; i < COUNT; i++) {
             if (!keep) last[i] = slopes[i];
-            sw_character_update(single[i], 1.0f / 60.0f, last[i]);
+            if (engine) {
+                sw_character_update_slope(single[i], 1.0f / 60.0f, last[i]);
+                sw_character_set_phase(single[i], phases[i]);
+            } else {
+                sw_character_update(single[i], 1.0f / 60.0f, last[i]);
+            }
             if (update_only) continue;
-            sw_character_pose(single[i], pose);
+            sw_character_pose(single[i], pose, (size_t)fx.C);
             ck_assert_msg(memcmp(pose, out + (size_t)i * stride, (size_t)C * sizeof *pose) == 0,
                           "frame %d character %d: the job differs from update + pose", f, i);
-            for (int k = C; k < stride; k++) ck_assert_float_eq(out[(size_t)i * stride + k], -12345.0f);
+            for (int k = C; k < stride && i + 1 < COUNT; k++) ck_assert_float_eq(out[(size_t)i * stride + k], -12345.0f);
         }
     }
     for (int i = 0; i < COUNT; i++) {
@@ -1136,16 +1223,21 @@ START_TEST(test_job_equals_single_calls) {
     sw_character *other = make_character(fx.up, fx.up_walk, 0.0f, 0.0f);
     sw_character *mixed[2] = {job_chars[0], other}, *with_null[2] = {job_chars[0], NULL};
     float buf[2 * 80];
-    sw_pose_job ok = {job_chars, slopes, 0.016f, 2, buf, C};
+    sw_pose_job ok = make_job(job_chars, 2, slopes, 0.016f, buf, 2 * (size_t)C, (size_t)C);
+    ck_assert_int_eq(sw_pose_job_validate(&ok), SW_OK);
+    ok.size = (uint32_t)sizeof ok;
     ck_assert_int_eq(sw_pose_job_validate(&ok), SW_OK);
     sw_pose_job j;
     ck_assert_int_eq(sw_pose_job_validate(NULL), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_pose_job_run(NULL), SW_ERROR_INVALID_ARGUMENT);
     j = ok;
+    j.size = (uint32_t)sizeof j + 8; /* a layout this library cannot know */
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
     j.characters = NULL;
     ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
     j = ok;
-    j.stride = C - 1;
+    j.stride = (size_t)C - 1;
     ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
     j = ok;
     j.stride = 0;
@@ -1157,20 +1249,39 @@ START_TEST(test_job_equals_single_calls) {
     j.characters = with_null;
     ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
     j = ok;
-    j.count = -1;
+    j.dt = NAN;
     ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    const float bad_phases[2] = {0.5f, INFINITY};
+    j = ok;
+    j.phases = bad_phases;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_INVALID_ARGUMENT);
+    /* Capacity: one float short of the last row, or a row count times stride past SIZE_MAX. */
+    j = ok;
+    j.out_capacity = 2 * (size_t)C - 1;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_BUFFER_TOO_SMALL);
+    j = ok;
+    j.out_capacity = 0;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_BUFFER_TOO_SMALL);
+    j = ok;
+    j.stride = SIZE_MAX - 10; /* stride + C wraps around */
+    j.out_capacity = SIZE_MAX;
+    ck_assert_int_eq(sw_pose_job_validate(&j), SW_ERROR_BUFFER_TOO_SMALL);
     /* A rejected job changes nothing. */
     sw_character_state before, after;
     sw_character_get_state(job_chars[0], &before);
     j = ok;
     j.characters = mixed;
     ck_assert_int_eq(sw_pose_job_run(&j), SW_ERROR_INVALID_ARGUMENT);
+    j = ok;
+    j.out_capacity = (size_t)C;
+    ck_assert_int_eq(sw_pose_job_run(&j), SW_ERROR_BUFFER_TOO_SMALL);
     sw_character_get_state(job_chars[0], &after);
     ck_assert(memcmp(&before, &after, sizeof before) == 0);
-    /* Allowed: nothing to do, or update only with no output array (stride then unused). */
-    j = (sw_pose_job){NULL, NULL, 0.016f, 0, NULL, 0};
+    /* Allowed: nothing to do, or update only with no output array (stride and capacity then
+     * unused). */
+    j = make_job(NULL, 0, NULL, 0.016f, NULL, 0, 0);
     ck_assert_int_eq(sw_pose_job_run(&j), SW_OK);
-    j = (sw_pose_job){job_chars, NULL, 0.016f, COUNT, NULL, 0};
+    j = make_job(job_chars, COUNT, NULL, 0.016f, NULL, 0, 0);
     ck_assert_int_eq(sw_pose_job_run(&j), SW_OK);
     sw_character_destroy(other);
     for (int i = 0; i < COUNT; i++) {
@@ -1189,8 +1300,10 @@ END_TEST
  * with libm's after reducing the angle. */
 START_TEST(test_pose_quat) {
     const int C = fx.C, J = fx.J;
-    float *pose = malloc((size_t)C * sizeof *pose), *scratch = malloc((size_t)C * sizeof *scratch);
-    versor *q = malloc((size_t)J * sizeof *q);
+    float *pose = malloc((size_t)C * sizeof *pose);
+    /* 16-byte aligned storage, used at offsets of 0 to 3 floats: the output must not need more
+     * than float alignment (cglm's versor would crash at 4 of them). */
+    float *storage = aligned_alloc(16, ((size_t)J * 4 + 4) * sizeof(float) + 16);
     const float slopes[] = {0.0f, 20.0f, -10.0f, 28.0f};
     double worst = 0.0;
     int checked = 0;
@@ -1203,12 +1316,13 @@ START_TEST(test_pose_quat) {
             cd.extrapolation = _i ? 100.0f : 0.0f;
             sw_character *ch = NULL;
             ck_assert_int_eq(sw_character_create(fx.two, &cd, &ch), SW_OK);
-            sw_character_pose(ch, pose);
-            vec3 root = {NAN, NAN, NAN};
-            sw_character_pose_quat(ch, scratch, q, root);
+            sw_character_pose(ch, pose, (size_t)fx.C);
+            float (*q)[4] = (float(*)[4])(void *)(storage + k % 4);
+            float root[3] = {NAN, NAN, NAN};
+            ck_assert_int_eq(sw_character_pose_quat(ch, q[0], 4 * (size_t)J, root), SW_OK);
             for (int j = 0; j < J; j++) {
                 sw_model_joint joint;
-                ck_assert(sw_model_get_joint(fx.two, j, &joint));
+                ck_assert_int_eq(sw_model_get_joint(fx.two, j, &joint), SW_OK);
                 float xyz[3] = {0.0f, 0.0f, 0.0f};
                 int axes[3], n = 0;
                 for (int c = 0; c < joint.channel_count; c++) {
@@ -1231,7 +1345,7 @@ START_TEST(test_pose_quat) {
                     if (a[0] == axes[0] && a[1] == axes[1] && a[2] == axes[2]) order = o;
                 }
                 ck_assert_int_ge(order, 0);
-                versor want;
+                float want[4];
                 sw_euler_to_quat(xyz, (sw_rotation_order)order, want);
                 for (int e = 0; e < 4; e++) worst = fmax(worst, fabs(q[j][e] - want[e]));
                 checked++;
@@ -1245,8 +1359,7 @@ START_TEST(test_pose_quat) {
     ck_assert_msg(worst < (_i ? 2e-5 : 1e-6), "a joint's quaternion differs by %g", worst);
     ck_assert_int_eq(checked, 100 * J);
     free(pose);
-    free(scratch);
-    free(q);
+    free(storage);
 }
 END_TEST
 
@@ -1268,8 +1381,9 @@ enum {
     BAD_NULL_DESC, BAD_NULL_MODEL, BAD_NULL_OUT, BAD_BOTH, BAD_NEITHER, BAD_FRAMES_2, BAD_FRAMES_MANY,
     BAD_FRAMES_NEG, BAD_RATE_0, BAD_RATE_NAN, BAD_RATE_NEG, BAD_RATE_HUGE, BAD_CYCLE_NAN, BAD_CYCLE_INF,
     BAD_HALF_ALLOC, BAD_HALF_FREE, BAD_PHASE_1, BAD_PHASE_NEG, BAD_PHASE_NAN, BAD_EXTRAP_HALF, BAD_EXTRAP_NAN,
-    BAD_EXTRAP_NEG, BAD_SMOOTH_NEG, BAD_SMOOTH_NAN, BAD_MARGIN_NEG, BAD_START_SLOPE_NAN, BAD_SPEED_NEG,
-    BAD_OTHER_WALK, BAD_COUNT
+    BAD_EXTRAP_NEG, BAD_SMOOTH_NEG, BAD_SMOOTH_NAN, BAD_MARGIN_NEG, BAD_MARGIN_INF, BAD_START_SLOPE_NAN,
+    BAD_SPEED_NEG, BAD_OTHER_WALK, BAD_SIZE, BAD_BIND_SIZE, BAD_LAYOUT_SIZE, BAD_CHANNELS_0, BAD_CHANNELS_FEWER,
+    BAD_CHANNEL_TYPE, BAD_COUNT
 };
 
 START_TEST(test_bad_character_desc) {
@@ -1277,10 +1391,15 @@ START_TEST(test_bad_character_desc) {
     size_t big = (size_t)(SW_WALK_MAX_FRAMES + 1) * C;
     float *cycle = calloc(big, sizeof *cycle);
     memcpy(cycle, fx.own.values, (size_t)N * C * sizeof *cycle);
+    cycle_data data = {N, fx.own.rate, cycle};
+    sw_walk_desc bind = bind_desc(&data);
+    sw_layout layout = fx.layout;
+    uint8_t types[SW_MODEL_MAX_CHANNELS];
+    memcpy(types, fx.layout.channel_types, (size_t)C);
+    layout.channel_types = types;
+    bind.layout = &layout;
     sw_character_desc cd = {0};
-    cd.cycle = cycle;
-    cd.frame_count = N;
-    cd.frame_rate = (float)fx.own.rate;
+    cd.bind = &bind;
     const sw_model *model = fx.up;
     sw_result want = SW_ERROR_INVALID_ARGUMENT;
     int null_desc = 0, null_out = 0;
@@ -1289,14 +1408,14 @@ START_TEST(test_bad_character_desc) {
     case BAD_NULL_MODEL: model = NULL; break;
     case BAD_NULL_OUT: null_out = 1; break;
     case BAD_BOTH: cd.walk = fx.up_walk; break;
-    case BAD_NEITHER: cd.cycle = NULL; break;
-    case BAD_FRAMES_2: cd.frame_count = 2; break;
-    case BAD_FRAMES_MANY: cd.frame_count = SW_WALK_MAX_FRAMES + 1; break;
-    case BAD_FRAMES_NEG: cd.frame_count = -N; break;
-    case BAD_RATE_0: cd.frame_rate = 0.0f; break;
-    case BAD_RATE_NAN: cd.frame_rate = NAN; break;
-    case BAD_RATE_NEG: cd.frame_rate = -120.0f; break;
-    case BAD_RATE_HUGE: cd.frame_rate = 20000.0f; break;
+    case BAD_NEITHER: cd.bind = NULL; break;
+    case BAD_FRAMES_2: bind.frame_count = 2; break;
+    case BAD_FRAMES_MANY: bind.frame_count = SW_WALK_MAX_FRAMES + 1; break;
+    case BAD_FRAMES_NEG: bind.frame_count = -N; break;
+    case BAD_RATE_0: bind.frame_rate = 0.0f; break;
+    case BAD_RATE_NAN: bind.frame_rate = NAN; break;
+    case BAD_RATE_NEG: bind.frame_rate = -120.0f; break;
+    case BAD_RATE_HUGE: bind.frame_rate = 20000.0f; break;
     case BAD_CYCLE_NAN: cycle[(size_t)(N / 2) * C + 17] = NAN; want = SW_ERROR_NON_FINITE; break;
     case BAD_CYCLE_INF: cycle[(size_t)N * C - 1] = -INFINITY; want = SW_ERROR_NON_FINITE; break;
     case BAD_HALF_ALLOC: cd.allocator.alloc = only_alloc; break;
@@ -1309,10 +1428,17 @@ START_TEST(test_bad_character_desc) {
     case BAD_EXTRAP_NEG: cd.extrapolation = -2.0f; break;
     case BAD_SMOOTH_NEG: cd.smoothing_time = -0.1f; break;
     case BAD_SMOOTH_NAN: cd.smoothing_time = NAN; break;
-    case BAD_MARGIN_NEG: cd.limit_margin = -1.0f; break;
+    case BAD_MARGIN_NEG: cd.limit_margin = -0.5f; break; /* negative but not SW_LIMIT_MARGIN_NONE */
+    case BAD_MARGIN_INF: cd.limit_margin = INFINITY; break;
     case BAD_START_SLOPE_NAN: cd.start_slope = NAN; break;
-    case BAD_SPEED_NEG: cd.ground_speed = -1.0f; break;
-    case BAD_OTHER_WALK: cd.cycle = NULL; cd.walk = fx.two_walk; break; /* bound to the other model */
+    case BAD_SPEED_NEG: bind.ground_speed = -1.0f; break;
+    case BAD_OTHER_WALK: cd.bind = NULL; cd.walk = fx.two_walk; break; /* bound to the other model */
+    case BAD_SIZE: cd.size = 3; break;
+    case BAD_BIND_SIZE: bind.size = (uint32_t)sizeof bind + 16; break;
+    case BAD_LAYOUT_SIZE: layout.size = 1; break;
+    case BAD_CHANNELS_0: bind.channel_count = 0; bind.layout = NULL; want = SW_ERROR_LAYOUT_MISMATCH; break;
+    case BAD_CHANNELS_FEWER: bind.channel_count = (size_t)C - 6; want = SW_ERROR_LAYOUT_MISMATCH; break;
+    case BAD_CHANNEL_TYPE: types[7] = types[8]; want = SW_ERROR_LAYOUT_MISMATCH; break;
     default: ck_abort();
     }
     sw_character *ch = (sw_character *)cycle; /* a stale value the call must overwrite */
@@ -1332,7 +1458,8 @@ START_TEST(test_bad_walk_desc) {
     const int C = fx.C, N = fx.own.frames;
     float *cycle = malloc((size_t)N * C * sizeof *cycle);
     memcpy(cycle, fx.own.values, (size_t)N * C * sizeof *cycle);
-    const sw_walk_desc good = {cycle, N, (float)fx.own.rate, 0.0f, {0}};
+    cycle_data data = {N, fx.own.rate, cycle};
+    const sw_walk_desc good = bind_desc(&data);
     sw_walk *w = NULL;
     ck_assert_int_eq(sw_walk_create(fx.up, &good, &w), SW_OK);
     sw_walk_info wi;
@@ -1371,14 +1498,25 @@ START_TEST(test_bad_walk_desc) {
     cycle[5] = INFINITY;
     ck_assert_int_eq(sw_walk_create(fx.up, &good, &w), SW_ERROR_NON_FINITE);
     ck_assert_ptr_null(w);
-    /* NULL is harmless everywhere after create. */
-    sw_character_update(NULL, 0.1f, 1.0f);
-    sw_character_pose(NULL, cycle);
+    d = good;
+    d.channel_count = (size_t)C + 1; /* more than the buffer holds: refused before a value is read */
+    ck_assert_int_eq(sw_walk_create(fx.up, &d, &w), SW_ERROR_LAYOUT_MISMATCH);
+    /* NULL is harmless everywhere after create, and refused. */
+    float root[3];
+    ck_assert_int_eq(sw_character_update(NULL, 0.1f, 1.0f), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_update_slope(NULL, 0.1f, 1.0f), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_set_phase(NULL, 0.5f), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_advance_phase(NULL, 0.5f), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_sync(NULL, NULL), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_pose(NULL, cycle, (size_t)fx.C), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_pose_quat(NULL, cycle, 4 * (size_t)fx.J, root), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_pose_additive(NULL, SW_ADDITIVE_PRE_MULTIPLY, cycle, 4 * (size_t)fx.J, root),
+                     SW_ERROR_INVALID_ARGUMENT);
     sw_character_destroy(NULL);
     sw_character_state st;
-    sw_character_get_state(NULL, &st);
+    ck_assert_int_eq(sw_character_get_state(NULL, &st), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_float_eq(st.cycle_duration, 0.0f);
-    sw_walk_get_info(NULL, &wi);
+    ck_assert_int_eq(sw_walk_get_info(NULL, &wi), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_ptr_null(wi.time_map);
     free(cycle);
 }
@@ -1422,10 +1560,9 @@ static void out_of_set(const sw_model *model, const cycle_data *level, const cyc
     const int C = fx.C;
     float *synth = malloc((size_t)SAMPLES * C * sizeof *synth), *flat = malloc((size_t)SAMPLES * C * sizeof *flat);
     float *real = malloc((size_t)SAMPLES * C * sizeof *real);
+    sw_walk_desc bind = bind_desc(level);
     sw_character_desc cd = {0};
-    cd.cycle = level->values;
-    cd.frame_count = level->frames;
-    cd.frame_rate = (float)level->rate;
+    cd.bind = &bind;
     cd.start_slope = slope;
     sw_character *ch = NULL;
     ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_OK);
@@ -1434,7 +1571,7 @@ static void out_of_set(const sw_model *model, const cycle_data *level, const cyc
     float dt = st.cycle_duration / SAMPLES;
     for (int j = 0; j < SAMPLES; j++) {
         sw_character_get_state(ch, &st);
-        sw_character_pose(ch, synth + (size_t)j * C);
+        sw_character_pose(ch, synth + (size_t)j * C, (size_t)fx.C);
         sample_cycle(level, st.phase, flat + (size_t)j * C);
         sample_cycle(truth, st.phase, real + (size_t)j * C);
         sw_character_update(ch, dt, slope);

@@ -367,9 +367,9 @@ START_TEST(model_loads_and_matches_the_fit) {
     ck_assert_int_eq(info.dtw_max_run, 0);
     ck_assert_uint_eq(g_bytes[16] & 1u, 0u); /* no downhill flag */
     sw_model_side side;
-    ck_assert(sw_model_get_side(model, 0, &side));
-    ck_assert(!sw_model_get_side(model, 1, &side) || side.side == 0);
-    ck_assert(sw_model_get_side(model, 0, &side));
+    ck_assert_int_eq(sw_model_get_side(model, 0, &side), SW_OK);
+    ck_assert(sw_model_get_side(model, 1, &side) != SW_OK || side.side == 0);
+    ck_assert_int_eq(sw_model_get_side(model, 0, &side), SW_OK);
     const sw_fit_side *fs = &g_fit.sides[0];
     ck_assert_int_eq(side.component_count, fs->selected_count);
     for (int q = 0; q < side.component_count; q++) {
@@ -393,7 +393,7 @@ START_TEST(model_loads_and_matches_the_fit) {
     /* the joints are the common skeleton's */
     for (int j = 0; j < 21; j++) {
         sw_model_joint mj;
-        ck_assert(sw_model_get_joint(model, j, &mj));
+        ck_assert_int_eq(sw_model_get_joint(model, j, &mj), SW_OK);
         ck_assert_str_eq(mj.name, g_fit.skeleton.joints[j].name);
         ck_assert_int_eq(mj.parent, g_fit.skeleton.joints[j].parent);
     }
@@ -520,7 +520,7 @@ START_TEST(downhill_has_its_own_side) {
     sw_model_get_info(model, &info);
     ck_assert_int_eq(info.side_count, 2);
     sw_model_side side;
-    ck_assert(sw_model_get_side(model, 1, &side));
+    ck_assert_int_eq(sw_model_get_side(model, 1, &side), SW_OK);
     ck_assert_int_eq(side.side, 1);
     ck_assert_int_eq(side.component_count, down->selected_count);
     ck_assert_double_eq(side.cycle_slope, down->cycle_slope);

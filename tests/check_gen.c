@@ -70,9 +70,12 @@ static double belt_height(const float p[3], double slope_deg) {
 static void sole_points(const sw_joint_world *w, int foot, int toe, float out[3][3]) {
     vec3 heel = {0.0f, -7.0f, -5.0f}, ball = {0.0f, -2.0f, 0.0f};
     sw_joint_world wf = w[foot], wt = w[toe]; /* copies: cglm takes no const */
-    glm_quat_rotatev(wf.rotation, heel, out[0]);
+    /* cglm wants its versors 16-byte aligned; the placements are plain floats */
+    versor rf = {wf.rotation[0], wf.rotation[1], wf.rotation[2], wf.rotation[3]};
+    versor rt = {wt.rotation[0], wt.rotation[1], wt.rotation[2], wt.rotation[3]};
+    glm_quat_rotatev(rf, heel, out[0]);
     glm_vec3_add(out[0], wf.position, out[0]);
-    glm_quat_rotatev(wt.rotation, ball, out[1]);
+    glm_quat_rotatev(rt, ball, out[1]);
     glm_vec3_add(out[1], wt.position, out[1]);
     glm_vec3_copy(wt.end_site, out[2]);
 }

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/crc32.h"
 #include "../src/model_format.h"
 #include "test_util.h"
 
@@ -113,7 +114,7 @@ static void check_loaded(const sw_model *model, int downhill, size_t file_size) 
     ck_assert_int_eq(info.dtw_max_run, 3);
     for (int j = 0; j < TJ; j++) {
         sw_model_joint mj;
-        ck_assert(sw_model_get_joint(model, j, &mj));
+        ck_assert_int_eq(sw_model_get_joint(model, j, &mj), SW_OK);
         ck_assert_str_eq(mj.name, t.joints[j].name);
         ck_assert_int_eq(mj.parent, t.joints[j].parent);
         ck_assert_int_eq(mj.channel_count, t.joints[j].channel_count);
@@ -124,7 +125,9 @@ static void check_loaded(const sw_model *model, int downhill, size_t file_size) 
         ck_assert_double_eq(mj.end_site[1], t.joints[j].end_site[1]);
     }
     sw_model_joint none;
-    ck_assert(!sw_model_get_joint(model, TJ, &none));
+    ck_assert_int_eq(sw_model_get_joint(model, TJ, &none), SW_ERROR_INDEX_OUT_OF_RANGE);
+    ck_assert_int_eq(sw_model_get_joint(model, -1, &none), SW_ERROR_INDEX_OUT_OF_RANGE);
+    ck_assert_int_eq(sw_model_get_joint(NULL, 0, &none), SW_ERROR_INVALID_ARGUMENT);
     for (int i = 0; i < TM * TC; i++) {
         ck_assert_float_eq(sw_model_reference(model)[i], (float)t.reference[i]);
         ck_assert_float_eq(sw_model_mean(model)[i], (float)t.mean[i]);
@@ -135,7 +138,7 @@ static void check_loaded(const sw_model *model, int downhill, size_t file_size) 
     }
     for (int s = 0; s < (downhill ? 2 : 1); s++) {
         sw_model_side side;
-        ck_assert(sw_model_get_side(model, s, &side));
+        ck_assert_int_eq(sw_model_get_side(model, s, &side), SW_OK);
         const sw_model_side_data *want = &t.data.sides[s];
         ck_assert_int_eq(side.side, s);
         ck_assert_int_eq(side.component_count, want->component_count);
@@ -151,7 +154,7 @@ static void check_loaded(const sw_model *model, int downhill, size_t file_size) 
             ck_assert_float_eq(side.components[i], (float)want->components[i]);
     }
     sw_model_side absent;
-    ck_assert_int_eq(sw_model_get_side(model, downhill ? 2 : 1, &absent), 0);
+    ck_assert_int_eq(sw_model_get_side(model, downhill ? 2 : 1, &absent), SW_ERROR_INDEX_OUT_OF_RANGE);
 }
 
 START_TEST(round_trip_and_determinism) {
@@ -284,7 +287,7 @@ static size_t skel_body(const unsigned char *b) {
 }
 
 static void fix_crc(unsigned char *b, size_t size) {
-    sw__wr_u32(b + 32, sw_crc32(0, b + SW_MODEL_HEADER_SIZE, size - SW_MODEL_HEADER_SIZE));
+    sw__wr_u32(b + 32, sw__crc32(0, b + SW_MODEL_HEADER_SIZE, size - SW_MODEL_HEADER_SIZE));
 }
 
 typedef enum { SET_U32, SET_F64, SET_BYTE } edit_kind;
@@ -468,7 +471,7 @@ static void count_free(void *p, void *user) {
 START_TEST(one_allocation_through_the_allocator) {
     size_t size;
     unsigned char *b = write_test_model(1, &size);
-    sw_model_desc desc = {{count_alloc, count_free, NULL}};
+    sw_model_desc desc = {0, {count_alloc, count_free, NULL}};
     alloc_calls = free_calls = 0;
     sw_model *model;
     ck_assert_int_eq(sw_model_load_memory(b, size, &desc, &model), SW_OK);
@@ -476,7 +479,7 @@ START_TEST(one_allocation_through_the_allocator) {
     sw_model_destroy(model);
     ck_assert_int_eq(free_calls, 1);
     /* half an allocator is an argument error */
-    sw_model_desc half = {{count_alloc, NULL, NULL}};
+    sw_model_desc half = {0, {count_alloc, NULL, NULL}};
     ck_assert_int_eq(sw_model_load_memory(b, size, &half, &model), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_model_load_memory(NULL, size, NULL, &model), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_model_load_file("/nonexistent.swm", NULL, &model), SW_ERROR_IO);
@@ -510,9 +513,9 @@ END_TEST
 
 START_TEST(crc32_known_value) {
     /* the standard check value of CRC-32/ISO-HDLC */
-    ck_assert_uint_eq(sw_crc32(0, "123456789", 9), 0xCBF43926u);
-    ck_assert_uint_eq(sw_crc32(sw_crc32(0, "1234", 4), "56789", 5), 0xCBF43926u);
-    ck_assert_uint_eq(sw_crc32(0, "", 0), 0u);
+    ck_assert_uint_eq(sw__crc32(0, "123456789", 9), 0xCBF43926u);
+    ck_assert_uint_eq(sw__crc32(sw__crc32(0, "1234", 4), "56789", 5), 0xCBF43926u);
+    ck_assert_uint_eq(sw__crc32(0, "", 0), 0u);
 }
 END_TEST
 

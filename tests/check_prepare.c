@@ -72,7 +72,7 @@ START_TEST(euler_round_trip_all_orders) {
             ck_assert_double_eq_tol(back[axes[2]], xyz[axes[2]], 1e-9);
         if (t < 50) {
             float f[3] = {(float)xyz[0], (float)xyz[1], (float)xyz[2]};
-            mat3 q;
+            float q[3][3];
             sw_euler_to_mat3(f, order, q);
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) ck_assert_double_eq_tol(q[j][i], m[i][j], 1e-5); /* column-major */

@@ -31,7 +31,7 @@ static void matmul(double a[3][3], double b[3][3], double out[3][3]) {
 /* A BVH order "abc" means R = Ra * Rb * Rc. */
 static void reference(const double xyz[3], sw_rotation_order order, double out[3][3]) {
     int axes[3];
-    ck_assert(sw_rotation_order_axes(order, axes));
+    ck_assert_int_eq(sw_rotation_order_axes(order, axes), SW_OK);
     double e[3][3];
     elementary(axes[0], xyz[axes[0]], out);
     elementary(axes[1], xyz[axes[1]], e);
@@ -114,10 +114,10 @@ START_TEST(names_and_bounds) {
     ck_assert_str_eq(sw_rotation_order_name(SW_ORDER_ZXY), "ZXY");
     ck_assert_str_eq(sw_rotation_order_name((sw_rotation_order)99), "?");
     int axes[3] = {7, 7, 7};
-    ck_assert_int_eq(sw_rotation_order_axes((sw_rotation_order)-1, axes), 0);
+    ck_assert_int_eq(sw_rotation_order_axes((sw_rotation_order)-1, axes), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_rotation_order_axes(SW_ORDER_COUNT_, axes), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_rotation_order_axes(SW_ORDER_ZXY, NULL), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(axes[0], 7);
-    for (int r = 0; r <= SW_RESULT_COUNT_; r++) ck_assert_ptr_nonnull(sw_result_string((sw_result)r));
-    ck_assert_str_eq(sw_version_string(), "0.1.0");
 }
 END_TEST
 

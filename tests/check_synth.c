@@ -206,10 +206,10 @@ START_TEST(another_skeleton_is_refused) {
     o.slope = 10;
     o.name = path;
     sw_synth_result res;
-    ck_assert_int_eq(sw_synth(g_model, &cmu, &o, &out, &res, &err), SW_ERROR_INVALID_ARGUMENT);
-    ck_assert_int_eq(err.result, SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_synth(g_model, &cmu, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
+    ck_assert_int_eq(err.result, SW_ERROR_LAYOUT_MISMATCH);
     ck_assert_str_eq(err.file, path);
-    ck_assert_msg(strstr(err.message, "the skeleton is not the model's: joint 0 ('hip') differs from the model's ('Hips')"),
+    ck_assert_msg(strstr(err.message, "the skeleton is not the model's: joint 0 is named 'hip', the model's 'Hips'"),
                   "%s", err.message);
     ck_assert_ptr_null(out.values);
     sw_bvh_free(&cmu);
@@ -218,9 +218,17 @@ START_TEST(another_skeleton_is_refused) {
     ck_assert_int_eq(sw_bvh_create(&g_level.skeleton, g_level.frame_count, g_level.frame_time, &copy), SW_OK);
     memcpy(copy.values, g_level.values, (size_t)g_level.frame_count * 66 * sizeof *copy.values);
     snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightThigh");
-    ck_assert_int_eq(sw_synth(g_model, &copy, &o, &out, &res, &err), SW_ERROR_INVALID_ARGUMENT);
-    ck_assert_msg(strstr(err.message, "joint 17 ('RightThigh') differs from the model's ('RightUpLeg')"), "%s",
-                  err.message);
+    ck_assert_int_eq(sw_synth(g_model, &copy, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
+    ck_assert_msg(strstr(err.message, "joint 17 is named 'RightThigh', the model's 'RightUpLeg'"), "%s", err.message);
+    /* the same joints with one channel order changed: the channel is named (issue 10 saw
+     * "differs in name, parent or channels" for a difference in the channels alone) */
+    snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightUpLeg");
+    sw_channel_type first = copy.skeleton.joints[17].channels[0];
+    copy.skeleton.joints[17].channels[0] = copy.skeleton.joints[17].channels[1];
+    copy.skeleton.joints[17].channels[1] = first;
+    ck_assert_int_eq(sw_synth(g_model, &copy, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
+    ck_assert_msg(strstr(err.message, "(joint 17 'RightUpLeg', its channel 0) is Xrotation, the model's is Zrotation"),
+                  "%s", err.message);
     sw_bvh_free(&copy);
 }
 END_TEST
@@ -261,7 +269,7 @@ START_TEST(frames_follow_the_cycle_and_the_root_travels_on) {
     ck_assert_int_gt(r20.frames, r0.frames);
     /* cycle stretched by the model's line: T(20) / T(0) = T_line(20) / T_line(0) */
     sw_model_side side;
-    ck_assert(sw_model_get_side(g_model, 0, &side));
+    ck_assert_int_eq(sw_model_get_side(g_model, 0, &side), SW_OK);
     double stretch = (side.cycle_intercept + 20.0 * side.cycle_slope) / side.cycle_intercept;
     ck_assert_double_eq_tol(r20.cycle_duration / r20.own_duration, stretch, 1e-6 * stretch);
     printf("synth: %d frames at 0, %d at 20 (T %.4f s -> %.4f s)\n", r0.frames, r20.frames, r0.cycle_duration,

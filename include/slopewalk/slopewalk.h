@@ -5,28 +5,42 @@
  * terrain's slope, with a model fitted offline from motion capture (see docs/ and
  * slopewalk_offline.h for the tool side).
  *
- * Recipe (the model and character parts arrive with the runtime issue):
+ * Recipe:
  *
- *     sw_model* model;      sw_model_load_file("walk.swm", NULL, &model);
- *     sw_character* ch;     sw_character_create(model, &desc, &ch);
- *     every frame:          sw_character_update(ch, dt, slope_deg); sw_character_pose(ch, out);
- *     at the end:           sw_character_destroy(ch); sw_model_destroy(model);
+ *     sw_model *model;     sw_model_load_file("walk.swm", NULL, &model);
+ *     sw_walk_desc wd = {0};  wd.cycle = cycle; wd.channel_count = C; wd.frame_count = N;
+ *                          wd.frame_rate = 120.0f;
+ *     sw_walk *walk;       sw_walk_create(model, &wd, &walk);       (once per clip; shareable)
+ *     sw_character_desc cd = {0};  cd.walk = walk;
+ *     sw_character *ch;    sw_character_create(model, &cd, &ch);    (once per instance)
+ *     every frame:         sw_character_update(ch, dt, slope_deg);
+ *                          sw_character_pose(ch, channels, C);       (or _pose_quat, _pose_additive)
+ *     at the end:          sw_character_destroy(ch); sw_walk_destroy(walk); sw_model_destroy(model);
  *
- * What this header holds today: the result codes shared by the runtime and the offline tool,
- * the version, and the rotation helpers (Euler angles in any of the six orders to cglm
- * quaternions) that both the runtime's pose output and the offline forward kinematics use.
- *
- * Conventions
+ * Conventions (docs/runtime.md states the ABI rules in full)
  * - Every fallible call returns sw_result (SW_OK = 0) and writes its outputs through the last
  *   pointer arguments. There is no global error state.
  * - Angles are degrees, as in BVH files. Lengths are whatever the data uses (the CMU files and
  *   the built-in generator use centimetres).
- * - Thread-safety: no hidden shared state. A loaded model is read-only: any number of threads
- *   may use one model at once.
- * - Allocation: only the load and create calls allocate, each exactly once, through the
- *   optional allocator in their desc; nothing allocates per frame.
+ * - Quaternions are 4 floats in the order x, y, z, w (w the scalar part), Hamilton's product,
+ *   acting on column vectors; positions are 3 floats x, y, z. Every array the library reads or
+ *   writes needs only the alignment of its element type (4 bytes for float): no 16-byte
+ *   alignment is ever assumed.
+ * - Output buffers come with their capacity in elements (floats); a buffer that is too small
+ *   gives SW_ERROR_BUFFER_TOO_SMALL and is left untouched.
+ * - Structs the caller fills (descs, the job, the layout) begin with `uint32_t size`: 0 or
+ *   sizeof(the struct). Zero fields mean defaults, so a zeroed struct asks for the defaults.
+ * - Thread-safety: no hidden shared state, no locks. A loaded model and a bound walk are
+ *   read-only: any number of threads may use them at once. A character is used by one thread
+ *   at a time (its read-only calls, the poses and the state, may run in parallel).
+ * - Allocation: only sw_model_load_*, sw_walk_create and sw_character_create allocate, each
+ *   through the allocator in its desc: one block for the object, plus one temporary block that
+ *   is freed before the call returns (the file buffer of sw_model_load_file, the alignment's
+ *   scratch of a binding). sw_walk_memory_size and sw_character_memory_size give both sizes.
+ *   Nothing allocates per frame.
  *
- * Dependencies: libc, libm and cglm's headers; never the offline library.
+ * Dependencies: libc and libm; never the offline library. The header includes only
+ * <stddef.h> and <stdint.h>.
  */
 #ifndef SLOPEWALK_H
 #define SLOPEWALK_H
@@ -34,56 +48,78 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include <cglm/types.h>
+/* SW_API marks the library's exported functions. Building the shared library defines
+ * SW_BUILD_SHARED; users of the static library on Windows define SW_STATIC (the CMake target
+ * slopewalk::slopewalk_static does it for them); an engine may define SW_API itself. */
+#ifndef SW_API
+#if defined(_WIN32) || defined(__CYGWIN__)
+#if defined(SW_BUILD_SHARED)
+#define SW_API __declspec(dllexport)
+#elif defined(SW_STATIC)
+#define SW_API
+#else
+#define SW_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__) && __GNUC__ >= 4
+#define SW_API __attribute__((visibility("default")))
+#else
+#define SW_API
+#endif
+#endif
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* The version of this header. While the major version is 0, every minor version may change
+ * the ABI and gets its own shared-library name (libslopewalk.so.0.2). */
 #define SW_VERSION_MAJOR 0
-#define SW_VERSION_MINOR 1
+#define SW_VERSION_MINOR 2
 #define SW_VERSION_PATCH 0
+#define SW_VERSION (SW_VERSION_MAJOR * 10000 + SW_VERSION_MINOR * 100 + SW_VERSION_PATCH)
+
+/* The library's version as a number, MAJOR * 10000 + MINOR * 100 + PATCH: compare it with
+ * SW_VERSION to tell the library an engine runs against from the header it was built with. */
+SW_API int sw_version(void);
+
+/* The library's version as "MAJOR.MINOR.PATCH"; a static string. */
+SW_API const char *sw_version_string(void);
 
 /*
- * Result of every fallible call. The codes are stable: new ones are only ever appended.
- * The parse codes are produced by the offline BVH reader; they live here so that the
- * runtime and the tools share one enum and one sw_result_string().
+ * Result of every fallible call. The values are stable: codes are only ever appended, never
+ * renumbered. Values 5 to 13 belong to the offline library (its BVH and manifest parsers'
+ * codes, SW_ERROR_EMPTY_INPUT to SW_ERROR_DUPLICATE_NAME in slopewalk_offline.h); the runtime
+ * never returns them, and sw_result_string names them too.
  */
 typedef enum sw_result {
     SW_OK = 0,
-    SW_ERROR_INVALID_ARGUMENT,   /* a NULL pointer, a bad count or option passed by the caller */
-    SW_ERROR_OUT_OF_MEMORY,      /* an allocation failed */
-    SW_ERROR_IO,                 /* a file could not be opened, read or written */
-    SW_ERROR_FILE_TOO_LARGE,     /* the input is larger than the reader's hard cap */
-    SW_ERROR_EMPTY_INPUT,        /* the input has no content (empty or only white space) */
-    SW_ERROR_NOT_BVH,            /* the input does not start with HIERARCHY */
-    SW_ERROR_BINARY_DATA,        /* the input holds bytes that never occur in a text file (NUL, control) */
-    SW_ERROR_SYNTAX,             /* unexpected token: a missing brace, an unknown keyword, ... */
-    SW_ERROR_BAD_CHANNEL,        /* a channel name that is not one of the six, or a wrong channel count */
-    SW_ERROR_BAD_NUMBER,         /* a token that is not a number, or a number that is not finite */
-    SW_ERROR_FRAME_MISMATCH,     /* a frame line with too few or too many numbers, or too few frame lines */
-    SW_ERROR_BAD_FRAME_TIME,     /* Frame Time zero, negative or absurd */
-    SW_ERROR_DUPLICATE_NAME,     /* two joints with the same name */
-    SW_ERROR_LIMIT_EXCEEDED,     /* a count over a hard cap (joints, channels, frames, name length) */
-    SW_ERROR_TRUNCATED,          /* a model file shorter than its header says */
-    SW_ERROR_BAD_MAGIC,          /* not a slopewalk model file */
-    SW_ERROR_VERSION_TOO_OLD,    /* a model format version older than any this library reads */
-    SW_ERROR_VERSION_TOO_NEW,    /* a model format version newer than this library */
-    SW_ERROR_BAD_HEADER,         /* a header field out of range, or bytes after the payload */
-    SW_ERROR_CHECKSUM_MISMATCH,  /* the payload's CRC-32 differs from the header's */
-    SW_ERROR_BAD_SECTION,        /* a section outside the payload, repeated, or of the wrong size */
-    SW_ERROR_MISSING_SECTION,    /* a required section is absent */
-    SW_ERROR_NON_FINITE,         /* a NaN or infinite number where a finite one is required */
-    SW_ERROR_INDEX_OUT_OF_RANGE, /* an index (parent, channel type, side) out of its range */
-    SW_RESULT_COUNT_             /* not a result: the number of codes */
+    SW_ERROR_INVALID_ARGUMENT = 1,   /* a NULL pointer, a bad count or option passed by the caller */
+    SW_ERROR_OUT_OF_MEMORY = 2,      /* an allocation failed */
+    SW_ERROR_IO = 3,                 /* a file could not be opened, read or written */
+    SW_ERROR_FILE_TOO_LARGE = 4,     /* the input is larger than the reader's hard cap */
+    SW_ERROR_LIMIT_EXCEEDED = 14,    /* a count over a hard cap (joints, channels, frames, name length) */
+    SW_ERROR_TRUNCATED = 15,         /* a model file shorter than its header says */
+    SW_ERROR_BAD_MAGIC = 16,         /* not a slopewalk model file */
+    SW_ERROR_VERSION_TOO_OLD = 17,   /* a model format version older than any this library reads */
+    SW_ERROR_VERSION_TOO_NEW = 18,   /* a model format version newer than this library */
+    SW_ERROR_BAD_HEADER = 19,        /* a header field out of range, or bytes after the payload */
+    SW_ERROR_CHECKSUM_MISMATCH = 20, /* the payload's CRC-32 differs from the header's */
+    SW_ERROR_BAD_SECTION = 21,       /* a section outside the payload, repeated, or of the wrong size */
+    SW_ERROR_MISSING_SECTION = 22,   /* a required section is absent */
+    SW_ERROR_NON_FINITE = 23,        /* a NaN or infinite number where a finite one is required */
+    SW_ERROR_INDEX_OUT_OF_RANGE = 24, /* an index (parent, channel type, side) out of its range */
+    SW_ERROR_LAYOUT_MISMATCH = 25,   /* a cycle whose channel layout is not the model's (sw_model_check_layout names the difference) */
+    SW_ERROR_BUFFER_TOO_SMALL = 26,  /* an output buffer's capacity is below what the call writes */
+    SW_RESULT_FORCE_U32 = 0x7FFFFFFF /* not a result: keeps the enum 32 bits wide on every compiler */
 } sw_result;
 
-/* A short English name for a result ("SW_ERROR_SYNTAX: unexpected token"); never NULL, also
- * for values outside the enum. */
-const char *sw_result_string(sw_result result);
+/* A short English name for a result ("SW_ERROR_LAYOUT_MISMATCH: ..."), the offline library's
+ * codes included; "SW_ERROR_UNKNOWN: ..." for any other value. Never NULL; a static string. */
+SW_API const char *sw_result_string(sw_result result);
 
-/* The library's version as "MAJOR.MINOR.PATCH"; a static string. */
-const char *sw_version_string(void);
+/* ---------------------------------------------------------------------------------------
+ * Rotations
+ * ------------------------------------------------------------------------------------- */
 
 /*
  * Euler rotation orders, named by the order in which the axes' channels are listed in a BVH
@@ -98,33 +134,36 @@ typedef enum sw_rotation_order {
     SW_ORDER_YZX,
     SW_ORDER_ZXY,
     SW_ORDER_ZYX,
-    SW_ORDER_COUNT_
+    SW_ORDER_COUNT_,                        /* not an order: the number of orders (fixed at 6) */
+    SW_ORDER_FORCE_U32 = 0x7FFFFFFF
 } sw_rotation_order;
 
-/* The three axis indices (0 = X, 1 = Y, 2 = Z) of an order, first listed first. Returns 0
- * and writes nothing for an order outside the enum, 1 otherwise. */
-int sw_rotation_order_axes(sw_rotation_order order, int out_axes[3]);
+/* The three axis indices (0 = X, 1 = Y, 2 = Z) of an order, first listed first.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (an order outside the enum, or out_axes NULL; nothing is
+ * written). */
+SW_API sw_result sw_rotation_order_axes(sw_rotation_order order, int out_axes[3]);
 
 /* The three-letter name of an order ("ZXY"), or "?" for a value outside the enum. */
-const char *sw_rotation_order_name(sw_rotation_order order);
+SW_API const char *sw_rotation_order_name(sw_rotation_order order);
 
 /*
- * Unit quaternion (cglm versor: x, y, z, w) of an Euler rotation.
+ * Unit quaternion (x, y, z, w) of an Euler rotation.
  * xyz_deg: the angles about X, Y and Z in degrees, whatever the order; order: as above.
  * Non-finite angles give the identity rotation (the runtime never emits a non-finite value).
- * An order outside the enum is treated as SW_ORDER_ZXY.
+ * An order outside the enum is treated as SW_ORDER_ZXY. out needs float alignment only.
  */
-void sw_euler_to_quat(const float xyz_deg[3], sw_rotation_order order, versor out);
+SW_API void sw_euler_to_quat(const float xyz_deg[3], sw_rotation_order order, float out[4]);
 
-/* The same rotation as a 3x3 matrix (column-major, cglm's mat3) for column vectors. */
-void sw_euler_to_mat3(const float xyz_deg[3], sw_rotation_order order, mat3 out);
+/* The same rotation as a 3x3 matrix for column vectors, column-major: out[column][row]. */
+SW_API void sw_euler_to_mat3(const float xyz_deg[3], sw_rotation_order order, float out[3][3]);
 
 /* ---------------------------------------------------------------------------------------
  * Allocation
  * ------------------------------------------------------------------------------------- */
 
 /* An optional allocator; a zeroed struct means malloc and free. alloc must return memory
- * aligned for any type (as malloc does) or NULL. */
+ * aligned for any type (as malloc does) or NULL. Both functions are called only from the
+ * create, load and destroy calls, on the thread that makes them. This struct never grows. */
 typedef struct sw_allocator {
     void *(*alloc)(size_t size, void *user);
     void (*free)(void *ptr, void *user);
@@ -148,6 +187,7 @@ typedef struct sw_allocator {
 typedef struct sw_model sw_model;
 
 typedef struct sw_model_desc {
+    uint32_t size;          /* 0 or sizeof(sw_model_desc) */
     sw_allocator allocator; /* zeroed: malloc/free */
 } sw_model_desc;
 
@@ -156,21 +196,22 @@ typedef struct sw_model_desc {
  * docs/model-format.md for the order) and nothing is read outside [data, data + size). The
  * model copies what it keeps; data may be freed after the call.
  * desc: optional (NULL: malloc/free). out: the model, or NULL on failure.
- * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_OUT_OF_MEMORY, SW_ERROR_TRUNCATED,
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a desc size this library does not know, half an
+ * allocator), SW_ERROR_OUT_OF_MEMORY, SW_ERROR_FILE_TOO_LARGE, SW_ERROR_TRUNCATED,
  * SW_ERROR_BAD_MAGIC, SW_ERROR_VERSION_TOO_OLD, SW_ERROR_VERSION_TOO_NEW, SW_ERROR_BAD_HEADER,
  * SW_ERROR_CHECKSUM_MISMATCH, SW_ERROR_BAD_SECTION, SW_ERROR_MISSING_SECTION,
  * SW_ERROR_LIMIT_EXCEEDED, SW_ERROR_INDEX_OUT_OF_RANGE, SW_ERROR_NON_FINITE.
- * Allocates exactly once (through desc's allocator). Thread-safe.
+ * Allocates exactly one block (through desc's allocator). Thread-safe.
  */
-sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_desc *desc, sw_model **out);
+SW_API sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_desc *desc, sw_model **out);
 
-/* The same from a file (read whole, then as above; files over SW_MODEL_MAX_SIZE are refused
- * with SW_ERROR_FILE_TOO_LARGE). Adds SW_ERROR_IO. The file buffer is a temporary
- * allocation freed before return. */
-sw_result sw_model_load_file(const char *path, const sw_model_desc *desc, sw_model **out);
+/* The same from a file: read whole into a temporary block of the file's size (through the
+ * desc's allocator, freed before return), then as above. Files over SW_MODEL_MAX_SIZE are
+ * refused with SW_ERROR_FILE_TOO_LARGE before anything is allocated. Adds SW_ERROR_IO. */
+SW_API sw_result sw_model_load_file(const char *path, const sw_model_desc *desc, sw_model **out);
 
-/* Frees a model (NULL is fine). No character bound to it may be used afterwards. */
-void sw_model_destroy(sw_model *model);
+/* Frees a model (NULL is fine). No walk or character bound to it may be used afterwards. */
+SW_API void sw_model_destroy(sw_model *model);
 
 /* What a model holds, for tools and engines. Pointers point into the model. */
 typedef struct sw_model_info {
@@ -189,7 +230,8 @@ typedef struct sw_model_info {
     int dtw_max_run;
 } sw_model_info;
 
-void sw_model_get_info(const sw_model *model, sw_model_info *out);
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
+SW_API sw_result sw_model_get_info(const sw_model *model, sw_model_info *out);
 
 /* A joint of the model's skeleton. channels: channel_count values 0..5 (X/Y/Z position, then
  * X/Y/Z rotation, as in slopewalk_offline.h's sw_channel_type). */
@@ -198,14 +240,15 @@ typedef struct sw_model_joint {
     int parent;
     double offset[3];
     int channel_count;
-    const unsigned char *channels;
+    const uint8_t *channels;
     int first_channel;
     int has_end_site;
     double end_site[3];
 } sw_model_joint;
 
-/* Returns 0 for an index out of range (and writes nothing), 1 otherwise. */
-int sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out);
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_INDEX_OUT_OF_RANGE (no such joint);
+ * nothing is written on failure. */
+SW_API sw_result sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out);
 
 /* One side of the model: side 0 is uphill (or the only side), side 1 downhill. */
 typedef struct sw_model_side {
@@ -220,22 +263,77 @@ typedef struct sw_model_side {
     double cycle_slope;       /* seconds per unit of the parameter */
 } sw_model_side;
 
-/* Returns 0 when the model has no such side (and writes nothing), 1 otherwise. */
-int sw_model_get_side(const sw_model *model, int side, sw_model_side *out);
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_INDEX_OUT_OF_RANGE (the model has no
+ * such side); nothing is written on failure. */
+SW_API sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out);
 
-/* The model's arrays (M x C frame-major, or C): never NULL for a loaded model. */
-const float *sw_model_reference(const sw_model *model);
-const float *sw_model_mean(const sw_model *model);
-const float *sw_model_weights(const sw_model *model);
-const float *sw_model_channel_ranges(const sw_model *model); /* C pairs (min, max) */
+/* The model's arrays (M x C frame-major, or C): never NULL for a loaded model, NULL for NULL. */
+SW_API const float *sw_model_reference(const sw_model *model);
+SW_API const float *sw_model_mean(const sw_model *model);
+SW_API const float *sw_model_weights(const sw_model *model);
+SW_API const float *sw_model_channel_ranges(const sw_model *model); /* C pairs (min, max) */
 
 /* The difference vector per unit of the parameter of one side, precomputed at load:
  * D(m) = sum_k slope_k e_k(m), M x C frame-major, so that delta(theta) = theta * D on that side
  * (METHOD.md 4: (score_k(theta) - score_k(0)) = slope_k theta). NULL when the side is absent. */
-const float *sw_model_direction(const sw_model *model, int side);
+SW_API const float *sw_model_direction(const sw_model *model, int side);
 
-/* CRC-32 (IEEE 802.3, zlib's polynomial) of size bytes, continuing from crc (start with 0). */
-uint32_t sw_crc32(uint32_t crc, const void *data, size_t size);
+/* ---------------------------------------------------------------------------------------
+ * Channel layouts: the check that a cycle is laid out as the model's skeleton
+ *
+ * A cycle is frame_count rows of channel_count floats. The runtime cannot see what those
+ * floats mean; the caller says so, at least by the channel count (sw_walk_desc) and, better,
+ * by a layout: the joints in order with their names, parents, channel counts and channel
+ * types. A layout that differs from the model's is refused with SW_ERROR_LAYOUT_MISMATCH,
+ * and sw_model_check_layout names the first difference.
+ * ------------------------------------------------------------------------------------- */
+
+typedef struct sw_layout {
+    uint32_t size;                       /* 0 or sizeof(sw_layout) */
+    size_t joint_count;                  /* joints described below; 0: joints not checked */
+    const char *const *joint_names;      /* joint_count names (NUL-terminated), or NULL */
+    const int *joint_parents;            /* joint_count parent indices (-1 for the root), or NULL */
+    const uint8_t *joint_channel_counts; /* joint_count channel counts, or NULL */
+    const uint8_t *channel_types;        /* one per channel of a frame (0..5: X/Y/Z position,
+                                            X/Y/Z rotation), or NULL */
+} sw_layout;
+
+/* What sw_model_check_layout compares, in the order it compares them. */
+typedef enum sw_layout_difference {
+    SW_LAYOUT_SAME = 0,
+    SW_LAYOUT_JOINT_NAME,          /* joint `joint` has another name */
+    SW_LAYOUT_JOINT_PARENT,        /* joint `joint` has another parent (given, expected) */
+    SW_LAYOUT_JOINT_CHANNEL_COUNT, /* joint `joint` has another number of channels (given, expected) */
+    SW_LAYOUT_CHANNEL_TYPE,        /* channel `channel` of joint `joint` is another type (given, expected) */
+    SW_LAYOUT_JOINT_COUNT,         /* the joint counts differ (given, expected) */
+    SW_LAYOUT_CHANNEL_COUNT,       /* the channel counts differ (given, expected) */
+    SW_LAYOUT_DIFFERENCE_FORCE_U32 = 0x7FFFFFFF
+} sw_layout_difference;
+
+#define SW_LAYOUT_MESSAGE_MAX 256
+
+/* The first difference between a layout and the model's. */
+typedef struct sw_layout_mismatch {
+    sw_layout_difference difference; /* SW_LAYOUT_SAME when the layouts agree */
+    int joint;                       /* the joint concerned, or -1 */
+    int channel;                     /* the channel within a frame, or -1 */
+    long given, expected;            /* the numbers that differ (counts, parents, channel types) */
+    char message[SW_LAYOUT_MESSAGE_MAX]; /* one sentence: "joint 17 is named 'RightThigh', the model's 'RightUpLeg'" */
+} sw_layout_mismatch;
+
+/*
+ * Compares a cycle's layout with the model's: channel_count floats per frame, and layout
+ * (optional) for the joints. Joints are compared one by one, name, parent, channel count,
+ * then each channel's type, so the first joint that differs is the one named; then the joint
+ * count, then the channel count. Only the arrays that are given are compared, and no array is
+ * read past joint_count (or channel_count) entries, nor past the model's own counts.
+ * out (optional): the first difference, or SW_LAYOUT_SAME.
+ * Returns SW_OK when they agree, SW_ERROR_LAYOUT_MISMATCH when they differ.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (model NULL, a layout size this library does not know, a
+ * NULL joint name in joint_names). Allocates nothing; thread-safe.
+ */
+SW_API sw_result sw_model_check_layout(const sw_model *model, size_t channel_count, const sw_layout *layout,
+                                       sw_layout_mismatch *out);
 
 /* ---------------------------------------------------------------------------------------
  * Walks: a character's own level cycle, bound to a model
@@ -251,30 +349,53 @@ uint32_t sw_crc32(uint32_t crc, const void *data, size_t size);
 typedef struct sw_walk sw_walk;
 
 typedef struct sw_walk_desc {
-    /* The level cycle in the model's channel layout: frame_count x C floats, frame-major, from
-     * a right-foot contact to the next one INCLUSIVE (the last frame is the closing contact),
-     * Euler degrees in each joint's own order, the root facing +Z with its horizontal travel
-     * removed (treadmill-like; slopewalk_offline.h's sw_cycle_prepare does this for a BVH). */
+    uint32_t size;         /* 0 or sizeof(sw_walk_desc) */
+    /* The level cycle in the model's channel layout: frame_count rows of channel_count floats,
+     * from a right-foot contact to the next one INCLUSIVE (the last frame is the closing
+     * contact), Euler degrees in each joint's own order, the root facing +Z with its
+     * horizontal travel removed (treadmill-like; slopewalk_offline.h's sw_level_cycle_from_bvh
+     * does this for a BVH). */
     const float *cycle;
+    size_t channel_count;  /* floats per frame: must be the model's C */
     int frame_count;       /* N, 3..SW_WALK_MAX_FRAMES */
     float frame_rate;      /* frames per second of the cycle, (0, 10000]; T_own = (N - 1) / rate */
     float ground_speed;    /* the character's level walking speed (units/s), for
-                              sw_character_root_speed; 0 if unknown */
+                              sw_character_state.root_speed; 0 if unknown */
+    const sw_layout *layout; /* optional: the cycle's joints, checked against the model's */
     sw_allocator allocator;
 } sw_walk_desc;
 
 /*
  * Binds a level cycle to a model. The cycle is copied; desc->cycle may be freed afterwards.
- * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, counts out of range, a rate out of range, half an
- * allocator), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle), SW_ERROR_OUT_OF_MEMORY.
- * Allocation: one block for the walk (about 4 N C + 12 M + 4 N + 8 C bytes) plus one scratch
- * block for the alignment (about 12 M N + 8 (M + N) C bytes) freed before return; both
- * through the desc's allocator. Time: one DTW of M x N cells (about 0.2 ms for 40 x 132 with
- * 66 channels on one core; bench_runtime measures it).
+ * The layout is checked before any value of the cycle is read: only frame_count x
+ * channel_count floats are ever read from desc->cycle.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a desc or layout size this library does not know,
+ * counts out of range, a rate out of range, half an allocator, a DTW run limit that cannot
+ * stretch the model's M frames onto N), SW_ERROR_LAYOUT_MISMATCH (channel_count or the layout
+ * is not the model's), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle),
+ * SW_ERROR_OUT_OF_MEMORY.
+ * Allocation: the walk's block and a scratch block freed before return, both through the
+ * desc's allocator; sw_walk_memory_size gives their sizes. Time: one DTW of M x N cells
+ * (about 0.2 ms for 40 x 132 with 66 channels on one core; bench_runtime measures it).
  * Thread-safe (the model is only read).
  */
-sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_walk **out);
-void sw_walk_destroy(sw_walk *walk);
+SW_API sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_walk **out);
+
+/* Frees a walk (NULL is fine). No character over it may be used afterwards. */
+SW_API void sw_walk_destroy(sw_walk *walk);
+
+/*
+ * The bytes sw_walk_create asks its allocator for, for a cycle of frame_count frames:
+ * *out_bytes for the walk (4 N C + 8 M + 4 N + 8 C bytes, each array rounded up to 16, plus
+ * a header of about a hundred bytes; N frames, M and C the model's), *out_scratch_bytes for
+ * the alignment's temporary block (about 12 M N + 8 (M + N) (C + W) bytes, W the weighted
+ * channels: the DTW's cost and step tables and double copies of both cycles). Either output
+ * may be NULL. Errors: SW_ERROR_INVALID_ARGUMENT (model NULL, frame_count outside
+ * 3..SW_WALK_MAX_FRAMES, or the model's DTW run limit cannot stretch M frames onto N).
+ * Allocates nothing.
+ */
+SW_API sw_result sw_walk_memory_size(const sw_model *model, int frame_count, size_t *out_bytes,
+                                     size_t *out_scratch_bytes);
 
 typedef struct sw_walk_info {
     int frame_count;     /* N */
@@ -282,16 +403,24 @@ typedef struct sw_walk_info {
     double dtw_cost;     /* mean weighted pose distance to the reference along the warp */
     const double *time_map; /* M values: tau(m), the cycle's frame that reference frame m stands for */
 } sw_walk_info;
-void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
+
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
+SW_API sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
 
 /* ---------------------------------------------------------------------------------------
  * Characters: one walking instance, updated every frame
  *
  * Per frame: sw_character_update(ch, dt, slope) advances the phase by dt / T(slope) with
- * T(slope) = T_own * T_line(slope) / T_line(0); sw_character_pose(ch, out) writes the pose at
- * the phase p: the own level walk at p plus slope * D(w(p)), where w(p) = tau^-1(p (N - 1)) is
- * the reference time the own frame stands for (the inverse time warp: the character keeps its
- * own timing inside the cycle).
+ * T(slope) = T_own * T_line(slope) / T_line(0); sw_character_pose(ch, out, C) writes the pose
+ * at the phase p: the own level walk at p plus slope * D(w(p)), where w(p) = tau^-1(p (N - 1))
+ * is the reference time the own frame stands for (the inverse time warp: the character keeps
+ * its own timing inside the cycle).
+ *
+ * An engine whose own graph owns time drives the phase instead: sw_character_update_slope
+ * each frame (the slope filter alone), then sw_character_set_phase or
+ * sw_character_advance_phase from its clip's playback, playing its clip at
+ * sw_character_state.time_scale to keep the slope's cadence. sw_character_sync puts one
+ * character at another's phase.
  *
  * Slope policy:
  * - inside the fitted range [parameter_min, parameter_max] the lines are used as fitted;
@@ -315,18 +444,22 @@ void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
 
 typedef struct sw_character sw_character;
 
+/* limit_margin's value for "no margin": clamp at the data's range itself. */
+#define SW_LIMIT_MARGIN_NONE (-1.0f)
+
 typedef struct sw_character_desc {
+    uint32_t size;         /* 0 or sizeof(sw_character_desc) */
     /* Either a walk bound before (shared; must outlive the character) ... */
     const sw_walk *walk;
-    /* ... or a level cycle that the character binds for itself (as sw_walk_desc). */
-    const float *cycle;
-    int frame_count;
-    float frame_rate;
-    float ground_speed;
+    /* ... or a level cycle that the character binds for itself, into its own block. Its
+     * allocator is not used: the character's allocator below makes every allocation. */
+    const sw_walk_desc *bind;
     float smoothing_time;  /* seconds, [0, 60]; 0: no smoothing */
-    float extrapolation;   /* factor of the largest fitted slope; 0: 1.5; else in [1, 100] */
-    int limits;            /* 1: clamp channels as described above */
-    float limit_margin;    /* degrees (and units for position channels); 0: 10 */
+    float extrapolation;   /* factor of the largest fitted slope, [1, 100]; 0: 1.5; 1: no
+                              extrapolation beyond the fitted range */
+    int limits;            /* 1: clamp channels as described above; 0: off */
+    float limit_margin;    /* degrees (and units for position channels), finite and >= 0;
+                              0: 10; SW_LIMIT_MARGIN_NONE: no margin */
     float start_phase;     /* [0, 1); 0 starts at the right-foot contact */
     float start_slope;     /* the slope the filter starts at */
     sw_allocator allocator;
@@ -334,54 +467,129 @@ typedef struct sw_character_desc {
 
 /*
  * Creates a character. Errors: those of sw_walk_create when it binds a cycle;
- * SW_ERROR_INVALID_ARGUMENT (NULL, both or neither of walk and cycle, a walk of another model,
- * options out of range). Allocation: exactly one block (the character, with its own walk when
- * it binds one) plus the binding's scratch block. Thread-safe.
+ * SW_ERROR_INVALID_ARGUMENT (NULL, both or neither of walk and bind, a walk of another model,
+ * a desc size this library does not know, options out of range). Allocation: exactly one
+ * block (the character, with its own walk when it binds one) plus, when it binds, the
+ * binding's scratch block freed before return; sw_character_memory_size gives both sizes.
+ * Thread-safe.
  */
-sw_result sw_character_create(const sw_model *model, const sw_character_desc *desc, sw_character **out);
-void sw_character_destroy(sw_character *ch);
+SW_API sw_result sw_character_create(const sw_model *model, const sw_character_desc *desc, sw_character **out);
 
-/* Advances by dt seconds on terrain of this slope (the model's parameter). See the policy
- * above. No allocation; thread-safe on distinct characters. */
-void sw_character_update(sw_character *ch, float dt, float slope);
+/* Frees a character (NULL is fine). */
+SW_API void sw_character_destroy(sw_character *ch);
+
+/* The bytes sw_character_create asks its allocator for with this desc: *out_bytes for the
+ * character's block, *out_scratch_bytes for the binding's temporary block (0 over a shared
+ * walk). Either output may be NULL. Errors: those sw_character_create finds without reading
+ * the cycle's values or allocating (SW_ERROR_INVALID_ARGUMENT, SW_ERROR_LAYOUT_MISMATCH).
+ * Allocates nothing. */
+SW_API sw_result sw_character_memory_size(const sw_model *model, const sw_character_desc *desc, size_t *out_bytes,
+                                          size_t *out_scratch_bytes);
+
+/* Advances by dt seconds on terrain of this slope (the model's parameter): the slope filter,
+ * then the phase by dt / T(slope). See the policy above (a bad slope or dt is policy, not an
+ * error). Errors: SW_ERROR_INVALID_ARGUMENT (ch NULL). No allocation; thread-safe on distinct
+ * characters. */
+SW_API sw_result sw_character_update(sw_character *ch, float dt, float slope);
+
+/* The slope part of sw_character_update alone: the phase stays where it is, for an engine
+ * that drives the phase itself. Errors: SW_ERROR_INVALID_ARGUMENT (ch NULL). */
+SW_API sw_result sw_character_update_slope(sw_character *ch, float dt, float slope);
+
+/* Sets the normalised phase (0 at the right-foot contact the cycle starts at, 1 one whole
+ * cycle later); any finite value is taken modulo 1 (1.0 is the start again, -0.25 is 0.75).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (ch NULL, phase not finite; the phase is unchanged). */
+SW_API sw_result sw_character_set_phase(sw_character *ch, float phase);
+
+/* Adds delta (cycles; any finite value, negative plays backwards) to the phase, modulo 1.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (ch NULL, delta not finite; the phase is unchanged). */
+SW_API sw_result sw_character_advance_phase(sw_character *ch, float delta);
+
+/* Puts follower at leader's phase (their right-foot contacts coincide from then on if both
+ * keep the same cycle duration). The characters may play different walks and models: the
+ * phase is normalised. Reads leader, writes follower. Errors: SW_ERROR_INVALID_ARGUMENT (NULL). */
+SW_API sw_result sw_character_sync(sw_character *follower, const sw_character *leader);
 
 /* Writes the pose: C channel values in the model's layout (Euler degrees in each joint's own
- * order, the root position treadmill-like). No allocation; thread-safe on distinct characters
- * (and read-only on ch: many threads may pose one character at once). */
-void sw_character_pose(const sw_character *ch, float *out_channels);
+ * order, the root position treadmill-like) into out_channels, capacity >= C floats.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_BUFFER_TOO_SMALL (capacity < C; nothing
+ * written). No allocation; read-only on ch (many threads may pose one character at once). */
+SW_API sw_result sw_character_pose(const sw_character *ch, float *out_channels, size_t capacity);
 
-/* The pose as per-joint local rotations (cglm versors, x y z w; joint_count of them) and the
- * root's position (its position channels), for engines. scratch: C floats of the caller's. */
-void sw_character_pose_quat(const sw_character *ch, float *scratch, versor *out_rotations, vec3 out_root_position);
+/* The pose as per-joint local rotations and the root's position, for engines:
+ * out_rotations: 4 floats (x, y, z, w) per joint in the model's joint order, capacity >= 4 x
+ * joint_count floats; each joint's rotation channels composed in listed order (R = R1 R2 R3,
+ * the forward kinematics' convention); a joint without rotation channels gets the identity.
+ * out_root_position: 3 floats, the root's position channels (0 where it has none). Position
+ * channels of other joints are not represented here (sw_character_pose has them).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_BUFFER_TOO_SMALL (nothing written).
+ * No allocation, no alignment beyond float's; read-only on ch. */
+SW_API sw_result sw_character_pose_quat(const sw_character *ch, float *out_rotations, size_t capacity,
+                                        float out_root_position[3]);
+
+/* How an additive rotation composes with the base pose's rotation of the same joint. */
+typedef enum sw_additive_mode {
+    SW_ADDITIVE_PRE_MULTIPLY = 0, /* full = delta * base: the delta acts in the parent's frame, after the base */
+    SW_ADDITIVE_POST_MULTIPLY,    /* full = base * delta: the delta acts in the joint's own frame, before the base */
+    SW_ADDITIVE_FORCE_U32 = 0x7FFFFFFF
+} sw_additive_mode;
+
+/*
+ * The slope's change alone, for an engine's additive layer (docs/runtime.md, "Additive
+ * output"): per joint, the delta rotation that takes the character's level pose at the
+ * current phase (its own cycle, own(t)) to its slope pose (sw_character_pose_quat), composed
+ * as `mode` says; and the root's delta translation, full root position minus level root
+ * position. Layered on the level pose at the same phase it gives the slope pose back (to
+ * float rounding, about 1e-6); layered on another base pose it carries the same rotation
+ * change, which differs from adding the Euler channel deltas to that base by terms of the
+ * order of (delta angle) x (base difference).
+ * out_delta_rotations: 4 floats (x, y, z, w) per joint, capacity >= 4 x joint_count floats;
+ * out_root_delta: 3 floats. At slope 0 every delta is the identity and the root delta 0.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a mode outside the enum), SW_ERROR_BUFFER_TOO_SMALL
+ * (nothing written). No allocation; read-only on ch.
+ */
+SW_API sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mode, float *out_delta_rotations,
+                                            size_t capacity, float out_root_delta[3]);
 
 typedef struct sw_character_state {
     float phase;          /* [0, 1) */
     float slope;          /* the slope in use: smoothed, clamped */
     float cycle_duration; /* T(slope), seconds */
+    float time_scale;     /* T_own / T(slope): the rate at which an engine plays the level clip
+                             to follow the slope's cadence */
     float root_speed;     /* ground_speed x T_own / T(slope) (stride kept); 0 if unknown */
     int clamped;          /* 1 when the requested slope was beyond the extrapolation limit */
 } sw_character_state;
-void sw_character_get_state(const sw_character *ch, sw_character_state *out);
+
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
+SW_API sw_result sw_character_get_state(const sw_character *ch, sw_character_state *out);
 
 /* ---------------------------------------------------------------------------------------
  * Many characters at once (a job in ozz's manner: inputs, caller-owned outputs, validate, run)
  * ------------------------------------------------------------------------------------- */
 
 typedef struct sw_pose_job {
+    uint32_t size;                   /* 0 or sizeof(sw_pose_job) */
     sw_character *const *characters; /* count characters, all of one model */
+    size_t count;
     const float *slopes;             /* count slopes (NULL: each keeps its last) */
     float dt;                        /* seconds, the same for all */
-    int count;
-    float *out_channels;             /* count x stride floats (NULL: update only) */
-    int stride;                      /* floats per character in out_channels, >= C */
+    const float *phases;             /* count phases (NULL: each advances by dt / T(slope));
+                                        given, each character's slope is updated by dt and its
+                                        phase set, as sw_character_update_slope + _set_phase */
+    float *out_channels;             /* count rows of stride floats (NULL: update only) */
+    size_t out_capacity;             /* floats at out_channels: >= (count - 1) x stride + C */
+    size_t stride;                   /* floats from one character's row to the next, >= C */
 } sw_pose_job;
 
-/* Checks a job: non-NULL arrays, count >= 0, a finite dt, stride >= C, characters of one model.
- * Returns SW_OK or SW_ERROR_INVALID_ARGUMENT. Allocates nothing. */
-sw_result sw_pose_job_validate(const sw_pose_job *job);
-/* Validates, then updates and poses every character. Split the arrays across threads to run
- * in parallel. Allocates nothing. */
-sw_result sw_pose_job_run(const sw_pose_job *job);
+/* Checks a job: a known size, characters non-NULL and of one model, a finite dt, finite
+ * phases when given, and with out_channels a stride >= C and a capacity that holds every row.
+ * Returns SW_OK, SW_ERROR_INVALID_ARGUMENT or SW_ERROR_BUFFER_TOO_SMALL. Allocates nothing. */
+SW_API sw_result sw_pose_job_validate(const sw_pose_job *job);
+
+/* Validates (a job that fails changes nothing), then updates and poses every character.
+ * Split the arrays across threads to run in parallel. Allocates nothing. */
+SW_API sw_result sw_pose_job_run(const sw_pose_job *job);
 
 #ifdef __cplusplus
 }

@@ -37,6 +37,20 @@ extern "C" {
  * Errors
  * ------------------------------------------------------------------------------------- */
 
+/* The offline library's own result codes, values of sw_result that the runtime reserves for
+ * them (5 to 13) and never returns; sw_result_string names them. Macros of type sw_result
+ * rather than a second enum, so they compare and assign as sw_result without a conversion.
+ * The offline functions return these and the runtime's codes. */
+#define SW_ERROR_EMPTY_INPUT ((sw_result)5)     /* the input has no content (empty or only white space) */
+#define SW_ERROR_NOT_BVH ((sw_result)6)         /* the input does not start with HIERARCHY */
+#define SW_ERROR_BINARY_DATA ((sw_result)7)     /* the input holds bytes that never occur in a text file (NUL, control) */
+#define SW_ERROR_SYNTAX ((sw_result)8)          /* unexpected token: a missing brace, an unknown keyword, ... */
+#define SW_ERROR_BAD_CHANNEL ((sw_result)9)     /* a channel name that is not one of the six, or a wrong channel count */
+#define SW_ERROR_BAD_NUMBER ((sw_result)10)     /* a token that is not a number, or a number that is not finite */
+#define SW_ERROR_FRAME_MISMATCH ((sw_result)11) /* a frame line with too few or too many numbers, or too few frame lines */
+#define SW_ERROR_BAD_FRAME_TIME ((sw_result)12) /* Frame Time zero, negative or absurd */
+#define SW_ERROR_DUPLICATE_NAME ((sw_result)13) /* two joints with the same name */
+
 #define SW_ERROR_FILE_MAX 256
 #define SW_ERROR_MESSAGE_MAX 320
 
@@ -127,6 +141,12 @@ int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name);
  * exactly one channel of each rotation axis, 1 otherwise. */
 int sw_joint_rotation_order(const sw_joint *joint, sw_rotation_order *out_order);
 
+/* The skeleton's layout as the runtime checks it (sw_walk_desc.layout, sw_model_check_layout):
+ * joint names, parents, channel counts and channel types. The arrays live in one block that
+ * *out_memory receives (free() it; the layout points into it and into nothing else).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a malformed skeleton), SW_ERROR_OUT_OF_MEMORY. */
+sw_result sw_skeleton_layout(const sw_skeleton *skeleton, sw_layout *out, void **out_memory);
+
 /* Deep copy. Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_OUT_OF_MEMORY. */
 sw_result sw_skeleton_copy(const sw_skeleton *src, sw_skeleton *out);
 void sw_skeleton_free(sw_skeleton *skeleton);
@@ -158,8 +178,9 @@ typedef struct sw_bvh_read_options {
  * keywords in any case; joint names with any printable characters but white space and
  * braces (`mixamorig:Hips`). One frame per line.
  * Outputs: *out on success (free with sw_bvh_free); *err (optional) on failure.
- * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO, SW_ERROR_OUT_OF_MEMORY and the parse codes
- * of sw_result, each with file, line, column and a sentence in *err.
+ * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO, SW_ERROR_OUT_OF_MEMORY, SW_ERROR_FILE_TOO_LARGE,
+ * SW_ERROR_LIMIT_EXCEEDED and the offline parse codes above, each with file, line,
+ * column and a sentence in *err.
  */
 sw_result sw_bvh_read_file(const char *path, const sw_bvh_read_options *options, sw_bvh *out,
                            sw_error *err);
@@ -188,14 +209,15 @@ sw_result sw_bvh_write_stream(const sw_bvh *bvh, FILE *stream, const sw_bvh_writ
                               sw_error *err);
 
 /* ---------------------------------------------------------------------------------------
- * Forward kinematics (cglm, single precision)
+ * Forward kinematics (single precision)
  * ------------------------------------------------------------------------------------- */
 
-/* A joint's placement in world space. */
+/* A joint's placement in world space: plain floats (40 bytes, float alignment), whatever
+ * math library the caller uses. */
 typedef struct sw_joint_world {
-    vec3 position;   /* world position of the joint */
-    versor rotation; /* world orientation (the product of the local rotations from the root) */
-    vec3 end_site;   /* world position of the End Site, when the joint has one; else = position */
+    float position[3]; /* world position of the joint */
+    float rotation[4]; /* world orientation, x y z w (the product of the local rotations from the root) */
+    float end_site[3]; /* world position of the End Site, when the joint has one; else = position */
 } sw_joint_world;
 
 /*
@@ -790,9 +812,13 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err);
 /* One prepared level cycle taken from a clip, in the clip's channel layout. */
 typedef struct sw_level_cycle {
     int frame_count;      /* N: contact to contact, inclusive */
+    int channel_count;    /* C: floats per frame */
     double frame_rate;    /* of the clip */
     float *values;        /* N x C floats, prepared (heading +Z, root travel removed): what
-                             sw_walk_desc / sw_character_desc take */
+                             sw_walk_desc takes */
+    sw_layout layout;     /* the clip's joints and channels (sw_skeleton_layout), for
+                             sw_walk_desc.layout; points into layout_memory */
+    void *layout_memory;  /* freed by sw_level_cycle_free */
     int first_frame;      /* where the cycle starts in the clip */
     int cycle_count;      /* complete cycles the clip holds */
     sw_cycle_travel travel; /* what preparation removed, to put the travel back */
@@ -802,7 +828,7 @@ typedef struct sw_level_cycle {
  * prepares it (sw_cycle_prepare). root_scale multiplies the root's position channels first
  * (1 keeps them; for another character, the ratio of leg lengths). Errors: those of
  * sw_gait_find, sw_gait_representative and sw_cycle_prepare; SW_ERROR_OUT_OF_MEMORY.
- * Allocates out->values (sw_level_cycle_free). */
+ * Allocates out->values and the layout's block (sw_level_cycle_free). */
 sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *options, double root_scale,
                                   sw_level_cycle *out, sw_error *err);
 void sw_level_cycle_free(sw_level_cycle *cycle);
@@ -837,8 +863,9 @@ typedef struct sw_synth_result {
  * input's frame rate, the root travelling continuously along the input's heading (the stride
  * kept, so the ground speed falls as the cycle lengthens). out: a BVH on the input's skeleton.
  * At slope 0 the frames are the input cycle's own frames.
- * Errors: SW_ERROR_INVALID_ARGUMENT (a skeleton that differs from the model's, options out of
- * range), those of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
+ * Errors: SW_ERROR_LAYOUT_MISMATCH (a skeleton that differs from the model's: *err names the
+ * first joint or channel that differs), SW_ERROR_INVALID_ARGUMENT (options out of range), those
+ * of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
  */
 sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
                    sw_synth_result *result, sw_error *err);

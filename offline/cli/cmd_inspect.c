@@ -30,7 +30,7 @@ static void print_text(const sw_model *m, const char *path) {
            in.dtw_max_run, in.dtw_max_run ? "" : " (from the slope factor)");
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("\n%s side: %d components\n", side_name(s), side.component_count);
         printf("  %-10s %8s %12s %12s\n", "component", "r", "intercept", "slope");
         for (int k = 0; k < side.component_count; k++)
@@ -55,7 +55,7 @@ static void print_json(const sw_model *m) {
     int first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         for (int k = 0; k < side.component_count; k++) {
             printf("%s\n    {\"index\": %d, \"r\": %.10g, \"intercept\": %.10g, \"slope\": %.10g, \"side\": \"%s\"}",
                    first ? "" : ",", side.pca_index[k] + 1, side.r[k], side.intercept[k], side.slope[k], side_name(s));
@@ -64,14 +64,14 @@ static void print_json(const sw_model *m) {
     }
     printf("\n  ],\n");
     sw_model_side up;
-    if (!sw_model_get_side(m, 0, &up)) sw_model_get_side(m, 1, &up);
+    if (sw_model_get_side(m, 0, &up) != SW_OK) sw_model_get_side(m, 1, &up);
     printf("  \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g, \"unit\": \"seconds\"},\n", up.cycle_intercept,
            up.cycle_slope);
     printf("  \"sides\": [");
     first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("%s\n    {\"side\": \"%s\", \"components\": %d, \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g}}",
                first ? "" : ",", side_name(s), side.component_count, side.cycle_intercept, side.cycle_slope);
         first = 0;

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
 project(slopewalk_consumer C)
-find_package(slopewalk 0.1 CONFIG REQUIRED)
+find_package(slopewalk 0.2 CONFIG REQUIRED)
 add_executable(consumer main.c)
 target_link_libraries(consumer PRIVATE slopewalk::slopewalk)
