@@ -6,7 +6,7 @@ set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -44,6 +44,11 @@ foreach(bench bench_fit bench_runtime)
   target_compile_definitions(${bench} PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
 endforeach()
 target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
+
+# The shared library's exports, soname and header version, and the header alone as C and C++.
+add_test(NAME abi_exports
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_exports.sh $<TARGET_FILE:slopewalk> ${PROJECT_SOURCE_DIR}/include
+          ${PROJECT_VERSION})
 
 # An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
 # under the sanitizers: the consumer is built without them.

@@ -61,45 +61,27 @@ static sw_model *build_model(const double *slopes, int count) {
     sw_gen_desc d = fx.gen;
     d.slope_count = count;
     d.slopes_deg = slopes;
-    char dir[256], manifest[512];
-    if (!sw_test_temp_dir(dir, sizeof dir)) die("mkdtemp", SW_ERROR_IO, NULL);
-    sw_error err;
-    sw_result r = sw_gen_write_set(&d, dir, NULL, &err);
-    if (r != SW_OK) die("sw_gen_write_set", r, &err);
-    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     sw_fit fit;
-    r = sw_fit_run(manifest, NULL, &fit, &err);
-    if (r != SW_OK) die("sw_fit_run", r, &err);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
     sw_model *model = NULL;
-    r = sw_model_from_data(&data, NULL, &model, &err);
-    if (r != SW_OK) die("sw_model_from_data", r, &err);
+    sw_test_fit_model(&d, &fit, &model);
     if (fx.leg_count == 0)
         for (int c = 0; c < fit.channels && fx.leg_count < 256; c++)
             if (fit.weights[c] > 0.0) fx.leg[fx.leg_count++] = c;
     sw_fit_free(&fit);
-    sw_test_remove_dir(dir);
     return model;
 }
 
 /* A generated walk's prepared level cycle (what an engine would hand to the runtime). */
 static void make_cycle(int person, double slope, cycle_data *out) {
-    sw_bvh bvh;
-    sw_result r = sw_gen_walk(&fx.gen, person, slope, &bvh, NULL);
-    if (r != SW_OK) die("sw_gen_walk", r, NULL);
     sw_level_cycle cycle;
-    sw_error err;
-    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err);
-    if (r != SW_OK) die("sw_level_cycle_from_bvh", r, &err);
-    size_t n = (size_t)cycle.frame_count * (size_t)bvh.skeleton.channel_count;
+    sw_test_level_cycle(&fx.gen, person, slope, &cycle);
+    size_t n = (size_t)cycle.frame_count * (size_t)cycle.channel_count;
     out->frames = cycle.frame_count;
     out->rate = cycle.frame_rate;
     out->values = malloc(n * sizeof *out->values);
     if (!out->values) die("malloc", SW_ERROR_OUT_OF_MEMORY, NULL);
     memcpy(out->values, cycle.values, n * sizeof *out->values);
     sw_level_cycle_free(&cycle);
-    sw_bvh_free(&bvh);
 }
 
 /* The binding desc of a cycle: its values, the model's channel count and the layout. */
@@ -1604,6 +1586,212 @@ START_TEST(test_out_of_set_person) {
 }
 END_TEST
 
+/* ---------------------------------------------------------------------------------------
+ * 13. An engine drives the phase
+ * ------------------------------------------------------------------------------------- */
+
+START_TEST(test_set_and_advance_phase) {
+    const int C = fx.C;
+    float *a = malloc((size_t)C * sizeof *a), *b = malloc((size_t)C * sizeof *b);
+    sw_character *ch = make_character(fx.up, fx.up_walk, 0.0f, 12.0f);
+    /* set_phase is modulo 1; the pose is then the pose of a character started there, bit for bit */
+    const struct {
+        float set, want;
+    } cases[] = {{0.25f, 0.25f}, {1.25f, 0.25f}, {-0.25f, 0.75f}, {1.0f, 0.0f}, {-3.0f, 0.0f}, {7.5f, 0.5f}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        ck_assert_int_eq(sw_character_set_phase(ch, cases[k].set), SW_OK);
+        sw_character_state st;
+        sw_character_get_state(ch, &st);
+        ck_assert_msg(st.phase == cases[k].want, "set %g: phase %.9g, expected %g", (double)cases[k].set,
+                      (double)st.phase, (double)cases[k].want);
+        sw_character *fresh = make_character(fx.up, fx.up_walk, cases[k].want, 12.0f);
+        sw_character_pose(ch, a, (size_t)C);
+        sw_character_pose(fresh, b, (size_t)C);
+        ck_assert(memcmp(a, b, (size_t)C * sizeof *a) == 0);
+        sw_character_destroy(fresh);
+    }
+    /* a non-finite phase or delta is refused and changes nothing */
+    sw_character_state before, after;
+    sw_character_get_state(ch, &before);
+    ck_assert_int_eq(sw_character_set_phase(ch, NAN), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_advance_phase(ch, INFINITY), SW_ERROR_INVALID_ARGUMENT);
+    sw_character_get_state(ch, &after);
+    ck_assert(memcmp(&before, &after, sizeof before) == 0);
+    /* advance: ten tenths from 0.05 come back to 0.05 (double phase, float deltas: 1e-7) */
+    sw_character_set_phase(ch, 0.05f);
+    for (int i = 0; i < 10; i++) ck_assert_int_eq(sw_character_advance_phase(ch, 0.1f), SW_OK);
+    sw_character_get_state(ch, &after);
+    ck_assert_double_eq_tol(after.phase, 0.05, 1e-6);
+    ck_assert_int_eq(sw_character_advance_phase(ch, -0.2f), SW_OK); /* backwards, wrapping */
+    sw_character_get_state(ch, &after);
+    ck_assert_double_eq_tol(after.phase, 0.85, 1e-6);
+    sw_character_destroy(ch);
+    free(a);
+    free(b);
+}
+END_TEST
+
+/* An engine playing its own level clip at the state's time_scale, and setting the phase from
+ * its clip time, walks at the runtime's own cadence: after 600 frames of a changing, smoothed
+ * slope its phase and pose match a character that advanced itself. update_slope moves the
+ * filter exactly as update does and never the phase. */
+START_TEST(test_engine_driven_playback) {
+    const int C = fx.C;
+    float *a = malloc((size_t)C * sizeof *a), *b = malloc((size_t)C * sizeof *b);
+    sw_character_desc cd = {0};
+    cd.walk = fx.up_walk;
+    cd.smoothing_time = 0.3f;
+    sw_character *self = NULL, *driven = NULL;
+    ck_assert_int_eq(sw_character_create(fx.up, &cd, &self), SW_OK);
+    ck_assert_int_eq(sw_character_create(fx.up, &cd, &driven), SW_OK);
+    sw_walk_info wi;
+    sw_walk_get_info(fx.up_walk, &wi);
+    const float dt = 1.0f / 60.0f;
+    double clip_time = 0.0, worst = 0.0; /* the engine's clip, T_own long, in double as engines keep time */
+    for (int i = 0; i < 600; i++) {
+        float slope = 10.0f + 12.0f * sinf(0.02f * (float)i);
+        sw_character_state st;
+        sw_character_get_state(driven, &st);
+        float phase_before = st.phase;
+        sw_character_update(self, dt, slope);
+        ck_assert_int_eq(sw_character_update_slope(driven, dt, slope), SW_OK);
+        sw_character_get_state(driven, &st);
+        ck_assert_msg(st.phase == phase_before, "update_slope moved the phase");
+        sw_character_state own;
+        sw_character_get_state(self, &own);
+        ck_assert_msg(own.slope == st.slope, "frame %d: filtered slope %g vs %g", i, (double)own.slope,
+                      (double)st.slope);
+        /* the engine advances its clip by dt x time_scale, the rate the new slope asks for */
+        clip_time += (double)dt * (double)st.time_scale;
+        ck_assert_int_eq(sw_character_set_phase(driven, (float)fmod(clip_time / wi.duration, 1.0)), SW_OK);
+        sw_character_get_state(driven, &st);
+        double d = fabs((double)st.phase - (double)own.phase);
+        worst = fmax(worst, fmin(d, 1.0 - d));
+    }
+    /* time_scale is T_own / T(slope) rounded to float (relative 6e-8): over 600 frames of
+     * about 1/66 cycle each that is 6e-7 of a cycle, and the set phase is a float (6e-8). */
+    fprintf(stderr, "character engine-driven: phase within %.2g of the self-advancing character after 600 frames\n",
+            worst);
+    ck_assert_msg(worst < 2e-6, "the engine's phase drifts by %g", worst);
+    /* sync: the follower takes the leader's phase; the same walk and slope pose alike */
+    sw_character *follower = make_character(fx.up, fx.up_walk, 0.7f, 0.0f);
+    sw_character_update(follower, dt, 10.0f + 12.0f * sinf(0.02f * 599.0f));
+    for (int i = 0; i < 200; i++) sw_character_update_slope(follower, dt, 10.0f + 12.0f * sinf(0.02f * 599.0f));
+    ck_assert_int_eq(sw_character_sync(follower, self), SW_OK);
+    sw_character_state fs, ls;
+    sw_character_get_state(follower, &fs);
+    sw_character_get_state(self, &ls);
+    ck_assert(fs.phase == ls.phase);
+    sw_character_set_phase(self, 0.3f);
+    sw_character_sync(follower, self);
+    sw_character *twin = make_character(fx.up, fx.up_walk, 0.3f, 0.0f);
+    sw_character_pose(follower, a, (size_t)C);
+    sw_character_pose(twin, b, (size_t)C);
+    ck_assert(memcmp(a, b, (size_t)C * sizeof *a) != 0); /* the slopes differ: not the same pose */
+    sw_character_get_state(follower, &fs);
+    ck_assert_double_eq_tol(fs.phase, 0.3, 1e-7);
+    sw_character_destroy(twin);
+    sw_character_destroy(follower);
+    sw_character_destroy(self);
+    sw_character_destroy(driven);
+    free(a);
+    free(b);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * 14. The additive output
+ * ------------------------------------------------------------------------------------- */
+
+static void quat_mul(const float *a, const float *b, double out[4]) {
+    out[0] = (double)a[3] * b[0] + (double)a[0] * b[3] + (double)a[1] * b[2] - (double)a[2] * b[1];
+    out[1] = (double)a[3] * b[1] - (double)a[0] * b[2] + (double)a[1] * b[3] + (double)a[2] * b[0];
+    out[2] = (double)a[3] * b[2] + (double)a[0] * b[1] - (double)a[1] * b[0] + (double)a[2] * b[3];
+    out[3] = (double)a[3] * b[3] - (double)a[0] * b[0] - (double)a[1] * b[1] - (double)a[2] * b[2];
+}
+
+/* Largest component difference of two rotations, the sign of a quaternion aside. */
+static double rotation_diff(const double *a, const float *b) {
+    double plus = 0.0, minus = 0.0;
+    for (int e = 0; e < 4; e++) {
+        plus = fmax(plus, fabs(a[e] - b[e]));
+        minus = fmax(minus, fabs(a[e] + b[e]));
+    }
+    return fmin(plus, minus);
+}
+
+/* Base (+) additive = full: the level pose at the same phase (a second character at slope 0,
+ * so nothing of the first one's inside is used) composed with the delta, as each mode says,
+ * gives the full pose's rotations; base root + delta gives the full root. Over 40 phases, up-
+ * and downhill, with limits on at an extrapolated slope. _i: 0 pre-, 1 post-multiplied. */
+START_TEST(test_additive_composes_to_full) {
+    const int J = fx.J;
+    const size_t n = 4 * (size_t)J;
+    float *full = malloc(n * sizeof *full), *base = malloc(n * sizeof *base), *delta = malloc(n * sizeof *delta);
+    const struct {
+        const sw_model *model;
+        const sw_walk *walk;
+        float slope;
+        int limits;
+    } runs[] = {{fx.up, fx.up_walk, 20.0f, 0}, {fx.two, fx.two_walk, -10.0f, 0}, {fx.up, fx.up_walk, 28.0f, 1}};
+    const sw_additive_mode mode = _i ? SW_ADDITIVE_POST_MULTIPLY : SW_ADDITIVE_PRE_MULTIPLY;
+    double worst = 0.0, worst_root = 0.0, largest_angle = 0.0;
+    for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++)
+        for (int k = 0; k < 40; k++) {
+            sw_character_desc cd = {0};
+            cd.walk = runs[r].walk;
+            cd.start_phase = (float)k / 40.0f;
+            cd.start_slope = runs[r].slope;
+            cd.limits = runs[r].limits;
+            sw_character *slope = NULL, *level = NULL;
+            ck_assert_int_eq(sw_character_create(runs[r].model, &cd, &slope), SW_OK);
+            cd.start_slope = 0.0f;
+            cd.limits = 0;
+            ck_assert_int_eq(sw_character_create(runs[r].model, &cd, &level), SW_OK);
+            float root_full[3], root_base[3], root_delta[3];
+            ck_assert_int_eq(sw_character_pose_quat(slope, full, n, root_full), SW_OK);
+            ck_assert_int_eq(sw_character_pose_quat(level, base, n, root_base), SW_OK);
+            ck_assert_int_eq(sw_character_pose_additive(slope, mode, delta, n, root_delta), SW_OK);
+            for (int j = 0; j < J; j++) {
+                const float *d = delta + 4 * j, *b = base + 4 * j;
+                ck_assert(d[3] >= 0.0f); /* the short way round */
+                double composed[4];
+                if (mode == SW_ADDITIVE_PRE_MULTIPLY) quat_mul(d, b, composed);
+                else quat_mul(b, d, composed);
+                worst = fmax(worst, rotation_diff(composed, full + 4 * j));
+                largest_angle = fmax(largest_angle, 2.0 * acos(fmin(1.0, (double)d[3])) * 180.0 / M_PI);
+            }
+            for (int e = 0; e < 3; e++)
+                worst_root = fmax(worst_root, fabs((double)root_base[e] + root_delta[e] - root_full[e]));
+            sw_character_destroy(slope);
+            sw_character_destroy(level);
+        }
+    fprintf(stderr, "character additive (%s): base (+) delta within %.2g of the full rotations, root within %.2g; "
+                    "largest delta %.1f deg\n",
+            _i ? "post" : "pre", worst, worst_root, largest_angle);
+    /* Each quaternion carries about 1e-7 from the polynomial sine and cosine and the three
+     * products; the delta combines two of them and the composition a third: 1e-6 bounds it.
+     * The root: one float subtraction and addition of values under 200 cm (ulp 1.5e-5). */
+    ck_assert_msg(worst < 1e-6, "base (+) additive differs from the full pose by %g", worst);
+    ck_assert_msg(worst_root < 5e-5, "the root's delta is off by %g", worst_root);
+    ck_assert_msg(largest_angle > 2.0, "the deltas are only %g degrees: the test would not see a mistake",
+                  largest_angle);
+    /* At slope 0 the additive is the identity exactly, and the root delta zero. */
+    sw_character *flat = make_character(fx.up, fx.up_walk, 0.4f, 0.0f);
+    float root_delta[3];
+    ck_assert_int_eq(sw_character_pose_additive(flat, mode, delta, n, root_delta), SW_OK);
+    for (int j = 0; j < J; j++) {
+        ck_assert(delta[4 * j] == 0.0f && delta[4 * j + 1] == 0.0f && delta[4 * j + 2] == 0.0f);
+        ck_assert(delta[4 * j + 3] == 1.0f);
+    }
+    for (int e = 0; e < 3; e++) ck_assert(root_delta[e] == 0.0f);
+    sw_character_destroy(flat);
+    free(full);
+    free(base);
+    free(delta);
+}
+END_TEST
+
 Suite *sw_character_suite(void) {
     Suite *s = suite_create("character");
     TCase *tc = tcase_create("runtime");
@@ -1629,6 +1817,9 @@ Suite *sw_character_suite(void) {
     tcase_add_loop_test(tc, test_bad_character_desc, 0, BAD_COUNT);
     tcase_add_test(tc, test_bad_walk_desc);
     tcase_add_test(tc, test_out_of_set_person);
+    tcase_add_test(tc, test_set_and_advance_phase);
+    tcase_add_test(tc, test_engine_driven_playback);
+    tcase_add_loop_test(tc, test_additive_composes_to_full, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -22,6 +22,8 @@ Suite *sw_svg_plot_suite(void);
 Suite *sw_fit_suite(void);
 Suite *sw_synth_suite(void);
 Suite *sw_character_suite(void);
+Suite *sw_layout_suite(void);
+Suite *sw_abi_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
 int sw_test_write_model_fixture(const char *path);
@@ -34,7 +36,7 @@ static const struct {
     {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
     {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
-    {"synth", sw_synth_suite}, {"character", sw_character_suite},
+    {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
 };
 

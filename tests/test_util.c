@@ -72,3 +72,37 @@ int sw_test_run_cli(const char *args, char *out, size_t size) {
     if (status == -1 || !WIFEXITED(status)) return -1;
     return WEXITSTATUS(status);
 }
+
+static void fixture_failed(const char *what, sw_result r, const sw_error *err) {
+    fprintf(stderr, "test fixture: %s failed: %s (%s)\n", what, sw_result_string(r), err ? err->message : "");
+    exit(EXIT_FAILURE);
+}
+
+void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model) {
+    char dir[256], manifest[512];
+    if (!sw_test_temp_dir(dir, sizeof dir)) fixture_failed("mkdtemp", SW_ERROR_IO, NULL);
+    sw_error err;
+    sw_result r = sw_gen_write_set(gen, dir, NULL, &err);
+    if (r != SW_OK) fixture_failed("sw_gen_write_set", r, &err);
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    sw_fit fit;
+    r = sw_fit_run(manifest, NULL, &fit, &err);
+    if (r != SW_OK) fixture_failed("sw_fit_run", r, &err);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    r = sw_model_from_data(&data, NULL, out_model, &err);
+    if (r != SW_OK) fixture_failed("sw_model_from_data", r, &err);
+    if (out_fit) *out_fit = fit;
+    else sw_fit_free(&fit);
+    sw_test_remove_dir(dir);
+}
+
+void sw_test_level_cycle(const sw_gen_desc *gen, int person, double slope, sw_level_cycle *out) {
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(gen, person, slope, &bvh, NULL);
+    if (r != SW_OK) fixture_failed("sw_gen_walk", r, NULL);
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, out, &err);
+    if (r != SW_OK) fixture_failed("sw_level_cycle_from_bvh", r, &err);
+    sw_bvh_free(&bvh);
+}

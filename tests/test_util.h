@@ -35,4 +35,13 @@ int sw_test_remove_dir(const char *dir);
  * or -1 when it could not be run. */
 int sw_test_run_cli(const char *args, char *out, size_t size);
 
+/* Generates the set `gen` describes into a temporary directory, fits it, loads the model from
+ * memory into *out_model and removes the directory. out_fit (optional) keeps the fit (free
+ * with sw_fit_free). Aborts the process on failure (for fixtures). */
+void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model);
+
+/* Person `person`'s prepared level cycle at `slope` from the generator (sw_level_cycle_free).
+ * Aborts the process on failure. */
+void sw_test_level_cycle(const sw_gen_desc *gen, int person, double slope, sw_level_cycle *out);
+
 #endif
