@@ -61,13 +61,7 @@ sw_result demo_walker_create(const sw_model *model, const demo_person *person, c
                              demo_walker *out) {
     memset(out, 0, sizeof *out);
     out->person = person;
-    sw_walk_desc bind = {0};
-    bind.cycle = person->cycle.values;
-    bind.channel_count = (size_t)person->cycle.channel_count;
-    bind.frame_count = person->cycle.frame_count;
-    bind.frame_rate = (float)person->cycle.frame_rate;
-    bind.ground_speed = (float)person->cycle.travel.ground_speed;
-    bind.layout = &person->cycle.layout;
+    sw_walk_desc bind = sw_level_cycle_walk_desc(&person->cycle);
     sw_character_desc cd = {0};
     cd.bind = &bind;
     cd.smoothing_time = o->smoothing_time;

@@ -61,3 +61,14 @@ sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *opt
     out->first_frame = first;
     return SW_OK;
 }
+
+sw_walk_desc sw_level_cycle_walk_desc(const sw_level_cycle *cycle) {
+    sw_walk_desc d = {0};
+    d.cycle = cycle->values;
+    d.channel_count = (size_t)cycle->channel_count;
+    d.frame_count = cycle->frame_count;
+    d.frame_rate = (float)cycle->frame_rate;
+    d.ground_speed = (float)cycle->travel.ground_speed;
+    d.layout = &cycle->layout;
+    return d;
+}

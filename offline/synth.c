@@ -82,12 +82,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
     if (r != SW_OK) return r;
 
-    sw_walk_desc bind = {0};
-    bind.cycle = cycle.values;
-    bind.channel_count = (size_t)cycle.channel_count;
-    bind.frame_count = cycle.frame_count;
-    bind.frame_rate = (float)cycle.frame_rate;
-    bind.layout = &cycle.layout;
+    sw_walk_desc bind = sw_level_cycle_walk_desc(&cycle);
     sw_character_desc cd = {0};
     cd.bind = &bind;
     cd.extrapolation = (float)o.extrapolation;

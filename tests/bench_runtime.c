@@ -247,12 +247,7 @@ static void crowd_make(crowd *cr, const sw_model *model, const sw_walk *walk, co
     cr->roots = calloc((size_t)count * 3, sizeof *cr->roots);
     if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots)
         fail("calloc", SW_ERROR_OUT_OF_MEMORY, NULL);
-    sw_walk_desc bind = {0};
-    bind.cycle = cycle->values;
-    bind.channel_count = (size_t)cycle->channel_count;
-    bind.frame_count = cycle->frame_count;
-    bind.frame_rate = (float)cycle->frame_rate;
-    bind.layout = &cycle->layout;
+    sw_walk_desc bind = sw_level_cycle_walk_desc(cycle);
     for (int i = 0; i < count; i++) {
         sw_character_desc cd = {0};
         if (own_walks) {
@@ -354,12 +349,8 @@ int main(int argc, char **argv) {
 
     /* Binding: best and median of 200. */
     counting walk_bytes = {{0, 0}, 0};
-    sw_walk_desc wd = {0};
-    wd.cycle = cycle.values;
-    wd.channel_count = (size_t)cycle.channel_count;
-    wd.frame_count = cycle.frame_count;
-    wd.frame_rate = (float)cycle.frame_rate;
-    wd.layout = &cycle.layout;
+    sw_walk_desc wd = sw_level_cycle_walk_desc(&cycle);
+    wd.ground_speed = 0.0f;
     wd.allocator = (sw_allocator){count_alloc, count_free, &walk_bytes};
     enum { BINDS = 200 };
     double bind[BINDS];

@@ -26,25 +26,11 @@ static struct {
     sw_walk *walk;
 } fx;
 
-static sw_walk_desc bind_desc(void) {
-    sw_walk_desc d = {0};
-    d.cycle = fx.cycle.values;
-    d.channel_count = (size_t)fx.cycle.channel_count;
-    d.frame_count = fx.cycle.frame_count;
-    d.frame_rate = (float)fx.cycle.frame_rate;
-    d.layout = &fx.cycle.layout;
-    return d;
-}
+static sw_walk_desc bind_desc(void) { return sw_level_cycle_walk_desc(&fx.cycle); }
 
 static void fixture_setup(void) {
     if (fx.ready) return;
-    static const double slopes[] = {0.0, 10.0};
-    fx.gen = (sw_gen_desc){0};
-    fx.gen.seed = 91;
-    fx.gen.people = 2;
-    fx.gen.slope_count = 2;
-    fx.gen.slopes_deg = slopes;
-    fx.gen.duration_s = 5.0;
+    fx.gen = sw_test_small_set(91);
     sw_test_fit_model(&fx.gen, NULL, &fx.model);
     sw_model_get_info(fx.model, &fx.info);
     sw_test_level_cycle(&fx.gen, 0, 0.0, &fx.cycle);

@@ -92,12 +92,7 @@ START_TEST(every_walk_has_cycles_and_binds) {
         sw_gait_free(&gait);
         sw_level_cycle cycle;
         ck_assert_int_eq(sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err), SW_OK);
-        sw_walk_desc bind = {0};
-        bind.cycle = cycle.values;
-        bind.channel_count = (size_t)cycle.channel_count;
-        bind.frame_count = cycle.frame_count;
-        bind.frame_rate = (float)cycle.frame_rate;
-        bind.layout = &cycle.layout;
+        sw_walk_desc bind = sw_level_cycle_walk_desc(&cycle);
         sw_character_desc cd = {0};
         cd.bind = &bind;
         sw_character *ch = NULL;

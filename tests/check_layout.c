@@ -19,13 +19,7 @@ static struct {
 
 static void fixture_setup(void) {
     if (fx.ready) return;
-    static const double slopes[] = {0.0, 10.0};
-    fx.gen = (sw_gen_desc){0};
-    fx.gen.seed = 77;
-    fx.gen.people = 2;
-    fx.gen.slope_count = 2;
-    fx.gen.slopes_deg = slopes;
-    fx.gen.duration_s = 5.0;
+    fx.gen = sw_test_small_set(77);
     sw_test_fit_model(&fx.gen, NULL, &fx.model);
     sw_test_level_cycle(&fx.gen, 0, 0.0, &fx.cycle);
     fx.ready = 1;

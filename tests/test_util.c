@@ -78,6 +78,17 @@ static void fixture_failed(const char *what, sw_result r, const sw_error *err) {
     exit(EXIT_FAILURE);
 }
 
+sw_gen_desc sw_test_small_set(uint64_t seed) {
+    static const double slopes[] = {0.0, 10.0};
+    sw_gen_desc gen = {0};
+    gen.seed = seed;
+    gen.people = 2;
+    gen.slope_count = 2;
+    gen.slopes_deg = slopes;
+    gen.duration_s = 5.0;
+    return gen;
+}
+
 void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model) {
     char dir[256], manifest[512];
     if (!sw_test_temp_dir(dir, sizeof dir)) fixture_failed("mkdtemp", SW_ERROR_IO, NULL);

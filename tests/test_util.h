@@ -35,6 +35,10 @@ int sw_test_remove_dir(const char *dir);
  * or -1 when it could not be run. */
 int sw_test_run_cli(const char *args, char *out, size_t size);
 
+/* A small set for fixtures that need a model on the generator's skeleton: 2 people at 0 and
+ * 10 degrees, 5 s each (a fit of it takes well under a second). */
+sw_gen_desc sw_test_small_set(uint64_t seed);
+
 /* Generates the set `gen` describes into a temporary directory, fits it, loads the model from
  * memory into *out_model and removes the directory. out_fit (optional) keeps the fit (free
  * with sw_fit_free). Aborts the process on failure (for fixtures). */

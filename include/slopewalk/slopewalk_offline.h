@@ -833,6 +833,11 @@ sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *opt
                                   sw_level_cycle *out, sw_error *err);
 void sw_level_cycle_free(sw_level_cycle *cycle);
 
+/* The runtime's binding desc for a level cycle: its values, channel count, frame count and
+ * rate, its layout and its ground speed (travel.ground_speed); the allocator zeroed. Points
+ * into the cycle, which must outlive the binding call. */
+sw_walk_desc sw_level_cycle_walk_desc(const sw_level_cycle *cycle);
+
 
 /* ---------------------------------------------------------------------------------------
  * Synthesis (synth.c): a level walk to a slope walk, through the runtime
