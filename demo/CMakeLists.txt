@@ -64,7 +64,7 @@ set_tests_properties(demo_images PROPERTIES FIXTURES_REQUIRED demo_images)
 find_program(DEMO_XVFB_RUN xvfb-run)
 if(TARGET slopewalk-demo AND DEMO_XVFB_RUN)
   # Under the sanitizers, LSan's exit code is left to leak_check.cmake, which allows only
-  # Mesa's DRI driver's known 112 bytes (see there).
+  # the blocks of the DRI driver Mesa unloads at exit (see there).
   add_test(NAME demo_window
     COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/leak_check.cmake
             ${DEMO_XVFB_RUN} -a -s "-screen 0 1280x720x24"
