@@ -217,7 +217,7 @@ typedef struct sample_at {
     float f, g, slope;
 } sample_at;
 
-static void locate(const sw_character *ch, sample_at *s) {
+static inline void locate(const sw_character *ch, sample_at *s) {
     const sw_walk *w = ch->walk;
     const int C = w->channels, N = w->frames;
     double t = ch->phase * (double)(N - 1);

@@ -452,7 +452,8 @@ typedef struct sw_character_desc {
     /* Either a walk bound before (shared; must outlive the character) ... */
     const sw_walk *walk;
     /* ... or a level cycle that the character binds for itself, into its own block. Its
-     * allocator is not used: the character's allocator below makes every allocation. */
+     * allocator is checked as sw_walk_create checks it but not used: the character's
+     * allocator below makes every allocation. */
     const sw_walk_desc *bind;
     float smoothing_time;  /* seconds, [0, 60]; 0: no smoothing */
     float extrapolation;   /* factor of the largest fitted slope, [1, 100]; 0: 1.5; 1: no
