@@ -46,4 +46,17 @@ void *__wrap_malloc(size_t size);
 void *__real_malloc(size_t size);
 #endif
 
+/* A small set for fixtures that need a model on the generator's skeleton: 2 people at 0 and
+ * 10 degrees, 5 s each (a fit of it takes well under a second). */
+sw_gen_desc sw_test_small_set(uint64_t seed);
+
+/* Generates the set `gen` describes into a temporary directory, fits it, loads the model from
+ * memory into *out_model and removes the directory. out_fit (optional) keeps the fit (free
+ * with sw_fit_free). Aborts the process on failure (for fixtures). */
+void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model);
+
+/* Person `person`'s prepared level cycle at `slope` from the generator (sw_level_cycle_free).
+ * Aborts the process on failure. */
+void sw_test_level_cycle(const sw_gen_desc *gen, int person, double slope, sw_level_cycle *out);
+
 #endif

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/model_write.h"
+#include "crc32.h"
 #include "model_format.h"
 #include "io/error_internal.h"
 
@@ -223,7 +224,7 @@ static void put_header(bytes *b, const sw_model_data *d) {
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
     sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
     sw__wr_u64(h + 24, (uint64_t)(b->size - SW_MODEL_HEADER_SIZE));
-    sw__wr_u32(h + 32, sw_crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
+    sw__wr_u32(h + 32, sw__crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);
 }
 

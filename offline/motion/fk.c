@@ -1,6 +1,6 @@
 /* Forward kinematics: world placement of every joint from one frame of channel values. One
  * computation, in double with rotation matrices (fk_internal.h); the public calls round it to
- * cglm's floats. */
+ * plain floats. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -93,6 +93,12 @@ int sw_skeleton_find_joint(const sw_skeleton *skeleton, const char *name);
  * exactly one channel of each rotation axis, 1 otherwise. */
 int sw_joint_rotation_order(const sw_joint *joint, sw_rotation_order *out_order);
 
+/* The skeleton's layout as the runtime checks it (sw_walk_desc.layout, sw_model_check_layout):
+ * joint names, parents, channel counts and channel types. The arrays live in one block that
+ * *out_memory receives (free() it; the layout points into it and into nothing else).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a malformed skeleton), SW_ERROR_OUT_OF_MEMORY. */
+sw_result sw_skeleton_layout(const sw_skeleton *skeleton, sw_layout *out, void **out_memory);
+
 /* Deep copy. Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_OUT_OF_MEMORY. */
 sw_result sw_skeleton_copy(const sw_skeleton *src, sw_skeleton *out);
 void sw_skeleton_free(sw_skeleton *skeleton);
@@ -124,8 +130,9 @@ typedef struct sw_bvh_read_options {
  * keywords in any case; joint names with any printable characters but white space and
  * braces (`mixamorig:Hips`). One frame per line.
  * Outputs: *out on success (free with sw_bvh_free); *err (optional) on failure.
- * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO, SW_ERROR_OUT_OF_MEMORY and the parse codes
- * of sw_result, each with file, line, column and a sentence in *err.
+ * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO, SW_ERROR_OUT_OF_MEMORY, SW_ERROR_FILE_TOO_LARGE,
+ * SW_ERROR_LIMIT_EXCEEDED and the offline parse codes (slopewalk/offline/error.h), each with
+ * file, line, column and a sentence in *err.
  */
 sw_result sw_bvh_read_file(const char *path, const sw_bvh_read_options *options, sw_bvh *out,
                            sw_error *err);

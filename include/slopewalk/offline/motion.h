@@ -10,8 +10,6 @@
 #ifndef SLOPEWALK_OFFLINE_MOTION_H
 #define SLOPEWALK_OFFLINE_MOTION_H
 
-#include <cglm/types.h>
-
 #include "../slopewalk.h"
 #include "bvh.h"
 #include "error.h"
@@ -21,16 +19,17 @@ extern "C" {
 #endif
 
 /* ---------------------------------------------------------------------------------------
- * Forward kinematics (offline/motion/fk.c): computed in double, returned in cglm's floats.
+ * Forward kinematics (offline/motion/fk.c): computed in double, returned in plain floats.
  * The cycle preparation's treadmill heading uses the same computation in double.
  * ------------------------------------------------------------------------------------- */
 
-/* A joint's placement in world space. */
+/* A joint's placement in world space: plain floats (40 bytes, float alignment), whatever
+ * math library the caller uses. */
 typedef struct sw_joint_world {
-    vec3 position;   /* world position of the joint */
-    versor rotation; /* world orientation (the product of the local rotations from the root), a
-                        unit quaternion x, y, z, w with w >= 0 */
-    vec3 end_site;   /* world position of the End Site, when the joint has one; else = position */
+    float position[3]; /* world position of the joint */
+    float rotation[4]; /* world orientation (the product of the local rotations from the root), a
+                          unit quaternion x, y, z, w with w >= 0 */
+    float end_site[3]; /* world position of the End Site, when the joint has one; else = position */
 } sw_joint_world;
 
 /*
@@ -199,9 +198,13 @@ sw_result sw_cycle_prepare(const sw_skeleton *skeleton, const double *frames_in,
 /* One prepared level cycle taken from a clip, in the clip's channel layout. */
 typedef struct sw_level_cycle {
     int frame_count;      /* N: contact to contact, inclusive */
+    int channel_count;    /* C: floats per frame */
     double frame_rate;    /* of the clip */
     float *values;        /* N x C floats, prepared (heading +Z, root travel removed): what
-                             sw_walk_desc / sw_character_desc take */
+                             sw_walk_desc takes */
+    sw_layout layout;     /* the clip's joints and channels (sw_skeleton_layout), for
+                             sw_walk_desc.layout; points into layout_memory */
+    void *layout_memory;  /* freed by sw_level_cycle_free */
     int first_frame;      /* where the cycle starts in the clip */
     int cycle_count;      /* complete cycles the clip holds */
     sw_cycle_travel travel; /* what preparation removed, to put the travel back */
@@ -211,10 +214,15 @@ typedef struct sw_level_cycle {
  * prepares it (sw_cycle_prepare). root_scale multiplies the root's position channels first
  * (1 keeps them; for another character, the ratio of leg lengths). Errors: those of
  * sw_gait_find, sw_gait_representative and sw_cycle_prepare; SW_ERROR_OUT_OF_MEMORY.
- * Allocates out->values (sw_level_cycle_free). */
+ * Allocates out->values and the layout's block (sw_level_cycle_free). */
 sw_result sw_level_cycle_from_bvh(const sw_bvh *bvh, const sw_cycle_options *options, double root_scale,
                                   sw_level_cycle *out, sw_error *err);
 void sw_level_cycle_free(sw_level_cycle *cycle);
+
+/* The runtime's binding desc for a level cycle: its values, channel count, frame count and
+ * rate, its layout and its ground speed (travel.ground_speed); the allocator zeroed. Points
+ * into the cycle, which must outlive the binding call. */
+sw_walk_desc sw_level_cycle_walk_desc(const sw_level_cycle *cycle);
 
 #ifdef __cplusplus
 }

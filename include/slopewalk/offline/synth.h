@@ -41,8 +41,9 @@ typedef struct sw_synth_result {
  * input's frame rate, the root travelling continuously along the input's heading (the stride
  * kept, so the ground speed falls as the cycle lengthens). out: a BVH on the input's skeleton.
  * At slope 0 the frames are the input cycle's own frames.
- * Errors: SW_ERROR_INVALID_ARGUMENT (a skeleton that differs from the model's, options out of
- * range), those of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
+ * Errors: SW_ERROR_LAYOUT_MISMATCH (a skeleton that differs from the model's: *err names the
+ * first joint or channel that differs), SW_ERROR_INVALID_ARGUMENT (options out of range), those
+ * of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
  */
 sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
                    sw_synth_result *result, sw_error *err);
