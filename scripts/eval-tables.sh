@@ -1,7 +1,7 @@
 #!/bin/sh
 # Regenerates the evaluation tables the README and docs/evaluation.md quote, in Markdown: the
 # default generated set (slopewalk gen defaults: 6 people x 0-20 deg x 20 s) and the CMU-derived
-# set (4 real walkers, slope walks derived by offline/derive.c) with its truth walks, for the
+# set (4 real walkers, slope walks derived by offline/eval/derive.c) with its truth walks, for the
 # documented response and the second one. With VARIANTS=1 also every alignment variant side by
 # side (docs/alignment.md; about two minutes more).
 # usage: [VARIANTS=1] scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR]

@@ -19,9 +19,15 @@ struct sw_model {
     float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k; or NULL */
     int has_side[2];
     /* the alignment section (docs/model-format.md, ALGN); without it: DTW and no events */
-    int feet[2];                 /* right, left foot joints */
+    sw_model_alignment alignment;
     double reference_events[SW__EVENT_COUNT];
     sw__chain chains[2];         /* root to the right foot, root to the left foot */
 };
+
+/* The comparison behind sw_model_check_layout on a layout already read under the growth rule
+ * (or NULL): SW_OK, SW_ERROR_LAYOUT_MISMATCH (out, optional, gets the difference without its
+ * sentence) or SW_ERROR_INVALID_ARGUMENT. */
+sw_result sw__layout_compare(const sw_model *model, size_t channel_count, const sw_layout *layout,
+                             sw_layout_mismatch *out);
 
 #endif

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 
 #include "allocator.h"
+#include "crc32.h"
+#include "desc.h"
 #include "model_format.h"
 #include "model_internal.h"
 #include "registration.h"
@@ -273,7 +275,7 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (payload > size - header_size) return SW_ERROR_TRUNCATED; /* subtraction: cannot overflow */
     if (payload < size - header_size) return SW_ERROR_BAD_HEADER;
     const unsigned char *body = p + header_size;
-    if (sw_crc32(0, body, (size_t)payload) != sw__rd_u32(p + 32)) return SW_ERROR_CHECKSUM_MISMATCH;
+    if (sw__crc32(0, body, (size_t)payload) != sw__rd_u32(p + 32)) return SW_ERROR_CHECKSUM_MISMATCH;
     sw_result r = find_sections(body, payload, sections, m);
     if (r == SW_OK) r = parse_meta(m);
     if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0)) r = SW_ERROR_BAD_HEADER;
@@ -284,6 +286,51 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
 }
 
 
+/* Where a loaded model's pieces stand in its one block. */
+typedef struct model_pieces {
+    sw_model *model;
+    sw_model_joint *joints;
+    char *names;
+    unsigned char *types;
+    float *reference, *mean, *weights, *ranges;
+    int *pca_index;
+    double *r, *intercept, *slope;
+    float *components, *directions;
+} model_pieces;
+
+/* The model's block (sw__layout), from the validated counts: every count is capped and the file
+ * (<= 1 GiB) bounds the arrays, so no size overflows. With memory NULL it only measures; else
+ * *out gets where each piece stands. Returns the block's size. */
+static size_t model_layout(const parsed *m, void *memory, model_pieces *out) {
+    size_t mc = (size_t)m->frames * m->channels, k = (size_t)m->component_count[0] + m->component_count[1];
+    sw__layout l = {memory, 0};
+    out->model = sw__layout_take(&l, sizeof(sw_model));
+    out->joints = sw__layout_take(&l, m->joints * sizeof(sw_model_joint));
+    out->names = sw__layout_take(&l, (size_t)m->name_bytes);
+    out->types = sw__layout_take(&l, m->channels);
+    out->reference = sw__layout_take(&l, mc * sizeof(float));
+    out->mean = sw__layout_take(&l, mc * sizeof(float));
+    out->weights = sw__layout_take(&l, m->channels * sizeof(float));
+    out->ranges = sw__layout_take(&l, 2 * (size_t)m->channels * sizeof(float));
+    out->pca_index = sw__layout_take(&l, k * sizeof(int));
+    out->r = sw__layout_take(&l, k * sizeof(double));
+    out->intercept = sw__layout_take(&l, k * sizeof(double));
+    out->slope = sw__layout_take(&l, k * sizeof(double));
+    out->components = sw__layout_take(&l, k * mc * sizeof(float));
+    out->directions = sw__layout_take(&l, 2 * mc * sizeof(float));
+    return l.size;
+}
+
+/* The desc's allocator (malloc/free for no desc or a zeroed one). Returns 0 for a desc size
+ * this library does not know or half an allocator. */
+static int model_allocator(const sw_model_desc *desc, sw_allocator *out) {
+    sw_model_desc d = {0};
+    if (desc && !SW__DESC_READ(&d, desc)) return 0;
+    if (!d.allocator.alloc != !d.allocator.free) return 0;
+    *out = sw__allocator_or_default(d.allocator);
+    return 1;
+}
+
 static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
 }
@@ -293,46 +340,36 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     *out = NULL;
     if (!data) return SW_ERROR_INVALID_ARGUMENT;
     if (size > SW_MODEL_MAX_SIZE) return SW_ERROR_FILE_TOO_LARGE;
-    sw_allocator a = desc ? desc->allocator : (sw_allocator){0};
-    if (!a.alloc != !a.free) return SW_ERROR_INVALID_ARGUMENT;
-    a = sw__allocator_or_default(a);
+    sw_allocator a;
+    if (!model_allocator(desc, &a)) return SW_ERROR_INVALID_ARGUMENT;
     parsed m;
     memset(&m, 0, sizeof m);
     sw_result r = validate(data, size, &m);
     if (r != SW_OK) return r;
 
-    /* Sizes: every count is capped, and the file (<= 1 GiB) bounds the arrays. */
-    size_t mc = (size_t)m.frames * m.channels, k_total = (size_t)m.component_count[0] + m.component_count[1];
-    size_t total = sw__align16(sizeof(sw_model)) + sw__align16(m.joints * sizeof(sw_model_joint)) +
-                   sw__align16((size_t)m.name_bytes) + sw__align16(m.channels) + 2 * sw__align16(mc * sizeof(float)) +
-                   sw__align16(m.channels * sizeof(float)) + sw__align16(2 * m.channels * sizeof(float)) +
-                   sw__align16(k_total * sizeof(int)) + 3 * sw__align16(k_total * sizeof(double)) +
-                   sw__align16(k_total * mc * sizeof(float)) + 2 * sw__align16(mc * sizeof(float));
-    unsigned char *block = a.alloc(total, a.user);
+    model_pieces pc;
+    size_t total = model_layout(&m, NULL, &pc), mc = (size_t)m.frames * m.channels;
+    void *block = a.alloc(total, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, total);
-    size_t at = 0;
-#define SW_TAKE(type, count) ((type *)(void *)(block + (at += sw__align16((count) * sizeof(type))) - sw__align16((count) * sizeof(type))))
-    sw_model *model = SW_TAKE(sw_model, 1);
+    model_layout(&m, block, &pc);
+    sw_model *model = pc.model;
     model->allocator = a;
-    model->joints = SW_TAKE(sw_model_joint, m.joints);
-    char *names = SW_TAKE(char, (size_t)m.name_bytes);
-    unsigned char *types = SW_TAKE(unsigned char, m.channels);
-    model->reference = SW_TAKE(float, mc);
-    model->mean = SW_TAKE(float, mc);
-    model->weights = SW_TAKE(float, m.channels);
-    model->ranges = SW_TAKE(float, 2 * (size_t)m.channels);
-    int *pca_index = SW_TAKE(int, k_total);
-    double *rs = SW_TAKE(double, k_total), *intercepts = SW_TAKE(double, k_total), *slopes = SW_TAKE(double, k_total);
-    float *components = SW_TAKE(float, k_total * mc);
-    float *directions = SW_TAKE(float, 2 * mc);
-#undef SW_TAKE
+    model->joints = pc.joints;
+    char *names = pc.names;
+    unsigned char *types = pc.types;
+    model->reference = pc.reference;
+    model->mean = pc.mean;
+    model->weights = pc.weights;
+    model->ranges = pc.ranges;
+    int *pca_index = pc.pca_index;
+    double *rs = pc.r, *intercepts = pc.intercept, *slopes = pc.slope;
+    float *components = pc.components, *directions = pc.directions;
 
     parse_skel(&m, model, names, types, NULL); /* validated above: cannot fail */
     if (m.algn.body) {
         for (int f = 0; f < 2; f++) {
-            model->feet[f] = (int)m.feet[f];
-            if (!sw__chain_build(model->joints, read_model_joint, (int)m.joints, model->feet[f], &model->chains[f])) {
+            if (!sw__chain_build(model->joints, read_model_joint, (int)m.joints, (int)m.feet[f], &model->chains[f])) {
                 a.free(block, a.user);
                 return SW_ERROR_LIMIT_EXCEEDED;
             }
@@ -399,12 +436,17 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     info->dtw_band = m.dtw_band;
     info->dtw_slope_factor = m.dtw_slope_factor;
     info->dtw_max_run = (int)m.dtw_max_run;
-    info->alignment = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
-    info->has_gait_events = m.algn.body != NULL;
-    info->right_foot = m.algn.body ? (int)m.feet[0] : -1;
-    info->left_foot = m.algn.body ? (int)m.feet[1] : -1;
-    info->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
-    info->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
+    sw_model_alignment *al = &model->alignment;
+    al->method = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
+    al->has_gait_events = m.algn.body != NULL;
+    al->right_foot = m.algn.body ? (int)m.feet[0] : -1;
+    al->left_foot = m.algn.body ? (int)m.feet[1] : -1;
+    al->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
+    al->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
+    if (m.algn.body)
+        al->reference_events = (sw_gait_events){0.0f, (float)m.events[SW__EVENT_LEFT_TOE_OFF],
+                                                (float)m.events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                                (float)m.events[SW__EVENT_RIGHT_TOE_OFF]};
     *out = model;
     return SW_OK;
 }
@@ -428,12 +470,11 @@ sw_result sw_model_load_file(const char *path, const sw_model_desc *desc, sw_mod
         fclose(f);
         return SW_ERROR_FILE_TOO_LARGE;
     }
-    sw_allocator a = desc ? desc->allocator : (sw_allocator){0};
-    if (!a.alloc != !a.free) {
+    sw_allocator a;
+    if (!model_allocator(desc, &a)) {
         fclose(f);
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    a = sw__allocator_or_default(a);
     size_t size = (size_t)length;
     unsigned char *buf = a.alloc(size ? size : 1, a.user);
     if (!buf) {
@@ -454,30 +495,32 @@ void sw_model_destroy(sw_model *model) {
     a.free(model, a.user);
 }
 
-void sw_model_get_info(const sw_model *model, sw_model_info *out) {
-    if (!out) return;
+sw_result sw_model_get_info(const sw_model *model, sw_model_info *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
     if (!model) {
         memset(out, 0, sizeof *out);
-        return;
+        return SW_ERROR_INVALID_ARGUMENT;
     }
     *out = model->info;
+    return SW_OK;
 }
 
-int sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out) {
-    if (!model || !out || joint < 0 || joint >= model->info.joint_count) return 0;
+sw_result sw_model_get_joint(const sw_model *model, int joint, sw_model_joint *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
+    if (joint < 0 || joint >= model->info.joint_count) return SW_ERROR_INDEX_OUT_OF_RANGE;
     *out = model->joints[joint];
-    return 1;
+    return SW_OK;
 }
 
-int sw_model_get_side(const sw_model *model, int side, sw_model_side *out) {
-    if (!model || !out) return 0;
+sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
     for (int i = 0; i < model->side_count; i++) {
         if (model->sides[i].side == side) {
             *out = model->sides[i];
-            return 1;
+            return SW_OK;
         }
     }
-    return 0;
+    return SW_ERROR_INDEX_OUT_OF_RANGE;
 }
 
 const float *sw_model_reference(const sw_model *model) { return model ? model->reference : NULL; }
@@ -486,4 +529,14 @@ const float *sw_model_weights(const sw_model *model) { return model ? model->wei
 const float *sw_model_channel_ranges(const sw_model *model) { return model ? model->ranges : NULL; }
 const float *sw_model_direction(const sw_model *model, int side) {
     return model && (side == 0 || side == 1) ? model->direction[side] : NULL;
+}
+
+sw_result sw_model_get_alignment(const sw_model *model, sw_model_alignment *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    if (!model) {
+        *out = (sw_model_alignment){0};
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    *out = model->alignment;
+    return SW_OK;
 }

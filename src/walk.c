@@ -1,34 +1,117 @@
-/* Binding a character's level cycle to a model: the fit's DTW onto the model's reference,
- * done once, so that every frame only interpolates. */
+/* Binding a character's level cycle to a model: the fit's registration onto the model's
+ * reference (docs/alignment.md), done once, so that every frame only interpolates. */
 #include <math.h>
 #include <stdlib.h>
 
 #include "allocator.h"
+#include "angle.h"
+#include "desc.h"
 #include "registration.h"
 #include "walk_internal.h"
 
-size_t sw__walk_size(const sw_model *model, int frames) {
+/* A walk's block (sw__layout): the struct, then own (N x C), tau (M), ref_at (N), own_range
+ * (C x 2). With memory NULL it only measures; else the walk stands at memory and its arrays
+ * are pointed into the block. Returns the block's size. */
+static size_t walk_layout(const sw_model *model, int frames, void *memory) {
     size_t n = (size_t)frames, c = (size_t)model->info.channel_count, m = (size_t)model->info.frame_count;
-    return sw__align16(sizeof(sw_walk)) + sw__align16(n * c * sizeof(float)) + sw__align16(m * sizeof(double)) +
-           sw__align16(n * sizeof(int)) + sw__align16(2 * c * sizeof(float));
+    sw__layout l = {memory, 0};
+    sw_walk *walk = sw__layout_take(&l, sizeof(sw_walk));
+    float *own = sw__layout_take(&l, n * c * sizeof(float));
+    double *tau = sw__layout_take(&l, m * sizeof(double));
+    int *ref_at = sw__layout_take(&l, n * sizeof(int));
+    float *own_range = sw__layout_take(&l, 2 * c * sizeof(float));
+    if (walk) {
+        walk->own = own;
+        walk->tau = tau;
+        walk->ref_at = ref_at;
+        walk->own_range = own_range;
+    }
+    return l.size;
 }
 
-sw_result sw__walk_check_desc(const sw_model *model, const sw_walk_desc *desc) {
-    if (!model || !desc || !desc->cycle) return SW_ERROR_INVALID_ARGUMENT;
-    if (desc->frame_count < 3 || desc->frame_count > SW_WALK_MAX_FRAMES) return SW_ERROR_INVALID_ARGUMENT;
-    if (!(desc->frame_rate > 0.0f && desc->frame_rate <= 10000.0f)) return SW_ERROR_INVALID_ARGUMENT;
-    if (!isfinite(desc->ground_speed) || desc->ground_speed < 0.0f) return SW_ERROR_INVALID_ARGUMENT;
-    if (!desc->allocator.alloc != !desc->allocator.free) return SW_ERROR_INVALID_ARGUMENT;
-    size_t count = (size_t)desc->frame_count * (size_t)model->info.channel_count;
-    for (size_t i = 0; i < count; i++)
-        if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
-    if (desc->events) {
-        const sw_gait_events *e = desc->events;
+size_t sw__walk_size(const sw_model *model, int frames) { return walk_layout(model, frames, NULL); }
+
+/* The binding's scratch block (sw__layout): the registration's work (src/registration.c),
+ * the reference and the own cycle in double ((M + N) x C), the weights (C) and the events'
+ * signal (N). With memory NULL it only measures. Returns the block's size. */
+typedef struct bind_scratch {
+    void *work;
+    double *ref, *own, *weights, *signal;
+} bind_scratch;
+
+static size_t scratch_layout(int M, int N, int C, size_t work, void *memory, bind_scratch *out) {
+    size_t m = (size_t)M, n = (size_t)N, c = (size_t)C;
+    sw__layout l = {memory, 0};
+    out->work = sw__layout_take(&l, work);
+    out->ref = sw__layout_take(&l, (m + n) * c * sizeof(double));
+    out->own = out->ref ? out->ref + m * c : NULL;
+    out->weights = sw__layout_take(&l, c * sizeof(double));
+    out->signal = sw__layout_take(&l, n * sizeof(double));
+    return l.size;
+}
+
+/* The model's registration problem (the reference and weights set at binding). */
+static sw__registration registration_of(const sw_model *model) {
+    const sw_model_info *info = &model->info;
+    const sw_model_alignment *al = &model->alignment;
+    sw__registration reg = {al->method,         NULL, info->frame_count,     info->channel_count,
+                            NULL,               model->reference_events, info->dtw_band, info->dtw_slope_factor,
+                            info->dtw_max_run,  al->events_band,         al->events_smoothing};
+    return reg;
+}
+
+/* The alignment's scratch size for N own frames. */
+typedef struct scratch_plan {
+    size_t work, total;
+} scratch_plan;
+
+static int plan_scratch(const sw_model *model, int N, scratch_plan *out) {
+    const int C = model->info.channel_count, M = model->info.frame_count;
+    int W = 0;
+    for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
+    sw__registration reg = registration_of(model);
+    out->work = sw__registration_work_size(&reg, N, W);
+    if (out->work == 0) return 0; /* the run limit cannot stretch M onto N frames */
+    bind_scratch unused;
+    out->total = scratch_layout(M, N, C, out->work, NULL, &unused);
+    return 1;
+}
+
+int sw__walk_scratch_size(const sw_model *model, int frames, size_t *out) {
+    scratch_plan plan;
+    if (!plan_scratch(model, frames, &plan)) return 0;
+    *out = plan.total;
+    return 1;
+}
+
+sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw_walk_desc *out) {
+    if (!model || !desc || !sw__desc_read(out, desc, sizeof(sw__walk_desc_0_2), sizeof *out) || !out->cycle)
+        return SW_ERROR_INVALID_ARGUMENT;
+    /* The layout first: nothing of the cycle is read until its row length is the model's. */
+    sw_layout layout;
+    if (out->layout && !SW__DESC_READ(&layout, out->layout)) return SW_ERROR_INVALID_ARGUMENT;
+    sw_result r = sw__layout_compare(model, out->channel_count, out->layout ? &layout : NULL, NULL);
+    if (r != SW_OK) return r;
+    if (out->frame_count < 3 || out->frame_count > SW_WALK_MAX_FRAMES) return SW_ERROR_INVALID_ARGUMENT;
+    if (!(out->frame_rate > 0.0f && out->frame_rate <= 10000.0f)) return SW_ERROR_INVALID_ARGUMENT;
+    if (!isfinite(out->ground_speed) || out->ground_speed < 0.0f) return SW_ERROR_INVALID_ARGUMENT;
+    if (!out->allocator.alloc != !out->allocator.free) return SW_ERROR_INVALID_ARGUMENT;
+    size_t scratch;
+    if (!sw__walk_scratch_size(model, out->frame_count, &scratch)) return SW_ERROR_INVALID_ARGUMENT;
+    if (out->events) {
+        const sw_gait_events *e = out->events;
         if (!isfinite(e->right_heel_strike) || !isfinite(e->left_toe_off) || !isfinite(e->left_heel_strike) ||
             !isfinite(e->right_toe_off))
             return SW_ERROR_NON_FINITE;
         if (e->right_heel_strike != 0.0f) return SW_ERROR_INVALID_ARGUMENT;
     }
+    return SW_OK;
+}
+
+sw_result sw__walk_check_values(const sw_walk_desc *desc) {
+    size_t count = (size_t)desc->frame_count * desc->channel_count;
+    for (size_t i = 0; i < count; i++)
+        if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
     return SW_OK;
 }
 
@@ -47,37 +130,15 @@ static sw_result own_events(const sw_model *model, const sw_walk_desc *desc, con
     return ok ? SW_OK : SW_ERROR_GAIT_EVENTS;
 }
 
-/* Unwraps a rotation channel in time and shifts it by a multiple of 360 so its mean lies
- * within 180 of `target` (the reference's mean): plain differences are then meaningful. */
-static void to_branch(double *x, int frames, int stride, double target) {
-    for (int f = 1; f < frames; f++) {
-        double d = x[(size_t)f * (size_t)stride] - x[(size_t)(f - 1) * (size_t)stride];
-        x[(size_t)f * (size_t)stride] -= 360.0 * floor((d + 180.0) / 360.0);
-    }
-    double mean = 0.0;
-    for (int f = 0; f < frames; f++) mean += x[(size_t)f * (size_t)stride];
-    mean /= frames;
-    double shift = 360.0 * floor((target - mean + 180.0) / 360.0);
-    for (int f = 0; f < frames; f++) x[(size_t)f * (size_t)stride] += shift;
-}
-
-sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk, void *memory) {
+sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allocator a, sw_walk *walk) {
     const int N = desc->frame_count, C = model->info.channel_count, M = model->info.frame_count;
-    unsigned char *p = memory;
-    size_t at = sw__align16(sizeof(sw_walk));
+    walk_layout(model, N, walk);
     walk->model = model;
     walk->frames = N;
     walk->channels = C;
     walk->ref_frames = M;
     walk->duration = (double)(N - 1) / (double)desc->frame_rate;
     walk->ground_speed = desc->ground_speed;
-    walk->own = (float *)(void *)(p + at);
-    at += sw__align16((size_t)N * (size_t)C * sizeof(float));
-    walk->tau = (double *)(void *)(p + at);
-    at += sw__align16((size_t)M * sizeof(double));
-    walk->ref_at = (int *)(void *)(p + at);
-    at += sw__align16((size_t)N * sizeof(int));
-    walk->own_range = (float *)(void *)(p + at);
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) walk->own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) {
         float lo = INFINITY, hi = -INFINITY;
@@ -91,24 +152,16 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
     }
 
     /* The alignment, in double as in the fit, on copies put on the reference's branch. */
-    const sw_model_info *info = &model->info;
-    sw__registration reg = {info->alignment, NULL, M, C, NULL, model->reference_events, info->dtw_band,
-                            info->dtw_slope_factor, info->dtw_max_run, info->events_band, info->events_smoothing};
-    int W = 0;
-    for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
-    size_t work = sw__registration_work_size(&reg, N, W);
-    if (work == 0) return SW_ERROR_INVALID_ARGUMENT; /* the run limit cannot stretch M onto N frames */
-    size_t scratch = sw__align16(work) + sw__align16((size_t)(M + N) * (size_t)C * sizeof(double)) +
-                     sw__align16((size_t)C * sizeof(double)) + sw__align16((size_t)N * sizeof(double));
-    sw_allocator a = sw__allocator_or_default(desc->allocator);
-    unsigned char *s = a.alloc(scratch, a.user);
+    scratch_plan plan;
+    if (!plan_scratch(model, N, &plan)) return SW_ERROR_INVALID_ARGUMENT; /* checked with the desc */
+    void *s = a.alloc(plan.total, a.user);
     if (!s) return SW_ERROR_OUT_OF_MEMORY;
-    size_t sat = sw__align16(work);
-    double *ref = (double *)(void *)(s + sat), *own = ref + (size_t)M * (size_t)C;
-    sat += sw__align16((size_t)(M + N) * (size_t)C * sizeof(double));
-    double *weights = (double *)(void *)(s + sat);
-    sat += sw__align16((size_t)C * sizeof(double));
-    double *signal = (double *)(void *)(s + sat);
+    bind_scratch sc;
+    scratch_layout(M, N, C, plan.work, s, &sc);
+    double *ref = sc.ref, *own = sc.own, *weights = sc.weights;
+    sw__registration reg = registration_of(model);
+    reg.ref = ref;
+    reg.weights = weights;
     for (size_t i = 0; i < (size_t)M * (size_t)C; i++) ref[i] = model->reference[i];
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) weights[c] = model->weights[c];
@@ -119,25 +172,29 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
             int c = joint->first_channel + k;
             double mean = 0.0;
             for (int m = 0; m < M; m++) mean += ref[(size_t)m * (size_t)C + (size_t)c];
-            to_branch(own + c, N, C, mean / M);
+            /* the fit's rule (shared/angle.h): plain differences to the reference are then meaningful */
+            sw__angles_to_branch(own + c, N, (size_t)C, mean / M);
         }
     }
-    reg.ref = ref;
-    reg.weights = weights;
+    /* The events: a desc's must be valid for any model; detected ones only where the model
+     * aligns on them (DTW and time normalisation bind a cycle without events). */
     sw_result r = SW_OK;
-    walk->has_events = info->has_gait_events;
+    walk->has_events = model->alignment.has_gait_events;
     if (walk->has_events) {
-        r = own_events(model, desc, own, signal, walk->events);
+        r = own_events(model, desc, own, sc.signal, walk->events);
         for (int k = 0; k < SW__EVENT_COUNT; k++) walk->reference_events[k] = model->reference_events[k];
-        int needs_events = info->alignment == SW__ALIGN_EVENTS || info->alignment == SW__ALIGN_EVENTS_DTW;
-        if (r != SW_OK && !desc->events && !needs_events) { /* DTW and linear need none: keep none */
+        int needs_events = reg.method == SW__ALIGN_EVENTS || reg.method == SW__ALIGN_EVENTS_DTW;
+        if (r != SW_OK && !desc->events && !needs_events) {
             walk->has_events = 0;
             r = SW_OK;
         }
+    } else if (desc->events) {
+        double given[SW__EVENT_COUNT];
+        r = own_events(model, desc, own, sc.signal, given);
     }
     double cost = 0.0;
     if (r == SW_OK) {
-        int status = sw__register(&reg, own, N, walk->events, s, walk->tau, &cost);
+        int status = sw__register(&reg, own, N, walk->events, sc.work, walk->tau, &cost);
         if (status != SW__DTW_OK) r = status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
     }
     a.free(s, a.user);
@@ -155,14 +212,16 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_walk
 sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_walk **out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     *out = NULL;
-    sw_result r = sw__walk_check_desc(model, desc);
+    sw_walk_desc d;
+    sw_result r = sw__walk_read_desc(model, desc, &d);
+    if (r == SW_OK) r = sw__walk_check_values(&d);
     if (r != SW_OK) return r;
-    sw_allocator a = sw__allocator_or_default(desc->allocator);
-    void *block = a.alloc(sw__walk_size(model, desc->frame_count), a.user);
+    sw_allocator a = sw__allocator_or_default(d.allocator);
+    void *block = a.alloc(sw__walk_size(model, d.frame_count), a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     sw_walk *walk = block;
     walk->allocator = a;
-    r = sw__walk_bind(model, desc, walk, block);
+    r = sw__walk_bind(model, &d, a, walk);
     if (r != SW_OK) {
         a.free(block, a.user);
         return r;
@@ -171,22 +230,38 @@ sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_wal
     return SW_OK;
 }
 
+sw_result sw_walk_memory_size(const sw_model *model, int frame_count, size_t *out_bytes, size_t *out_scratch_bytes) {
+    size_t scratch;
+    if (!model || frame_count < 3 || frame_count > SW_WALK_MAX_FRAMES ||
+        !sw__walk_scratch_size(model, frame_count, &scratch))
+        return SW_ERROR_INVALID_ARGUMENT;
+    if (out_bytes) *out_bytes = sw__walk_size(model, frame_count);
+    if (out_scratch_bytes) *out_scratch_bytes = scratch;
+    return SW_OK;
+}
+
 void sw_walk_destroy(sw_walk *walk) {
     if (walk) walk->allocator.free(walk, walk->allocator.user);
 }
 
-void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
-    if (!out) return;
+sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
     if (!walk) {
         *out = (sw_walk_info){0};
-        return;
+        return SW_ERROR_INVALID_ARGUMENT;
     }
     out->frame_count = walk->frames;
     out->duration = walk->duration;
     out->dtw_cost = walk->dtw_cost;
     out->time_map = walk->tau;
+    return SW_OK;
+}
+
+sw_result sw_walk_get_events(const sw_walk *walk, sw_walk_events *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    *out = (sw_walk_events){0};
+    if (!walk) return SW_ERROR_INVALID_ARGUMENT;
     out->has_events = walk->has_events;
-    out->events = out->reference_events = (sw_gait_events){0.0f, 0.0f, 0.0f, 0.0f};
     if (walk->has_events) {
         out->events = (sw_gait_events){0.0f, (float)walk->events[SW__EVENT_LEFT_TOE_OFF],
                                        (float)walk->events[SW__EVENT_LEFT_HEEL_STRIKE],
@@ -195,4 +270,5 @@ void sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
                                                  (float)walk->reference_events[SW__EVENT_LEFT_HEEL_STRIKE],
                                                  (float)walk->reference_events[SW__EVENT_RIGHT_TOE_OFF]};
     }
+    return SW_OK;
 }

@@ -6,7 +6,7 @@ set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character alignment eval cmu_pipeline cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi alignment eval cmu_pipeline cli)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -14,7 +14,7 @@ endforeach()
 
 add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
-target_link_libraries(sw_tests PRIVATE slopewalk_offline PkgConfig::CHECK)
+target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
 # (mkdtemp, popen) and M_PI.
 target_compile_options(sw_tests PRIVATE -Wno-double-promotion)
@@ -24,12 +24,38 @@ target_compile_definitions(sw_tests PRIVATE
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
 add_dependencies(sw_tests slopewalk_cli)
+# Allocation failures on demand (sw_test_fail_malloc): with GNU-style linkers every call to
+# malloc linked into the runner, the libraries' included, goes through __wrap_malloc in
+# test_util.c. Where the linker cannot, the tests that need it are left out.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_link_options(sw_tests PRIVATE -Wl,--wrap=malloc)
+  target_compile_definitions(sw_tests PRIVATE SW_TEST_MALLOC_WRAP=1)
+endif()
 
 foreach(suite ${SW_SUITES})
   add_test(NAME ${suite} COMMAND sw_tests ${suite})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
+
+# Every public header compiles on its own (it includes what it needs), twice in a row (its
+# guard works), with the project's warnings: a build-time check, one object per header.
+set(SW_HEADER_CHECK_SOURCES)
+foreach(h slopewalk slopewalk_offline ${SW_OFFLINE_HEADER_NAMES})
+  if(h STREQUAL "slopewalk" OR h STREQUAL "slopewalk_offline")
+    set(include "slopewalk/${h}.h")
+  else()
+    set(include "slopewalk/offline/${h}.h")
+  endif()
+  string(REPLACE "/" "_" stem "${include}")
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.c")
+  file(WRITE "${source}.in" "#include \"${include}\"\n#include \"${include}\"\n")
+  configure_file("${source}.in" "${source}" COPYONLY)
+  list(APPEND SW_HEADER_CHECK_SOURCES "${source}")
+endforeach()
+add_library(sw_header_check OBJECT ${SW_HEADER_CHECK_SOURCES})
+sw_target_defaults(sw_header_check)
+add_dependencies(sw_tests sw_header_check)
 
 # Benchmarks print figures; they are programs, never timed tests.
 add_executable(bench_bvh bench_bvh.c)
@@ -44,6 +70,11 @@ foreach(bench bench_fit bench_runtime)
   target_compile_definitions(${bench} PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
 endforeach()
 target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
+
+# The shared library's exports, soname and header version, and the header alone as C and C++.
+add_test(NAME abi_exports
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_exports.sh $<TARGET_FILE:slopewalk> ${PROJECT_SOURCE_DIR}/include
+          ${PROJECT_VERSION})
 
 # An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
 # under the sanitizers: the consumer is built without them.

@@ -6,9 +6,10 @@
  * 20 s), fits it in process and loads the model from memory; with one it loads that model
  * (which must be on the generator's standard character). It binds person 0's level cycle and
  * measures, best of several repetitions (CLOCK_MONOTONIC):
- * - ns per character-frame of sw_character_update + sw_character_pose (channels) and of
- *   update + sw_character_pose_quat, for 1, 100 and 10,000 characters sharing one walk, for 100
- *   characters each binding its own walk, and through sw_pose_job_run;
+ * - ns per character-frame of sw_character_update + sw_character_pose (channels), of
+ *   update + sw_character_pose_quat and of update + sw_character_pose_additive, for 1, 100 and
+ *   10,000 characters sharing one walk, for 100 characters each binding its own walk, and
+ *   through sw_pose_job_run;
  * - the same work done the straightforward way (below), in the same run, as a ratio;
  * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
  *   (the blocks' sizes, counted by the desc's allocator).
@@ -68,8 +69,7 @@ static sw_model *default_model(const sw_fit_options *options) {
     if (r != SW_OK) fail("sw_model_from_data", r, &err);
     sw_model_info info;
     sw_model_get_info(model, &info);
-    printf("model: the default set generated and fitted in process in %.1f s (%zu bytes, alignment %s)\n",
-           now_s() - t0, info.file_size, sw_alignment_name((sw_alignment)info.alignment));
+    printf("model: the default set generated and fitted in process in %.1f s (%zu bytes)\n", now_s() - t0, info.file_size);
     sw_fit_free(&fit);
     remove_dir(dir);
     return model;
@@ -133,7 +133,7 @@ static void naive_pose(const naive_model *nm, const naive_character *ch, float *
 
 enum { REPS = 15, WORK = 200000 }; /* character-frames per repetition */
 
-typedef enum mode { MODE_CHANNELS, MODE_QUAT, MODE_JOB, MODE_NAIVE } mode;
+typedef enum mode { MODE_CHANNELS, MODE_QUAT, MODE_JOB, MODE_NAIVE, MODE_ADDITIVE, MODE_COUNT } mode;
 
 typedef struct crowd {
     int count, C, J;
@@ -142,9 +142,8 @@ typedef struct crowd {
     float *naive_data;  /* the straightforward characters' own copies (own walks), or NULL */
     float *slopes;
     float *out;        /* count x C */
-    versor *rotations; /* count x J */
-    vec3 *roots;       /* count */
-    float *scratch;    /* C */
+    float *rotations;  /* count x J x 4 */
+    float *roots;      /* count x 3 */
 } crowd;
 
 static double checksum;
@@ -156,20 +155,32 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
     double t0 = now_s();
     for (int f = 0; f < frames; f++) {
         if (how == MODE_JOB) {
-            sw_pose_job job = {cr->chars, cr->slopes, dt, cr->count, cr->out, cr->C};
+            sw_pose_job job = {0};
+            job.characters = cr->chars;
+            job.count = (size_t)cr->count;
+            job.slopes = cr->slopes;
+            job.dt = dt;
+            job.out_channels = cr->out;
+            job.out_capacity = (size_t)cr->count * (size_t)cr->C;
+            job.stride = (size_t)cr->C;
             if (sw_pose_job_run(&job) != SW_OK) fail("sw_pose_job_run", SW_ERROR_INVALID_ARGUMENT, NULL);
         } else {
             for (int i = 0; i < cr->count; i++) {
                 float *out = cr->out + (size_t)i * (size_t)cr->C;
+                float *rotations = cr->rotations + (size_t)i * (size_t)cr->J * 4, *root = cr->roots + 3 * (size_t)i;
                 switch (how) {
                 case MODE_CHANNELS:
                     sw_character_update(cr->chars[i], dt, cr->slopes[i]);
-                    sw_character_pose(cr->chars[i], out);
+                    sw_character_pose(cr->chars[i], out, (size_t)cr->C);
                     break;
                 case MODE_QUAT:
                     sw_character_update(cr->chars[i], dt, cr->slopes[i]);
-                    sw_character_pose_quat(cr->chars[i], cr->scratch, cr->rotations + (size_t)i * (size_t)cr->J,
-                                           cr->roots[i]);
+                    sw_character_pose_quat(cr->chars[i], rotations, (size_t)cr->J * 4, root);
+                    break;
+                case MODE_ADDITIVE:
+                    sw_character_update(cr->chars[i], dt, cr->slopes[i]);
+                    sw_character_pose_additive(cr->chars[i], SW_ADDITIVE_PRE_MULTIPLY, rotations, (size_t)cr->J * 4,
+                                               root);
                     break;
                 default:
                     naive_update(nm, &cr->naive[i], dt, cr->slopes[i]);
@@ -179,8 +190,9 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
             }
         }
         /* One value per frame keeps every frame's work observable. */
-        checksum += how == MODE_QUAT ? (double)cr->rotations[(size_t)(f % cr->count) * (size_t)cr->J][f & 3]
-                                     : (double)cr->out[(size_t)(f % cr->count) * (size_t)cr->C + (size_t)(f % cr->C)];
+        checksum += how == MODE_QUAT || how == MODE_ADDITIVE
+                        ? (double)cr->rotations[(size_t)(f % cr->count) * (size_t)cr->J * 4 + (size_t)(f & 3)]
+                        : (double)cr->out[(size_t)(f % cr->count) * (size_t)cr->C + (size_t)(f % cr->C)];
     }
     double ns = (now_s() - t0) * 1e9 / ((double)frames * cr->count);
     for (size_t i = 0; i < (size_t)cr->count * (size_t)cr->C; i++) checksum += (double)cr->out[i];
@@ -189,10 +201,10 @@ static double run_once(crowd *cr, const naive_model *nm, mode how) {
 
 /* Best of REPS for every mode, the modes interleaved within each repetition so that a busy
  * machine slows them alike and the ratio stays fair. */
-static void run_all(crowd *cr, const naive_model *nm, double best[4]) {
-    for (int k = 0; k < 4; k++) best[k] = INFINITY;
+static void run_all(crowd *cr, const naive_model *nm, double best[MODE_COUNT]) {
+    for (int k = 0; k < MODE_COUNT; k++) best[k] = INFINITY;
     for (int rep = 0; rep < REPS; rep++)
-        for (int k = 0; k < 4; k++) best[k] = fmin(best[k], run_once(cr, nm, (mode)k));
+        for (int k = 0; k < MODE_COUNT; k++) best[k] = fmin(best[k], run_once(cr, nm, (mode)k));
 }
 
 typedef struct counting {
@@ -231,17 +243,15 @@ static void crowd_make(crowd *cr, const sw_model *model, const sw_walk *walk, co
     cr->naive = calloc((size_t)count, sizeof *cr->naive);
     cr->slopes = calloc((size_t)count, sizeof *cr->slopes);
     cr->out = calloc((size_t)count * (size_t)cr->C, sizeof *cr->out);
-    cr->rotations = calloc((size_t)count * (size_t)cr->J, sizeof *cr->rotations);
-    cr->roots = calloc((size_t)count, sizeof *cr->roots);
-    cr->scratch = calloc((size_t)cr->C, sizeof *cr->scratch);
-    if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots || !cr->scratch)
+    cr->rotations = calloc((size_t)count * (size_t)cr->J * 4, sizeof *cr->rotations);
+    cr->roots = calloc((size_t)count * 3, sizeof *cr->roots);
+    if (!cr->chars || !cr->naive || !cr->slopes || !cr->out || !cr->rotations || !cr->roots)
         fail("calloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    sw_walk_desc bind = sw_level_cycle_walk_desc(cycle);
     for (int i = 0; i < count; i++) {
         sw_character_desc cd = {0};
         if (own_walks) {
-            cd.cycle = cycle->values;
-            cd.frame_count = cycle->frame_count;
-            cd.frame_rate = (float)cycle->frame_rate;
+            cd.bind = &bind;
         } else {
             cd.walk = walk;
         }
@@ -272,7 +282,6 @@ static void crowd_free(crowd *cr) {
     free(cr->out);
     free(cr->rotations);
     free(cr->roots);
-    free(cr->scratch);
 }
 
 /* The straightforward pose against the runtime's, to show both compute the same thing. */
@@ -289,7 +298,7 @@ static double naive_agreement(const sw_model *model, const sw_walk *walk, const 
         sw_walk_info wi;
         sw_walk_get_info(walk, &wi);
         naive_character n = {cd.start_phase, cd.start_slope, own, wi.time_map};
-        sw_character_pose(ch, a);
+        sw_character_pose(ch, a, (size_t)nm->C);
         naive_pose(nm, &n, b);
         for (int c = 0; c < nm->C; c++) worst = fmax(worst, fabs((double)a[c] - (double)b[c]));
         sw_character_destroy(ch);
@@ -297,6 +306,126 @@ static double naive_agreement(const sw_model *model, const sw_walk *walk, const 
     free(a);
     free(b);
     return worst;
+}
+
+/* Binding (sw_walk_create) timed 200 times: best and median (into *median, optional). Returns
+ * the last walk (its allocations counted into *walk_bytes). */
+static sw_walk *bench_bind(const sw_model *model, const sw_level_cycle *cycle, counting *walk_bytes, double *median) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    sw_walk_desc wd = sw_level_cycle_walk_desc(cycle);
+    wd.ground_speed = 0.0f;
+    wd.allocator = (sw_allocator){count_alloc, count_free, walk_bytes};
+    enum { BINDS = 200 };
+    double bind[BINDS];
+    sw_walk *walk = NULL;
+    for (int i = 0; i < BINDS; i++) {
+        *walk_bytes = (counting){{0, 0}, 0};
+        double t0 = now_s();
+        sw_result r = sw_walk_create(model, &wd, &walk);
+        bind[i] = (now_s() - t0) * 1e6;
+        if (r != SW_OK) fail("sw_walk_create", r, NULL);
+        sw_walk_info wi;
+        sw_walk_get_info(walk, &wi);
+        checksum += wi.dtw_cost;
+        if (i + 1 < BINDS) sw_walk_destroy(walk);
+    }
+    for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
+        for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
+            double t = bind[j];
+            bind[j] = bind[j - 1];
+            bind[j - 1] = t;
+        }
+    sw_model_alignment al;
+    sw_model_get_alignment(model, &al);
+    printf("bind (sw_walk_create, N = %d onto M = %d, %s): best %.1f us, median %.1f us\n", cycle->frame_count,
+           info.frame_count, sw_alignment_name((sw_alignment)al.method), bind[0], bind[BINDS / 2]);
+    if (median) *median = bind[BINDS / 2];
+    return walk;
+}
+
+/* Memory: the blocks' sizes as the runtime asks its allocator for them. */
+static void bench_memory(const sw_model *model, const sw_walk *walk, const sw_level_cycle *cycle,
+                         const counting *walk_bytes) {
+    counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0}, lim_bytes = {{0, 0}, 0};
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &ch_bytes};
+    sw_character *probe;
+    sw_result r;
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    cd.limits = 1;
+    cd.allocator = (sw_allocator){count_alloc, count_free, &lim_bytes};
+    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    sw_character_desc od = {0};
+    sw_walk_desc own_bind = sw_level_cycle_walk_desc(cycle);
+    od.bind = &own_bind;
+    od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
+    if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
+    sw_character_destroy(probe);
+    size_t walk_size = 0, walk_scratch = 0;
+    if ((r = sw_walk_memory_size(model, cycle->frame_count, &walk_size, &walk_scratch)) != SW_OK)
+        fail("sw_walk_memory_size", r, NULL);
+    if (walk_size != walk_bytes->size[0] || walk_scratch != walk_bytes->size[1]) {
+        fprintf(stderr, "bench_runtime: sw_walk_memory_size says %zu + %zu bytes, the allocator saw %zu + %zu\n",
+                walk_size, walk_scratch, walk_bytes->size[0], walk_bytes->size[1]);
+        exit(EXIT_FAILURE);
+    }
+    printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
+           "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
+           ch_bytes.size[0], lim_bytes.size[0], walk_bytes->size[0], walk_bytes->size[1], own_bytes.size[0]);
+}
+
+/* ns per character-frame for 1, 100 and 10,000 characters over a shared walk and 100 with their
+ * own walks, each output kind against the straightforward version; then the goals. */
+static void bench_frames(const sw_model *model, const sw_walk *walk, const sw_level_cycle *cycle, const naive_model *nm) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
+    printf("%-28s %10s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "additive", "job",
+           "straightforward", "ratio");
+    const struct {
+        const char *name;
+        int count, own;
+    } cases[] = {{"1, shared walk", 1, 0}, {"100, shared walk", 100, 0}, {"10000, shared walk", 10000, 0},
+                 {"100, own walks", 100, 1}};
+    double worst_channels = 0.0, worst_ratio = INFINITY;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        crowd cr;
+        crowd_make(&cr, model, walk, cycle, cases[k].count, cases[k].own);
+        double best[MODE_COUNT];
+        run_all(&cr, nm, best);
+        double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
+        printf("%-28s %10.1f %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat,
+               best[MODE_ADDITIVE], job, naive, naive / channels);
+        worst_channels = fmax(worst_channels, channels);
+        worst_ratio = fmin(worst_ratio, naive / channels);
+        crowd_free(&cr);
+    }
+    printf("\ngoal: <= 150 ns per character-frame with channel output (%d channels): worst %.1f ns, %s\n",
+           info.channel_count, worst_channels, worst_channels <= 150.0 ? "met" : "NOT met");
+    printf("goal: >= 3x faster than straightforward: worst %.1fx, %s\n", worst_ratio,
+           worst_ratio >= 3.0 ? "met" : "NOT met");
+}
+
+/* Person 0's level walk of the default generator, prepared: the bound cycle. */
+static void bench_cycle(const sw_model_info *info, sw_level_cycle *out) {
+    sw_gen_desc gen = {0};
+    gen.duration_s = 6.0;
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(&gen, 0, 0.0, &bvh, NULL);
+    if (r != SW_OK) fail("sw_gen_walk", r, NULL);
+    if (bvh.skeleton.channel_count != info->channel_count) {
+        fprintf(stderr, "bench_runtime: the model has %d channels, the generator's character %d\n",
+                info->channel_count, bvh.skeleton.channel_count);
+        exit(EXIT_FAILURE);
+    }
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, out, &err);
+    if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
+    sw_bvh_free(&bvh);
 }
 
 int main(int argc, char **argv) {
@@ -318,120 +447,31 @@ int main(int argc, char **argv) {
     }
     sw_model_info info;
     sw_model_get_info(model, &info);
-
-    /* Person 0's level walk of the default generator: the bound cycle. */
-    sw_gen_desc gen = {0};
-    gen.duration_s = 6.0;
-    sw_bvh bvh;
-    sw_result r = sw_gen_walk(&gen, 0, 0.0, &bvh, NULL);
-    if (r != SW_OK) fail("sw_gen_walk", r, NULL);
-    if (bvh.skeleton.channel_count != info.channel_count) {
-        fprintf(stderr, "bench_runtime: the model has %d channels, the generator's character %d\n",
-                info.channel_count, bvh.skeleton.channel_count);
-        return EXIT_FAILURE;
-    }
     sw_level_cycle cycle;
-    sw_error err;
-    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err);
-    if (r != SW_OK) fail("sw_level_cycle_from_bvh", r, &err);
-    sw_bvh_free(&bvh);
+    bench_cycle(&info, &cycle);
     sw_model_side side;
-    if (!sw_model_get_side(model, 0, &side)) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
+    if (sw_model_get_side(model, 0, &side) != SW_OK) fail("the model has no uphill side", SW_ERROR_INVALID_ARGUMENT, NULL);
     printf("model: C = %d channels, J = %d joints, M = %d reference frames, K = %d uphill components, %g..%g\n",
            info.channel_count, info.joint_count, info.frame_count, side.component_count, info.parameter_min,
            info.parameter_max);
     printf("cycle: N = %d frames at %g Hz\n", cycle.frame_count, cycle.frame_rate);
 
-    /* Binding: best and median of 200, with the model's alignment and (the default model) with
-     * the paper's DTW. */
     counting walk_bytes = {{0, 0}, 0};
-    sw_walk_desc wd = {cycle.values, cycle.frame_count, (float)cycle.frame_rate, 0.0f,
-                       {count_alloc, count_free, &walk_bytes}, NULL};
-    enum { BINDS = 200 };
-    double bind[BINDS], median[2] = {0, 0};
-    sw_walk *walk = NULL;
-    for (int k = 0; k < (paper ? 2 : 1); k++) {
-        const sw_model *bound = k ? paper : model;
-        for (int i = 0; i < BINDS; i++) {
-            walk_bytes = (counting){{0, 0}, 0};
-            double t0 = now_s();
-            r = sw_walk_create(bound, &wd, &walk);
-            bind[i] = (now_s() - t0) * 1e6;
-            if (r != SW_OK) fail("sw_walk_create", r, NULL);
-            sw_walk_info wi;
-            sw_walk_get_info(walk, &wi);
-            checksum += wi.dtw_cost;
-            if (i + 1 < BINDS || k == 1) sw_walk_destroy(walk);
-        }
-        for (int i = 1; i < BINDS; i++) /* insertion sort for the median */
-            for (int j = i; j > 0 && bind[j] < bind[j - 1]; j--) {
-                double t = bind[j];
-                bind[j] = bind[j - 1];
-                bind[j - 1] = t;
-            }
-        sw_model_info bi;
-        sw_model_get_info(bound, &bi);
-        median[k] = bind[BINDS / 2];
-        printf("bind (sw_walk_create, N = %d onto M = %d, %s): best %.1f us, median %.1f us\n", cycle.frame_count,
-               info.frame_count, sw_alignment_name((sw_alignment)bi.alignment), bind[0], bind[BINDS / 2]);
+    double median[2];
+    sw_walk *walk = bench_bind(model, &cycle, &walk_bytes, &median[0]);
+    if (paper) {
+        counting paper_bytes = {{0, 0}, 0};
+        sw_walk_destroy(bench_bind(paper, &cycle, &paper_bytes, &median[1]));
+        printf("bind: the default alignment takes %.2fx the paper's DTW\n", median[0] / median[1]);
     }
-    if (paper) printf("bind: the default alignment takes %.2fx the paper's DTW\n", median[0] / median[1]);
-
-    /* Memory: the blocks' sizes as the runtime asks its allocator for them. */
-    counting ch_bytes = {{0, 0}, 0}, own_bytes = {{0, 0}, 0};
-    sw_character_desc cd = {0};
-    cd.walk = walk;
-    cd.allocator = (sw_allocator){count_alloc, count_free, &ch_bytes};
-    sw_character *probe;
-    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    cd.limits = 1;
-    counting lim_bytes = {{0, 0}, 0};
-    cd.allocator = (sw_allocator){count_alloc, count_free, &lim_bytes};
-    if ((r = sw_character_create(model, &cd, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    sw_character_desc od = {0};
-    od.cycle = cycle.values;
-    od.frame_count = cycle.frame_count;
-    od.frame_rate = (float)cycle.frame_rate;
-    od.allocator = (sw_allocator){count_alloc, count_free, &own_bytes};
-    if ((r = sw_character_create(model, &od, &probe)) != SW_OK) fail("sw_character_create", r, NULL);
-    sw_character_destroy(probe);
-    printf("memory: character over a shared walk %zu bytes (%zu with limits); the shared walk %zu bytes "
-           "(+ %zu bytes of scratch while binding); a character with its own walk %zu bytes\n",
-           ch_bytes.size[0], lim_bytes.size[0], walk_bytes.size[0], walk_bytes.size[1], own_bytes.size[0]);
-
+    bench_memory(model, walk, &cycle, &walk_bytes);
     /* The straightforward implementation's view of the same walk. */
     sw_walk_info wi;
     sw_walk_get_info(walk, &wi);
     naive_model nm = {info.channel_count, info.frame_count, cycle.frame_count, wi.duration, side};
     printf("straightforward vs runtime: max |difference| %.2g deg (the same method)\n",
            naive_agreement(model, walk, cycle.values, &nm));
-
-    printf("\nns per character-frame (update + pose), best of %d, %d character-frames each:\n", REPS, WORK);
-    printf("%-28s %10s %10s %10s %16s %8s\n", "characters", "channels", "quat", "job", "straightforward", "ratio");
-    const struct {
-        const char *name;
-        int count, own;
-    } cases[] = {{"1, shared walk", 1, 0}, {"100, shared walk", 100, 0}, {"10000, shared walk", 10000, 0},
-                 {"100, own walks", 100, 1}};
-    double worst_channels = 0.0, worst_ratio = INFINITY;
-    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-        crowd cr;
-        crowd_make(&cr, model, walk, &cycle, cases[k].count, cases[k].own);
-        double best[4];
-        run_all(&cr, &nm, best);
-        double channels = best[MODE_CHANNELS], quat = best[MODE_QUAT], job = best[MODE_JOB], naive = best[MODE_NAIVE];
-        printf("%-28s %10.1f %10.1f %10.1f %16.1f %7.1fx\n", cases[k].name, channels, quat, job, naive,
-               naive / channels);
-        worst_channels = fmax(worst_channels, channels);
-        worst_ratio = fmin(worst_ratio, naive / channels);
-        crowd_free(&cr);
-    }
-    printf("\ngoal: <= 150 ns per character-frame with channel output (%d channels): worst %.1f ns, %s\n",
-           info.channel_count, worst_channels, worst_channels <= 150.0 ? "met" : "NOT met");
-    printf("goal: >= 3x faster than straightforward: worst %.1fx, %s\n", worst_ratio,
-           worst_ratio >= 3.0 ? "met" : "NOT met");
+    bench_frames(model, walk, &cycle, &nm);
     printf("checksum %.6e\n", checksum);
 
     sw_walk_destroy(walk);

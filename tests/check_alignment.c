@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../offline/align.h"
-#include "../src/gait_events.h"
+#include "fit/align.h"
+#include "gait_events.h"
 #include "test_util.h"
 
 Suite *sw_alignment_suite(void);
@@ -67,12 +67,16 @@ static void level_cycle(const sw_fit *fit, int sample, sw_level_cycle *out) {
     sw_bvh_free(&bvh);
 }
 
-static sw_walk *bind(const sw_model *model, const sw_level_cycle *c, const sw_gait_events *events, sw_result expect) {
-    sw_walk_desc wd = {0};
-    wd.cycle = c->values;
-    wd.frame_count = c->frame_count;
-    wd.frame_rate = (float)c->frame_rate;
+/* The binding desc of a level cycle, with the field appended after 0.2 (events) in use. */
+static sw_walk_desc walk_desc(const sw_level_cycle *c, const sw_gait_events *events) {
+    sw_walk_desc wd = sw_level_cycle_walk_desc(c);
+    wd.size = (uint32_t)sizeof wd;
     wd.events = events;
+    return wd;
+}
+
+static sw_walk *bind(const sw_model *model, const sw_level_cycle *c, const sw_gait_events *events, sw_result expect) {
+    sw_walk_desc wd = walk_desc(c, events);
     sw_walk *walk = NULL;
     sw_result r = sw_walk_create(model, &wd, &walk);
     ck_assert_msg(r == expect, "bind: %s, expected %s", sw_result_string(r), sw_result_string(expect));
@@ -87,11 +91,13 @@ static sw_walk *bind(const sw_model *model, const sw_level_cycle *c, const sw_ga
 START_TEST(binding_repeats_the_fit) {
     ck_assert(fixture_ok);
     const sw_fit *fit = &fits[_i];
-    sw_model_info info;
-    sw_model_get_info(models[_i], &info);
-    ck_assert_int_eq(info.alignment, _i);
-    ck_assert_int_eq(info.has_gait_events, 1);
-    ck_assert_int_eq(info.right_foot, fit->right_foot);
+    sw_model_alignment al;
+    ck_assert_int_eq(sw_model_get_alignment(models[_i], &al), SW_OK);
+    ck_assert_int_eq(al.method, _i);
+    ck_assert_int_eq(al.has_gait_events, 1);
+    ck_assert_int_eq(al.right_foot, fit->right_foot);
+    ck_assert_int_eq(al.left_foot, fit->left_foot);
+    ck_assert_double_eq_tol(al.reference_events.right_toe_off, fit->reference_events[SW_GAIT_RIGHT_TOE_OFF], 1e-6);
     int levels = 0;
     for (int l = 0; l < fit->sample_count; l++) {
         if (fit->samples[l].value != 0.0) continue;
@@ -100,6 +106,8 @@ START_TEST(binding_repeats_the_fit) {
         sw_walk *walk = bind(models[_i], &c, NULL, SW_OK);
         sw_walk_info wi;
         sw_walk_get_info(walk, &wi);
+        sw_walk_events we;
+        ck_assert_int_eq(sw_walk_get_events(walk, &we), SW_OK);
         const double *want = fit->time_maps + (size_t)l * (size_t)fit->frames;
         int off = 0;
         double worst = 0;
@@ -112,13 +120,13 @@ START_TEST(binding_repeats_the_fit) {
         ck_assert_msg(discrete ? off <= 1 && worst <= 1.0 : worst <= 1e-3, "%s, %s: %d frames off, worst %g",
                       sw_alignment_name((sw_alignment)_i), fit->samples[l].path, off, worst);
         /* the walk's own events are the fit's of this cycle, the reference's the model's */
-        ck_assert_int_eq(wi.has_events, 1);
+        ck_assert_int_eq(we.has_events, 1);
         const double *e = fit->events + (size_t)l * SW_GAIT_EVENT_COUNT;
-        ck_assert_float_eq(wi.events.right_heel_strike, 0.0f);
-        ck_assert_double_eq_tol(wi.events.left_toe_off, e[SW_GAIT_LEFT_TOE_OFF], 1e-5);
-        ck_assert_double_eq_tol(wi.events.left_heel_strike, e[SW_GAIT_LEFT_HEEL_STRIKE], 1e-5);
-        ck_assert_double_eq_tol(wi.events.right_toe_off, e[SW_GAIT_RIGHT_TOE_OFF], 1e-5);
-        ck_assert_double_eq_tol(wi.reference_events.left_heel_strike, fit->reference_events[SW_GAIT_LEFT_HEEL_STRIKE],
+        ck_assert_float_eq(we.events.right_heel_strike, 0.0f);
+        ck_assert_double_eq_tol(we.events.left_toe_off, e[SW_GAIT_LEFT_TOE_OFF], 1e-5);
+        ck_assert_double_eq_tol(we.events.left_heel_strike, e[SW_GAIT_LEFT_HEEL_STRIKE], 1e-5);
+        ck_assert_double_eq_tol(we.events.right_toe_off, e[SW_GAIT_RIGHT_TOE_OFF], 1e-5);
+        ck_assert_double_eq_tol(we.reference_events.left_heel_strike, fit->reference_events[SW_GAIT_LEFT_HEEL_STRIKE],
                                 1e-6);
         sw_walk_destroy(walk);
         sw_level_cycle_free(&c);
@@ -188,7 +196,9 @@ START_TEST(engine_events_override) {
     sw_walk *detected = bind(model, &c, NULL, SW_OK);
     sw_walk_info di;
     sw_walk_get_info(detected, &di);
-    sw_gait_events same = di.events;
+    sw_walk_events de, ge;
+    sw_walk_get_events(detected, &de);
+    sw_gait_events same = de.events;
     sw_walk *given = bind(model, &c, &same, SW_OK);
     sw_walk_info gi;
     sw_walk_get_info(given, &gi);
@@ -201,8 +211,9 @@ START_TEST(engine_events_override) {
     moved.left_heel_strike += 0.05f;
     given = bind(model, &c, &moved, SW_OK);
     sw_walk_get_info(given, &gi);
-    ck_assert_float_eq(gi.events.left_heel_strike, moved.left_heel_strike);
-    double at = gi.reference_events.left_heel_strike * (fit->frames - 1);
+    sw_walk_get_events(given, &ge);
+    ck_assert_float_eq(ge.events.left_heel_strike, moved.left_heel_strike);
+    double at = ge.reference_events.left_heel_strike * (fit->frames - 1);
     double frame = sw_time_map_eval(gi.time_map, fit->frames, at) / (c.frame_count - 1);
     ck_assert_double_eq_tol(frame, moved.left_heel_strike, 2e-3); /* tau is linear between its M frames */
     sw_walk_destroy(given);
@@ -220,21 +231,31 @@ START_TEST(engine_events_override) {
     bad.right_toe_off = NAN;
     sw_walk_destroy(bind(model, &c, &bad, SW_ERROR_NON_FINITE));
     /* through sw_character_create as well */
+    sw_walk_desc wd = walk_desc(&c, &bad);
     sw_character_desc cd = {0};
-    cd.cycle = c.values;
-    cd.frame_count = c.frame_count;
-    cd.frame_rate = (float)c.frame_rate;
-    cd.events = &bad;
+    cd.bind = &wd;
     sw_character *ch = NULL;
     ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_ERROR_NON_FINITE);
     ck_assert_ptr_null(ch);
+    /* a desc of 0.2's layout (size 0: no events field) binds with the detected events */
+    wd = walk_desc(&c, NULL);
+    wd.size = 0;
+    sw_walk *old = NULL;
+    ck_assert_int_eq(sw_walk_create(model, &wd, &old), SW_OK);
+    sw_walk_events oe;
+    sw_walk_get_events(old, &oe);
+    ck_assert_float_eq(oe.events.left_heel_strike, de.events.left_heel_strike);
+    sw_walk_destroy(old);
+    ck_assert_int_eq(sw_walk_get_events(NULL, &oe), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(oe.has_events, 0);
     sw_walk_destroy(detected);
     sw_level_cycle_free(&c);
 }
 END_TEST
 
 /* A cycle whose feet never move (a standing pose repeated) has no gait events: a model that
- * aligns on events refuses it with SW_ERROR_GAIT_EVENTS, a DTW model binds it without events. */
+ * aligns on events refuses it with SW_ERROR_GAIT_EVENTS, a DTW or linear model binds it
+ * without events. */
 START_TEST(a_cycle_without_events) {
     ck_assert(fixture_ok);
     const sw_fit *fit = &fits[SW_ALIGN_EVENTS];
@@ -246,11 +267,14 @@ START_TEST(a_cycle_without_events) {
     for (int f = 1; f < c.frame_count; f++) memcpy(c.values + (size_t)f * (size_t)C, c.values, (size_t)C * sizeof(float));
     sw_walk_destroy(bind(models[SW_ALIGN_EVENTS], &c, NULL, SW_ERROR_GAIT_EVENTS));
     sw_walk_destroy(bind(models[SW_ALIGN_EVENTS_DTW], &c, NULL, SW_ERROR_GAIT_EVENTS));
-    sw_walk *walk = bind(models[SW_ALIGN_DTW], &c, NULL, SW_OK);
-    sw_walk_info wi;
-    sw_walk_get_info(walk, &wi);
-    ck_assert_int_eq(wi.has_events, 0);
-    sw_walk_destroy(walk);
+    for (int a = 0; a < METHODS; a++) {
+        if (a == SW_ALIGN_EVENTS || a == SW_ALIGN_EVENTS_DTW) continue;
+        sw_walk *walk = bind(models[a], &c, NULL, SW_OK);
+        sw_walk_events we;
+        sw_walk_get_events(walk, &we);
+        ck_assert_int_eq(we.has_events, 0);
+        sw_walk_destroy(walk);
+    }
     sw_level_cycle_free(&c);
 }
 END_TEST

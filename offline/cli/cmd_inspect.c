@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../json.h"
 #include "cli.h"
 
 static void help(FILE *out) {
@@ -28,12 +27,14 @@ static void print_text(const sw_model *m, const char *path) {
     printf("reference:      a level cycle of %.4f s\n", in.reference_duration);
     printf("DTW:            band %.3g, slope factor %.3g, run limit %d%s\n", in.dtw_band, in.dtw_slope_factor,
            in.dtw_max_run, in.dtw_max_run ? "" : " (from the slope factor)");
-    printf("alignment:      %s", sw_alignment_name((sw_alignment)in.alignment));
-    if (in.alignment == SW_ALIGN_EVENTS_DTW) printf(" (band %.3g, %d smoothing passes)", in.events_band, in.events_smoothing);
-    if (in.has_gait_events) {
+    sw_model_alignment al;
+    sw_model_get_alignment(m, &al);
+    printf("alignment:      %s", sw_alignment_name((sw_alignment)al.method));
+    if (al.method == SW_ALIGN_EVENTS_DTW) printf(" (band %.3g, %d smoothing passes)", al.events_band, al.events_smoothing);
+    if (al.has_gait_events) {
         sw_model_joint r, l;
-        sw_model_get_joint(m, in.right_foot, &r);
-        sw_model_get_joint(m, in.left_foot, &l);
+        sw_model_get_joint(m, al.right_foot, &r);
+        sw_model_get_joint(m, al.left_foot, &l);
         printf("; gait events on %s and %s", r.name, l.name);
     } else {
         printf("; no gait events");
@@ -41,7 +42,7 @@ static void print_text(const sw_model *m, const char *path) {
     printf("\n");
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("\n%s side: %d components\n", side_name(s), side.component_count);
         printf("  %-10s %8s %12s %12s\n", "component", "r", "intercept", "slope");
         for (int k = 0; k < side.component_count; k++)
@@ -56,21 +57,23 @@ static void print_json(const sw_model *m) {
     printf("{\n  \"format_version\": %d,\n  \"size_bytes\": %zu,\n  \"people\": %d,\n  \"samples\": %d,\n",
            in.format_version, in.file_size, in.people_count, in.sample_count);
     printf("  \"parameter\": {\"name\": ");
-    sw__json_string(stdout, in.parameter);
+    sw_json_write_string(stdout, in.parameter);
     printf(", \"min\": %.10g, \"max\": %.10g},\n", in.parameter_min, in.parameter_max);
     printf("  \"joints\": %d,\n  \"channels\": %d,\n  \"frames\": %d,\n  \"reference_duration\": %.10g,\n",
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);
     printf("  \"dtw\": {\"band\": %.10g, \"slope_factor\": %.10g, \"max_run\": %d},\n", in.dtw_band,
            in.dtw_slope_factor, in.dtw_max_run);
+    sw_model_alignment al;
+    sw_model_get_alignment(m, &al);
     printf("  \"alignment\": {\"method\": \"%s\", \"gait_events\": %s, \"events_band\": %.10g, "
            "\"events_smoothing\": %d},\n",
-           sw_alignment_name((sw_alignment)in.alignment), in.has_gait_events ? "true" : "false", in.events_band,
-           in.events_smoothing);
+           sw_alignment_name((sw_alignment)al.method), al.has_gait_events ? "true" : "false", al.events_band,
+           al.events_smoothing);
     printf("  \"components\": [");
     int first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         for (int k = 0; k < side.component_count; k++) {
             printf("%s\n    {\"index\": %d, \"r\": %.10g, \"intercept\": %.10g, \"slope\": %.10g, \"side\": \"%s\"}",
                    first ? "" : ",", side.pca_index[k] + 1, side.r[k], side.intercept[k], side.slope[k], side_name(s));
@@ -79,14 +82,14 @@ static void print_json(const sw_model *m) {
     }
     printf("\n  ],\n");
     sw_model_side up;
-    if (!sw_model_get_side(m, 0, &up)) sw_model_get_side(m, 1, &up);
+    if (sw_model_get_side(m, 0, &up) != SW_OK) sw_model_get_side(m, 1, &up);
     printf("  \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g, \"unit\": \"seconds\"},\n", up.cycle_intercept,
            up.cycle_slope);
     printf("  \"sides\": [");
     first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("%s\n    {\"side\": \"%s\", \"components\": %d, \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g}}",
                first ? "" : ",", side_name(s), side.component_count, side.cycle_intercept, side.cycle_slope);
         first = 0;

@@ -1,0 +1,178 @@
+/*
+ * slopewalk/offline/eval.h - the evaluation: leave one person out, predict their slope walks
+ * from their level walk through the runtime, and compare with the captured ones, for the
+ * method and three baselines (offline/eval/eval.c; docs/evaluation.md).
+ *
+ * Part of the offline API; slopewalk_offline.h includes every part and states the conventions
+ * on errors, threads and allocation that hold here too.
+ */
+#ifndef SLOPEWALK_OFFLINE_EVAL_H
+#define SLOPEWALK_OFFLINE_EVAL_H
+
+#include <stdio.h>
+
+#include "../slopewalk.h"
+#include "bvh.h"
+#include "error.h"
+#include "fit.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What predicts a person's slope walk from their level walk. */
+typedef enum sw_eval_kind {
+    SW_EVAL_METHOD = 0,     /* the fitted model, selected components (the paper) */
+    SW_EVAL_UNCHANGED,      /* baseline 1: the level walk itself, its own cycle duration */
+    SW_EVAL_MEAN_DELTA,     /* baseline 2: + the training people's mean (slope - level) aligned
+                               difference, and their mean cycle-duration ratio */
+    SW_EVAL_ALL_COMPONENTS, /* baseline 3: the method with every PCA component kept */
+    SW_EVAL_KIND_COUNT
+} sw_eval_kind;
+
+/* "method", "unchanged", "mean_delta", "all_components" (the JSON keys); "?" for a value outside
+ * the enum. Pure. */
+const char *sw_eval_kind_name(sw_eval_kind kind);
+
+/* Errors of one prediction against the captured walk, both cycles DTW-aligned onto the fit's
+ * reference with the fit's weights and band. */
+typedef struct sw_eval_errors {
+    double rms_all_deg;   /* RMS over the M reference frames and every rotation channel */
+    double rms_legs_deg;  /* the same over the leg channels (sw_leg_weights > 0) */
+    double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
+} sw_eval_errors;
+
+/* The shape of the predicted change through the cycle on the legs (docs/evaluation.md, "Shape
+ * of the change"): the change is prediction minus the level walk, compared with the truth's
+ * change (truth minus the level walk, at the same phase of the level cycle) where a truth walk
+ * is given, else with the captured change (captured minus level walk, both DTW-aligned onto
+ * the medoid reference). A leg channel takes part where that reference change varies through
+ * the cycle by a standard deviation of at least SW_EVAL_SHAPE_MIN_STD degrees. */
+#define SW_EVAL_PHASES 100         /* phases of the truth comparison, both ends included */
+#define SW_EVAL_MAX_LEGS 96        /* leg channels scored */
+#define SW_EVAL_SHAPE_MIN_STD 0.5  /* degrees */
+
+typedef struct sw_eval_shape {
+    int count;         /* rows in which the channel took part (1 or 0 in a person's row) */
+    double r;          /* Pearson's r of the predicted change against the reference change */
+    double amplitude;  /* std of the predicted change / std of the reference change */
+} sw_eval_shape;
+
+/* One left-out person at one value, or (summary) the mean over the people at one value. */
+typedef struct sw_eval_row {
+    char person[SW_NAME_MAX]; /* "" in a summary */
+    double value;
+    int count;                /* rows averaged: 1 for a person's row */
+    sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+    /* Against the truth walk (rows with one): RMS over the legs' rotation channels and
+     * SW_EVAL_PHASES phases of the level cycle; truth_count: rows averaged. */
+    int truth_count;
+    double truth_legs_deg[SW_EVAL_KIND_COUNT];
+    sw_eval_shape shape[SW_EVAL_KIND_COUNT][SW_EVAL_MAX_LEGS]; /* by the report's leg channel */
+} sw_eval_row;
+
+typedef struct sw_eval_table {
+    int row_count;
+    sw_eval_row *rows;        /* person-major, values ascending */
+    int summary_count;
+    sw_eval_row *summary;     /* one per value, ascending */
+} sw_eval_table;
+
+/* What one fit predicts with: the fit's model, the all-components model, the reference's
+ * timing and the channel sets. Reads the fit, which must outlive it. */
+typedef struct sw_eval_fold sw_eval_fold;
+/* options: the fit's foot names (NULL: found by name). Errors: SW_ERROR_INVALID_ARGUMENT (no fit,
+ * no feet), those of sw_model_write_memory and sw_model_load_memory, SW_ERROR_OUT_OF_MEMORY.
+ * Allocates *out (sw_eval_fold_free, which accepts NULL); *out is NULL on failure. A fold is
+ * written by every prediction: one thread per fold. */
+sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err);
+void sw_eval_fold_free(sw_eval_fold *fold);
+
+/* Sets the person's level walk the fold predicts from (the walk must outlive the fold's use of
+ * it): its cycle is found once, as sw_synth would, and aligned. Errors: SW_ERROR_INVALID_ARGUMENT,
+ * those of sw_level_cycle_from_bvh and sw_dtw_align; *err names the walk. */
+sw_result sw_eval_fold_set_level(sw_eval_fold *fold, const sw_bvh *level, const char *level_name, sw_error *err);
+
+/* Predicts the person's walk at `value` (not 0) from the level walk set with the method and the
+ * three baselines, through sw_synth, and compares each with the captured walk in the file
+ * captured_path, and with the truth walk in truth_path (optional: NULL for none; it has the
+ * level walk's frames). out: person "" (the caller names it), value, count 1, the errors, the
+ * truth errors and the change's shape. Errors: SW_ERROR_INVALID_ARGUMENT (no level walk set, a
+ * truth walk of other frames), those of sw_bvh_read_file, sw_gait_find, sw_synth, sw_dtw_align;
+ * *err names the file. */
+sw_result sw_eval_fold_predict(sw_eval_fold *fold, const char *captured_path, const char *truth_path, double value,
+                               sw_eval_row *out, sw_error *err);
+
+typedef struct sw_eval_options {
+    const char *holdout;      /* leave out only this person; NULL: every person in turn */
+    int no_extrapolation;     /* 1: skip the extrapolation part */
+    sw_fit_options fit;       /* for every fit (progress is ignored) */
+    FILE *progress;           /* one line per fold and prediction; NULL: silent */
+    /* A manifest of truth walks (subject, value, path): for a row, the walk a perfect method
+     * makes of the person's level walk, frame for frame (derive.c's truth.tsv); NULL: none. */
+    const char *truth;
+} sw_eval_options;
+
+typedef struct sw_eval_report {
+    char parameter[SW_NAME_MAX];
+    int fold_count;                 /* people left out */
+    int selected_min, selected_max; /* selected components over the interpolation folds */
+    int component_count;            /* PCA components of the fits (all_components uses them) */
+    sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
+    sw_alignment alignment;         /* the fits' alignment, reference and slope walks, as used */
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+    int leg_count;                  /* leg channels scored for shape, and their names */
+    char leg_names[SW_EVAL_MAX_LEGS][SW_NAME_MAX + 4];
+    int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
+    double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
+    sw_eval_table extrapolation;
+} sw_eval_report;
+
+/*
+ * Leave one person out: for every person in turn (or options->holdout), fits the manifest's
+ * other people (a subset manifest in a temporary directory, absolute paths), and from the
+ * person's level walk synthesizes, through the runtime (sw_synth), the walk at each of the
+ * person's captured non-zero values with the method and the three baselines, and compares it
+ * with the captured walk. Then the same with the steepest value (the largest uphill value,
+ * else the most negative) also left out of the fit, predicted by extrapolation.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (fewer than 3 people, an unknown holdout, a person
+ * without a level walk), those of sw_manifest_read, sw_fit_run, sw_synth and sw_bvh_read_file
+ * (with the file in *err), SW_ERROR_IO (the temporary directory), SW_ERROR_OUT_OF_MEMORY.
+ * Allocates *out (sw_eval_report_free, which accepts a zeroed or freed report); removes the
+ * temporary directory before returning. Calls in parallel each use their own directory.
+ */
+sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options, sw_eval_report *out,
+                      sw_error *err);
+void sw_eval_report_free(sw_eval_report *report);
+
+/* The report as a table a person reads (text), as Markdown tables, or as JSON (docs/evaluation.md
+ * has the keys), written to out (not closed). Return 1, or 0 when the stream reports an error.
+ * Allocate nothing. */
+int sw_eval_print_text(const sw_eval_report *report, FILE *out);
+int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
+int sw_eval_print_json(const sw_eval_report *report, FILE *out);
+
+/* The alignment variants `slopewalk eval --variants` compares (docs/alignment.md). */
+typedef struct sw_eval_variant {
+    const char *name;
+    sw_fit_alignment alignment;
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+} sw_eval_variant;
+extern const sw_eval_variant sw_eval_variants[];
+extern const int sw_eval_variant_count;
+
+/* Runs sw_eval_run once per variant (options' alignment fields replaced; holdout ignored) and
+ * prints the variants side by side: the method / unchanged leg ratio against the captured walks,
+ * the same against the truth walks (options->truth), and the shape of the predicted change
+ * (mean and worst r over the channels), per value and extrapolated. Errors: those of
+ * sw_eval_run, SW_ERROR_IO when the stream fails. */
+sw_result sw_eval_variants_run(const char *manifest_path, const sw_eval_options *options, int markdown, FILE *out,
+                               sw_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SLOPEWALK_OFFLINE_EVAL_H */

@@ -1,0 +1,186 @@
+/* Synthesis: a person's level walk played at a slope through the runtime, so the tool and an
+ * engine can never disagree. The root's travel and heading, removed for the statistics, are
+ * put back here. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "slopewalk/offline/synth.h"
+#include "slopewalk/offline/motion.h"
+#include "io/error_internal.h"
+#include "motion/root_layout.h"
+
+/* The runtime's own layout check on the skeleton: SW_OK, or the first difference in why. */
+static sw_result check_layout(const sw_model *model, const sw_skeleton *s, char *why, size_t size) {
+    sw_layout layout;
+    void *memory;
+    sw_result r = sw_skeleton_layout(s, &layout, &memory);
+    if (r != SW_OK) {
+        snprintf(why, size, "%s", sw_result_string(r));
+        return r;
+    }
+    sw_layout_mismatch mismatch;
+    r = sw_model_check_layout(model, (size_t)s->channel_count, &layout, &mismatch);
+    snprintf(why, size, "%s", mismatch.message);
+    free(memory);
+    return r;
+}
+
+
+
+/* The options with defaults, the skeleton against the model's, the root's layout and the
+ * right foot. */
+static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synth_options *o, const char *name,
+                             sw__root_layout *root, int *out_foot, sw_error *err) {
+    if (o->cycles == 0) o->cycles = 4;
+    if (!isfinite(o->slope) || o->cycles < 1 || o->cycles > 1000 || !(o->extrapolation == 0 || o->extrapolation >= 1)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
+                      "the slope must be finite, cycles 1 to 1000 and the extrapolation factor >= 1");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    char why[SW_LAYOUT_MESSAGE_MAX];
+    sw_result r = check_layout(model, &level->skeleton, why, sizeof why);
+    if (r != SW_OK) {
+        sw__error_set(err, r, name, 0, 0, "the skeleton is not the model's: %s", why);
+        return r;
+    }
+    const sw_skeleton *s = &level->skeleton;
+    if (!sw__root_layout_of(&s->joints[0], root)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
+                      "the root needs one position and one rotation channel of each axis");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    *out_foot = o->right_foot ? sw_skeleton_find_joint(s, o->right_foot) : sw_skeleton_find_foot(s, 1);
+    if (*out_foot <= 0) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "no right foot joint found; name it with --right-foot");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    return SW_OK;
+}
+
+/* The character that plays the level cycle at o->slope, through the runtime. */
+static sw_result bind(const sw_model *model, const sw_level_cycle *cycle, const sw_synth_options *o, const char *name,
+                      sw_character **out, sw_error *err) {
+    sw_walk_desc walk = sw_level_cycle_walk_desc(cycle);
+    sw_character_desc cd = {0};
+    cd.bind = &walk;
+    cd.extrapolation = (float)o->extrapolation;
+    cd.limits = o->limits;
+    cd.start_slope = (float)o->slope;
+    sw_result r = sw_character_create(model, &cd, out);
+    if (r != SW_OK) sw__error_set(err, r, name, 0, 0, "the runtime cannot bind this walk: %s", sw_result_string(r));
+    return r;
+}
+
+/* What puts a posed frame back on the input's ground: the travel preparation removed (the
+ * stride kept, so over a longer cycle the root moves more slowly), the heading, and the
+ * character's scale. */
+typedef struct travel_back {
+    const sw_cycle_travel *travel;
+    sw__root_layout root;
+    double speed_ratio, scale, frame_time;
+    double cos_h, sin_h, turn[3][3];
+    double previous[3]; /* the last frame's root angles, for continuity */
+} travel_back;
+
+static void put_travel_back(travel_back *tb, int f, double *row) {
+    const sw_cycle_travel *tr = tb->travel;
+    const sw__root_layout *root = &tb->root;
+    double t = f * tb->frame_time;
+    double px = row[root->pos[0]] + tr->velocity[0] * tb->speed_ratio * t + tr->offset[0];
+    double pz = row[root->pos[2]] + tr->velocity[2] * tb->speed_ratio * t + tr->offset[2];
+    /* back to the input's heading: the inverse of prepare's turn by -heading */
+    row[root->pos[0]] = (tb->cos_h * px + tb->sin_h * pz) / tb->scale;
+    row[root->pos[1]] /= tb->scale;
+    row[root->pos[2]] = (-tb->sin_h * px + tb->cos_h * pz) / tb->scale;
+    if (tr->heading_deg == 0.0) return;
+    double angles[3] = {row[root->rot[0]], row[root->rot[1]], row[root->rot[2]]}, m[3][3], w[3][3];
+    sw_euler_to_rotation(angles, root->order, m);
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) w[a][b] = tb->turn[a][0] * m[0][b] + tb->turn[a][1] * m[1][b] + tb->turn[a][2] * m[2][b];
+    double near[3] = {f ? tb->previous[0] : angles[0], f ? tb->previous[1] : angles[1] + tr->heading_deg,
+                      f ? tb->previous[2] : angles[2]};
+    double back[3];
+    sw_rotation_to_euler((const double(*)[3])w, root->order, near, back);
+    for (int k = 0; k < 3; k++) row[root->rot[k]] = tb->previous[k] = back[k];
+}
+
+sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
+                   sw_synth_result *result, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    sw_synth_options o = options ? *options : (sw_synth_options){0};
+    const char *name = o.name ? o.name : "<bvh>";
+    if (!model || !level) return SW_ERROR_INVALID_ARGUMENT;
+    travel_back tb = {0};
+    int foot;
+    sw_result r = check_input(model, level, &o, name, &tb.root, &foot, err);
+    if (r != SW_OK) return r;
+    const sw_skeleton *s = &level->skeleton;
+    /* The model's numbers are on its common character: scale this character's root travel
+     * onto it, and back on the way out. */
+    tb.scale = sw_root_scale_to_model(model, s, foot);
+    sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
+    sw_level_cycle found = {0};
+    const sw_level_cycle *cycle = o.cycle;
+    if (!cycle) {
+        r = sw_level_cycle_from_bvh(level, &co, tb.scale, &found, err);
+        if (r != SW_OK) return r;
+        cycle = &found;
+    } else if (cycle->frame_count < 3 || !cycle->values) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the given level cycle is empty");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    sw_character *ch;
+    r = bind(model, cycle, &o, name, &ch, err);
+    if (r != SW_OK) {
+        sw_level_cycle_free(&found);
+        return r;
+    }
+    sw_character_state state;
+    sw_character_get_state(ch, &state);
+    double own = (cycle->frame_count - 1) / cycle->frame_rate, period = state.cycle_duration;
+    /* Whole cycles without the closing frame, so the clip loops seamlessly: at slope 0 the
+     * frames are the input cycle's frames 0..N-2, cycles times over. */
+    int frames = (int)floor(o.cycles * period * cycle->frame_rate + 0.5);
+    if (frames < 2) frames = 2;
+    if (frames > SW_BVH_MAX_FRAMES) frames = SW_BVH_MAX_FRAMES;
+    r = sw_bvh_create(s, frames, level->frame_time, out);
+    float *pose = malloc((size_t)s->channel_count * sizeof *pose);
+    if (r != SW_OK || !pose) {
+        free(pose);
+        sw_bvh_free(out);
+        sw_character_destroy(ch);
+        sw_level_cycle_free(&found);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %d frames", frames);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    tb.travel = &cycle->travel;
+    tb.speed_ratio = own / period;
+    tb.frame_time = level->frame_time;
+    const double pi = 3.14159265358979323846, heading = cycle->travel.heading_deg;
+    tb.cos_h = cos(heading * pi / 180.0);
+    tb.sin_h = sin(heading * pi / 180.0);
+    double yaw[3] = {0.0, heading, 0.0};
+    sw_euler_to_rotation(yaw, SW_ORDER_ZXY, tb.turn);
+    for (int f = 0; f < frames; f++) {
+        if (f > 0) sw_character_update(ch, (float)level->frame_time, (float)o.slope);
+        sw_character_pose(ch, pose, (size_t)s->channel_count);
+        double *row = out->values + (size_t)f * (size_t)s->channel_count;
+        for (int c = 0; c < s->channel_count; c++) row[c] = pose[c];
+        put_travel_back(&tb, f, row);
+    }
+    sw_character_get_state(ch, &state);
+    if (result) {
+        result->slope_used = state.slope;
+        result->clamped = state.clamped;
+        result->own_duration = own;
+        result->cycle_duration = state.cycle_duration;
+        result->frames = frames;
+    }
+    free(pose);
+    sw_character_destroy(ch);
+    sw_level_cycle_free(&found);
+    return SW_OK;
+}
