@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "fit/fit_stats.h"
 
 int sw__eval_leg_channels(const sw_skeleton *s, const double *leg_weights, int *channels,
                           char (*names)[SW_NAME_MAX + 4]) {
@@ -62,24 +63,19 @@ double sw__eval_rms(const double *a, const double *b, int frames, int C, const i
     return frames && count ? sqrt(sum / ((double)frames * count)) : 0.0;
 }
 
+/* The standard deviation of n values (divisor n). */
+static double deviation(const double *x, int n) {
+    double m = 0, v = 0;
+    for (int i = 0; i < n; i++) m += x[i];
+    m /= n;
+    for (int i = 0; i < n; i++) v += (x[i] - m) * (x[i] - m);
+    return sqrt(v / n);
+}
+
 void sw__eval_shape_series(const double *pred, const double *ref, int n, sw_eval_shape *out) {
-    double mp = 0, mr = 0;
-    for (int i = 0; i < n; i++) {
-        mp += pred[i];
-        mr += ref[i];
-    }
-    mp /= n;
-    mr /= n;
-    double spr = 0, spp = 0, srr = 0;
-    for (int i = 0; i < n; i++) {
-        double p = pred[i] - mp, r = ref[i] - mr;
-        spr += p * r;
-        spp += p * p;
-        srr += r * r;
-    }
-    double sd_ref = sqrt(srr / n), sd_pred = sqrt(spp / n);
+    double sd_ref = deviation(ref, n), sd_pred = deviation(pred, n);
     out->count = sd_ref >= SW_EVAL_SHAPE_MIN_STD;
-    out->r = out->count && spp > 0 ? spr / sqrt(spp * srr) : 0.0;
+    out->r = out->count ? sw__pearson(pred, ref, n) : 0.0; /* 0 for a predicted change without variation */
     out->amplitude = out->count ? sd_pred / sd_ref : 0.0;
 }
 

@@ -312,22 +312,14 @@ static sw_result align_through_own_level(sw_fit *fit, double **cycles, const int
     double *row = malloc((size_t)C * sizeof *row);
     int *count = calloc((size_t)S, sizeof *count);
     weighted w = {0, malloc((size_t)C * sizeof(int)), malloc((size_t)C * sizeof(double))};
-    if (!change || !template_ || !row || !count || !w.channel || !w.weight) {
-        free(change);
-        free(template_);
-        free(row);
-        free(count);
-        free(w.channel);
-        free(w.weight);
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, NULL, 0, 0, "out of memory");
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    for (int c = 0; c < C; c++)
+    const int ok = change && template_ && row && count && w.channel && w.weight;
+    if (!ok) sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, NULL, 0, 0, "out of memory");
+    for (int c = 0; ok && c < C; c++)
         if (fit->weights[c] > 0.0) {
             w.channel[w.count] = c;
             w.weight[w.count++] = fit->weights[c];
         }
-    for (int it = 0; it < SW_FIT_OWN_LEVEL_ITERATIONS; it++) {
+    for (int it = 0; ok && it < SW_FIT_OWN_LEVEL_ITERATIONS; it++) {
         for (int i = 0; i < S; i++) {
             if (fit->samples[i].value == 0.0) continue;
             int l = level_of(fit, i), na = frames[l], ns = frames[i];
@@ -370,7 +362,7 @@ static sw_result align_through_own_level(sw_fit *fit, double **cycles, const int
     free(count);
     free(w.channel);
     free(w.weight);
-    return SW_OK;
+    return ok ? SW_OK : SW_ERROR_OUT_OF_MEMORY;
 }
 
 /* ---- step 3 ------------------------------------------------------------------------------ */
