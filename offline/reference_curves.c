@@ -1,0 +1,227 @@
+/* Pooled reference gait curves from CSV (slopewalk/offline/curves.h): the between-person mean
+ * and SD of the sagittal angles per condition, as published summaries give them. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bvh_number.h"
+#include "error.h"
+#include "fs.h"
+#include "slopewalk/offline/curves.h"
+
+#define MAX_COLUMNS 64
+#define MAX_ROWS (SW_RAMP_CONDITION_COUNT * SW_CURVES_MAX_SAMPLES)
+#define VALUES_PER_ROW (2 * SW_SAGITTAL_COUNT)
+
+void sw_reference_curves_free(sw_reference_curves *c) {
+    if (!c) return;
+    free(c->values);
+    memset(c, 0, sizeof *c);
+}
+
+static sw_result fail(sw_error *err, sw_result r, const char *file, int line, int column, const char *format, ...)
+    SW_PRINTF(6, 7);
+static sw_result fail(sw_error *err, sw_result r, const char *file, int line, int column, const char *format, ...) {
+    char message[SW_ERROR_MESSAGE_MAX];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(message, sizeof message, format, args);
+    va_end(args);
+    sw__error_set(err, r, file, line, column, "%s", message);
+    return r;
+}
+
+/* Splits a line at commas into fields (trimmed of blanks and one pair of double quotes);
+ * columns[i] gets each field's 1-based column. Returns the count, or MAX_COLUMNS + 1. */
+static int split(char *line, char **fields, int *columns) {
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        if (n == MAX_COLUMNS) return MAX_COLUMNS + 1;
+        char *comma = strchr(p, ',');
+        if (comma) *comma = '\0';
+        while (*p == ' ' || *p == '\t') p++;
+        columns[n] = (int)(p - line) + 1;
+        size_t len = strlen(p);
+        while (len && (p[len - 1] == ' ' || p[len - 1] == '\t')) p[--len] = '\0';
+        if (len >= 2 && p[0] == '"' && p[len - 1] == '"') {
+            p[len - 1] = '\0';
+            p++;
+        }
+        fields[n++] = p;
+        if (!comma) return n;
+        p = comma + 1;
+    }
+}
+
+/* The column names of the six values, in the order of sw_reference_curves (mean, sd per joint). */
+static const char *const value_columns[VALUES_PER_ROW] = {
+    "hip_flexion_mean_deg",        "hip_flexion_sd_deg",        "knee_flexion_mean_deg",
+    "knee_flexion_sd_deg",         "ankle_dorsiflexion_mean_deg", "ankle_dorsiflexion_sd_deg"};
+
+typedef struct row {
+    int condition, line;
+    double phase;
+    double v[VALUES_PER_ROW];
+} row;
+
+static sw_result parse_rows(const char *path, char *data, row **out_rows, int *out_count, sw_error *err) {
+    int col_condition = -1, col_phase = -1, col_value[VALUES_PER_ROW], header_columns = 0, line_no = 0, count = 0,
+        capacity = 0;
+    for (int k = 0; k < VALUES_PER_ROW; k++) col_value[k] = -1;
+    row *rows = NULL;
+    sw_result r = SW_OK;
+    for (char *next = data; r == SW_OK && next && *next;) {
+        char *line = next;
+        line_no++;
+        char *nl = strchr(line, '\n');
+        next = nl ? nl + 1 : NULL;
+        if (nl) *nl = '\0';
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\r') line[--len] = '\0';
+        if (len == 0 || line[0] == '#') continue;
+        char *f[MAX_COLUMNS];
+        int columns[MAX_COLUMNS];
+        int n = split(line, f, columns);
+        if (n > MAX_COLUMNS) {
+            r = fail(err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, 0, "more than %d columns", MAX_COLUMNS);
+            break;
+        }
+        if (!header_columns) {
+            header_columns = n;
+            for (int i = 0; i < n; i++) {
+                if (strcmp(f[i], "condition") == 0) col_condition = i;
+                if (strcmp(f[i], "phase_pct") == 0) col_phase = i;
+                for (int k = 0; k < VALUES_PER_ROW; k++)
+                    if (strcmp(f[i], value_columns[k]) == 0) col_value[k] = i;
+            }
+            const char *missing = col_condition < 0 ? "condition" : col_phase < 0 ? "phase_pct" : NULL;
+            for (int k = 0; !missing && k < VALUES_PER_ROW; k++)
+                if (col_value[k] < 0) missing = value_columns[k];
+            if (missing) r = fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "the header has no column '%s'", missing);
+            continue;
+        }
+        if (n != header_columns) {
+            r = fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "%d columns, the header has %d", n, header_columns);
+            break;
+        }
+        if (count == MAX_ROWS) {
+            r = fail(err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, 0, "more than %d rows", MAX_ROWS);
+            break;
+        }
+        if (count == capacity) {
+            capacity = capacity ? capacity * 2 : 512;
+            row *grown = realloc(rows, (size_t)capacity * sizeof *grown);
+            if (!grown) {
+                r = fail(err, SW_ERROR_OUT_OF_MEMORY, path, line_no, 0, "out of memory");
+                break;
+            }
+            rows = grown;
+        }
+        row *rw = &rows[count];
+        rw->line = line_no;
+        rw->condition = -1;
+        for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++)
+            if (strcmp(f[col_condition], sw_ramp_condition_name((sw_ramp_condition)c)) == 0) rw->condition = c;
+        if (rw->condition < 0) {
+            r = fail(err, SW_ERROR_SYNTAX, path, line_no, columns[col_condition],
+                     "the condition '%.40s' is not level, incline or decline", f[col_condition]);
+            break;
+        }
+        for (int k = -1; r == SW_OK && k < VALUES_PER_ROW; k++) {
+            int col = k < 0 ? col_phase : col_value[k];
+            const char *end;
+            double v;
+            sw__number_status st = sw__number_parse(f[col], &end, &v);
+            const char *name = k < 0 ? "phase_pct" : value_columns[k];
+            if (st == SW__NUMBER_NOT_FINITE)
+                r = fail(err, SW_ERROR_NON_FINITE, path, line_no, columns[col], "%s is not finite", name);
+            else if (st != SW__NUMBER_OK || !f[col][0] || *end)
+                r = fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s '%.40s' is not a number", name, f[col]);
+            else if (k >= 0 && (k & 1) && v < 0.0)
+                r = fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s %g is negative", name, v);
+            else if (k < 0) rw->phase = v;
+            else rw->v[k] = v;
+        }
+        count++;
+    }
+    if (r == SW_OK && !header_columns) r = fail(err, SW_ERROR_EMPTY_INPUT, path, 0, 0, "the file has no header line");
+    if (r != SW_OK) {
+        free(rows);
+        return r;
+    }
+    *out_rows = rows;
+    *out_count = count;
+    return SW_OK;
+}
+
+/* Rows of each condition in phase order 0, 100/n, ..., the same n for every condition. */
+static sw_result gather(const char *path, const row *rows, int count, sw_reference_curves *out, sw_error *err) {
+    int n[SW_RAMP_CONDITION_COUNT] = {0};
+    for (int i = 0; i < count; i++) n[rows[i].condition]++;
+    if (!n[SW_RAMP_LEVEL]) return fail(err, SW_ERROR_SYNTAX, path, 0, 0, "no 'level' rows (the level curves are required)");
+    int samples = 0;
+    for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++) {
+        if (!n[c]) continue;
+        if (samples && n[c] != samples)
+            return fail(err, SW_ERROR_FRAME_MISMATCH, path, 0, 0, "'%s' has %d rows, '%s' %d: every condition needs the same",
+                        sw_ramp_condition_name((sw_ramp_condition)c), n[c], sw_ramp_condition_name(SW_RAMP_LEVEL), samples);
+        samples = n[c];
+    }
+    if (samples < SW_CURVES_MIN_SAMPLES)
+        return fail(err, SW_ERROR_FRAME_MISMATCH, path, 0, 0, "%d points per condition, fewer than %d", samples,
+                    SW_CURVES_MIN_SAMPLES);
+    out->sample_count = samples;
+    out->values = malloc((size_t)SW_RAMP_CONDITION_COUNT * VALUES_PER_ROW * (size_t)samples * sizeof *out->values);
+    if (!out->values) return fail(err, SW_ERROR_OUT_OF_MEMORY, path, 0, 0, "out of memory");
+    int seen[SW_RAMP_CONDITION_COUNT] = {0};
+    for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++) {
+        out->present[c] = n[c] > 0;
+        for (int j = 0; out->present[c] && j < SW_SAGITTAL_COUNT; j++) {
+            double *base = out->values + ((size_t)c * VALUES_PER_ROW + 2 * (size_t)j) * (size_t)samples;
+            out->mean[c][j] = base;
+            out->sd[c][j] = base + samples;
+        }
+    }
+    for (int i = 0; i < count; i++) {
+        const row *rw = &rows[i];
+        int c = rw->condition, k = seen[c]++;
+        double want = 100.0 * k / (samples - 1);
+        if (fabs(rw->phase - want) > 0.01)
+            return fail(err, SW_ERROR_SYNTAX, path, rw->line, 0,
+                        "phase_pct %g: the %s rows must run 0, %g, %g, ..., 100 in order (this one should be %g)",
+                        rw->phase, sw_ramp_condition_name((sw_ramp_condition)c), 100.0 / (samples - 1),
+                        200.0 / (samples - 1), want);
+        for (int j = 0; j < SW_SAGITTAL_COUNT; j++) {
+            double *base = out->values + ((size_t)c * VALUES_PER_ROW + 2 * (size_t)j) * (size_t)samples;
+            base[k] = rw->v[2 * j];
+            base[samples + k] = rw->v[2 * j + 1];
+        }
+    }
+    return SW_OK;
+}
+
+sw_result sw_reference_curves_read_file(const char *path, sw_reference_curves *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!path) return SW_ERROR_INVALID_ARGUMENT;
+    char *data;
+    size_t size;
+    sw_result r = sw__read_file(path, (size_t)MAX_ROWS * 1024, &data, &size, err);
+    if (r != SW_OK) return r;
+    if (memchr(data, '\0', size)) {
+        free(data);
+        return fail(err, SW_ERROR_BINARY_DATA, path, 0, 0, "the file holds a NUL byte; it must be text");
+    }
+    row *rows = NULL;
+    int count = 0;
+    r = parse_rows(path, data, &rows, &count, err);
+    free(data);
+    if (r == SW_OK) r = gather(path, rows, count, out, err);
+    free(rows);
+    if (r != SW_OK) sw_reference_curves_free(out);
+    return r;
+}
