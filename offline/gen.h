@@ -72,4 +72,24 @@ typedef struct sw__gen_resolved {
  * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
 
+/* Makes one walk of `person` at `slope_deg` (the generator, or walks from measured curves). */
+typedef sw_result (*sw__gen_walk_fn)(const void *context, int person, double slope_deg, sw_bvh *out,
+                                     sw_gen_contacts *contacts);
+
+/* Makes one walk through `make`, writes it as <subject>_<slope>.bvh into out_dir (slope as an
+ * integer when integral, else its shortest exact form: p3_-5.bvh, AB06_10.6.bvh) with, when
+ * with_contacts, <file>.contacts (a # line, then one frame index per line), and adds its row to
+ * the manifest. progress (optional) gets a `wrote <path>` line. Errors: those of make (named
+ * with the path), SW_ERROR_INVALID_ARGUMENT (a path too long), SW_ERROR_IO. */
+sw_result sw__gen_write_walk(sw__gen_walk_fn make, const void *context, int person, const char *subject, double slope,
+                             double fps, int with_contacts, const char *out_dir, FILE *manifest, FILE *progress,
+                             sw_error *err);
+
+/* Creates out_dir/file and writes a manifest's comment line (`# comment`) and header; NULL
+ * with *err on failure. path (size bytes) receives the file's path. */
+FILE *sw__gen_manifest_open(const char *out_dir, const char *file, const char *comment, char *path, size_t size,
+                            sw_error *err);
+/* Closes a manifest; an earlier failure r is returned as it is, else a write error as SW_ERROR_IO. */
+sw_result sw__gen_manifest_close(FILE *f, const char *path, sw_result r, sw_error *err);
+
 #endif
