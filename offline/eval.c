@@ -228,10 +228,18 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
     out->cycle_err_pct = 100.0 * fabs(t_predicted - t_captured) / t_captured;
 }
 
+/* A clip's known right-foot contacts (sw_gait_contacts_read), or none. */
+typedef struct sw_gait_known {
+    int *frames;
+    int count;
+} sw_gait_known;
+
 /* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
-static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, double value,
-                         const char *name, double *out_aligned, double *out_duration, sw_error *err) {
+static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, const sw_gait_known *known,
+                         double value, const char *name, double *out_aligned, double *out_duration, sw_error *err) {
     sw_synth_options so = {0};
+    so.right_contacts = known->frames;
+    so.right_contact_count = known->count;
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
@@ -255,9 +263,12 @@ static sw_result captured(const fold_context *fc, const char *path, double *out_
     sw_bvh bvh;
     sw_result r = sw_bvh_read_file(path, NULL, &bvh, err);
     if (r != SW_OK) return r;
-    sw_cycle_options co = {NULL, NULL, 0, path};
+    sw_gait_known known = {NULL, 0};
+    r = sw_gait_contacts_read(path, &known.frames, &known.count, err);
+    sw_cycle_options co = {NULL, NULL, 0, path, known.frames, known.count};
     sw_gait gait;
-    r = sw_gait_find(&bvh, &co, &gait, err);
+    if (r == SW_OK) r = sw_gait_find(&bvh, &co, &gait, err);
+    free(known.frames);
     int chosen = 0;
     if (r == SW_OK) {
         r = sw_gait_representative(&bvh, &gait, NULL, &chosen, err);
@@ -346,17 +357,21 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
     out->value = value;
     out->count = 1;
     double t_captured = 0, t = 0;
-    sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
+    sw_gait_known known = {NULL, 0};
+    sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
+    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, &t_captured, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, value, name, fc->predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, &known, 0.0, name, fc->predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS)
+            r = predict(fc, fc->all, level, &known, value, name, fc->predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, value, name, fc->predicted, &t, err);
+            r = predict(fc, mean, level, &known, value, name, fc->predicted, &t, err);
         sw_model_destroy(mean);
         if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
     }
+    free(known.frames);
     return r;
 }
 

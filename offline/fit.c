@@ -185,9 +185,17 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sw_skeleton_free(&bvh.skeleton);
     sw_skeleton_copy(&fit->skeleton, &bvh.skeleton);
 
-    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path};
+    /* the capture's own heel strikes, when the set gives them beside the file */
+    int *known = NULL, known_count = 0;
+    r = sw_gait_contacts_read(row->path, &known, &known_count, err);
+    if (r != SW_OK) {
+        sw_bvh_free(&bvh);
+        return r;
+    }
+    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path, known, known_count};
     sw_gait gait;
     r = sw_gait_find(&bvh, &co, &gait, err);
+    free(known);
     if (r != SW_OK) {
         sw_bvh_free(&bvh);
         return r;

@@ -89,7 +89,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
      * onto it, and back on the way out. */
     double scale = sw_root_scale_to_model(model, s, foot);
 
-    sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
+    sw_cycle_options co = {o.right_foot, o.left_foot, 0, name, o.right_contacts, o.right_contact_count};
     sw_level_cycle cycle;
     sw_result r = sw_level_cycle_from_bvh(level, &co, scale, &cycle, err);
     if (r != SW_OK) return r;

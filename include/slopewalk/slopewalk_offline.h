@@ -375,7 +375,24 @@ typedef struct sw_cycle_options {
      * are skipped; -1: nothing is skipped. */
     int first_frame;
     const char *name; /* the clip's name (its file) for messages; NULL: "<bvh>" */
+    /* Known right-foot contacts (heel strikes), frame indices increasing, as a capture's gait
+     * events give them (sw_gait_contacts_read reads the file the generator writes beside a
+     * clip). When right_contact_count > 0 they are the right foot's contacts and nothing is
+     * detected for it (the left foot still is); first_frame still applies to the left foot. */
+    const int *right_contacts;
+    int right_contact_count;
 } sw_cycle_options;
+
+/*
+ * Reads the known right-foot contacts of a clip from `<clip_path>.contacts` when that file
+ * exists (the format sw_gen_write_set and sw_gen_write_curves_set write: lines starting with
+ * '#' are comments, every other line one 0-based frame index, increasing). A missing file is
+ * not an error: *out_count is 0 and *out_frames NULL. Errors: SW_ERROR_INVALID_ARGUMENT (NULL),
+ * SW_ERROR_IO, SW_ERROR_FILE_TOO_LARGE, SW_ERROR_BAD_NUMBER (a line that is not a frame index,
+ * frames not increasing), SW_ERROR_OUT_OF_MEMORY; *err names the file and line. Allocates
+ * *out_frames (free()).
+ */
+sw_result sw_gait_contacts_read(const char *clip_path, int **out_frames, int *out_count, sw_error *err);
 
 /* The gait events of one clip. */
 typedef struct sw_gait {
@@ -391,7 +408,8 @@ typedef struct sw_gait {
  * Finds the right- and left-foot contacts of a clip (see docs/cycles.md for the method).
  * Inputs: bvh (frame_count >= 2), options (optional). Output: *out (free with sw_gait_free).
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a malformed skeleton, no foot joint found or no
- * joint of the given name, first_frame out of range); SW_ERROR_FRAME_MISMATCH when the clip
+ * joint of the given name, first_frame out of range, known contacts that are not increasing
+ * frames of the clip); SW_ERROR_FRAME_MISMATCH when the clip
  * holds no complete cycle ("p3_10.bvh: found 1 right-foot contact, a cycle needs 2");
  * SW_ERROR_OUT_OF_MEMORY. *err (optional) names the clip and says why.
  * Allocates out->contacts and out->left_contacts; thread-safe on distinct outputs.
@@ -819,6 +837,8 @@ typedef struct sw_synth_options {
     int limits;             /* as sw_character_desc.limits */
     const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
     const char *name;       /* the input's name for messages */
+    const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
+    int right_contact_count;
 } sw_synth_options;
 
 typedef struct sw_synth_result {
@@ -846,5 +866,8 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
 #ifdef __cplusplus
 }
 #endif
+
+/* Measured gait curves, walks made from them and the realism table. */
+#include "offline/curves.h"
 
 #endif /* SLOPEWALK_OFFLINE_H */

@@ -2,6 +2,7 @@
  * through the runtime (the code path an engine runs). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -12,7 +13,9 @@ static void help(FILE *out) {
                  "adds the difference vector for DEG at the person's own timing, stretches the cycle by\n"
                  "T_line(DEG) / T_line(0) and writes looped cycles on the input's skeleton, the root\n"
                  "travelling continuously. Slopes beyond the data extrapolate up to --extrapolation x the\n"
-                 "largest fitted slope, then are clamped (and the tool says so).\n\n"
+                 "largest fitted slope, then are clamped (and the tool says so). When LEVEL.bvh.contacts\n"
+                 "exists (the right heel strikes, as slopewalk gen writes them), its contacts are used\n"
+                 "instead of detecting them.\n\n"
                  "  --slope DEG          the target value of the model's parameter        required\n"
                  "  -o, --output FILE    the BVH to write                                 required\n"
                  "  --cycles N           cycles to write, 1..1000                         default 4\n"
@@ -79,8 +82,17 @@ int sw_cmd_synth(int argc, char **argv) {
         return SW_EXIT_FAILURE;
     }
     o.name = input;
+    int *known = NULL;
+    if (sw_gait_contacts_read(input, &known, &o.right_contact_count, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        sw_bvh_free(&level);
+        sw_model_destroy(model);
+        return SW_EXIT_FAILURE;
+    }
+    o.right_contacts = known;
     sw_synth_result res;
     r = sw_synth(model, &level, &o, &out, &res, &err);
+    free(known);
     int status = SW_EXIT_OK;
     if (r != SW_OK) {
         sw_error_print(&err, stderr);
