@@ -78,6 +78,13 @@ add_library(slopewalk_offline
   offline/gen_skeleton.c
   offline/gen_walk.c
   offline/gen_set.c
+  offline/gen_calibrate.c
+  offline/gen_calibration.c
+  offline/curve_walk.c
+  offline/gen_curves.c
+  offline/gait_curves.c
+  offline/reference_curves.c
+  offline/json_read.c
   offline/fs.c
   offline/manifest.c
   offline/json.c
@@ -125,6 +132,7 @@ install(TARGETS slopewalk slopewalk_static slopewalk_offline EXPORT slopewalkTar
 install(TARGETS slopewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/slopewalk/slopewalk.h include/slopewalk/slopewalk_offline.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk)
+install(FILES include/slopewalk/offline/curves.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk/offline)
 install(EXPORT slopewalkTargets NAMESPACE slopewalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
 configure_package_config_file(cmake/slopewalkConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
