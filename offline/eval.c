@@ -158,12 +158,18 @@ static sw_result load_mean_delta(const sw_fit *fit, double value, sw_model **out
     sw_model_data data;
     sw_fit_model_data(fit, &data);
     int index = 0;
-    double r = 1.0, intercept = 0.0;
-    data.side_count = 1;
+    double r = 1.0, intercept = 0.0, flat = 0.0;
     data.parameter_min = fmin(0.0, value);
     data.parameter_max = fmax(0.0, value);
-    data.sides[0] = (sw_model_side_data){value < 0 ? 1 : 0, 1, &index, &r, &intercept, &norm, delta, 1.0,
-                                         per_unit_ratio};
+    data.sides[0] = (sw_model_side_data){0, 1, &index, &r, &intercept, &norm, delta, 1.0, per_unit_ratio};
+    data.side_count = 1;
+    if (value < 0) { /* a model's first side is uphill: a flat one, then the difference downhill */
+        data.sides[1] = data.sides[0];
+        data.sides[1].side = 1;
+        data.sides[0].slope = &flat;
+        data.sides[0].cycle_slope = 0.0;
+        data.side_count = 2;
+    }
     sw_result res = load_model(&data, out, err);
     free(delta);
     return res;
@@ -179,6 +185,13 @@ struct sw_eval_fold {
     double *captured;        /* M x C: the captured cycle, aligned */
     double *predicted;       /* M x C scratch */
     sw_model *method, *all;  /* the fit's model, and with every component (baseline 3) */
+    int *sagittal;           /* C: 1 on the X rotations of both hips, knees and ankles */
+    int phase_ready;         /* the true-phase means below are computed (0: not yet; -1: cannot) */
+    double *phase_captured;  /* M x C: the captured cycle in true phase */
+    double *phase_level;     /* M x C: the person's level cycle in true phase */
+    double *phase_delta;     /* M x C: the training people's mean difference at the value */
+    double phase_ratio;      /* their mean ratio of cycle durations */
+    double phase_value;      /* the value phase_delta is for */
 };
 typedef sw_eval_fold fold_context;
 
@@ -205,13 +218,39 @@ static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int firs
     return r;
 }
 
+/* Frames first..last of a clip (heel strike to heel strike), prepared like align_cycle's and
+ * resampled linearly to the fit's M frames, both ends kept: the cycle in true phase. */
+static sw_result phase_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
+                             double *out, sw_error *err) {
+    const sw_fit *fit = fc->fit;
+    const int C = bvh->skeleton.channel_count, n = last - first + 1, M = fit->frames;
+    double *cycle = malloc((size_t)n * (size_t)C * sizeof *cycle);
+    if (!cycle) return set_error(err, SW_ERROR_OUT_OF_MEMORY, name, "out of memory");
+    memcpy(cycle, bvh->values + (size_t)first * (size_t)C, (size_t)n * (size_t)C * sizeof *cycle);
+    sw_cycle_options co = {NULL, NULL, 0, name};
+    sw_cycle_travel travel;
+    sw_result r =
+        sw_cycle_prepare(&bvh->skeleton, cycle, n, bvh->frame_time, fc->reference_means, &co, cycle, &travel, err);
+    for (int m = 0; r == SW_OK && m < M; m++) {
+        double x = (double)m * (n - 1) / (M - 1);
+        int f = (int)floor(x);
+        if (f > n - 2) f = n - 2;
+        double t = x - f;
+        for (int c = 0; c < C; c++)
+            out[(size_t)m * (size_t)C + (size_t)c] = (1.0 - t) * cycle[(size_t)f * (size_t)C + (size_t)c] +
+                                                     t * cycle[(size_t)(f + 1) * (size_t)C + (size_t)c];
+    }
+    free(cycle);
+    return r;
+}
+
 static double wrap180(double d) { return d - 360.0 * floor(d / 360.0 + 0.5); }
 
 static void compare(const fold_context *fc, const double *a, const double *b, double t_predicted, double t_captured,
                     sw_eval_errors *out) {
     const int C = fc->fit->channels;
-    double all = 0, legs = 0;
-    long n_all = 0, n_legs = 0;
+    double all = 0, legs = 0, sag = 0;
+    long n_all = 0, n_legs = 0, n_sag = 0;
     for (int m = 0; m < fc->fit->frames; m++)
         for (int c = 0; c < C; c++) {
             if (!fc->rotation[c]) continue;
@@ -222,9 +261,14 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
                 legs += d * d;
                 n_legs++;
             }
+            if (fc->sagittal[c]) {
+                sag += d * d;
+                n_sag++;
+            }
         }
     out->rms_all_deg = n_all ? sqrt(all / (double)n_all) : 0.0;
     out->rms_legs_deg = n_legs ? sqrt(legs / (double)n_legs) : 0.0;
+    out->rms_sagittal_deg = n_sag ? sqrt(sag / (double)n_sag) : 0.0;
     out->cycle_err_pct = 100.0 * fabs(t_predicted - t_captured) / t_captured;
 }
 
@@ -236,7 +280,8 @@ typedef struct sw_gait_known {
 
 /* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
 static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, const sw_gait_known *known,
-                         double value, const char *name, double *out_aligned, double *out_duration, sw_error *err) {
+                         double value, const char *name, double *out_aligned, double *out_phase, double *out_duration,
+                         sw_error *err) {
     sw_synth_options so = {0};
     so.right_contacts = known->frames;
     so.right_contact_count = known->count;
@@ -252,14 +297,17 @@ static sw_result predict(const fold_context *fc, const sw_model *model, const sw
     int last = (int)lround(res.cycle_duration / level->frame_time);
     if (last > walk.frame_count - 1) last = walk.frame_count - 1;
     r = align_cycle(fc, &walk, 0, last, name, out_aligned, err);
+    if (r == SW_OK && out_phase) r = phase_cycle(fc, &walk, 0, last, name, out_phase, err);
     *out_duration = res.cycle_duration;
     sw_bvh_free(&walk);
     return r;
 }
 
-/* The captured walk's representative cycle (as the fit takes it), aligned; and its duration. */
-static sw_result captured(const fold_context *fc, const char *path, double *out_aligned, double *out_duration,
-                          sw_error *err) {
+/* The captured walk's representative cycle (as the fit takes it), aligned; and its duration.
+ * When its heel strikes are known, also the cycle in true phase into out_phase (*out_known 1). */
+static sw_result captured(const fold_context *fc, const char *path, double *out_aligned, double *out_phase,
+                          int *out_known, double *out_duration, sw_error *err) {
+    *out_known = 0;
     sw_bvh bvh;
     sw_result r = sw_bvh_read_file(path, NULL, &bvh, err);
     if (r != SW_OK) return r;
@@ -276,6 +324,10 @@ static sw_result captured(const fold_context *fc, const char *path, double *out_
             int first = gait.contacts[chosen], last = gait.contacts[chosen + 1];
             *out_duration = (last - first) * bvh.frame_time;
             r = align_cycle(fc, &bvh, first, last, path, out_aligned, err);
+            if (r == SW_OK && known.count > 0) {
+                r = phase_cycle(fc, &bvh, first, last, path, out_phase, err);
+                *out_known = 1;
+            }
         }
         sw_gait_free(&gait);
     }
@@ -300,6 +352,10 @@ void sw_eval_fold_free(sw_eval_fold *fc) {
     free(fc->legs);
     free(fc->captured);
     free(fc->predicted);
+    free(fc->sagittal);
+    free(fc->phase_captured);
+    free(fc->phase_level);
+    free(fc->phase_delta);
     sw_model_destroy(fc->method);
     sw_model_destroy(fc->all);
     free(fc);
@@ -320,8 +376,13 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     fc->rotation = calloc((size_t)C, sizeof *fc->rotation);
     fc->legs = calloc((size_t)C, sizeof *fc->legs);
     fc->captured = malloc(mc * sizeof *fc->captured);
-    fc->predicted = malloc(mc * sizeof *fc->predicted);
-    if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted) {
+    fc->predicted = malloc(2 * mc * sizeof *fc->predicted); /* DTW-aligned, then true phase */
+    fc->sagittal = calloc((size_t)C, sizeof *fc->sagittal);
+    fc->phase_captured = malloc(mc * sizeof *fc->phase_captured);
+    fc->phase_level = malloc(mc * sizeof *fc->phase_level);
+    fc->phase_delta = malloc(mc * sizeof *fc->phase_delta);
+    if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted || !fc->sagittal ||
+        !fc->phase_captured || !fc->phase_level || !fc->phase_delta) {
         sw_eval_fold_free(fc);
         return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
     }
@@ -335,6 +396,10 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     int left = fo.left_foot ? sw_skeleton_find_joint(s, fo.left_foot) : sw_skeleton_find_foot(s, 0);
     sw_result r = sw_leg_weights(s, right, left, fc->legs);
     if (r != SW_OK) r = set_error(err, r, "eval", "no leg channels: the feet of the common character are not found");
+    for (int foot = 0; r == SW_OK && foot < 2; foot++) /* the foot, its parent (knee), grandparent (hip) */
+        for (int j = foot ? right : left, up = 0; j > 0 && up < 3; j = s->joints[j].parent, up++)
+            for (int k = 0; k < s->joints[j].channel_count; k++)
+                if (s->joints[j].channels[k] == SW_CHANNEL_XROTATION) fc->sagittal[s->joints[j].first_channel + k] = 1;
     sw_model_data data;
     sw_fit_model_data(fit, &data);
     if (r == SW_OK) r = load_model(&data, &fc->method, err);
@@ -347,6 +412,88 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     return SW_OK;
 }
 
+/* The person's level cycle of known contacts (the representative one) in true phase, into
+ * fc->phase_level, and its duration. */
+static sw_result level_phase(fold_context *fc, const sw_bvh *level, const char *name, const sw_gait_known *known,
+                             double *out_duration, sw_error *err) {
+    sw_cycle_options co = {NULL, NULL, 0, name, known->frames, known->count};
+    sw_gait gait;
+    sw_result r = sw_gait_find(level, &co, &gait, err);
+    if (r != SW_OK) return r;
+    int chosen = 0;
+    r = sw_gait_representative(level, &gait, NULL, &chosen, err);
+    if (r == SW_OK) {
+        int first = gait.contacts[chosen], last = gait.contacts[chosen + 1];
+        *out_duration = (last - first) * level->frame_time;
+        r = phase_cycle(fc, level, first, last, name, fc->phase_level, err);
+    }
+    sw_gait_free(&gait);
+    return r;
+}
+
+/* One training sample's cycle (the one the fit took) in true phase; *known 0 when its file
+ * has no known contacts (then the fit detected them, and there is no true phase). */
+static sw_result sample_phase(const fold_context *fc, const sw_fit_sample *sample, double *out, int *known,
+                              sw_error *err) {
+    int *frames = NULL, count = 0;
+    sw_result r = sw_gait_contacts_read(sample->path, &frames, &count, err);
+    free(frames);
+    *known = count > 0;
+    if (r != SW_OK || !*known) return r;
+    sw_bvh bvh;
+    r = sw_bvh_read_file(sample->path, NULL, &bvh, err);
+    if (r != SW_OK) return r;
+    if (bvh.skeleton.channel_count != fc->fit->channels || sample->last_frame >= bvh.frame_count)
+        r = set_error(err, SW_ERROR_INVALID_ARGUMENT, sample->path, "the file changed since the fit read it");
+    else r = phase_cycle(fc, &bvh, sample->first_frame, sample->last_frame, sample->path, out, err);
+    sw_bvh_free(&bvh);
+    return r;
+}
+
+/* The oracle's difference at `value`: over the training people with a walk at exactly that
+ * value and a level walk, the mean of (slope - level) in true phase and of their duration
+ * ratios, into fc->phase_delta and fc->phase_ratio. *ready 0 when a walk has no known
+ * contacts or nobody has the value (extrapolation). */
+static sw_result training_phase_delta(fold_context *fc, double value, int *ready, sw_error *err) {
+    const sw_fit *fit = fc->fit;
+    const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
+    *ready = 0;
+    if (fc->phase_ready && fc->phase_value == value) {
+        *ready = fc->phase_ready > 0;
+        return SW_OK;
+    }
+    double *a = malloc(2 * mc * sizeof *a);
+    if (!a) return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
+    double *b = a + mc, ratio = 0.0;
+    memset(fc->phase_delta, 0, mc * sizeof *fc->phase_delta);
+    int people = 0, all_known = 1;
+    sw_result r = SW_OK;
+    for (int i = 0; r == SW_OK && all_known && i < fit->sample_count; i++) {
+        if (fit->samples[i].value != value) continue;
+        for (int l = 0; r == SW_OK && all_known && l < fit->sample_count; l++) {
+            if (fit->samples[l].value != 0.0 || fit->samples[l].person != fit->samples[i].person) continue;
+            int ka = 0, kb = 0;
+            r = sample_phase(fc, &fit->samples[i], a, &ka, err);
+            if (r == SW_OK) r = sample_phase(fc, &fit->samples[l], b, &kb, err);
+            all_known = ka && kb;
+            if (r != SW_OK || !all_known) break;
+            for (size_t e = 0; e < mc; e++) fc->phase_delta[e] += a[e] - b[e];
+            ratio += fit->samples[i].duration / fit->samples[l].duration;
+            people++;
+        }
+    }
+    free(a);
+    if (r != SW_OK) return r;
+    fc->phase_value = value;
+    fc->phase_ready = all_known && people > 0 ? 1 : -1;
+    if (fc->phase_ready > 0) {
+        for (size_t e = 0; e < mc; e++) fc->phase_delta[e] /= people;
+        fc->phase_ratio = ratio / people;
+    }
+    *ready = fc->phase_ready > 0;
+    return SW_OK;
+}
+
 sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, const char *captured_path,
                                double value, sw_eval_row *out, sw_error *err) {
     sw__error_clear(err);
@@ -356,20 +503,36 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
     memset(out, 0, sizeof *out);
     out->value = value;
     out->count = 1;
-    double t_captured = 0, t = 0;
+    double t_captured = 0, t = 0, t_level = 0;
     sw_gait_known known = {NULL, 0};
+    int captured_known = 0;
     sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
-    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, &t_captured, err);
+    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
+    /* true phase: the level cycle of known contacts, the training people's mean difference */
+    if (r == SW_OK && captured_known && known.count > 0) {
+        r = level_phase(fc, level, name, &known, &t_level, err);
+        int ready = 0;
+        if (r == SW_OK) r = training_phase_delta(fc, value, &ready, err);
+        out->has_phase = r == SW_OK && ready;
+    }
+    double *phase = out->has_phase ? fc->predicted + (size_t)fc->fit->frames * (size_t)fc->fit->channels : NULL;
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, value, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, &known, 0.0, name, fc->predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, value, name, fc->predicted, phase, &t, err);
+        else if (k == SW_EVAL_UNCHANGED)
+            r = predict(fc, fc->method, level, &known, 0.0, name, fc->predicted, phase, &t, err);
         else if (k == SW_EVAL_ALL_COMPONENTS)
-            r = predict(fc, fc->all, level, &known, value, name, fc->predicted, &t, err);
+            r = predict(fc, fc->all, level, &known, value, name, fc->predicted, phase, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, &known, value, name, fc->predicted, &t, err);
+            r = predict(fc, mean, level, &known, value, name, fc->predicted, phase, &t, err);
         sw_model_destroy(mean);
         if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+        if (r == SW_OK && phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
+    }
+    if (r == SW_OK && out->has_phase) {
+        const size_t mc = (size_t)fc->fit->frames * (size_t)fc->fit->channels;
+        for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];
+        compare(fc, fc->predicted, fc->phase_captured, t_level * fc->phase_ratio, t_captured, &out->oracle);
     }
     free(known.frames);
     return r;
@@ -429,6 +592,20 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     return r;
 }
 
+static void add_errors(sw_eval_errors *sum, const sw_eval_errors *e) {
+    sum->rms_all_deg += e->rms_all_deg;
+    sum->rms_legs_deg += e->rms_legs_deg;
+    sum->cycle_err_pct += e->cycle_err_pct;
+    sum->rms_sagittal_deg += e->rms_sagittal_deg;
+}
+
+static void scale_errors(sw_eval_errors *e, double f) {
+    e->rms_all_deg *= f;
+    e->rms_legs_deg *= f;
+    e->cycle_err_pct *= f;
+    e->rms_sagittal_deg *= f;
+}
+
 /* The mean of every figure over the rows at each value, values ascending. */
 static sw_result summarize(sw_eval_table *t) {
     t->summary = calloc((size_t)(t->row_count ? t->row_count : 1), sizeof *t->summary);
@@ -448,19 +625,23 @@ static sw_result summarize(sw_eval_table *t) {
             s = at;
         }
         sw_eval_row *sum = &t->summary[s];
+        /* a value's true-phase figures stand only when every person's row has them */
+        sum->has_phase = sum->count == 0 ? row->has_phase : sum->has_phase && row->has_phase;
         sum->count++;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
-            sum->errors[k].rms_all_deg += row->errors[k].rms_all_deg;
-            sum->errors[k].rms_legs_deg += row->errors[k].rms_legs_deg;
-            sum->errors[k].cycle_err_pct += row->errors[k].cycle_err_pct;
+            add_errors(&sum->errors[k], &row->errors[k]);
+            add_errors(&sum->phase[k], &row->phase[k]);
         }
+        add_errors(&sum->oracle, &row->oracle);
     }
-    for (int s = 0; s < t->summary_count; s++)
+    for (int s = 0; s < t->summary_count; s++) {
+        double n = t->summary[s].count;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
-            t->summary[s].errors[k].rms_all_deg /= t->summary[s].count;
-            t->summary[s].errors[k].rms_legs_deg /= t->summary[s].count;
-            t->summary[s].errors[k].cycle_err_pct /= t->summary[s].count;
+            scale_errors(&t->summary[s].errors[k], 1.0 / n);
+            scale_errors(&t->summary[s].phase[k], 1.0 / n);
         }
+        scale_errors(&t->summary[s].oracle, 1.0 / n);
+    }
     return SW_OK;
 }
 
@@ -617,6 +798,28 @@ static void text_rows(FILE *f, const sw_eval_row *rows, int count, int summary, 
     }
 }
 
+static int table_has_phase(const sw_eval_table *t) {
+    for (int i = 0; i < t->summary_count; i++)
+        if (t->summary[i].has_phase) return 1;
+    return 0;
+}
+
+static void phase_rows(FILE *f, const sw_eval_row *rows, int count, int summary) {
+    for (int i = 0; i < count; i++) {
+        const sw_eval_row *row = &rows[i];
+        if (!row->has_phase) continue;
+        char who[SW_NAME_MAX + 16];
+        if (summary) snprintf(who, sizeof who, "mean of %d", row->count);
+        else snprintf(who, sizeof who, "%s", row->person);
+        fprintf(f, "%11g %-10.10s", row->value, who);
+        for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
+            const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
+            fprintf(f, " | %6.2f %6.2f", e->rms_legs_deg, e->rms_sagittal_deg);
+        }
+        fputc('\n', f);
+    }
+}
+
 int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
     fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected.\n", r->fold_count,
             r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max, r->component_count);
@@ -636,6 +839,18 @@ int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
                 r->extrapolation_value);
         text_rows(f, r->extrapolation.rows, r->extrapolation.row_count, 0, " x");
         text_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1, " x");
+    }
+    if (table_has_phase(&r->interpolation)) {
+        fprintf(f, "\nIn true phase (every walk's heel strikes known): each cycle resampled linearly, no DTW;\n"
+                   "RMS over the legs and over the hip, knee and ankle X rotations (sag), degrees. The oracle\n"
+                   "adds the others' mean difference in true phase: the floor of a mean-based predictor.\n\n");
+        fprintf(f, "%11s %-10s", r->parameter, "person");
+        for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++)
+            fprintf(f, " | %-13.13s", k < SW_EVAL_KIND_COUNT ? sw_eval_kind_name((sw_eval_kind)k) : "oracle");
+        fputc('\n', f);
+        phase_rows(f, r->interpolation.rows, r->interpolation.row_count, 0);
+        fputc('\n', f);
+        phase_rows(f, r->interpolation.summary, r->interpolation.summary_count, 1);
     }
     return !ferror(f);
 }
@@ -662,6 +877,25 @@ int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
     fprintf(f, "\nRMS joint-angle error over all rotation channels / over the legs (degrees) / cycle-duration\n"
                "error (%%), mean over %d left-out people; %d-%d of %d components selected.\n",
             r->fold_count, r->selected_min, r->selected_max, r->component_count);
+    if (table_has_phase(&r->interpolation)) {
+        fprintf(f, "\nIn true phase (heel strikes known, cycles resampled linearly, no DTW):\n\n"
+                   "| %s | method | unchanged | mean delta | all components | oracle (floor) | method / floor |\n"
+                   "|---|---|---|---|---|---|---|\n",
+                r->parameter);
+        for (int i = 0; i < r->interpolation.summary_count; i++) {
+            const sw_eval_row *row = &r->interpolation.summary[i];
+            if (!row->has_phase) continue;
+            fprintf(f, "| %g |", row->value);
+            for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
+                const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
+                fprintf(f, " %.2f / %.2f / %.1f |", e->rms_legs_deg, e->rms_sagittal_deg, e->cycle_err_pct);
+            }
+            fprintf(f, " %.2f / %.2f |\n", row->phase[0].rms_legs_deg / row->oracle.rms_legs_deg,
+                    row->phase[0].rms_sagittal_deg / row->oracle.rms_sagittal_deg);
+        }
+        fprintf(f, "\nRMS over the legs / over the hip, knee and ankle X rotations (degrees) / cycle-duration error (%%);\n"
+                   "the oracle adds the other people's mean difference with perfect alignment.\n");
+    }
     return !ferror(f);
 }
 
@@ -680,6 +914,17 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
             fprintf(f, ", \"%s\": {\"rms_all_deg\": %.6g, \"rms_legs_deg\": %.6g, \"cycle_err_pct\": %.6g}",
                     sw_eval_kind_name((sw_eval_kind)k), row->errors[k].rms_all_deg, row->errors[k].rms_legs_deg,
                     row->errors[k].cycle_err_pct);
+        if (row->has_phase) {
+            fprintf(f, ", \"phase\": {");
+            for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
+                const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
+                fprintf(f, "%s\"%s\": {\"rms_all_deg\": %.6g, \"rms_legs_deg\": %.6g, \"rms_sagittal_deg\": %.6g, "
+                           "\"cycle_err_pct\": %.6g}",
+                        k ? ", " : "", k < SW_EVAL_KIND_COUNT ? sw_eval_kind_name((sw_eval_kind)k) : "oracle",
+                        e->rms_all_deg, e->rms_legs_deg, e->rms_sagittal_deg, e->cycle_err_pct);
+            }
+            fputc('}', f);
+        }
         fputc('}', f);
     }
     fprintf(f, "%s]", count ? "\n  " : "");

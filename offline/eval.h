@@ -25,6 +25,8 @@ typedef struct sw_eval_errors {
     double rms_all_deg;   /* RMS over the M reference frames and every rotation channel */
     double rms_legs_deg;  /* the same over the leg channels (sw_leg_weights > 0) */
     double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
+    double rms_sagittal_deg; /* true phase only: over the X rotations of both hips, knees and
+                                ankles (the sagittal axis of the built-in and CMU characters) */
 } sw_eval_errors;
 
 /* One left-out person at one value, or (summary) the mean over the people at one value. */
@@ -33,6 +35,15 @@ typedef struct sw_eval_row {
     double value;
     int count;                /* rows averaged: 1 for a person's row */
     sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+    /* In true phase, when every walk of the fold has known contacts (FILE.contacts): each
+     * cycle, heel strike to heel strike, resampled linearly to the fit's M frames, with no DTW.
+     * phase[k] for the four predictors, then oracle: the training people's mean (slope -
+     * level) difference in true phase added to the person's level cycle, their mean ratio
+     * of cycle durations applied to its duration: the floor of any predictor that learns a
+     * person from the others by a mean, with perfect alignment. */
+    int has_phase;
+    sw_eval_errors phase[SW_EVAL_KIND_COUNT];
+    sw_eval_errors oracle;
 } sw_eval_row;
 
 typedef struct sw_eval_table {

@@ -22,7 +22,10 @@ static void help(FILE *out) {
             "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
             "  --components N       PCA components kept, 1..64                         default %d\n"
             "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
-            "  --quiet              no progress on stderr\n",
+            "  --band F             DTW band of the fits, fraction of the cycle, (0, 1]  default 0.2\n"
+            "  --quiet              no progress on stderr\n\n"
+            "When every walk has its heel strikes beside it (FILE.contacts, as slopewalk gen --contacts\n"
+            "writes them), a second table compares in true phase, without DTW, with an oracle floor.\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
 }
 
@@ -74,6 +77,9 @@ int sw_cmd_eval(int argc, char **argv) {
                 return SW_EXIT_USAGE;
         } else if (strcmp(a, "--min-corr") == 0) {
             if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_double("eval", a, v, 1e-9, 1.0, &o.fit.min_corr))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--band") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_double("eval", a, v, 1e-3, 1.0, &o.fit.dtw_band))
                 return SW_EXIT_USAGE;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "slopewalk eval: unknown option '%s' (see slopewalk eval --help)\n", a);
