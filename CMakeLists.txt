@@ -84,6 +84,7 @@ add_library(slopewalk_offline
   offline/gen_curves.c
   offline/gait_curves.c
   offline/reference_curves.c
+  offline/realism.c
   offline/json_read.c
   offline/fs.c
   offline/manifest.c
@@ -116,7 +117,8 @@ add_executable(slopewalk_cli
   offline/cli/cmd_fit.c
   offline/cli/cmd_inspect.c
   offline/cli/cmd_synth.c
-  offline/cli/cmd_eval.c)
+  offline/cli/cmd_eval.c
+  offline/cli/cmd_compare.c)
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)

@@ -293,6 +293,13 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
     for (int i = 0; i < figure_count; i++)
         fprintf(f, "<figure><img src=\"%s\" alt=\"%s\" width=\"760\"><figcaption>%s</figcaption></figure>\n",
                 figures[i].file, figures[i].file, figures[i].caption);
+    char realism[4096]; /* written beside the report by slopewalk fit --reference */
+    FILE *rf = sw__path_join(realism, sizeof realism, dir, "realism.html") ? fopen(realism, "r") : NULL;
+    if (rf) {
+        fclose(rf);
+        fprintf(f, "<h2>Against real ramp walking</h2>\n<p>The model's walks against real curves, per condition and "
+                   "joint: <a href=\"realism.html\">realism.html</a>.</p>\n");
+    }
     fprintf(f, "</body></html>\n");
     if (ferror(f) | (fclose(f) != 0)) {
         sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");

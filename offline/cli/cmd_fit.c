@@ -14,6 +14,8 @@ static void help(FILE *out) {
             "when that file exists (slopewalk gen --contacts writes them).\n\n"
             "  -o, --output MODEL   the model file to write                           required\n"
             "  --report DIR         also write report.json, SVG figures and index.html\n"
+            "  --reference CSV      with --report: also the realism table against these real curves\n"
+            "                       (slopewalk compare; ../shared/data/camargo2021/curves.csv)\n"
             "  --skeleton FILE      the common character (default: the first file's skeleton)\n"
             "  --right-foot JOINT   the right foot joint (default: found by name)\n"
             "  --left-foot JOINT    the left foot joint (default: found by name)\n"
@@ -26,10 +28,32 @@ static void help(FILE *out) {
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
 }
 
+/* --reference: the realism table of the fitted model into the report's directory (before the
+ * report, whose index links it). */
+static sw_result realism_report(const sw_model_data *data, const char *manifest, const char *reference,
+                                const char *dir, sw_error *err) {
+    sw_model *model;
+    sw_result r = sw_model_from_data(data, NULL, &model, err);
+    if (r != SW_OK) return r;
+    sw_reference_curves ref;
+    sw_realism real;
+    r = sw_reference_curves_read_file(reference, &ref, err);
+    if (r == SW_OK) {
+        r = sw_realism_run(model, manifest, &ref, NULL, &real, err);
+        sw_reference_curves_free(&ref);
+    }
+    if (r == SW_OK) {
+        r = sw_realism_write_report(&real, dir, err);
+        sw_realism_free(&real);
+    }
+    sw_model_destroy(model);
+    return r;
+}
+
 int sw_cmd_fit(int argc, char **argv) {
     sw_fit_options o = {0};
     o.progress = stderr;
-    const char *manifest = NULL, *model_path = NULL, *report = NULL;
+    const char *manifest = NULL, *model_path = NULL, *report = NULL, *reference = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -41,6 +65,8 @@ int sw_cmd_fit(int argc, char **argv) {
             if (!(model_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--report") == 0) {
             if (!(report = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--reference") == 0) {
+            if (!(reference = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--skeleton") == 0) {
             if (!(o.skeleton_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--right-foot") == 0) {
@@ -72,6 +98,10 @@ int sw_cmd_fit(int argc, char **argv) {
             manifest = a;
         }
     }
+    if (reference && !report) {
+        fprintf(stderr, "slopewalk fit: --reference needs --report DIR\n");
+        return SW_EXIT_USAGE;
+    }
     if (!manifest || !model_path) {
         fprintf(stderr, "slopewalk fit: %s is required (see slopewalk fit --help)\n", manifest ? "-o MODEL" : "MANIFEST");
         return SW_EXIT_USAGE;
@@ -90,6 +120,10 @@ int sw_cmd_fit(int argc, char **argv) {
         status = SW_EXIT_FAILURE;
     } else if (o.progress) {
         fprintf(o.progress, "wrote %s\n", model_path);
+    }
+    if (status == SW_EXIT_OK && reference && realism_report(&data, manifest, reference, report, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        status = SW_EXIT_FAILURE;
     }
     if (status == SW_EXIT_OK && report) {
         if (sw_report_write(&fit, report, &err) != SW_OK) {

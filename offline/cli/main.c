@@ -11,12 +11,13 @@ static const struct {
     const char *summary;
 } commands[] = {
     {"info", sw_cmd_info, "print what a BVH file holds (joints, channels, frames)"},
-    {"gen", sw_cmd_gen, "generate the built-in synthetic treadmill walk set"},
+    {"gen", sw_cmd_gen, "generate the built-in synthetic walk set, or walks from real people's curves"},
     {"summary", sw_cmd_summary, "read every file a manifest lists and print a summary"},
     {"fit", sw_cmd_fit, "fit a slope model from a manifest of walks and write the model file"},
     {"inspect", sw_cmd_inspect, "print what a model file holds (--json for JSON)"},
     {"synth", sw_cmd_synth, "play a level walk at a slope through the runtime and write a BVH"},
     {"eval", sw_cmd_eval, "leave one person out: the method against baselines, per slope"},
+    {"compare", sw_cmd_compare, "a model's walks against real ramp walking (the realism table)"},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

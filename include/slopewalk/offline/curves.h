@@ -158,6 +158,68 @@ sw_result sw_gen_curves_walk(const sw_gait_curves *curves, int person, sw_ramp_c
 sw_result sw_gen_write_curves_set(const sw_gait_curves *curves, const sw_curves_walk_desc *desc, const char *source,
                                   const char *out_dir, FILE *progress, sw_error *err);
 
+/* ---------------------------------------------------------------------------------------
+ * The realism table: a model's walks against pooled reference curves (docs/evaluation.md,
+ * "Against real ramp walking")
+ * ------------------------------------------------------------------------------------- */
+
+/* A zeroed struct asks for the defaults. */
+typedef struct sw_realism_options {
+    double incline_deg;   /* the slope the reference's incline stands for; 0: 10.6 */
+    double decline_deg;   /* and its decline (< 0); 0: -incline_deg */
+    FILE *progress;       /* one line per synthesized walk; NULL: silent */
+} sw_realism_options;
+
+/* How close the model's people-averaged curve of one joint comes to the reference in one
+ * condition. A share counts the reference's phase points where |model - mean| <= SD; the
+ * stance part is phase 0-60 %, swing 60-100 %. The change figures compare the model's change
+ * from its own level walk with the reference's change from its level mean (0 for level). */
+typedef struct sw_realism_figures {
+    double share_within_sd, share_stance, share_swing;
+    double change_rms_deg, change_rms_stance_deg, change_rms_swing_deg;
+    double change_corr; /* Pearson r of the two changes; 0 when either is flat */
+} sw_realism_figures;
+
+typedef struct sw_realism {
+    int people;                      /* level walks synthesized */
+    int sample_count;                /* the reference's phase points */
+    double slope_deg[SW_RAMP_CONDITION_COUNT];
+    int present[SW_RAMP_CONDITION_COUNT];              /* the reference has the condition */
+    const double *model[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT]; /* people-averaged, degrees */
+    const double *mean[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT];  /* the reference's copy */
+    const double *sd[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT];
+    sw_realism_figures figures[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT];
+    double *values;
+} sw_realism;
+
+/*
+ * For every level walk (value 0) of the manifest: synthesizes one cycle through the runtime
+ * (sw_synth, heel strike to heel strike, known contacts read beside the file) at 0 and at the
+ * slopes of the reference's conditions; takes the right leg's sagittal angles in the sign
+ * convention of the built-in character and the CMU skeletons (hip flexion = -X of the hip, the
+ * foot's grandparent; knee flexion = +X of the knee, its parent; ankle dorsiflexion = -X of the
+ * foot), resampled to the reference's phase points; averages them over the people; compares.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a skeleton without a right foot and its two
+ * parents, options out of range, a manifest without level walks), those of sw_manifest_read,
+ * sw_bvh_read_file, sw_synth; SW_ERROR_OUT_OF_MEMORY. Allocates *out (sw_realism_free).
+ */
+sw_result sw_realism_run(const sw_model *model, const char *manifest_path, const sw_reference_curves *reference,
+                         const sw_realism_options *options, sw_realism *out, sw_error *err);
+void sw_realism_free(sw_realism *realism);
+
+/* The table as text, as Markdown, or as JSON ({"people": .., "conditions": [{"condition":
+ * .., "slope_deg": .., "joints": [{"joint": .., "share_within_sd": .., ...}]}]}). Return 0
+ * when the stream fails. */
+int sw_realism_print_text(const sw_realism *realism, FILE *out);
+int sw_realism_print_markdown(const sw_realism *realism, FILE *out);
+int sw_realism_print_json(const sw_realism *realism, FILE *out);
+
+/* Writes into dir (created if missing) one SVG per condition and joint,
+ * realism_<condition>_<joint>.svg (the reference's mean and mean +- SD against the model's
+ * curve), and realism.html showing them under the Markdown table's figures.
+ * Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO, SW_ERROR_OUT_OF_MEMORY. */
+sw_result sw_realism_write_report(const sw_realism *realism, const char *dir, sw_error *err);
+
 /*
  * Fits the built-in generator's gait model (docs/generator.md, "Calibration") to pooled
  * reference curves (all three conditions) and per-person curves, the ramps taken at
