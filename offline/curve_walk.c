@@ -9,7 +9,8 @@
  * Then, over the whole clip, the root: its height along the surface normal puts the lowest
  * sole point of either foot on the slope's surface, and its travel along the surface is the
  * opposite of the travel of the foot that is on the ground (a soft minimum over the feet's
- * lowest points), so the supporting foot neither slides nor sinks.
+ * lowest points), so the supporting foot neither slides nor sinks; on a treadmill the same
+ * walk is seen from the belt's frame.
  *
  * Angles in degrees in the channels, radians inside; cm; world Y up, walking toward +Z, X to
  * the character's left; the surface is the plane y = z tan(slope).
@@ -73,10 +74,10 @@ static double smoothstep(double x, double lo, double hi) {
     return s * s * (3.0 - 2.0 * s);
 }
 
-/* The toes stay bent up this much (degrees) through early swing, as after a real push-off,
- * straightening before the heel strike; it lifts the toe tip about 1.5 cm where the foot
- * passes closest to the ground. */
-#define SWING_TOE_DEG 15.0
+/* The toes stay bent up this much (degrees) through early swing, as after a real push-off
+ * (the toe joint's extension there is 30-40 degrees in real walking), straightening before the
+ * heel strike; it lifts the toe tip about 3 cm where the foot passes closest to the ground. */
+#define SWING_TOE_DEG 30.0
 
 /* ---- one leg's forward kinematics, relative to the root's position ----------------------- */
 
@@ -200,7 +201,7 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
         double ball = nrm[0] * b[0] + nrm[1] * b[1] + nrm[2] * b[2] - low;
         double on_ground = 1.0 - smoothstep(ball, 0.5, 3.0);
         double own = (side ? phase : phase - 0.5) - floor(side ? phase : phase - 0.5);
-        double swing_up = -SWING_TOE_DEG * (1.0 - smoothstep(own, 0.8, 0.95)) * smoothstep(own, 0.4, 0.6);
+        double swing_up = -SWING_TOE_DEG * (1.0 - smoothstep(own, 0.75, 0.95)) * smoothstep(own, 0.45, 0.6);
         legs[side].toe[1] = on_ground * fmin(0.0, pitch) + (1.0 - on_ground) * swing_up;
         leg_points(&pelvis, side, &legs[side], sole[side], &fr[side]);
         int up = side ? SW__J_RUPLEG : SW__J_LUPLEG, kn = side ? SW__J_RLEG : SW__J_LLEG;
@@ -296,11 +297,62 @@ static double stance_weight(double phase) {
     return p < 0.5 ? 1.0 : 1.0 - smoothstep(p, 0.5, 0.7);
 }
 
+/* The root's travel along the surface at frame f (cm). */
+static double travel_at(const double *values, const double dir[3], int f) {
+    const double *v = values + (size_t)f * 66;
+    return v[1] * dir[1] + v[2] * dir[2];
+}
+
+/* The root's travel at time t, interpolated between frames (clamped to the clip). */
+static double travel_at_time(const sw__curve_walk_desc *d, const double *values, const double dir[3], double t) {
+    double x = t * d->fps;
+    if (x <= 0.0) return travel_at(values, dir, 0);
+    if (x >= d->frame_count - 1) return travel_at(values, dir, d->frame_count - 1);
+    int f = (int)floor(x);
+    return travel_at(values, dir, f) + (x - f) * (travel_at(values, dir, f + 1) - travel_at(values, dir, f));
+}
+
+/* The walk seen from a treadmill's belt: the belt carries away, cycle by cycle, exactly what
+ * the walker travels in that cycle (heel strike to heel strike, linear in between), so the
+ * root surges within a stride but does not drift, and a foot on the ground rides the belt at
+ * that cycle's speed. Before the first and after the last heel strike in the clip the nearest
+ * cycle's speed goes on. */
+static sw_result to_belt_frame(const sw__curve_walk_desc *d, double *values, const double dir[3]) {
+    const double *t = d->contact_s;
+    const int n = d->contact_count;
+    double *at = malloc((size_t)n * sizeof *at); /* the travel at each heel strike, before any change */
+    if (!at) return SW_ERROR_OUT_OF_MEMORY;
+    /* inside the clip from the frames; the heel strikes before its start and after its end
+     * (its first and last cycles run over the edges) at the speed of the neighbouring cycle */
+    double end = (d->frame_count - 1) / d->fps;
+    int lo = 0, hi = n - 1;
+    while (lo < n && t[lo] < 0.0) lo++;
+    while (hi >= 0 && t[hi] > end) hi--;
+    for (int k = 0; k < n; k++) at[k] = travel_at_time(d, values, dir, t[k]);
+    if (hi - lo >= 1) {
+        for (int k = lo - 1; k >= 0; k--)
+            at[k] = at[k + 1] - (at[k + 2] - at[k + 1]) * (t[k + 1] - t[k]) / (t[k + 2] - t[k + 1]);
+        for (int k = hi + 1; k < n; k++)
+            at[k] = at[k - 1] + (at[k - 1] - at[k - 2]) * (t[k] - t[k - 1]) / (t[k - 1] - t[k - 2]);
+    }
+    int k = 0;
+    for (int f = 0; f < d->frame_count; f++) {
+        double time = f / d->fps;
+        while (k + 2 < n && t[k + 1] <= time) k++;
+        double belt = at[k] + (at[k + 1] - at[k]) * (time - t[k]) / (t[k + 1] - t[k]);
+        double *out = values + (size_t)f * 66;
+        out[1] -= belt * dir[1];
+        out[2] -= belt * dir[2];
+    }
+    free(at);
+    return SW_OK;
+}
+
 /* The root along the surface (cm, from frame 0) and along its normal, from the sole points of
  * every frame: see the file comment. Each foot's pull on the root's travel is its stance weight
  * times a soft minimum over the feet's lowest points (scale 0.5 cm, about the height difference
  * at which a foot stops bearing weight in double support). */
-static void place_root(const sw__curve_walk_desc *d, double *values, const double *phases,
+static sw_result place_root(const sw__curve_walk_desc *d, double *values, const double *phases,
                        const double (*sole)[2][SOLE_POINTS][3]) {
     const double slope = d->slope_deg * RAD, soft = 0.5;
     const double nrm[3] = {0.0, cos(slope), -sin(slope)}, dir[3] = {0.0, sin(slope), cos(slope)};
@@ -338,6 +390,7 @@ static void place_root(const sw__curve_walk_desc *d, double *values, const doubl
         out[1] = along * dir[1] - low * nrm[1];
         out[2] = along * dir[2] - low * nrm[2];
     }
+    return d->treadmill ? to_belt_frame(d, values, dir) : SW_OK;
 }
 
 sw_result sw__curve_walk(const sw__curve_walk_desc *d, sw_bvh *out, sw_gen_contacts *contacts) {
@@ -371,7 +424,7 @@ sw_result sw__curve_walk(const sw__curve_walk_desc *d, sw_bvh *out, sw_gen_conta
         phases[f] = phase_at(d, f / d->fps, &k);
         if (!frame_pose(d, tilt, phases[f], out->values + (size_t)f * 66, sole[f])) r = SW_ERROR_INVALID_ARGUMENT;
     }
-    if (r == SW_OK) place_root(d, out->values, phases, (const double(*)[2][SOLE_POINTS][3])sole);
+    if (r == SW_OK) r = place_root(d, out->values, phases, (const double(*)[2][SOLE_POINTS][3])sole);
     free(sole);
     free(phases);
     if (r == SW_OK && contacts) {

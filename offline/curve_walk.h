@@ -44,6 +44,11 @@ typedef struct sw__curve_walk_desc {
     double fps;
     int frame_count;
     const sw__body_style *style;
+    /* 0: overground, the root travels and the feet on the ground stay put. 1: a treadmill
+     * whose belt runs along the surface at the walk's mean speed: the same walk seen from the
+     * belt's frame, so the root stays near its start and every foot on the ground rides the
+     * belt backward at exactly that speed. */
+    int treadmill;
 } sw__curve_walk_desc;
 
 /*

@@ -385,8 +385,11 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
         int foot = side ? lf : rf;
         for (int f = first; f < n; f++) {
             /* the walking direction at f: the root's travel over about a cycle around f, or the
-             * facing direction where the root stays in place (treadmill, standing) */
-            int a = f - half < first ? first : f - half, b = f + half >= n ? n - 1 : f + half;
+             * facing direction where the root stays in place (treadmill, standing); near the
+             * clip's ends the window is shifted inside rather than cut, so that it still spans a
+             * cycle and a treadmill walker's surge within the stride averages out */
+            int a = f - half < first ? first : f - half, b = a + 2 * half >= n ? n - 1 : a + 2 * half;
+            a = b - 2 * half < first ? first : b - 2 * half;
             const float *ra = w[(size_t)a * (size_t)nj].position, *rb = w[(size_t)b * (size_t)nj].position;
             double dist = hdist(ra, rb), dir[2] = {facing[0], facing[1]};
             if (b > a && dist > TRAVEL_MIN_LEGS_S * leg * (b - a) / fps) {

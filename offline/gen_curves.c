@@ -79,7 +79,7 @@ static sw_result curves_walk(const sw_gait_curves *curves, int person, sw_ramp_c
     }
     sw__body_style style;
     sw__body_style_neutral(&style);
-    sw__curve_walk_desc wd = {curves_angles, &user, n, contact_s, rd->slope[condition], rd->fps, frame_count, &style};
+    sw__curve_walk_desc wd = {curves_angles, &user, n, contact_s, rd->slope[condition], rd->fps, frame_count, &style, 0};
     sw_result r = sw__curve_walk(&wd, out, contacts);
     free(block);
     return r;

@@ -158,7 +158,7 @@ static FILE *manifest_open(const char *out_dir, const char *file, const sw__gen_
                            char *path, size_t size, sw_error *err) {
     char comment[512];
     snprintf(comment, sizeof comment,
-             "%s: synthetic walks made by slopewalk %s's built-in generator, seed %llu "
+             "%s: synthetic treadmill walks made by slopewalk %s's built-in generator, seed %llu "
              "(not captured data; see docs/generator.md)",
              what, sw_version_string(), (unsigned long long)rd->seed);
     return sw__gen_manifest_open(out_dir, file, comment, path, size, err);

@@ -197,7 +197,7 @@ sw_result sw_gen_walk(const sw_gen_desc *desc, int person_index, double slope_de
     style.trunk_deg += p.lean_up * u - p.lean_down * w;
     style.arm_fwd_deg -= 0.3 * u;
     style.elbow_deg += 0.4 * u + 0.2 * w;
-    sw__curve_walk_desc wd = {walk_angles, &wk, count, contact_s, slope_deg, rd.fps, rd.frame_count, &style};
+    sw__curve_walk_desc wd = {walk_angles, &wk, count, contact_s, slope_deg, rd.fps, rd.frame_count, &style, 1};
     if (r == SW_OK) r = sw__curve_walk(&wd, out, contacts);
     free(contact_s);
     free(wk.offsets);

@@ -9,7 +9,7 @@ static void help(FILE *out) {
     fprintf(out,
             "usage: slopewalk gen [options] -o DIR\n"
             "       slopewalk gen --from-curves FILE.json [--incline DEG] [--decline DEG] [options] -o DIR\n\n"
-            "Writes synthetic walks of several people at several slopes on the standard 21-joint\n"
+            "Writes synthetic treadmill walks of several people at several slopes on the standard 21-joint\n"
             "character (66 channels), with manifest.tsv (subject, slope_deg, path) beside them.\n"
             "The walks are made up, their legs calibrated to real ramp walking, not captured: see\n"
             "docs/generator.md. The output is a pure function of the options.\n\n"

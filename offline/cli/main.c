@@ -11,7 +11,7 @@ static const struct {
     const char *summary;
 } commands[] = {
     {"info", sw_cmd_info, "print what a BVH file holds (joints, channels, frames)"},
-    {"gen", sw_cmd_gen, "generate the built-in synthetic walk set, or walks from real people's curves"},
+    {"gen", sw_cmd_gen, "generate the built-in synthetic treadmill walk set, or walks from real curves"},
     {"summary", sw_cmd_summary, "read every file a manifest lists and print a summary"},
     {"fit", sw_cmd_fit, "fit a slope model from a manifest of walks and write the model file"},
     {"inspect", sw_cmd_inspect, "print what a model file holds (--json for JSON)"},
