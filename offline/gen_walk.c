@@ -40,8 +40,8 @@ typedef struct person {
     double lean_up, lean_down;               /* trunk lean per degree of slope, each side */
 } person;
 
-/* The person's leg and stride parameters: deviations from the calibrated population, each a
- * clipped normal draw times `sign`. */
+/* The person's leg parameters: deviations from the calibrated population, each a clipped
+ * normal draw times `sign`. */
 static void legs_draw(sw__rng *rng, double sign, person *p) {
     const sw__gen_calibration *cal = &sw__gen_calibration_default;
     for (int j = 0; j < SW_SAGITTAL_COUNT; j++) {
@@ -52,19 +52,24 @@ static void legs_draw(sw__rng *rng, double sign, person *p) {
         p->down_gain[j] = sign * spread(rng, cal->down_gain_sd[j]);
         p->down_offset[j] = sign * spread(rng, cal->down_offset_sd[j]);
     }
-    p->stride_s = cal->stride_s + sign * spread(rng, cal->stride_sd_s);
-    /* the stride never shortens on a slope: the spread of the real lengthening is wide because
-     * each person's ramps were a different mix of slopes (docs/generator.md) */
-    p->stride_up = fmax(0.2 * cal->stride_up_per_deg, cal->stride_up_per_deg + sign * spread(rng, cal->stride_up_sd));
-    p->stride_down =
-        fmax(0.2 * cal->stride_down_per_deg, cal->stride_down_per_deg + sign * spread(rng, cal->stride_down_sd));
+}
+
+/* The person's stride: a level duration and its lengthening per degree on each side, drawn
+ * with the real spreads between people (wide: at 10.6 deg real people's strides range from
+ * 2 % shorter to 33 % longer than on the level), never shortening by more than the real
+ * extreme. */
+static void stride_draw(sw__rng *rng, person *p) {
+    const sw__gen_calibration *cal = &sw__gen_calibration_default;
+    p->stride_s = cal->stride_s + spread(rng, cal->stride_sd_s);
+    p->stride_up = fmax(0.2 * cal->stride_up_per_deg, cal->stride_up_per_deg + spread(rng, cal->stride_up_sd));
+    p->stride_down = fmax(0.2 * cal->stride_down_per_deg, cal->stride_down_per_deg + spread(rng, cal->stride_down_sd));
 }
 
 /* Ranges: see docs/generator.md ("People"). The people of a set come in pairs (0 and 1, 2 and
- * 3, ...) whose legs deviate from the population by opposite amounts, so that the set's
+ * 3, ...) whose leg angles deviate from the population by opposite amounts, so that the set's
  * average walk is the calibrated population's at every seed (the angles are linear in the
- * deviations); each has a body style of their own. People outside the set (index >= people)
- * and the last of an odd set are drawn alone. */
+ * deviations); each has a stride and a body style of their own. People outside the set
+ * (index >= people) and the last of an odd set are drawn alone. */
 static void person_draw(uint64_t seed, int index, int people, person *p) {
     sw__rng rng;
     memset(p, 0, sizeof *p);
@@ -73,6 +78,7 @@ static void person_draw(uint64_t seed, int index, int people, person *p) {
     sw__rng_seed(&rng, sw__rng_mix(sw__rng_mix(seed, 0x6c656773u /* "legs" */), legs_key));
     legs_draw(&rng, paired && (index & 1) ? -1.0 : 1.0, p);
     sw__rng_seed(&rng, sw__rng_mix(sw__rng_mix(seed, 0x70657273u /* "pers" */), (uint64_t)index));
+    stride_draw(&rng, p);
     p->cycle_var = sw__rng_range(&rng, 0.008, 0.018);
     p->angle_var = sw__rng_range(&rng, 0.6, 1.2);
 

@@ -24,6 +24,7 @@ static void setup(void) {
     d.slope_count = 3;
     d.slopes_deg = slopes;
     d.duration_s = 8;
+    d.write_contacts = 1; /* the true heel strikes beside every walk: the fits and the true-phase table use them */
     sw_error err;
     if (!sw_test_temp_dir(dir, sizeof dir)) return;
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
@@ -60,41 +61,75 @@ START_TEST(every_person_and_slope_is_evaluated) {
 END_TEST
 
 /* The margin: for every left-out person and slope, the method's joint-angle errors (legs and
- * all channels) are at most half those of the unchanged level walk. Measured: the worst ratio
- * is 0.39 (legs, p1 at 10 deg); the unchanged error is the slope's whole effect (about 0.42 deg
- * of leg angle per degree), the method's what is individual in a person's response plus the
- * cycle-to-cycle noise of the generator, so half leaves room for that noise without letting a
- * method that learnt nothing pass. Cycle time is checked on the per-slope means (one person's
- * own slope response can be further from the line than level is: p3 at 10 deg, 4.3 % vs 3.6 %). */
+ * all channels) are at most 0.6 of the unchanged level walk's. The unchanged error is the
+ * slope's whole effect; the method's is at least what is individual in a person's response,
+ * which the generator draws with the spread real people show (gen_calibration.h): the
+ * oracle of the true-phase table (the others' mean difference with perfect alignment) leaves
+ * 0.34-0.37 of the unchanged leg error here, and the method, through its DTW, measured at
+ * most 0.54 (all channels, p4 at 10 deg). 0.6 leaves room for the generator's cycle-to-cycle
+ * noise and fails a method that learnt less than 40 % of the change. The cycle: a person's own
+ * lengthening is theirs (real people's differ by tens of percent at 10 deg), so the method's
+ * cycle error is held on the per-slope means to the people's mean ratio, the mean-delta
+ * baseline's (within 1.5 points; measured 4.9 vs 5.2 % at 10 deg, 7.2 vs 7.2 % at 20), and
+ * below the unchanged walk's. */
 START_TEST(method_beats_the_unchanged_walk_at_every_slope) {
     ck_assert(fixture_ok);
     for (int i = 0; i < report.interpolation.row_count; i++) {
         const sw_eval_row *row = &report.interpolation.rows[i];
         const sw_eval_errors *m = &row->errors[SW_EVAL_METHOD], *u = &row->errors[SW_EVAL_UNCHANGED];
-        ck_assert_msg(m->rms_legs_deg <= 0.5 * u->rms_legs_deg, "%s at %g: legs %.2f vs %.2f", row->person, row->value,
+        ck_assert_msg(m->rms_legs_deg <= 0.6 * u->rms_legs_deg, "%s at %g: legs %.2f vs %.2f", row->person, row->value,
                       m->rms_legs_deg, u->rms_legs_deg);
-        ck_assert_msg(m->rms_all_deg <= 0.5 * u->rms_all_deg, "%s at %g: all %.2f vs %.2f", row->person, row->value,
+        ck_assert_msg(m->rms_all_deg <= 0.6 * u->rms_all_deg, "%s at %g: all %.2f vs %.2f", row->person, row->value,
                       m->rms_all_deg, u->rms_all_deg);
     }
     for (int s = 0; s < report.interpolation.summary_count; s++) {
         const sw_eval_row *row = &report.interpolation.summary[s];
-        ck_assert_msg(row->errors[SW_EVAL_METHOD].cycle_err_pct <= 0.5 * row->errors[SW_EVAL_UNCHANGED].cycle_err_pct,
-                      "at %g: cycle %.2f %% vs %.2f %%", row->value, row->errors[SW_EVAL_METHOD].cycle_err_pct,
+        double m = row->errors[SW_EVAL_METHOD].cycle_err_pct, d = row->errors[SW_EVAL_MEAN_DELTA].cycle_err_pct;
+        ck_assert_msg(fabs(m - d) <= 1.5 && m < row->errors[SW_EVAL_UNCHANGED].cycle_err_pct,
+                      "at %g: cycle %.2f %% vs %.2f %% (mean delta) and %.2f %% (unchanged)", row->value, m, d,
                       row->errors[SW_EVAL_UNCHANGED].cycle_err_pct);
     }
-    /* Extrapolated to 20 from 0-10: measured 2.21 vs 8.31 deg (legs), the same margin holds. */
+    /* Extrapolated to 20 from 0-10: measured 4.87 vs 12.21 deg (legs), the same margin holds. */
     const sw_eval_row *x = &report.extrapolation.summary[0];
-    ck_assert(x->errors[SW_EVAL_METHOD].rms_legs_deg <= 0.5 * x->errors[SW_EVAL_UNCHANGED].rms_legs_deg);
+    ck_assert(x->errors[SW_EVAL_METHOD].rms_legs_deg <= 0.6 * x->errors[SW_EVAL_UNCHANGED].rms_legs_deg);
 }
 END_TEST
 
 /* The unchanged baseline is the level cycle itself, so its cycle error is the captured
- * slope walk's lengthening: about 0.8 % per degree in the generator (docs/generator.md). */
+ * slope walk's lengthening: 1.5 % per degree on average in the generator, with the real
+ * spread between people (docs/generator.md); these four people lengthen by 2-13 % at 10. */
 START_TEST(unchanged_cycle_error_is_the_lengthening) {
     ck_assert(fixture_ok);
     double at10 = report.interpolation.summary[0].errors[SW_EVAL_UNCHANGED].cycle_err_pct;
     double at20 = report.interpolation.summary[1].errors[SW_EVAL_UNCHANGED].cycle_err_pct;
-    ck_assert_msg(at10 > 3 && at10 < 12 && at20 > at10, "%.2f %% at 10, %.2f %% at 20", at10, at20);
+    ck_assert_msg(at10 > 2 && at10 < 25 && at20 > at10, "%.2f %% at 10, %.2f %% at 20", at10, at20);
+}
+END_TEST
+
+/* With every walk's heel strikes known the true-phase table is there for every row, and the
+ * oracle is the floor it is meant to be: the same mean difference as the mean-delta baseline
+ * without the alignment, so never worse than that baseline measured in true phase; and both
+ * stay well under the unchanged walk. */
+START_TEST(true_phase_table_and_oracle_floor) {
+    ck_assert(fixture_ok);
+    for (int i = 0; i < report.interpolation.row_count; i++) ck_assert(report.interpolation.rows[i].has_phase);
+    for (int s = 0; s < report.interpolation.summary_count; s++) {
+        const sw_eval_row *row = &report.interpolation.summary[s];
+        ck_assert(row->has_phase);
+        const sw_eval_errors *o = &row->oracle, *d = &row->phase[SW_EVAL_MEAN_DELTA], *u = &row->phase[SW_EVAL_UNCHANGED];
+        printf("eval: true phase at %g: oracle %.2f / %.2f, mean delta %.2f / %.2f, method %.2f / %.2f, unchanged "
+               "%.2f / %.2f (legs / sagittal)\n",
+               row->value, o->rms_legs_deg, o->rms_sagittal_deg, d->rms_legs_deg, d->rms_sagittal_deg,
+               row->phase[SW_EVAL_METHOD].rms_legs_deg, row->phase[SW_EVAL_METHOD].rms_sagittal_deg, u->rms_legs_deg,
+               u->rms_sagittal_deg);
+        ck_assert_double_le(o->rms_legs_deg, d->rms_legs_deg);
+        ck_assert_double_le(o->rms_sagittal_deg, d->rms_sagittal_deg);
+        ck_assert_double_lt(d->rms_legs_deg, 0.6 * u->rms_legs_deg);
+        /* the sagittal channels are the ones that change: their RMS is above the legs' */
+        ck_assert_double_gt(u->rms_sagittal_deg, u->rms_legs_deg);
+    }
+    /* the extrapolated value is in no training walk: no oracle there */
+    for (int i = 0; i < report.extrapolation.row_count; i++) ck_assert(!report.extrapolation.rows[i].has_phase);
 }
 END_TEST
 
@@ -198,6 +233,7 @@ Suite *sw_eval_suite(void) {
     tcase_add_test(tc, every_person_and_slope_is_evaluated);
     tcase_add_test(tc, method_beats_the_unchanged_walk_at_every_slope);
     tcase_add_test(tc, unchanged_cycle_error_is_the_lengthening);
+    tcase_add_test(tc, true_phase_table_and_oracle_floor);
     tcase_add_test(tc, json_has_its_keys);
     tcase_add_test(tc, holdout_evaluates_one_person);
     tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));

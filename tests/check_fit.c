@@ -300,24 +300,27 @@ START_TEST(default_like_set_selection_and_lines) {
         for (int v = 0; v < 5; v++) sum += s->average_scores[v * f->pca.component_count + k];
         ck_assert_double_eq_tol(sum, 0.0, 1e-9 * sqrt(f->pca.variances[0]) * 5);
     }
-    /* The cycle line: the generator lengthens the cycle by 0.8 %/deg uphill times each
-     * person's gain in 0.75..1.25, so the people's line has slope / intercept within
-     * 0.6 %..1.0 %/deg; the level cycles are 0.98..1.22 s. */
+    /* The cycle line: the generator lengthens each person's cycle by their own rate, drawn
+     * around the real 1.52 %/deg (ten people's strides, Camargo et al. 2021) with the real
+     * spread (1.07 %/deg), clipped at two spreads and never below 0.3 %/deg; six people's mean
+     * rate lies within two standard errors (2 x 1.07 / sqrt(6) = 0.87) of 1.52 %/deg, and the
+     * line's slope / intercept with it: 0.6..2.5 %/deg (measured 0.91); the level cycles are
+     * 1.013 s +- 2 x 0.046 s. */
     printf("fit: %d of %d components selected; cycle %.4f s %+.5f s/deg (r = %.3f)\n", s->selected_count,
            f->pca.component_count, s->cycle_intercept, s->cycle_slope, s->cycle_r);
     ck_assert_double_gt(s->cycle_slope, 0.0);
     ck_assert_double_ge(s->cycle_slope / s->cycle_intercept, 0.006);
-    ck_assert_double_le(s->cycle_slope / s->cycle_intercept, 0.010);
-    ck_assert_double_ge(s->cycle_intercept, 0.98);
-    ck_assert_double_le(s->cycle_intercept, 1.22);
+    ck_assert_double_le(s->cycle_slope / s->cycle_intercept, 0.025);
+    ck_assert_double_ge(s->cycle_intercept, 0.92);
+    ck_assert_double_le(s->cycle_intercept, 1.11);
     ck_assert_double_gt(s->cycle_r, 0.0);
     /* every sample's cycle is one contact-to-contact span of about a second */
     for (int i = 0; i < f->sample_count; i++) {
         ck_assert_double_eq_tol(f->samples[i].duration, (f->samples[i].last_frame - f->samples[i].first_frame) / 120.0,
                                 1e-9);
         ck_assert_double_ge(f->samples[i].duration, 0.9);
-        ck_assert_double_le(f->samples[i].duration, 1.6);
-        ck_assert_int_ge(f->samples[i].cycle_count, 5); /* 8 s of ~1.1-1.4 s cycles */
+        ck_assert_double_le(f->samples[i].duration, 1.95); /* the slowest possible: 1.105 s x (1 + 20 x 3.66 %) */
+        ck_assert_int_ge(f->samples[i].cycle_count, 4); /* 8 s of cycles of at most 1.65 s here, from a random phase */
     }
 }
 END_TEST
@@ -401,10 +404,11 @@ START_TEST(model_loads_and_matches_the_fit) {
 }
 END_TEST
 
-/* The real default set: 6 people x 5 slopes x 20 s, default options. docs/fit.md promises
- * about 87 KB: 40 x 66 floats per array (10.3 KB) for the reference, the mean and up to 8
- * components. */
-START_TEST(default_set_model_is_under_100_kb) {
+/* The real default set: 6 people x 9 slopes (-20..20) x 20 s, default options, so two sides.
+ * docs/model-format.md: 40 x 66 floats per array (10.3 KB) for the reference, the mean and
+ * each selected component of each side, plus the header, names, ranges and lines (under 6 KB);
+ * the file is that size and never over 190 KB (2 + 2 x 8 arrays). */
+START_TEST(default_set_model_size) {
     char dir[256], m[320];
     test_dir(dir, sizeof dir, "default");
     sw_gen_desc d = {0};
@@ -425,9 +429,16 @@ START_TEST(default_set_model_is_under_100_kb) {
     printf("default set: %d of %d components, model %zu bytes, cycle %.4f s %+.5f s/deg\n",
            fit.sides[0].selected_count, fit.pca.component_count, info.file_size, fit.sides[0].cycle_intercept,
            fit.sides[0].cycle_slope);
-    ck_assert_uint_lt(info.file_size, 100 * 1024);
+    int arrays = 2;
+    for (int k = 0; k < fit.side_count; k++) arrays += fit.sides[k].selected_count;
+    const size_t array_bytes = (size_t)40 * 66 * 4;
+    ck_assert_uint_gt(info.file_size, arrays * array_bytes);
+    ck_assert_uint_lt(info.file_size, arrays * array_bytes + 6 * 1024);
+    ck_assert_uint_lt(info.file_size, 190 * 1024);
+    ck_assert_int_eq(fit.side_count, 2);
     ck_assert_int_ge(fit.sides[0].selected_count, 1);
-    ck_assert_int_eq(info.sample_count, 30);
+    ck_assert_int_ge(fit.sides[1].selected_count, 1);
+    ck_assert_int_eq(info.sample_count, 54);
     sw_model_destroy(model);
     sw_fit_free(&fit);
 }
@@ -680,17 +691,19 @@ static void resample(const float *values, int frames, double *out) {
     free(d);
 }
 
-/* A generated clip's representative cycle (prepared, resampled). Its detected contact must
- * be the generator's true one to within 2 frames: that is the phase anchor of the
- * comparison. Returns the cycle's first frame. */
+/* A generated clip's representative cycle (prepared, resampled), anchored at the generator's
+ * true contacts (known contacts): the phase anchor of the comparison. Returns the cycle's
+ * first frame, which is one of them. */
 static int cycle_of(const sw_bvh *bvh, const sw_gen_contacts *truth, double *out) {
     sw_level_cycle lc;
     sw_error err;
-    ck_assert_msg(sw_level_cycle_from_bvh(bvh, NULL, 1.0, &lc, &err) == SW_OK, "%s", err.message);
-    int nearest = truth->frames[0];
-    for (int i = 1; i < truth->count; i++)
-        if (abs(truth->frames[i] - lc.first_frame) < abs(nearest - lc.first_frame)) nearest = truth->frames[i];
-    ck_assert_int_le(abs(nearest - lc.first_frame), 2);
+    sw_cycle_options o = {0};
+    o.right_contacts = truth->frames;
+    o.right_contact_count = truth->count;
+    ck_assert_msg(sw_level_cycle_from_bvh(bvh, &o, 1.0, &lc, &err) == SW_OK, "%s", err.message);
+    int on_truth = 0;
+    for (int i = 0; i < truth->count; i++) on_truth |= truth->frames[i] == lc.first_frame;
+    ck_assert(on_truth);
     resample(lc.values, lc.frame_count, out);
     int first = lc.first_frame;
     sw_level_cycle_free(&lc);
@@ -745,6 +758,8 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
     sw_synth_options so = {0};
     so.slope = 20.0;
     so.cycles = 2;
+    so.right_contacts = level_truth.frames; /* the synthesized cycle starts at a true contact */
+    so.right_contact_count = level_truth.count;
     sw_synth_result res;
     sw_error err;
     ck_assert_msg(sw_synth(model, &level, &so, &synth, &res, &err) == SW_OK, "%s", err.message);
@@ -774,20 +789,35 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
            person, rms_level, rms_synth, rms_synth / rms_level, res.own_duration, t_level, res.cycle_duration, t_true,
            100.0 * (res.cycle_duration - t_true) / t_true);
     /* Measured (seed 1, 8 s clips, 6-person fit): level -> synthesized RMS
-     *   person 6: 9.35 -> 3.56 deg (0.38x)    person 7: 8.64 -> 3.47 deg (0.40x)
-     *   person 8: 8.42 -> 2.71 deg (0.32x)    person 9: 9.36 -> 3.37 deg (0.36x)
-     * and at most 0.45x over persons 6-17. Doing nothing gives 1.0x; the bound 0.6x keeps a
-     * third of headroom over the worst person seen and still needs the method to remove 40 %
-     * of the difference. */
+     *   person 6: 13.32 -> 5.58 deg (0.42x)    person 7: 13.86 -> 5.51 deg (0.40x)
+     *   person 8: 12.04 -> 4.99 deg (0.41x)    person 9: 12.47 -> 5.37 deg (0.43x)
+     * Doing nothing gives 1.0x; the bound 0.6x keeps a quarter of headroom over the worst
+     * person seen and still needs the method to remove 40 % of the difference. */
     ck_assert_double_lt(rms_synth, 0.6 * rms_level);
-    /* The cycle: longer than the level one and within 5 % of the true 20-degree walk's mean
-     * cycle (over the clip, so one cycle's 0.8-1.8 % variation does not count). Measured:
-     * person 6 1.2940 s vs 1.3417 s (-3.56 %), 7 1.2556 vs 1.2867 (-2.41 %), 8 1.1598 vs
-     * 1.1514 (+0.73 %), 9 1.2077 vs 1.2617 (-4.28 %); at most 4.3 % over persons 6-17. The
-     * generator's people stretch their cycle by 0.8 %/deg x a gain in 0.75..1.25 while the
-     * model stretches by the people's average, so up to about 4 % is the design's own spread. */
+    /* The cycle: longer than the level one, by the line of the people the fit saw. A person's
+     * own lengthening is their own (the generator draws it with the real spread between
+     * people, 1.07 %/deg around 1.52 %/deg, so at 20 deg people differ by +-20 %; measured
+     * here -10.0, -1.0, +10.9 and -2.3 %), and no mean-based model can know it: what the
+     * method owes is the fitted people's mean. So the stretch at 20 deg lies within 2 % of the
+     * six fitted people's mean ratio of their true 20-degree and level clip-mean cycles
+     * (the line is fitted to one representative cycle per clip, whose 0.8-1.8 % variation
+     * the clip means do not have). */
     ck_assert_double_gt(res.cycle_duration, res.own_duration);
-    ck_assert_double_lt(fabs(res.cycle_duration - t_true), 0.05 * t_true);
+    double ratio = 0.0;
+    for (int p = 0; p < SET_PEOPLE; p++) {
+        sw_bvh a, b;
+        sw_gen_contacts ca, cb;
+        ck_assert_int_eq(sw_gen_walk(&g_desc, p, 0.0, &a, &ca), SW_OK);
+        ck_assert_int_eq(sw_gen_walk(&g_desc, p, 20.0, &b, &cb), SW_OK);
+        ratio += mean_cycle(&cb, 120.0) / mean_cycle(&ca, 120.0) / SET_PEOPLE;
+        sw_gen_contacts_free(&ca);
+        sw_gen_contacts_free(&cb);
+        sw_bvh_free(&a);
+        sw_bvh_free(&b);
+    }
+    printf("person %d: stretch at 20 deg %.4f, the fitted people's mean ratio %.4f\n", person,
+           res.cycle_duration / res.own_duration, ratio);
+    ck_assert_double_lt(fabs(res.cycle_duration / res.own_duration - ratio), 0.02 * ratio);
     /* the stretch is relative: T = T_own x T_line(20) / T_line(0), the fit's line (the
      * runtime keeps T in a float: 1e-6 relative) */
     const sw_fit_side *side = &g_fit.sides[0];
@@ -820,7 +850,7 @@ Suite *sw_fit_suite(void) {
     tcase_add_test(tc, default_like_set_selection_and_lines);
     tcase_add_test(tc, model_is_deterministic);
     tcase_add_test(tc, model_loads_and_matches_the_fit);
-    tcase_add_test(tc, default_set_model_is_under_100_kb);
+    tcase_add_test(tc, default_set_model_size);
     tcase_add_test(tc, custom_parameter_name);
     tcase_add_test(tc, downhill_has_its_own_side);
     tcase_add_test(tc, bone_lengths_may_differ);

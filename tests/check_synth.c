@@ -267,17 +267,35 @@ START_TEST(frames_follow_the_cycle_and_the_root_travels_on) {
     printf("synth: %d frames at 0, %d at 20 (T %.4f s -> %.4f s)\n", r0.frames, r20.frames, r0.cycle_duration,
            r20.cycle_duration);
     /* Every step of the root: the travel of one frame (stride kept: the walking speed times
-     * T_own / T) plus the sway and surge of the pelvis, which at 1.5-3.5 cm and about 1 Hz
-     * move it by under 0.3 cm a frame at 120 fps; 0.5 cm is the bound (measured: 0.10 cm at 0,
-     * 0.15 cm at 20). Vertically the generated pelvis itself drops by up to about 1 cm a frame
-     * just before the right contact, so the bound is the input's own largest vertical step
-     * plus 0.3 cm. A loop that lost the travel would jump back by a stride (over 1 m), one that
-     * kept the pose's own offset twice by tens of cm. */
-    double rise = 0;
-    for (int f = 0; f + 1 < g_over.frame_count; f++)
-        rise = fmax(rise, fabs(g_over.values[(size_t)(f + 1) * 66 + 1] - g_over.values[(size_t)f * 66 + 1]));
-    printf("the input's largest vertical root step: %.3f cm a frame\n", rise);
+     * T_own / T) plus the sway and surge of the pelvis. The generated walker's pelvis surges
+     * as real walkers' do (its speed over the ground changes through the stride), by up to
+     * about 0.5 cm a frame at 120 fps on this walk, and drops by up to about 1 cm a frame
+     * just before the right contact: so the bounds are the input's own largest horizontal
+     * deviation from its mean travel (at 20 deg see below) and its largest vertical step,
+     * each plus 0.3 cm. A loop
+     * that lost the travel would jump back by a stride (over 1 m), one that kept the pose's
+     * own offset twice by tens of cm. */
+    double rise = 0, surge[2] = {0, 0}, mean_step = g_over_speed / 120.0;
+    for (int f = 0; f + 1 < g_over.frame_count; f++) {
+        const double *a = g_over.values + (size_t)f * 66, *b = a + 66;
+        rise = fmax(rise, fabs(b[1] - a[1]));
+        surge[0] = fmax(surge[0], fabs(sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[2] - a[2]) * (b[2] - a[2])) - mean_step));
+    }
+    /* at 20 deg the output's surge is the level walk's plus the model's change of it, which
+     * is at most the surge of a 20-degree walk (the pelvis's speed changes more through a
+     * stride uphill): the person's own generated 20-degree treadmill walk's, added */
+    sw_bvh own20;
+    ck_assert_int_eq(sw_gen_walk(&g_desc, 6, 20.0, &own20, NULL), SW_OK);
+    for (int f = 0; f + 1 < own20.frame_count; f++) {
+        const double *a = own20.values + (size_t)f * 66, *b = a + 66;
+        surge[1] = fmax(surge[1], sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[2] - a[2]) * (b[2] - a[2])));
+    }
+    sw_bvh_free(&own20);
+    printf("the input's largest vertical root step: %.3f cm, horizontal deviation %.3f cm a frame (%.3f at 20 deg)\n",
+           rise, surge[0], surge[1]);
     rise += 0.3;
+    surge[0] += 0.3;
+    surge[1] += surge[0] + 0.3;
     const sw_bvh *outs[2] = {&out0, &out20};
     const sw_synth_result *rs[2] = {&r0, &r20};
     for (int k = 0; k < 2; k++) {
@@ -288,7 +306,7 @@ START_TEST(frames_follow_the_cycle_and_the_root_travels_on) {
             double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
             double e = fabs(sqrt(dx * dx + dz * dz) - step);
             if (e > worst) worst = e;
-            ck_assert_msg(e < 0.5, "slope %s frame %d: the root moves %.3f cm, the travel is %.3f cm a frame",
+            ck_assert_msg(e < surge[k], "slope %s frame %d: the root moves %.3f cm, the travel is %.3f cm a frame",
                           k ? "20" : "0", f, sqrt(dx * dx + dz * dz), step);
             ck_assert_msg(fabs(dy) < rise, "slope %s frame %d: the root rises %.3f cm", k ? "20" : "0", f, dy);
             /* along the heading, forward */
