@@ -248,6 +248,7 @@ static int parse_container(parser *p, sw__json *out, int depth) {
         char *key = NULL;
         skip_space(p);
         if (object) {
+            if (peek(p) < 0) return fail_at(p, p->pos, SW_ERROR_SYNTAX, "the text ends inside an object");
             if (peek(p) != '"') return fail_at(p, p->pos, SW_ERROR_SYNTAX, "expected a member name in quotes");
             size_t at = p->pos;
             if (!(key = parse_string(p))) return 0;
@@ -259,7 +260,8 @@ static int parse_container(parser *p, sw__json *out, int depth) {
             skip_space(p);
             if (peek(p) != ':') {
                 free(key);
-                return fail_at(p, p->pos, SW_ERROR_SYNTAX, "expected ':' after the member name");
+                return fail_at(p, p->pos, SW_ERROR_SYNTAX,
+                               peek(p) < 0 ? "the text ends inside an object" : "expected ':' after the member name");
             }
             p->pos++;
         }
@@ -281,6 +283,7 @@ static int parse_container(parser *p, sw__json *out, int depth) {
             p->pos++;
             return 1;
         }
+        if (c < 0) return fail_at(p, p->pos, SW_ERROR_SYNTAX, object ? "the text ends inside an object" : "the text ends inside an array");
         return fail_at(p, p->pos, SW_ERROR_SYNTAX, object ? "expected ',' or '}'" : "expected ',' or ']'");
     }
 }

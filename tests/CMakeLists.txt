@@ -3,10 +3,12 @@ pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 # Where the tests find the real captures beside the project (read-only, never copied in).
 # SW_CMU_DIR in the environment overrides it at run time.
 set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
+# The real ramp-walking curves (Camargo et al. 2021) beside the project; SW_REALDATA_DIR overrides.
+set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli curves realdata)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -21,6 +23,7 @@ target_compile_options(sw_tests PRIVATE -Wno-double-promotion)
 target_compile_definitions(sw_tests PRIVATE _DEFAULT_SOURCE)
 target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
 add_dependencies(sw_tests slopewalk_cli)
@@ -30,6 +33,8 @@ foreach(suite ${SW_SUITES})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
+# The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
+set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
 
 # Benchmarks print figures; they are programs, never timed tests.
 add_executable(bench_bvh bench_bvh.c)

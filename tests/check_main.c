@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "test_util.h"
+
 Suite *sw_rotation_suite(void);
 Suite *sw_bvh_suite(void);
 Suite *sw_bvh_cmu_suite(void);
@@ -24,11 +26,16 @@ Suite *sw_synth_suite(void);
 Suite *sw_character_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
+Suite *sw_curves_suite(void);
+Suite *sw_realdata_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
+/* A suite that needs data beside the project names a check; run alone without its data it
+ * exits with CTest's skip code, 77. */
 static const struct {
     const char *name;
     Suite *(*make)(void);
+    const char *(*needs)(void); /* the folder it needs, or NULL when absent; NULL: none */
 } suites[] = {
     {"rotation", sw_rotation_suite}, {"bvh", sw_bvh_suite}, {"bvh_cmu", sw_bvh_cmu_suite},
     {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
@@ -36,6 +43,7 @@ static const struct {
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
+    {"curves", sw_curves_suite}, {"realdata", sw_realdata_suite, sw_test_realdata_dir},
 };
 
 int main(int argc, char **argv) {
@@ -44,6 +52,11 @@ int main(int argc, char **argv) {
     size_t count = sizeof suites / sizeof suites[0];
     for (size_t i = 0; i < count; i++) {
         if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
+        if (suites[i].needs && !suites[i].needs()) {
+            fprintf(stderr, "SKIP suite %s: its data beside the project are absent\n", suites[i].name);
+            if (argc > 1) return 77;
+            continue;
+        }
         if (!runner) runner = srunner_create(suites[i].make());
         else srunner_add_suite(runner, suites[i].make());
     }

@@ -22,6 +22,18 @@ const char *sw_test_cmu_dir(void) {
     return dir;
 }
 
+const char *sw_test_realdata_dir(void) {
+    const char *dir = getenv("SW_REALDATA_DIR");
+    if (!dir || !*dir) dir = SW_REALDATA_DIR_DEFAULT;
+    char path[4096];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/curves.csv", dir);
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return NULL;
+    snprintf(path, sizeof path, "%s/people.json", dir);
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return NULL;
+    return dir;
+}
+
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size) {
     const char *dir = sw_test_cmu_dir();
     if (!dir) return NULL;

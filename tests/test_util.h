@@ -11,6 +11,10 @@
  * beside the project), or NULL when it is absent. */
 const char *sw_test_cmu_dir(void);
 
+/* The folder of the real ramp-walking curves (SW_REALDATA_DIR in the environment, else
+ * ../shared/data/camargo2021 beside the project), or NULL when it or its two files are absent. */
+const char *sw_test_realdata_dir(void);
+
 /* Full path of a file in the CMU folder into buf; returns buf, or NULL when the folder is
  * absent. */
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size);

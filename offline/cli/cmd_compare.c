@@ -74,7 +74,7 @@ int sw_cmd_compare(int argc, char **argv) {
     }
     sw_reference_curves ref;
     sw_error err;
-    sw_realism real;
+    sw_realism real = {0};
     r = sw_reference_curves_read_file(args[2], &ref, &err);
     if (r == SW_OK) {
         r = sw_realism_run(model, args[1], &ref, &o, &real, &err);
