@@ -14,7 +14,7 @@ foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
 endforeach()
 
-add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
+add_executable(sw_tests check_main.c test_util.c individual_study.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
 target_link_libraries(sw_tests PRIVATE slopewalk_offline PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
@@ -35,6 +35,11 @@ foreach(suite ${SW_SUITES})
 endforeach()
 # The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
 set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
+
+# The individual-differences study on a curves file prints its table (docs/evaluation.md).
+add_executable(study_individual study_individual.c individual_study.c)
+sw_target_defaults(study_individual)
+target_link_libraries(study_individual PRIVATE slopewalk_offline)
 
 # Benchmarks print figures; they are programs, never timed tests.
 add_executable(bench_bvh bench_bvh.c)

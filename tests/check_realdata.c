@@ -12,6 +12,7 @@
 
 #include "../offline/eval.h"
 #include "../offline/gen_calibration.h"
+#include "individual_study.h"
 #include "test_util.h"
 
 Suite *sw_realdata_suite(void);
@@ -375,6 +376,34 @@ START_TEST(default_model_realism) {
 }
 END_TEST
 
+/*
+ * Issue 16 item 4, individual differences: four ways of predicting a person's own response
+ * from their level walk, leave one of the ten out, in curve space (individual_study.c). Its
+ * floor is curve_floor's (the same mean difference, to 1e-9), and none reaches the goal of
+ * 0.9 times that floor up or down: the best is 0.98 (incline, regression on the level walk's
+ * first component), most lie at 1.00-1.05; a line of the stride's lengthening on the level
+ * stride does worse than the mean ratio. With ten people, what is individual in a response is
+ * not visible in the level walk by these measures (docs/evaluation.md).
+ */
+START_TEST(individual_differences_stay_at_the_floor) {
+    sw_study_result r;
+    ck_assert(sw_study_run(&g_people, &r));
+    for (int side = 0; side < 2; side++) {
+        double floor_rms, floor_cyc;
+        curve_floor(side ? SW_RAMP_DECLINE : SW_RAMP_INCLINE, &floor_rms, &floor_cyc);
+        ck_assert_double_eq_tol(r.rms[side][SW_STUDY_FLOOR], floor_rms, 1e-9);
+        ck_assert_double_eq_tol(r.cycle_floor_pct[side], floor_cyc, 1e-9);
+        for (int k = 1; k < SW_STUDY_PREDICTOR_COUNT; k++) {
+            double ratio = r.rms[side][k] / r.rms[side][SW_STUDY_FLOOR];
+            printf("realdata: %s, %s: %.2f x the floor\n", side ? "decline" : "incline", sw_study_predictor_name(k), ratio);
+            ck_assert_double_gt(ratio, 0.95);
+            ck_assert_double_lt(ratio, 1.10);
+        }
+        ck_assert_double_gt(r.cycle_line_pct[side], r.cycle_floor_pct[side]);
+    }
+}
+END_TEST
+
 Suite *sw_realdata_suite(void) {
     Suite *s = suite_create("realdata");
     TCase *tc = tcase_create("camargo2021");
@@ -386,6 +415,7 @@ Suite *sw_realdata_suite(void) {
     tcase_add_test(tc, generator_spread_and_stride_are_real);
     tcase_add_test(tc, real_walks_are_their_curves);
     tcase_add_test(tc, real_people_evaluated_against_the_floor);
+    tcase_add_test(tc, individual_differences_stay_at_the_floor);
     tcase_add_test(tc, default_model_realism);
     suite_add_tcase(s, tc);
     return s;
