@@ -513,7 +513,8 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
         r = level_phase(fc, level, name, &known, &t_level, err);
         int ready = 0;
         if (r == SW_OK) r = training_phase_delta(fc, value, &ready, err);
-        out->has_phase = r == SW_OK && ready;
+        out->has_phase = r == SW_OK;
+        out->has_oracle = r == SW_OK && ready;
     }
     double *phase = out->has_phase ? fc->predicted + (size_t)fc->fit->frames * (size_t)fc->fit->channels : NULL;
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
@@ -529,7 +530,7 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
         if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
         if (r == SW_OK && phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
     }
-    if (r == SW_OK && out->has_phase) {
+    if (r == SW_OK && out->has_oracle) {
         const size_t mc = (size_t)fc->fit->frames * (size_t)fc->fit->channels;
         for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];
         compare(fc, fc->predicted, fc->phase_captured, t_level * fc->phase_ratio, t_captured, &out->oracle);
@@ -627,6 +628,7 @@ static sw_result summarize(sw_eval_table *t) {
         sw_eval_row *sum = &t->summary[s];
         /* a value's true-phase figures stand only when every person's row has them */
         sum->has_phase = sum->count == 0 ? row->has_phase : sum->has_phase && row->has_phase;
+        sum->has_oracle = sum->count == 0 ? row->has_oracle : sum->has_oracle && row->has_oracle;
         sum->count++;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
             add_errors(&sum->errors[k], &row->errors[k]);
@@ -814,7 +816,8 @@ static void phase_rows(FILE *f, const sw_eval_row *rows, int count, int summary)
         fprintf(f, "%11g %-10.10s", row->value, who);
         for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
             const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
-            fprintf(f, " | %6.2f %6.2f", e->rms_legs_deg, e->rms_sagittal_deg);
+            if (k == SW_EVAL_KIND_COUNT && !row->has_oracle) fprintf(f, " | %6s %6s", "-", "-");
+            else fprintf(f, " | %6.2f %6.2f", e->rms_legs_deg, e->rms_sagittal_deg);
         }
         fputc('\n', f);
     }
@@ -886,12 +889,15 @@ int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
             const sw_eval_row *row = &r->interpolation.summary[i];
             if (!row->has_phase) continue;
             fprintf(f, "| %g |", row->value);
-            for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
-                const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
-                fprintf(f, " %.2f / %.2f / %.1f |", e->rms_legs_deg, e->rms_sagittal_deg, e->cycle_err_pct);
-            }
-            fprintf(f, " %.2f / %.2f |\n", row->phase[0].rms_legs_deg / row->oracle.rms_legs_deg,
-                    row->phase[0].rms_sagittal_deg / row->oracle.rms_sagittal_deg);
+            for (int k = 0; k < SW_EVAL_KIND_COUNT; k++)
+                fprintf(f, " %.2f / %.2f / %.1f |", row->phase[k].rms_legs_deg, row->phase[k].rms_sagittal_deg,
+                        row->phase[k].cycle_err_pct);
+            if (row->has_oracle)
+                fprintf(f, " %.2f / %.2f / %.1f | %.2f / %.2f |\n", row->oracle.rms_legs_deg, row->oracle.rms_sagittal_deg,
+                        row->oracle.cycle_err_pct, row->phase[0].rms_legs_deg / row->oracle.rms_legs_deg,
+                        row->phase[0].rms_sagittal_deg / row->oracle.rms_sagittal_deg);
+            else
+                fprintf(f, " - | - |\n");
         }
         fprintf(f, "\nRMS over the legs / over the hip, knee and ankle X rotations (degrees) / cycle-duration error (%%);\n"
                    "the oracle adds the other people's mean difference with perfect alignment.\n");
@@ -916,7 +922,7 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
                     row->errors[k].cycle_err_pct);
         if (row->has_phase) {
             fprintf(f, ", \"phase\": {");
-            for (int k = 0; k <= SW_EVAL_KIND_COUNT; k++) {
+            for (int k = 0; k < SW_EVAL_KIND_COUNT + row->has_oracle; k++) {
                 const sw_eval_errors *e = k < SW_EVAL_KIND_COUNT ? &row->phase[k] : &row->oracle;
                 fprintf(f, "%s\"%s\": {\"rms_all_deg\": %.6g, \"rms_legs_deg\": %.6g, \"rms_sagittal_deg\": %.6g, "
                            "\"cycle_err_pct\": %.6g}",

@@ -35,14 +35,16 @@ typedef struct sw_eval_row {
     double value;
     int count;                /* rows averaged: 1 for a person's row */
     sw_eval_errors errors[SW_EVAL_KIND_COUNT];
-    /* In true phase, when every walk of the fold has known contacts (FILE.contacts): each
-     * cycle, heel strike to heel strike, resampled linearly to the fit's M frames, with no DTW.
-     * phase[k] for the four predictors, then oracle: the training people's mean (slope -
-     * level) difference in true phase added to the person's level cycle, their mean ratio
-     * of cycle durations applied to its duration: the floor of any predictor that learns a
-     * person from the others by a mean, with perfect alignment. */
-    int has_phase;
+    /* In true phase, when the person's walks have known contacts (FILE.contacts): each cycle,
+     * heel strike to heel strike, resampled linearly to the fit's M frames, with no DTW.
+     * phase[k] for the four predictors, then oracle (when the training walks at the value
+     * have known contacts too): the training people's mean (slope - level) difference in
+     * true phase added to the person's level cycle, their mean ratio of cycle durations
+     * applied to its duration: the floor of any predictor that learns a person from the
+     * others by a mean, with perfect alignment. */
+    int has_phase;            /* the level and captured walks have known contacts */
     sw_eval_errors phase[SW_EVAL_KIND_COUNT];
+    int has_oracle;           /* also every training walk at this value: not in extrapolation */
     sw_eval_errors oracle;
 } sw_eval_row;
 

@@ -112,10 +112,11 @@ END_TEST
  * stay well under the unchanged walk. */
 START_TEST(true_phase_table_and_oracle_floor) {
     ck_assert(fixture_ok);
-    for (int i = 0; i < report.interpolation.row_count; i++) ck_assert(report.interpolation.rows[i].has_phase);
+    for (int i = 0; i < report.interpolation.row_count; i++)
+        ck_assert(report.interpolation.rows[i].has_phase && report.interpolation.rows[i].has_oracle);
     for (int s = 0; s < report.interpolation.summary_count; s++) {
         const sw_eval_row *row = &report.interpolation.summary[s];
-        ck_assert(row->has_phase);
+        ck_assert(row->has_phase && row->has_oracle);
         const sw_eval_errors *o = &row->oracle, *d = &row->phase[SW_EVAL_MEAN_DELTA], *u = &row->phase[SW_EVAL_UNCHANGED];
         printf("eval: true phase at %g: oracle %.2f / %.2f, mean delta %.2f / %.2f, method %.2f / %.2f, unchanged "
                "%.2f / %.2f (legs / sagittal)\n",
@@ -128,8 +129,9 @@ START_TEST(true_phase_table_and_oracle_floor) {
         /* the sagittal channels are the ones that change: their RMS is above the legs' */
         ck_assert_double_gt(u->rms_sagittal_deg, u->rms_legs_deg);
     }
-    /* the extrapolated value is in no training walk: no oracle there */
-    for (int i = 0; i < report.extrapolation.row_count; i++) ck_assert(!report.extrapolation.rows[i].has_phase);
+    /* the extrapolated value is in no training walk: the true phase, but no oracle there */
+    for (int i = 0; i < report.extrapolation.row_count; i++)
+        ck_assert(report.extrapolation.rows[i].has_phase && !report.extrapolation.rows[i].has_oracle);
 }
 END_TEST
 

@@ -315,7 +315,7 @@ START_TEST(real_people_evaluated_against_the_floor) {
         for (int side = 0; side < 2; side++) {
             double v = side ? -INCLINE : INCLINE;
             const sw_eval_row *row = summary_at(&r, v);
-            ck_assert(row->has_phase);
+            ck_assert(row->has_phase && row->has_oracle);
             double floor_rms, floor_cyc;
             curve_floor(side ? SW_RAMP_DECLINE : SW_RAMP_INCLINE, &floor_rms, &floor_cyc);
             const sw_eval_errors *me = &row->phase[SW_EVAL_METHOD], *un = &row->phase[SW_EVAL_UNCHANGED];
