@@ -561,7 +561,7 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     int selected = 0;
     for (int s = 0; s < fit.side_count; s++) selected += fit.sides[s].selected_count;
     *out_selected = selected;
-    *out_components = fit.pca.component_count;
+    *out_components = fit.pca.component_count * fit.side_count; /* each side selects from all */
     if (progress)
         fprintf(progress, "eval: without %s%s: %d walks of %d people, %d of %d components selected\n", person,
                 drop ? " and the steepest value" : "", fit.sample_count, fit.person_count, selected,

@@ -82,7 +82,8 @@ typedef struct sw_eval_report {
     char parameter[SW_NAME_MAX];
     int fold_count;                 /* people left out */
     int selected_min, selected_max; /* selected components over the interpolation folds */
-    int component_count;            /* PCA components of the fits (all_components uses them) */
+    int component_count;            /* PCA components of the fits times their sides (uphill and
+                                       downhill each select from every component) */
     sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
     int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
     double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
