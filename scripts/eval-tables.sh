@@ -1,19 +1,28 @@
 #!/bin/sh
-# Regenerates the two evaluation tables the README quotes (docs/evaluation.md), in Markdown:
-# the default generated set (slopewalk gen defaults: 6 people x 0-20 deg x 20 s) and the
-# CMU-derived set (4 real walkers, slope walks derived by offline/derive.c).
-# usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR]
+# Regenerates the tables the README and docs/evaluation.md quote, in Markdown: the evaluation
+# of the default generated set (slopewalk gen defaults: 6 people x -20..20 deg x 20 s) and of
+# the CMU-derived set (4 real walkers, slope walks derived by offline/derive.c); with the real
+# ramp-walking curves beside the project (../shared/data/camargo2021), the evaluation on the
+# ten real people with its oracle floor, the default model's realism table, and the
+# individual-differences study. The first lines name the machine, the compiler and the commit.
+# usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR] [CURVES_DIR]
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$root/build"}
 cmu=${2:-"$root/../shared/data/cmu"}
+curves=${3:-"$root/../shared/data/camargo2021"}
 tool="$build/slopewalk"
 [ -x "$tool" ] || { echo "eval-tables.sh: no $tool; build first (cmake -B build && cmake --build build)" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-"$tool" gen --quiet -o "$work/gen"
-echo "### Default generated set (6 people, 0-20 deg, 20 s each)"
+cc=$(sed -n 's/^CMAKE_C_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null || echo cc)
+echo "Measured on $(uname -srm), $(nproc 2>/dev/null || echo '?') cores, $("$cc" --version 2>/dev/null | head -n 1)," \
+     "slopewalk $("$tool" --version | cut -d' ' -f2), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')."
+echo
+
+"$tool" gen --quiet --contacts --extra-people 1 -o "$work/gen"
+echo "### Default generated set (6 people, -20..20 deg, 20 s each)"
 echo
 "$tool" eval --quiet --markdown "$work/gen/manifest.tsv"
 
@@ -25,4 +34,29 @@ if [ -d "$cmu" ]; then
   "$tool" eval --quiet --markdown "$work/cmu/manifest.tsv"
 else
   echo "eval-tables.sh: $cmu is absent; the CMU-derived table is skipped" >&2
+fi
+
+if [ -f "$curves/people.json" ] && [ -f "$curves/curves.csv" ]; then
+  "$tool" gen --quiet --contacts --from-curves "$curves/people.json" -o "$work/real"
+  echo
+  echo "### Ten real people (Camargo et al. 2021: level, incline and decline walks from their own curves)"
+  echo
+  "$tool" eval --quiet --markdown "$work/real/manifest.tsv"
+  echo
+  echo "The same with the fits' DTW kept linear (band 0.001: time normalised between the heel strikes):"
+  echo
+  "$tool" eval --quiet --markdown --band 0.001 "$work/real/manifest.tsv" | sed -n '/In true phase/,$p' | sed 1,2d
+  "$tool" fit --quiet "$work/gen/manifest.tsv" -o "$work/default.swm"
+  echo
+  echo "### The default model against real ramp walking (slopewalk compare)"
+  echo
+  "$tool" compare --quiet --markdown "$work/default.swm" "$work/gen/manifest.tsv" "$curves/curves.csv"
+  if [ -x "$build/tests/study_individual" ]; then
+    echo
+    echo "### Individual differences (ten real people, curve space)"
+    echo
+    "$build/tests/study_individual" "$curves/people.json"
+  fi
+else
+  echo "eval-tables.sh: $curves is absent; the real-people tables are skipped" >&2
 fi
