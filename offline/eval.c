@@ -195,19 +195,35 @@ struct sw_eval_fold {
 };
 typedef sw_eval_fold fold_context;
 
-/* Frames first..last of a clip, prepared (heading, travel, branch of the reference) and aligned
- * onto the fit's reference with the fit's weights and DTW options. */
-static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
-                             double *out, sw_error *err) {
-    const sw_fit *fit = fc->fit;
+/* Frames first..last of a clip prepared (heading, travel, branch of the reference) into a new
+ * array *out (n x C, free()). */
+static sw_result prepared_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
+                                double **out, sw_error *err) {
     const int C = bvh->skeleton.channel_count, n = last - first + 1;
     double *cycle = malloc((size_t)n * (size_t)C * sizeof *cycle);
+    *out = NULL;
     if (!cycle) return set_error(err, SW_ERROR_OUT_OF_MEMORY, name, "out of memory");
     memcpy(cycle, bvh->values + (size_t)first * (size_t)C, (size_t)n * (size_t)C * sizeof *cycle);
     sw_cycle_options co = {NULL, NULL, 0, name};
     sw_cycle_travel travel;
     sw_result r =
         sw_cycle_prepare(&bvh->skeleton, cycle, n, bvh->frame_time, fc->reference_means, &co, cycle, &travel, err);
+    if (r != SW_OK) {
+        free(cycle);
+        return r;
+    }
+    *out = cycle;
+    return SW_OK;
+}
+
+/* Frames first..last of a clip, prepared and aligned onto the fit's reference with the fit's
+ * weights and DTW options. */
+static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
+                             double *out, sw_error *err) {
+    const sw_fit *fit = fc->fit;
+    const int C = bvh->skeleton.channel_count, n = last - first + 1;
+    double *cycle;
+    sw_result r = prepared_cycle(fc, bvh, first, last, name, &cycle, err);
     if (r == SW_OK) {
         sw_dtw_result d;
         r = sw_dtw_align(fit->reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
@@ -222,15 +238,9 @@ static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int firs
  * resampled linearly to the fit's M frames, both ends kept: the cycle in true phase. */
 static sw_result phase_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
                              double *out, sw_error *err) {
-    const sw_fit *fit = fc->fit;
-    const int C = bvh->skeleton.channel_count, n = last - first + 1, M = fit->frames;
-    double *cycle = malloc((size_t)n * (size_t)C * sizeof *cycle);
-    if (!cycle) return set_error(err, SW_ERROR_OUT_OF_MEMORY, name, "out of memory");
-    memcpy(cycle, bvh->values + (size_t)first * (size_t)C, (size_t)n * (size_t)C * sizeof *cycle);
-    sw_cycle_options co = {NULL, NULL, 0, name};
-    sw_cycle_travel travel;
-    sw_result r =
-        sw_cycle_prepare(&bvh->skeleton, cycle, n, bvh->frame_time, fc->reference_means, &co, cycle, &travel, err);
+    const int C = bvh->skeleton.channel_count, n = last - first + 1, M = fc->fit->frames;
+    double *cycle;
+    sw_result r = prepared_cycle(fc, bvh, first, last, name, &cycle, err);
     for (int m = 0; r == SW_OK && m < M; m++) {
         double x = (double)m * (n - 1) / (M - 1);
         int f = (int)floor(x);

@@ -370,13 +370,7 @@ START_TEST(realism_matches_its_own_walks) {
             fputc('\n', f);
         }
     fclose(f);
-    sw_fit fit;
-    ck_assert_msg(sw_fit_run(m, NULL, &fit, &err) == SW_OK, "%s", err.message);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
-    sw_model *model;
-    ck_assert_int_eq(sw_model_from_data(&data, NULL, &model, &err), SW_OK);
-    sw_fit_free(&fit);
+    sw_model *model = sw_test_fit_model(m);
     sw_reference_curves r;
     ck_assert_int_eq(sw_reference_curves_read_file(ref, &r, &err), SW_OK);
     sw_realism real;

@@ -356,13 +356,7 @@ START_TEST(default_model_realism) {
     sw_error err;
     ck_assert_int_eq(sw_gen_write_set(&d, set, NULL, &err), SW_OK);
     snprintf(m, sizeof m, "%s/manifest.tsv", set);
-    sw_fit fit;
-    ck_assert_msg(sw_fit_run(m, NULL, &fit, &err) == SW_OK, "%s", err.message);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
-    sw_model *model;
-    ck_assert_int_eq(sw_model_from_data(&data, NULL, &model, &err), SW_OK);
-    sw_fit_free(&fit);
+    sw_model *model = sw_test_fit_model(m);
     sw_realism real;
     ck_assert_msg(sw_realism_run(model, m, &g_ref, NULL, &real, &err) == SW_OK, "%s", err.message);
     sw_realism_print_text(&real, stdout);

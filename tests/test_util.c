@@ -45,6 +45,19 @@ void sw_test_skip(const char *what, const char *why) {
     fprintf(stderr, "SKIP %s: %s\n", what, why);
 }
 
+sw_model *sw_test_fit_model(const char *manifest) {
+    sw_fit fit;
+    sw_error err;
+    ck_assert_msg(sw_fit_run(manifest, NULL, &fit, &err) == SW_OK, "%s: %s", err.file, err.message);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    sw_model *model = NULL;
+    sw_result r = sw_model_from_data(&data, NULL, &model, &err);
+    sw_fit_free(&fit);
+    ck_assert_msg(r == SW_OK, "%s", err.message);
+    return model;
+}
+
 const char *sw_test_temp_dir(char *buf, size_t size) {
     snprintf(buf, size, "/tmp/sw_test_XXXXXX");
     return mkdtemp(buf);

@@ -27,6 +27,10 @@ void sw_test_skip(const char *what, const char *why);
 extern const char *const sw_test_cmu_walks[];
 extern const char *const sw_test_cmu_all[];
 
+/* Fits the manifest with the default options and loads the fit's model as the runtime would
+ * (sw_model_from_data); aborts the test on failure. Destroy with sw_model_destroy. */
+sw_model *sw_test_fit_model(const char *manifest);
+
 /* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
 const char *sw_test_temp_dir(char *buf, size_t size);
 
