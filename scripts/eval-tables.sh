@@ -1,9 +1,9 @@
 #!/bin/sh
 # Regenerates the tables the README and docs/evaluation.md quote, in Markdown: the evaluation
 # of the default generated set (slopewalk gen defaults: 6 people x -20..20 deg x 20 s) and of
-# the CMU-derived set (4 real walkers, slope walks derived by offline/derive.c); with the real
-# ramp-walking curves beside the project (../shared/data/camargo2021), the evaluation on the
-# ten real people with its oracle floor, the default model's realism table, and the
+# the CMU-derived set (4 real walkers, slope walks derived by offline/eval/derive.c); with the
+# real ramp-walking curves beside the project (../shared/data/camargo2021), the evaluation on
+# the ten real people with its oracle floor, the default model's realism table, and the
 # individual-differences study. The first lines name the machine, the compiler and the commit.
 # usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR] [CURVES_DIR]
 set -eu

@@ -1,5 +1,5 @@
 /* The whole pipeline on real captures (../shared/data/cmu): cycles, binding, synthesis, the
- * CMU-derived slope set (offline/derive.c), a fit on three people predicting the fourth, the
+ * CMU-derived slope set (offline/eval/derive.c), a fit on three people predicting the fourth, the
  * report, and what happens to the run and the uneven-ground walk. Skips without the data. */
 #include <math.h>
 #include <stdio.h>
@@ -7,8 +7,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "../offline/derive.h"
-#include "../offline/eval.h"
+#include "slopewalk/offline/derive.h"
+#include "slopewalk/offline/eval.h"
 #include "test_util.h"
 
 Suite *sw_cmu_pipeline_suite(void);
@@ -92,10 +92,9 @@ START_TEST(every_walk_has_cycles_and_binds) {
         sw_gait_free(&gait);
         sw_level_cycle cycle;
         ck_assert_int_eq(sw_level_cycle_from_bvh(&bvh, NULL, 1.0, &cycle, &err), SW_OK);
+        sw_walk_desc bind = sw_level_cycle_walk_desc(&cycle);
         sw_character_desc cd = {0};
-        cd.cycle = cycle.values;
-        cd.frame_count = cycle.frame_count;
-        cd.frame_rate = (float)cycle.frame_rate;
+        cd.bind = &bind;
         sw_character *ch = NULL;
         ck_assert_msg(sw_character_create(model, &cd, &ch) == SW_OK, "%s does not bind", sw_test_cmu_walks[i]);
         sw_character_update(ch, 1.0f / 120.0f, 10.0f);

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../offline/json_read.h"
+#include "io/json_read.h"
 #include "test_util.h"
 
 Suite *sw_curves_suite(void);
@@ -370,7 +370,7 @@ START_TEST(realism_matches_its_own_walks) {
             fputc('\n', f);
         }
     fclose(f);
-    sw_model *model = sw_test_fit_model(m);
+    sw_model *model = sw_test_fit_manifest(m);
     sw_reference_curves r;
     ck_assert_int_eq(sw_reference_curves_read_file(ref, &r, &err), SW_OK);
     sw_realism real;

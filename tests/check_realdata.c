@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../offline/eval.h"
-#include "../offline/gen_calibration.h"
+#include "slopewalk/offline/eval.h"
+#include "gen/gen_calibration.h"
 #include "individual_study.h"
 #include "test_util.h"
 
@@ -65,7 +65,7 @@ START_TEST(real_files_read) {
 }
 END_TEST
 
-/* The generator's table (offline/gen_calibration.c) is what the fit of its model to these
+/* The generator's table (offline/gen/gen_calibration.c) is what the fit of its model to these
  * data gives: regenerated here, every number equal to 1e-12 (the table holds 17 digits). */
 START_TEST(generator_calibration_is_the_datas) {
     sw__gen_calibration c;
@@ -356,7 +356,7 @@ START_TEST(default_model_realism) {
     sw_error err;
     ck_assert_int_eq(sw_gen_write_set(&d, set, NULL, &err), SW_OK);
     snprintf(m, sizeof m, "%s/manifest.tsv", set);
-    sw_model *model = sw_test_fit_model(m);
+    sw_model *model = sw_test_fit_manifest(m);
     sw_realism real;
     ck_assert_msg(sw_realism_run(model, m, &g_ref, NULL, &real, &err) == SW_OK, "%s", err.message);
     sw_realism_print_text(&real, stdout);

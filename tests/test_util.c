@@ -45,16 +45,29 @@ void sw_test_skip(const char *what, const char *why) {
     fprintf(stderr, "SKIP %s: %s\n", what, why);
 }
 
-sw_model *sw_test_fit_model(const char *manifest) {
+/* Fits the manifest with the default options and loads the model from the fit's data; out_fit
+ * (optional) keeps the fit. *what names the step that failed. */
+static sw_result fit_and_load(const char *manifest, sw_fit *out_fit, sw_model **out_model, const char **what,
+                              sw_error *err) {
     sw_fit fit;
-    sw_error err;
-    ck_assert_msg(sw_fit_run(manifest, NULL, &fit, &err) == SW_OK, "%s: %s", err.file, err.message);
+    *what = "sw_fit_run";
+    sw_result r = sw_fit_run(manifest, NULL, &fit, err);
+    if (r != SW_OK) return r;
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
+    *what = "sw_model_from_data";
+    r = sw_model_from_data(&data, NULL, out_model, err);
+    if (r == SW_OK && out_fit) *out_fit = fit;
+    else sw_fit_free(&fit);
+    return r;
+}
+
+sw_model *sw_test_fit_manifest(const char *manifest) {
     sw_model *model = NULL;
-    sw_result r = sw_model_from_data(&data, NULL, &model, &err);
-    sw_fit_free(&fit);
-    ck_assert_msg(r == SW_OK, "%s", err.message);
+    const char *what;
+    sw_error err;
+    sw_result r = fit_and_load(manifest, NULL, &model, &what, &err);
+    ck_assert_msg(r == SW_OK, "%s: %s: %s", what, err.file, err.message);
     return model;
 }
 
@@ -96,4 +109,63 @@ int sw_test_run_cli(const char *args, char *out, size_t size) {
     int status = pclose(p);
     if (status == -1 || !WIFEXITED(status)) return -1;
     return WEXITSTATUS(status);
+}
+
+#if defined(SW_TEST_MALLOC_WRAP)
+static size_t fail_size;
+static int failures;
+
+void sw_test_fail_malloc(size_t size) {
+    fail_size = size;
+    failures = 0;
+}
+
+int sw_test_malloc_failures(void) { return failures; }
+
+void *__wrap_malloc(size_t size) {
+    if (fail_size != 0 && size == fail_size) {
+        failures++;
+        return NULL;
+    }
+    return __real_malloc(size);
+}
+#endif
+
+static void fixture_failed(const char *what, sw_result r, const sw_error *err) {
+    fprintf(stderr, "test fixture: %s failed: %s (%s)\n", what, sw_result_string(r), err ? err->message : "");
+    exit(EXIT_FAILURE);
+}
+
+sw_gen_desc sw_test_small_set(uint64_t seed) {
+    static const double slopes[] = {0.0, 10.0};
+    sw_gen_desc gen = {0};
+    gen.seed = seed;
+    gen.people = 2;
+    gen.slope_count = 2;
+    gen.slopes_deg = slopes;
+    gen.duration_s = 5.0;
+    return gen;
+}
+
+void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model) {
+    char dir[256], manifest[512];
+    if (!sw_test_temp_dir(dir, sizeof dir)) fixture_failed("mkdtemp", SW_ERROR_IO, NULL);
+    sw_error err;
+    sw_result r = sw_gen_write_set(gen, dir, NULL, &err);
+    if (r != SW_OK) fixture_failed("sw_gen_write_set", r, &err);
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    const char *what;
+    r = fit_and_load(manifest, out_fit, out_model, &what, &err);
+    if (r != SW_OK) fixture_failed(what, r, &err);
+    sw_test_remove_dir(dir);
+}
+
+void sw_test_level_cycle(const sw_gen_desc *gen, int person, double slope, sw_level_cycle *out) {
+    sw_bvh bvh;
+    sw_result r = sw_gen_walk(gen, person, slope, &bvh, NULL);
+    if (r != SW_OK) fixture_failed("sw_gen_walk", r, NULL);
+    sw_error err;
+    r = sw_level_cycle_from_bvh(&bvh, NULL, 1.0, out, &err);
+    if (r != SW_OK) fixture_failed("sw_level_cycle_from_bvh", r, &err);
+    sw_bvh_free(&bvh);
 }

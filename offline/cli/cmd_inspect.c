@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../json.h"
 #include "cli.h"
 
 static void help(FILE *out) {
@@ -30,7 +29,7 @@ static void print_text(const sw_model *m, const char *path) {
            in.dtw_max_run, in.dtw_max_run ? "" : " (from the slope factor)");
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("\n%s side: %d components\n", side_name(s), side.component_count);
         printf("  %-10s %8s %12s %12s\n", "component", "r", "intercept", "slope");
         for (int k = 0; k < side.component_count; k++)
@@ -45,7 +44,7 @@ static void print_json(const sw_model *m) {
     printf("{\n  \"format_version\": %d,\n  \"size_bytes\": %zu,\n  \"people\": %d,\n  \"samples\": %d,\n",
            in.format_version, in.file_size, in.people_count, in.sample_count);
     printf("  \"parameter\": {\"name\": ");
-    sw__json_string(stdout, in.parameter);
+    sw_json_write_string(stdout, in.parameter);
     printf(", \"min\": %.10g, \"max\": %.10g},\n", in.parameter_min, in.parameter_max);
     printf("  \"joints\": %d,\n  \"channels\": %d,\n  \"frames\": %d,\n  \"reference_duration\": %.10g,\n",
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);
@@ -55,7 +54,7 @@ static void print_json(const sw_model *m) {
     int first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         for (int k = 0; k < side.component_count; k++) {
             printf("%s\n    {\"index\": %d, \"r\": %.10g, \"intercept\": %.10g, \"slope\": %.10g, \"side\": \"%s\"}",
                    first ? "" : ",", side.pca_index[k] + 1, side.r[k], side.intercept[k], side.slope[k], side_name(s));
@@ -64,14 +63,14 @@ static void print_json(const sw_model *m) {
     }
     printf("\n  ],\n");
     sw_model_side up;
-    if (!sw_model_get_side(m, 0, &up)) sw_model_get_side(m, 1, &up);
+    if (sw_model_get_side(m, 0, &up) != SW_OK) sw_model_get_side(m, 1, &up);
     printf("  \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g, \"unit\": \"seconds\"},\n", up.cycle_intercept,
            up.cycle_slope);
     printf("  \"sides\": [");
     first = 1;
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
-        if (!sw_model_get_side(m, s, &side)) continue;
+        if (sw_model_get_side(m, s, &side) != SW_OK) continue;
         printf("%s\n    {\"side\": \"%s\", \"components\": %d, \"cycle_time\": {\"intercept\": %.10g, \"slope\": %.10g}}",
                first ? "" : ",", side_name(s), side.component_count, side.cycle_intercept, side.cycle_slope);
         first = 0;

@@ -1,0 +1,113 @@
+/* Small file-system helpers: mkdir -p, whole-file reads, path joins. */
+#define _POSIX_C_SOURCE 200809L
+#include "slopewalk/offline/error.h"
+#include "io/fs.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "io/error_internal.h"
+
+sw_result sw__mkdir_p(const char *path, sw_error *err) {
+    char buf[4096];
+    size_t n = path ? strlen(path) : 0;
+    if (n == 0 || n >= sizeof buf) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, path ? path : "", 0, 0,
+                      "the directory name is empty or longer than %zu bytes", sizeof buf - 1);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    memcpy(buf, path, n + 1);
+    for (size_t i = 1; i <= n; i++) {
+        if (buf[i] != '/' && buf[i] != '\0') continue;
+        char saved = buf[i];
+        buf[i] = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+            sw__error_set(err, SW_ERROR_IO, buf, 0, 0, "cannot create the directory: %s", strerror(errno));
+            return SW_ERROR_IO;
+        }
+        buf[i] = saved;
+    }
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "exists and is not a directory");
+        return SW_ERROR_IO;
+    }
+    return SW_OK;
+}
+
+sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size_t *out_size,
+                        sw_error *err) {
+    *out_data = NULL;
+    *out_size = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot open the file: %s", strerror(errno));
+        return SW_ERROR_IO;
+    }
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fclose(f);
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "not a regular file");
+        return SW_ERROR_IO;
+    }
+    if ((unsigned long long)st.st_size > (unsigned long long)max_size) {
+        fclose(f);
+        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, path, 0, 0,
+                      "the file has %lld bytes, more than the cap of %zu bytes",
+                      (long long)st.st_size, max_size);
+        return SW_ERROR_FILE_TOO_LARGE;
+    }
+    size_t size = (size_t)st.st_size;
+    char *data = malloc(size + 1);
+    if (!data) {
+        fclose(f);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, path, 0, 0, "out of memory for %zu bytes", size + 1);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    size_t got = fread(data, 1, size, f);
+    int failed = ferror(f) || got != size;
+    fclose(f);
+    if (failed) {
+        free(data);
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "read %zu of %zu bytes", got, size);
+        return SW_ERROR_IO;
+    }
+    data[size] = '\0';
+    *out_data = data;
+    *out_size = size;
+    return SW_OK;
+}
+
+void sw__remove_partial_output(const char *path) {
+    struct stat st;
+    if (path && stat(path, &st) == 0 && S_ISREG(st.st_mode)) remove(path);
+}
+
+sw_result sw__write_file(const char *path, sw__stream_writer write, const void *context, sw_error *err) {
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
+        return SW_ERROR_IO;
+    }
+    sw_result res = write(f, context, err);
+    int closed = fclose(f) == 0;
+    if (res == SW_OK && !closed) {
+        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "closing the file failed: %s", strerror(errno));
+        res = SW_ERROR_IO;
+    }
+    if (res != SW_OK) {
+        if (err) snprintf(err->file, sizeof err->file, "%s", path);
+        sw__remove_partial_output(path);
+    }
+    return res;
+}
+
+int sw__path_join(char *buf, size_t size, const char *dir, const char *name) {
+    size_t dn = strlen(dir);
+    while (dn > 1 && dir[dn - 1] == '/') dn--;
+    int n = snprintf(buf, size, "%.*s/%s", (int)dn, dir, name);
+    return n >= 0 && (size_t)n < size;
+}
