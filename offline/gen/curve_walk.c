@@ -150,26 +150,14 @@ static double phase_at(const sw__curve_walk_desc *d, double t, int *k) {
     return *k + (t - t0) / (t1 - t0);
 }
 
-/* Everything but the root's translation along and across the surface, for one frame; writes
- * the sole points relative to the root (6 x 3: left heel, ball, tip, right heel, ball, tip). */
-static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, double *out,
-                      double sole[2][SOLE_POINTS][3]) {
+/* The legs' channels from the sagittal angles at `phase`: hip flexion, knee flexion and ankle
+ * dorsiflexion as X rotations, the hip's frontal angle that keeps each ankle on its track
+ * (sway_x: the root's sideways offset), the sole level across, the toe-out. 0 for a
+ * non-finite angle. */
+static int legs_pose(const sw__curve_walk_desc *d, const m3 *pelvis, const double rot[3], double phase,
+                     double sway_x, leg legs[2]) {
     const sw__body_style *st = d->style;
-    const double slope = d->slope_deg * RAD, nrm[3] = {0.0, cos(slope), -sin(slope)};
-    double c1 = cos(2 * PI * phase), s1 = sin(2 * PI * phase);
-
-    /* pelvis: sway toward the stance leg, yaw that brings the leading hip forward, list that
-     * drops the swing side, tilt that rocks a little */
-    double rot[3] = {-st->list_deg * s1, tilt + st->tilt_rock_deg * sin(4 * PI * phase + 0.6), st->yaw_deg * c1};
-    m3 pelvis = m3_zxy_deg(rot);
-    memset(out, 0, 66 * sizeof *out);
-    out[0] = -st->sway_cm * s1;
-    out[3] = rot[0];
-    out[4] = rot[1];
-    out[5] = rot[2];
-
-    leg legs[2];
-    memset(legs, 0, sizeof legs);
+    memset(legs, 0, 2 * sizeof *legs);
     for (int side = 0; side < 2; side++) { /* 0 left, 1 right */
         double a[3];
         d->angles(d->user, side ? phase : phase - 0.5, a);
@@ -178,16 +166,24 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
         l->upleg[1] = -a[0];
         l->knee[1] = a[1];
         l->foot[1] = -a[2];
-        double track = (side ? -1.0 : 1.0) * st->foot_x_cm - out[0];
-        l->upleg[0] = hip_frontal(&pelvis, side, l->upleg[1], l->knee[1], track);
+        double track = (side ? -1.0 : 1.0) * st->foot_x_cm - sway_x;
+        l->upleg[0] = hip_frontal(pelvis, side, l->upleg[1], l->knee[1], track);
         l->foot[0] = -(rot[0] + l->upleg[0]); /* the sole level across */
         l->foot[2] = (side ? -1.0 : 1.0) * st->toe_out_deg[side];
     }
-    /* toes: flat on the ground while the heel rises, straight again as the ball lifts off */
+    return 1;
+}
+
+/* The toes: flat on the ground while the heel rises, straight again as the ball lifts off,
+ * bent up through early swing. Then the legs' channels into out and their sole points
+ * (relative to the root) into sole. */
+static void toes_pose(const sw__curve_walk_desc *d, const m3 *pelvis, double phase, leg legs[2], double *out,
+                      double sole[2][SOLE_POINTS][3]) {
+    const double slope = d->slope_deg * RAD, nrm[3] = {0.0, cos(slope), -sin(slope)};
     leg_frames fr[2];
     double low = 1e30;
     for (int side = 0; side < 2; side++) {
-        leg_points(&pelvis, side, &legs[side], sole[side], &fr[side]);
+        leg_points(pelvis, side, &legs[side], sole[side], &fr[side]);
         for (int k = HEEL; k <= BALL; k++) {
             double h = nrm[0] * sole[side][k][0] + nrm[1] * sole[side][k][1] + nrm[2] * sole[side][k][2];
             if (h < low) low = h;
@@ -203,7 +199,7 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
         double own = (side ? phase : phase - 0.5) - floor(side ? phase : phase - 0.5);
         double swing_up = -SWING_TOE_DEG * (1.0 - smoothstep(own, 0.75, 0.95)) * smoothstep(own, 0.45, 0.6);
         legs[side].toe[1] = on_ground * fmin(0.0, pitch) + (1.0 - on_ground) * swing_up;
-        leg_points(&pelvis, side, &legs[side], sole[side], &fr[side]);
+        leg_points(pelvis, side, &legs[side], sole[side], &fr[side]);
         int up = side ? SW__J_RUPLEG : SW__J_LUPLEG, kn = side ? SW__J_RLEG : SW__J_LLEG;
         int ft = side ? SW__J_RFOOT : SW__J_LFOOT, to = side ? SW__J_RTOE : SW__J_LTOE;
         memcpy(out + CH(up), legs[side].upleg, sizeof legs[side].upleg);
@@ -211,11 +207,13 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
         memcpy(out + CH(ft), legs[side].foot, sizeof legs[side].foot);
         memcpy(out + CH(to), legs[side].toe, sizeof legs[side].toe);
     }
+}
 
-    /* trunk: lean split over spine and chest, the list mostly undone, the thorax
-     * counter-rotating against the pelvis; neck and head keep the gaze level */
+/* The trunk: lean (relative to the pelvis) split over spine and chest, the list mostly undone,
+ * the thorax counter-rotating against the pelvis; neck and head keep the gaze level. rot: the
+ * pelvis's list, tilt and yaw. */
+static void trunk_pose(const sw__body_style *st, const double rot[3], double lean, double *out) {
     double list = rot[0], yaw = rot[2];
-    double lean = st->trunk_deg - tilt + 0.8 * sin(4 * PI * phase + 1.2); /* relative to the pelvis */
     out[CH(SW__J_SPINE) + 0] = -0.5 * list + st->spine_side_deg;
     out[CH(SW__J_SPINE) + 1] = 0.5 * lean;
     out[CH(SW__J_SPINE) + 2] = -0.4 * yaw;
@@ -229,10 +227,13 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
     out[CH(SW__J_HEAD) + 0] = st->head_side_deg - st->spine_side_deg;
     out[CH(SW__J_HEAD) + 1] = 0.35 * gaze;
     out[CH(SW__J_HEAD) + 2] = -0.05 * yaw + st->head_turn_deg;
+}
 
-    /* arms swing against the legs with a small lag; the elbow bends more on the forward swing */
+/* The arms swing against the legs with a small lag; the elbow bends more on the forward
+ * swing. tilt: the pelvis's; lean: the trunk's relative to it. */
+static void arms_pose(const sw__body_style *st, double phase, double tilt, double lean, double *out) {
     double ca = cos(2 * PI * phase - 2 * PI * 0.04);
-    double hang = 0.5 * (rot[1] + lean); /* keeps the arms near vertical when the trunk leans */
+    double hang = 0.5 * (tilt + lean); /* keeps the arms near vertical when the trunk leans */
     for (int side = 0; side < 2; side++) {
         double sgn = side ? 1.0 : -1.0; /* right arm back (+X) at right contact */
         double amp = st->arm_swing_deg * (side ? 1.0 + st->arm_lr : 1.0 - st->arm_lr);
@@ -248,6 +249,32 @@ static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, d
         out[CH(fa) + 2] = out_sign * (10.0 + st->forearm_twist_deg);
         out[CH(hd) + 1] = st->hand_deg;
     }
+}
+
+/* Everything but the root's translation along and across the surface, for one frame; writes
+ * the sole points relative to the root (6 x 3: left heel, ball, tip, right heel, ball, tip).
+ * 0 for a non-finite leg angle. */
+static int frame_pose(const sw__curve_walk_desc *d, double tilt, double phase, double *out,
+                      double sole[2][SOLE_POINTS][3]) {
+    const sw__body_style *st = d->style;
+    double c1 = cos(2 * PI * phase), s1 = sin(2 * PI * phase);
+
+    /* pelvis: sway toward the stance leg, yaw that brings the leading hip forward, list that
+     * drops the swing side, tilt that rocks a little */
+    double rot[3] = {-st->list_deg * s1, tilt + st->tilt_rock_deg * sin(4 * PI * phase + 0.6), st->yaw_deg * c1};
+    m3 pelvis = m3_zxy_deg(rot);
+    memset(out, 0, 66 * sizeof *out);
+    out[0] = -st->sway_cm * s1;
+    out[3] = rot[0];
+    out[4] = rot[1];
+    out[5] = rot[2];
+
+    leg legs[2];
+    if (!legs_pose(d, &pelvis, rot, phase, out[0], legs)) return 0;
+    toes_pose(d, &pelvis, phase, legs, out, sole);
+    double lean = st->trunk_deg - tilt + 0.8 * sin(4 * PI * phase + 1.2); /* relative to the pelvis */
+    trunk_pose(st, rot, lean, out);
+    arms_pose(st, phase, rot[1], lean, out);
     return 1;
 }
 

@@ -67,10 +67,65 @@ typedef struct row {
     double v[VALUES_PER_ROW];
 } row;
 
+/* Where the header put the columns the reader needs. */
+typedef struct header {
+    int columns; /* fields in the header line; 0 before it */
+    int condition, phase, value[VALUES_PER_ROW];
+} header;
+
+/* Reads the header line's n fields into *h; a missing column is an error naming it. */
+static sw_result read_header(header *h, char **f, int n, const char *path, int line_no, sw_error *err) {
+    h->columns = n;
+    h->condition = h->phase = -1;
+    for (int k = 0; k < VALUES_PER_ROW; k++) h->value[k] = -1;
+    for (int i = 0; i < n; i++) {
+        if (strcmp(f[i], "condition") == 0) h->condition = i;
+        if (strcmp(f[i], "phase_pct") == 0) h->phase = i;
+        for (int k = 0; k < VALUES_PER_ROW; k++)
+            if (strcmp(f[i], value_columns[k]) == 0) h->value[k] = i;
+    }
+    const char *missing = h->condition < 0 ? "condition" : h->phase < 0 ? "phase_pct" : NULL;
+    for (int k = 0; !missing && k < VALUES_PER_ROW; k++)
+        if (h->value[k] < 0) missing = value_columns[k];
+    if (missing) return fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "the header has no column '%s'", missing);
+    return SW_OK;
+}
+
+/* Reads one data line's fields (columns: their 1-based columns) into *rw: its condition, its
+ * phase and the six values, each a finite number, the SDs not negative. */
+static sw_result read_row(const header *h, char **f, const int *columns, const char *path, int line_no, row *rw,
+                          sw_error *err) {
+    rw->line = line_no;
+    rw->condition = -1;
+    for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++)
+        if (strcmp(f[h->condition], sw_ramp_condition_name((sw_ramp_condition)c)) == 0) rw->condition = c;
+    if (rw->condition < 0)
+        return fail(err, SW_ERROR_SYNTAX, path, line_no, columns[h->condition],
+                    "the condition '%.40s' is not level, incline or decline", f[h->condition]);
+    for (int k = -1; k < VALUES_PER_ROW; k++) {
+        int col = k < 0 ? h->phase : h->value[k];
+        const char *end;
+        double v;
+        sw__number_status st = sw__number_parse(f[col], &end, &v);
+        const char *name = k < 0 ? "phase_pct" : value_columns[k];
+        if (st == SW__NUMBER_OUT_OF_MEMORY)
+            return fail(err, SW_ERROR_OUT_OF_MEMORY, path, line_no, columns[col], "out of memory");
+        if (st == SW__NUMBER_NOT_FINITE)
+            return fail(err, SW_ERROR_NON_FINITE, path, line_no, columns[col], "%s is not finite", name);
+        if (st != SW__NUMBER_OK || !f[col][0] || *end)
+            return fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s '%.40s' is not a number", name,
+                        f[col]);
+        if (k >= 0 && (k & 1) && v < 0.0)
+            return fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s %g is negative", name, v);
+        if (k < 0) rw->phase = v;
+        else rw->v[k] = v;
+    }
+    return SW_OK;
+}
+
 static sw_result parse_rows(const char *path, char *data, row **out_rows, int *out_count, sw_error *err) {
-    int col_condition = -1, col_phase = -1, col_value[VALUES_PER_ROW], header_columns = 0, line_no = 0, count = 0,
-        capacity = 0;
-    for (int k = 0; k < VALUES_PER_ROW; k++) col_value[k] = -1;
+    header h = {0};
+    int line_no = 0, count = 0, capacity = 0;
     row *rows = NULL;
     sw_result r = SW_OK;
     for (char *next = data; r == SW_OK && next && *next;) {
@@ -87,67 +142,27 @@ static sw_result parse_rows(const char *path, char *data, row **out_rows, int *o
         int n = split(line, f, columns);
         if (n > MAX_COLUMNS) {
             r = fail(err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, 0, "more than %d columns", MAX_COLUMNS);
-            break;
-        }
-        if (!header_columns) {
-            header_columns = n;
-            for (int i = 0; i < n; i++) {
-                if (strcmp(f[i], "condition") == 0) col_condition = i;
-                if (strcmp(f[i], "phase_pct") == 0) col_phase = i;
-                for (int k = 0; k < VALUES_PER_ROW; k++)
-                    if (strcmp(f[i], value_columns[k]) == 0) col_value[k] = i;
-            }
-            const char *missing = col_condition < 0 ? "condition" : col_phase < 0 ? "phase_pct" : NULL;
-            for (int k = 0; !missing && k < VALUES_PER_ROW; k++)
-                if (col_value[k] < 0) missing = value_columns[k];
-            if (missing) r = fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "the header has no column '%s'", missing);
-            continue;
-        }
-        if (n != header_columns) {
-            r = fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "%d columns, the header has %d", n, header_columns);
-            break;
-        }
-        if (count == MAX_ROWS) {
+        } else if (!h.columns) {
+            r = read_header(&h, f, n, path, line_no, err);
+        } else if (n != h.columns) {
+            r = fail(err, SW_ERROR_SYNTAX, path, line_no, 0, "%d columns, the header has %d", n, h.columns);
+        } else if (count == MAX_ROWS) {
             r = fail(err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, 0, "more than %d rows", MAX_ROWS);
-            break;
-        }
-        if (count == capacity) {
-            capacity = capacity ? capacity * 2 : 512;
-            row *grown = realloc(rows, (size_t)capacity * sizeof *grown);
-            if (!grown) {
-                r = fail(err, SW_ERROR_OUT_OF_MEMORY, path, line_no, 0, "out of memory");
-                break;
+        } else {
+            if (count == capacity) {
+                capacity = capacity ? capacity * 2 : 512;
+                row *grown = realloc(rows, (size_t)capacity * sizeof *grown);
+                if (!grown) {
+                    r = fail(err, SW_ERROR_OUT_OF_MEMORY, path, line_no, 0, "out of memory");
+                    break;
+                }
+                rows = grown;
             }
-            rows = grown;
+            r = read_row(&h, f, columns, path, line_no, &rows[count], err);
+            count++;
         }
-        row *rw = &rows[count];
-        rw->line = line_no;
-        rw->condition = -1;
-        for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++)
-            if (strcmp(f[col_condition], sw_ramp_condition_name((sw_ramp_condition)c)) == 0) rw->condition = c;
-        if (rw->condition < 0) {
-            r = fail(err, SW_ERROR_SYNTAX, path, line_no, columns[col_condition],
-                     "the condition '%.40s' is not level, incline or decline", f[col_condition]);
-            break;
-        }
-        for (int k = -1; r == SW_OK && k < VALUES_PER_ROW; k++) {
-            int col = k < 0 ? col_phase : col_value[k];
-            const char *end;
-            double v;
-            sw__number_status st = sw__number_parse(f[col], &end, &v);
-            const char *name = k < 0 ? "phase_pct" : value_columns[k];
-            if (st == SW__NUMBER_NOT_FINITE)
-                r = fail(err, SW_ERROR_NON_FINITE, path, line_no, columns[col], "%s is not finite", name);
-            else if (st != SW__NUMBER_OK || !f[col][0] || *end)
-                r = fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s '%.40s' is not a number", name, f[col]);
-            else if (k >= 0 && (k & 1) && v < 0.0)
-                r = fail(err, SW_ERROR_BAD_NUMBER, path, line_no, columns[col], "%s %g is negative", name, v);
-            else if (k < 0) rw->phase = v;
-            else rw->v[k] = v;
-        }
-        count++;
     }
-    if (r == SW_OK && !header_columns) r = fail(err, SW_ERROR_EMPTY_INPUT, path, 0, 0, "the file has no header line");
+    if (r == SW_OK && !h.columns) r = fail(err, SW_ERROR_EMPTY_INPUT, path, 0, 0, "the file has no header line");
     if (r != SW_OK) {
         free(rows);
         return r;
