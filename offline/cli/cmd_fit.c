@@ -50,87 +50,105 @@ static sw_result realism_report(const sw_model_data *data, const char *manifest,
     return r;
 }
 
-int sw_cmd_fit(int argc, char **argv) {
-    sw_fit_options o = {0};
-    o.progress = stderr;
-    const char *manifest = NULL, *model_path = NULL, *report = NULL, *reference = NULL;
+/* The command line: the fit's options and the files. */
+typedef struct fit_args {
+    sw_fit_options o;
+    const char *manifest, *model_path, *report, *reference;
+} fit_args;
+
+/* Reads the arguments into *f; returns -1 to go on, else the exit status (help shown, or a
+ * usage error already reported). */
+static int parse_args(int argc, char **argv, fit_args *f) {
+    memset(f, 0, sizeof *f);
+    sw_fit_options *o = &f->o;
+    o->progress = stderr;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
         } else if (strcmp(a, "--quiet") == 0) {
-            o.progress = NULL;
+            o->progress = NULL;
         } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            if (!(model_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(f->model_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--report") == 0) {
-            if (!(report = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(f->report = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--reference") == 0) {
-            if (!(reference = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(f->reference = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--skeleton") == 0) {
-            if (!(o.skeleton_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(o->skeleton_path = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--right-foot") == 0) {
-            if (!(o.right_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(o->right_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--left-foot") == 0) {
-            if (!(o.left_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(o->left_foot = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--weights") == 0) {
-            if (!(o.weights = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
+            if (!(o->weights = sw_arg_value("fit", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
-            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_int("fit", a, v, 8, SW_MODEL_MAX_FRAMES, &o.frames))
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_int("fit", a, v, 8, SW_MODEL_MAX_FRAMES, &o->frames))
                 return SW_EXIT_USAGE;
         } else if (strcmp(a, "--components") == 0) {
             if (!(v = sw_arg_value("fit", argc, argv, &i)) ||
-                !sw_arg_int("fit", a, v, 1, SW_MODEL_MAX_COMPONENTS, &o.components))
+                !sw_arg_int("fit", a, v, 1, SW_MODEL_MAX_COMPONENTS, &o->components))
                 return SW_EXIT_USAGE;
         } else if (strcmp(a, "--min-corr") == 0) {
-            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o.min_corr))
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o->min_corr))
                 return SW_EXIT_USAGE;
         } else if (strcmp(a, "--band") == 0) {
-            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o.dtw_band))
+            if (!(v = sw_arg_value("fit", argc, argv, &i)) || !sw_arg_double("fit", a, v, 1e-6, 1.0, &o->dtw_band))
                 return SW_EXIT_USAGE;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "slopewalk fit: unknown option '%s' (see slopewalk fit --help)\n", a);
             return SW_EXIT_USAGE;
-        } else if (manifest) {
-            fprintf(stderr, "slopewalk fit: one manifest at a time ('%s' and '%s')\n", manifest, a);
+        } else if (f->manifest) {
+            fprintf(stderr, "slopewalk fit: one manifest at a time ('%s' and '%s')\n", f->manifest, a);
             return SW_EXIT_USAGE;
         } else {
-            manifest = a;
+            f->manifest = a;
         }
     }
-    if (reference && !report) {
+    if (f->reference && !f->report) {
         fprintf(stderr, "slopewalk fit: --reference needs --report DIR\n");
         return SW_EXIT_USAGE;
     }
-    if (!manifest || !model_path) {
-        fprintf(stderr, "slopewalk fit: %s is required (see slopewalk fit --help)\n", manifest ? "-o MODEL" : "MANIFEST");
+    if (!f->manifest || !f->model_path) {
+        fprintf(stderr, "slopewalk fit: %s is required (see slopewalk fit --help)\n",
+                f->manifest ? "-o MODEL" : "MANIFEST");
         return SW_EXIT_USAGE;
     }
+    return -1;
+}
+
+int sw_cmd_fit(int argc, char **argv) {
+    fit_args f;
+    int status = parse_args(argc, argv, &f);
+    if (status >= 0) return status;
+    const sw_fit_options *o = &f.o;
     sw_fit fit;
     sw_error err;
-    if (sw_fit_run(manifest, &o, &fit, &err) != SW_OK) {
+    if (sw_fit_run(f.manifest, o, &fit, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
-    int status = SW_EXIT_OK;
-    if (sw_model_write_file(&data, model_path, &err) != SW_OK) {
+    status = SW_EXIT_OK;
+    if (sw_model_write_file(&data, f.model_path, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         status = SW_EXIT_FAILURE;
-    } else if (o.progress) {
-        fprintf(o.progress, "wrote %s\n", model_path);
+    } else if (o->progress) {
+        fprintf(o->progress, "wrote %s\n", f.model_path);
     }
-    if (status == SW_EXIT_OK && reference && realism_report(&data, manifest, reference, report, &err) != SW_OK) {
+    if (status == SW_EXIT_OK && f.reference &&
+        realism_report(&data, f.manifest, f.reference, f.report, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         status = SW_EXIT_FAILURE;
     }
-    if (status == SW_EXIT_OK && report) {
-        if (sw_report_write(&fit, report, &err) != SW_OK) {
+    if (status == SW_EXIT_OK && f.report) {
+        if (sw_report_write(&fit, f.report, &err) != SW_OK) {
             sw_error_print(&err, stderr);
             status = SW_EXIT_FAILURE;
-        } else if (o.progress) {
-            fprintf(o.progress, "wrote the report into %s (open %s/index.html)\n", report, report);
+        } else if (o->progress) {
+            fprintf(o->progress, "wrote the report into %s (open %s/index.html)\n", f.report, f.report);
         }
     }
     sw_fit_free(&fit);

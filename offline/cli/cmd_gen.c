@@ -73,87 +73,112 @@ static int calibrate(int argc, char **argv) {
     return r == SW_OK ? SW_EXIT_OK : SW_EXIT_FAILURE;
 }
 
-int sw_cmd_gen(int argc, char **argv) {
-    if (argc >= 2 && strcmp(argv[1], "--calibrate") == 0) return calibrate(argc, argv);
-    sw_gen_desc desc = {0};
-    sw_curves_walk_desc cdesc = {0};
+/* The command line: the generator's desc, or the curves file and its walks' desc. */
+typedef struct gen_args {
+    sw_gen_desc desc;
+    sw_curves_walk_desc cdesc;
     double slopes[SW_GEN_MAX_SLOPES];
-    const char *out_dir = NULL, *curves_file = NULL, *generator_only = NULL, *curves_only = NULL;
-    int quiet = 0;
+    const char *out_dir, *curves_file;
+    const char *generator_only, *curves_only; /* the last option given of each kind, for messages */
+    int quiet;
+} gen_args;
+
+/* The options that take a value; 0 when `a` is none of them, -1 on a bad value (reported). */
+static int parse_value_option(int argc, char **argv, int *i, gen_args *g) {
+    const char *a = argv[*i], *v = NULL;
+    sw_gen_desc *d = &g->desc;
+    if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+        if (!(g->out_dir = sw_arg_value("gen", argc, argv, i))) return -1;
+    } else if (strcmp(a, "--from-curves") == 0) {
+        if (!(g->curves_file = sw_arg_value("gen", argc, argv, i))) return -1;
+    } else if (strcmp(a, "--incline") == 0) {
+        g->curves_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_double("gen", a, v, 0.1, 30.0, &g->cdesc.incline_deg))
+            return -1;
+    } else if (strcmp(a, "--decline") == 0) {
+        g->curves_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) ||
+            !sw_arg_double("gen", a, v, -30.0, -0.1, &g->cdesc.decline_deg))
+            return -1;
+    } else if (strcmp(a, "--seed") == 0) {
+        g->generator_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_u64("gen", a, v, &d->seed)) return -1;
+    } else if (strcmp(a, "--people") == 0) {
+        g->generator_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_int("gen", a, v, 1, SW_GEN_MAX_PEOPLE, &d->people))
+            return -1;
+    } else if (strcmp(a, "--extra-people") == 0) {
+        g->generator_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) ||
+            !sw_arg_int("gen", a, v, 0, SW_GEN_MAX_PEOPLE, &d->extra_people))
+            return -1;
+    } else if (strcmp(a, "--slopes") == 0) {
+        g->generator_only = a;
+        if (!(v = sw_arg_value("gen", argc, argv, i)) ||
+            !sw_arg_double_list("gen", a, v, -30.0, 30.0, g->slopes, SW_GEN_MAX_SLOPES, &d->slope_count))
+            return -1;
+        d->slopes_deg = g->slopes;
+    } else if (strcmp(a, "--duration") == 0) {
+        if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_double("gen", a, v, 1.0, 600.0, &d->duration_s))
+            return -1;
+    } else if (strcmp(a, "--fps") == 0) {
+        if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_double("gen", a, v, 10.0, 1000.0, &d->fps))
+            return -1;
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+/* Reads the arguments into *g; returns -1 to go on, else the exit status (help shown, or a
+ * usage error already reported). */
+static int parse_args(int argc, char **argv, gen_args *g) {
+    memset(g, 0, sizeof *g);
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = NULL;
+        const char *a = argv[i];
+        int taken = parse_value_option(argc, argv, &i, g);
+        if (taken < 0) return SW_EXIT_USAGE;
+        if (taken) continue;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
         } else if (strcmp(a, "--contacts") == 0) {
-            desc.write_contacts = 1;
+            g->desc.write_contacts = 1;
         } else if (strcmp(a, "--quiet") == 0) {
-            quiet = 1;
-        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            if (!(out_dir = sw_arg_value("gen", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--from-curves") == 0) {
-            if (!(curves_file = sw_arg_value("gen", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--incline") == 0) {
-            curves_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) || !sw_arg_double("gen", a, v, 0.1, 30.0, &cdesc.incline_deg))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--decline") == 0) {
-            curves_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) ||
-                !sw_arg_double("gen", a, v, -30.0, -0.1, &cdesc.decline_deg))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--seed") == 0) {
-            generator_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) || !sw_arg_u64("gen", a, v, &desc.seed))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--people") == 0) {
-            generator_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) ||
-                !sw_arg_int("gen", a, v, 1, SW_GEN_MAX_PEOPLE, &desc.people))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--extra-people") == 0) {
-            generator_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) ||
-                !sw_arg_int("gen", a, v, 0, SW_GEN_MAX_PEOPLE, &desc.extra_people))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--slopes") == 0) {
-            generator_only = a;
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) ||
-                !sw_arg_double_list("gen", a, v, -30.0, 30.0, slopes, SW_GEN_MAX_SLOPES, &desc.slope_count))
-                return SW_EXIT_USAGE;
-            desc.slopes_deg = slopes;
-        } else if (strcmp(a, "--duration") == 0) {
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) ||
-                !sw_arg_double("gen", a, v, 1.0, 600.0, &desc.duration_s))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--fps") == 0) {
-            if (!(v = sw_arg_value("gen", argc, argv, &i)) || !sw_arg_double("gen", a, v, 10.0, 1000.0, &desc.fps))
-                return SW_EXIT_USAGE;
+            g->quiet = 1;
         } else {
             fprintf(stderr, "slopewalk gen: unknown argument '%s' (see slopewalk gen --help)\n", a);
             return SW_EXIT_USAGE;
         }
     }
-    if (!out_dir) {
+    if (!g->out_dir) {
         fprintf(stderr, "slopewalk gen: -o DIR is required (see slopewalk gen --help)\n");
         return SW_EXIT_USAGE;
     }
-    if (curves_file && generator_only) {
-        fprintf(stderr, "slopewalk gen: %s does not apply to --from-curves\n", generator_only);
+    if (g->curves_file && g->generator_only) {
+        fprintf(stderr, "slopewalk gen: %s does not apply to --from-curves\n", g->generator_only);
         return SW_EXIT_USAGE;
     }
-    if (!curves_file && curves_only) {
-        fprintf(stderr, "slopewalk gen: %s needs --from-curves\n", curves_only);
+    if (!g->curves_file && g->curves_only) {
+        fprintf(stderr, "slopewalk gen: %s needs --from-curves\n", g->curves_only);
         return SW_EXIT_USAGE;
     }
-    if (curves_file) {
-        cdesc.duration_s = desc.duration_s;
-        cdesc.fps = desc.fps;
-        cdesc.write_contacts = desc.write_contacts;
-        return from_curves(curves_file, &cdesc, out_dir, quiet);
+    return -1;
+}
+
+int sw_cmd_gen(int argc, char **argv) {
+    if (argc >= 2 && strcmp(argv[1], "--calibrate") == 0) return calibrate(argc, argv);
+    gen_args g;
+    int status = parse_args(argc, argv, &g);
+    if (status >= 0) return status;
+    if (g.curves_file) {
+        g.cdesc.duration_s = g.desc.duration_s;
+        g.cdesc.fps = g.desc.fps;
+        g.cdesc.write_contacts = g.desc.write_contacts;
+        return from_curves(g.curves_file, &g.cdesc, g.out_dir, g.quiet);
     }
     sw_error err;
-    if (sw_gen_write_set(&desc, out_dir, quiet ? NULL : stderr, &err) != SW_OK) {
+    if (sw_gen_write_set(&g.desc, g.out_dir, g.quiet ? NULL : stderr, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
