@@ -85,6 +85,129 @@ static double range_of(const double *x, int n) {
     return hi - lo;
 }
 
+/* One fold: person p left out, condition cond; the others' mean level and slope curves (ml,
+ * ms) and their mean difference (md), D = 3n values each. */
+typedef struct fold {
+    const sw_gait_curves *c;
+    int p, cond, n, D, m; /* m: the others' count */
+    double *ml, *ms, *md;
+} fold;
+
+static void others_means(const fold *f) {
+    const sw_gait_curves *c = f->c;
+    const int n = f->n;
+    memset(f->ml, 0, 3 * (size_t)f->D * sizeof *f->ml); /* ml, ms and md */
+    for (int q = 0; q < c->person_count; q++)
+        if (q != f->p)
+            for (int j = 0; j < 3; j++)
+                for (int k = 0; k < n; k++) {
+                    f->ml[j * n + k] += curve(c, q, SW_RAMP_LEVEL, j)[k] / f->m;
+                    f->ms[j * n + k] += curve(c, q, f->cond, j)[k] / f->m;
+                }
+    for (int e = 0; e < f->D; e++) f->md[e] = f->ms[e] - f->ml[e];
+}
+
+/* The floor (pf), the range scaling (pr) and the persistence of the level style (pp). */
+static void predict_floor_range_persistence(const fold *f, double *pf, double *pr, double *pp) {
+    const sw_gait_curves *c = f->c;
+    const int n = f->n, p = f->p, cond = f->cond;
+    for (int j = 0; j < 3; j++) {
+        double rom_mean = 0;
+        for (int q = 0; q < c->person_count; q++)
+            if (q != p) rom_mean += range_of(curve(c, q, SW_RAMP_LEVEL, j), n) / f->m;
+        double scale = range_of(curve(c, p, SW_RAMP_LEVEL, j), n) / rom_mean;
+        /* persistence: beta by least squares over the others */
+        double sxy = 0, sxx = 0;
+        for (int q = 0; q < c->person_count; q++)
+            if (q != p)
+                for (int k = 0; k < n; k++) {
+                    double x = curve(c, q, SW_RAMP_LEVEL, j)[k] - f->ml[j * n + k];
+                    sxy += x * (curve(c, q, cond, j)[k] - f->ms[j * n + k]);
+                    sxx += x * x;
+                }
+        double beta = sxx > 0 ? sxy / sxx : 1.0;
+        for (int k = 0; k < n; k++) {
+            int e = j * n + k;
+            double level = curve(c, p, SW_RAMP_LEVEL, j)[k];
+            pf[e] = level + f->md[e];
+            pr[e] = level + f->md[e] * scale;
+            pp[e] = f->ms[e] + beta * (level - f->ml[e]);
+        }
+    }
+}
+
+/* The regression of the change's deviation on the first level component (ridge: the scores'
+ * own sum of squares over 10), added to the floor pf; v and dev: D values of scratch. */
+static void predict_regression(const fold *f, const double *pf, double *v, double *dev, double *pg) {
+    const sw_gait_curves *c = f->c;
+    const int n = f->n, p = f->p, cond = f->cond;
+    first_direction(c, p, f->ml, v);
+    double szz = 0, zp = score(c, p, f->ml, v);
+    memset(dev, 0, (size_t)f->D * sizeof *dev);
+    for (int q = 0; q < c->person_count; q++) {
+        if (q == p) continue;
+        double z = score(c, q, f->ml, v);
+        szz += z * z;
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < n; k++)
+                dev[j * n + k] += z * (curve(c, q, cond, j)[k] - curve(c, q, SW_RAMP_LEVEL, j)[k] - f->md[j * n + k]);
+    }
+    for (int e = 0; e < f->D; e++) pg[e] = pf[e] + zp * dev[e] / (1.1 * szz);
+}
+
+/* The others' changes weighted by how alike their level walks are to the person's. */
+static void predict_neighbours(const fold *f, double *pn) {
+    const sw_gait_curves *c = f->c;
+    const int n = f->n, p = f->p, cond = f->cond, P = c->person_count;
+    double dist[64], sorted[64], w[64], wsum = 0;
+    for (int q = 0; q < P; q++) {
+        double s = 0;
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < n; k++) {
+                double e = curve(c, q, SW_RAMP_LEVEL, j)[k] - curve(c, p, SW_RAMP_LEVEL, j)[k];
+                s += e * e;
+            }
+        dist[q] = sqrt(s / f->D);
+    }
+    int ns = 0;
+    for (int q = 0; q < P; q++)
+        if (q != p) sorted[ns++] = dist[q];
+    qsort(sorted, (size_t)ns, sizeof *sorted, cmp_double);
+    double scale = 2.0 * (ns % 2 ? sorted[ns / 2] : 0.5 * (sorted[ns / 2 - 1] + sorted[ns / 2]));
+    for (int q = 0; q < P; q++) {
+        w[q] = q == p ? 0 : exp(-(dist[q] / scale) * (dist[q] / scale));
+        wsum += w[q];
+    }
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < n; k++) {
+            double d = 0;
+            for (int q = 0; q < P; q++)
+                if (q != p) d += w[q] / wsum * (curve(c, q, cond, j)[k] - curve(c, q, SW_RAMP_LEVEL, j)[k]);
+            pn[j * n + k] = curve(c, p, SW_RAMP_LEVEL, j)[k] + d;
+        }
+}
+
+/* The stride's errors of this fold, each over the people, added into *out's side. */
+static void stride_errors(const fold *f, int side, sw_study_result *out) {
+    const sw_gait_curves *c = f->c;
+    const int p = f->p, cond = f->cond, P = c->person_count, m = f->m;
+    double mean_ratio = 0, st = 0, sr = 0, stt = 0, str = 0;
+    for (int q = 0; q < P; q++) {
+        if (q == p) continue;
+        const double *t = c->people[q].stride_s;
+        double ratio = t[cond] / t[SW_RAMP_LEVEL];
+        mean_ratio += ratio / m;
+        st += t[SW_RAMP_LEVEL];
+        sr += ratio;
+        stt += t[SW_RAMP_LEVEL] * t[SW_RAMP_LEVEL];
+        str += t[SW_RAMP_LEVEL] * ratio;
+    }
+    double b = (str - st * sr / m) / (stt - st * st / m), a = (sr - b * st) / m;
+    const double *t = c->people[p].stride_s;
+    out->cycle_floor_pct[side] += 100 * fabs(t[SW_RAMP_LEVEL] * mean_ratio - t[cond]) / t[cond] / P;
+    out->cycle_line_pct[side] += 100 * fabs(t[SW_RAMP_LEVEL] * (a + b * t[SW_RAMP_LEVEL]) - t[cond]) / t[cond] / P;
+}
+
 int sw_study_run(const sw_gait_curves *c, sw_study_result *out) {
     memset(out, 0, sizeof *out);
     if (!c || c->person_count < 4 || c->person_count > 64 || c->sample_count < 4) return 0;
@@ -96,99 +219,14 @@ int sw_study_run(const sw_gait_curves *c, sw_study_result *out) {
     for (int side = 0; side < 2; side++) {
         const int cond = side ? SW_RAMP_DECLINE : SW_RAMP_INCLINE;
         for (int p = 0; p < P; p++) {
-            const int m = P - 1;
-            memset(ml, 0, 3 * (size_t)D * sizeof *ml);
-            for (int q = 0; q < P; q++)
-                if (q != p)
-                    for (int j = 0; j < 3; j++)
-                        for (int k = 0; k < n; k++) {
-                            ml[j * n + k] += curve(c, q, SW_RAMP_LEVEL, j)[k] / m;
-                            ms[j * n + k] += curve(c, q, cond, j)[k] / m;
-                        }
-            for (int e = 0; e < D; e++) md[e] = ms[e] - ml[e];
+            fold f = {c, p, cond, n, D, P - 1, ml, ms, md};
+            others_means(&f);
             double *pf = pred, *pp = pred + D, *pr = pred + 2 * D, *pg = pred + 3 * D, *pn = pred + 4 * D;
-            /* the floor, and the range scaling */
-            for (int j = 0; j < 3; j++) {
-                double rom_mean = 0;
-                for (int q = 0; q < P; q++)
-                    if (q != p) rom_mean += range_of(curve(c, q, SW_RAMP_LEVEL, j), n) / m;
-                double f = range_of(curve(c, p, SW_RAMP_LEVEL, j), n) / rom_mean;
-                /* persistence: beta by least squares over the others */
-                double sxy = 0, sxx = 0;
-                for (int q = 0; q < P; q++)
-                    if (q != p)
-                        for (int k = 0; k < n; k++) {
-                            double x = curve(c, q, SW_RAMP_LEVEL, j)[k] - ml[j * n + k];
-                            sxy += x * (curve(c, q, cond, j)[k] - ms[j * n + k]);
-                            sxx += x * x;
-                        }
-                double beta = sxx > 0 ? sxy / sxx : 1.0;
-                for (int k = 0; k < n; k++) {
-                    int e = j * n + k;
-                    double level = curve(c, p, SW_RAMP_LEVEL, j)[k];
-                    pf[e] = level + md[e];
-                    pr[e] = level + md[e] * f;
-                    pp[e] = ms[e] + beta * (level - ml[e]);
-                }
-            }
-            /* regression of the change's deviation on the first level component (ridge: the
-             * scores' own sum of squares over 10) */
-            first_direction(c, p, ml, v);
-            double szz = 0, zp = score(c, p, ml, v);
-            memset(dev, 0, (size_t)D * sizeof *dev);
-            for (int q = 0; q < P; q++) {
-                if (q == p) continue;
-                double z = score(c, q, ml, v);
-                szz += z * z;
-                for (int j = 0; j < 3; j++)
-                    for (int k = 0; k < n; k++)
-                        dev[j * n + k] += z * (curve(c, q, cond, j)[k] - curve(c, q, SW_RAMP_LEVEL, j)[k] - md[j * n + k]);
-            }
-            for (int e = 0; e < D; e++) pg[e] = pf[e] + zp * dev[e] / (1.1 * szz);
-            /* neighbours */
-            double dist[64], sorted[64], w[64], wsum = 0;
-            for (int q = 0; q < P; q++) {
-                double s = 0;
-                for (int j = 0; j < 3; j++)
-                    for (int k = 0; k < n; k++) {
-                        double e = curve(c, q, SW_RAMP_LEVEL, j)[k] - curve(c, p, SW_RAMP_LEVEL, j)[k];
-                        s += e * e;
-                    }
-                dist[q] = sqrt(s / D);
-            }
-            int ns = 0;
-            for (int q = 0; q < P; q++)
-                if (q != p) sorted[ns++] = dist[q];
-            qsort(sorted, (size_t)ns, sizeof *sorted, cmp_double);
-            double scale = 2.0 * (ns % 2 ? sorted[ns / 2] : 0.5 * (sorted[ns / 2 - 1] + sorted[ns / 2]));
-            for (int q = 0; q < P; q++) {
-                w[q] = q == p ? 0 : exp(-(dist[q] / scale) * (dist[q] / scale));
-                wsum += w[q];
-            }
-            for (int j = 0; j < 3; j++)
-                for (int k = 0; k < n; k++) {
-                    double d = 0;
-                    for (int q = 0; q < P; q++)
-                        if (q != p) d += w[q] / wsum * (curve(c, q, cond, j)[k] - curve(c, q, SW_RAMP_LEVEL, j)[k]);
-                    pn[j * n + k] = curve(c, p, SW_RAMP_LEVEL, j)[k] + d;
-                }
+            predict_floor_range_persistence(&f, pf, pr, pp);
+            predict_regression(&f, pf, v, dev, pg);
+            predict_neighbours(&f, pn);
             for (int k = 0; k < SW_STUDY_PREDICTOR_COUNT; k++) out->rms[side][k] += rms_error(c, p, cond, pred + k * D) / P;
-            /* the stride */
-            double mean_ratio = 0, st = 0, sr = 0, stt = 0, str = 0;
-            for (int q = 0; q < P; q++) {
-                if (q == p) continue;
-                const double *t = c->people[q].stride_s;
-                double ratio = t[cond] / t[SW_RAMP_LEVEL];
-                mean_ratio += ratio / m;
-                st += t[SW_RAMP_LEVEL];
-                sr += ratio;
-                stt += t[SW_RAMP_LEVEL] * t[SW_RAMP_LEVEL];
-                str += t[SW_RAMP_LEVEL] * ratio;
-            }
-            double b = (str - st * sr / m) / (stt - st * st / m), a = (sr - b * st) / m;
-            const double *t = c->people[p].stride_s;
-            out->cycle_floor_pct[side] += 100 * fabs(t[SW_RAMP_LEVEL] * mean_ratio - t[cond]) / t[cond] / P;
-            out->cycle_line_pct[side] += 100 * fabs(t[SW_RAMP_LEVEL] * (a + b * t[SW_RAMP_LEVEL]) - t[cond]) / t[cond] / P;
+            stride_errors(&f, side, out);
         }
     }
     free(buf);
