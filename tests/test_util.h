@@ -11,6 +11,10 @@
  * beside the project), or NULL when it is absent. */
 const char *sw_test_cmu_dir(void);
 
+/* The folder of the real ramp-walking curves (SW_REALDATA_DIR in the environment, else
+ * ../shared/data/camargo2021 beside the project), or NULL when it or its two files are absent. */
+const char *sw_test_realdata_dir(void);
+
 /* Full path of a file in the CMU folder into buf; returns buf, or NULL when the folder is
  * absent. */
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size);
@@ -22,6 +26,10 @@ void sw_test_skip(const char *what, const char *why);
 /* The names of the CMU walk files (NULL-terminated) and of every .bvh file there. */
 extern const char *const sw_test_cmu_walks[];
 extern const char *const sw_test_cmu_all[];
+
+/* Fits the manifest with the default options and loads the fit's model as the runtime would
+ * (sw_model_from_data); aborts the test on failure. Destroy with sw_model_destroy. */
+sw_model *sw_test_fit_manifest(const char *manifest);
 
 /* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
 const char *sw_test_temp_dir(char *buf, size_t size);

@@ -27,16 +27,21 @@
  *             slopewalk/offline/manifest.h               which file is which person and value
  *             slopewalk/offline/model_write.h            the model file writer
  *             slopewalk/offline/json.h                   JSON string literals
+ *             slopewalk/offline/curves.h                 measured gait curves: per-person
+ *                                                        (JSON) and pooled (CSV) readers
  *     motion  slopewalk/offline/motion.h   offline/motion  forward kinematics, gait cycles,
  *                                                        cycle preparation, level cycles
- *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator
+ *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator, walks
+ *                                                        from measured curves, its calibration
  *     fit     slopewalk/offline/dtw.h      offline/fit   time alignment of cycles
  *             slopewalk/offline/pca.h                    eigenproblems and PCA
  *             slopewalk/offline/fit.h                    the fit, manifest to model
  *     eval    slopewalk/offline/synth.h    offline/eval  a level walk to a slope walk
  *             slopewalk/offline/derive.h                 slope walks derived from level walks
  *             slopewalk/offline/eval.h                   leave-one-person-out evaluation
- *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers
+ *             slopewalk/offline/realism.h                a model's walks against real curves
+ *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers, the
+ *                                                        realism table's figures
  *
  * The areas depend one way: io <- motion <- fit <- eval, and gen and report on those below.
  *
@@ -59,6 +64,7 @@
 #include "offline/manifest.h"
 #include "offline/model_write.h"
 #include "offline/json.h"
+#include "offline/curves.h"
 #include "offline/motion.h"
 #include "offline/gen.h"
 #include "offline/dtw.h"
@@ -67,6 +73,7 @@
 #include "offline/synth.h"
 #include "offline/derive.h"
 #include "offline/eval.h"
+#include "offline/realism.h"
 #include "offline/report.h"
 
 #endif /* SLOPEWALK_OFFLINE_H */
