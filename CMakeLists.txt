@@ -91,7 +91,8 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion gen dtw pca fit synth derive eval stages report)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json curves motion gen dtw pca fit synth derive eval stages
+  realism report)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -106,15 +107,23 @@ add_library(slopewalk_offline
   offline/io/bvh_write.c
   offline/io/manifest.c
   offline/io/json.c
+  offline/io/json_read.c
+  offline/io/gait_curves.c
+  offline/io/reference_curves.c
   offline/io/model_write.c
   offline/motion/fk.c
   offline/motion/cycle.c
+  offline/motion/gait_contacts.c
   offline/motion/prepare.c
   offline/motion/level_cycle.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
   offline/gen/gen_set.c
+  offline/gen/curve_walk.c
+  offline/gen/gen_curves.c
+  offline/gen/gen_calibrate.c
+  offline/gen/gen_calibration.c
   offline/fit/dtw.c
   offline/fit/pca.c
   offline/fit/fit.c
@@ -127,8 +136,10 @@ add_library(slopewalk_offline
   offline/eval/eval_shape.c
   offline/eval/eval_variants.c
   offline/eval/eval_stages.c
+  offline/eval/realism.c
   offline/report/report.c
-  offline/report/svg_plot.c)
+  offline/report/svg_plot.c
+  offline/report/realism_report.c)
 sw_target_defaults(slopewalk_offline)
 set_target_properties(slopewalk_offline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(slopewalk_offline PUBLIC slopewalk_static)
@@ -150,7 +161,8 @@ add_executable(slopewalk_cli
   offline/cli/cmd_fit.c
   offline/cli/cmd_inspect.c
   offline/cli/cmd_synth.c
-  offline/cli/cmd_eval.c)
+  offline/cli/cmd_eval.c
+  offline/cli/cmd_compare.c)
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)

@@ -28,6 +28,7 @@ typedef struct parsed {
     uint64_t name_bytes; /* all joint names with their NULs */
     uint32_t method, feet[2], smoothing;
     double events[SW__EVENT_COUNT], events_band;
+    int no_events; /* ALGN's events all 0: the reference has none */
 } parsed;
 
 static int all_finite_f32(const unsigned char *p, uint64_t count) {
@@ -234,7 +235,8 @@ static void read_model_joint(const void *skeleton, int j, sw__skeleton_joint *ou
         out->offset[k] = joint->offset[k];
         out->end_site[k] = joint->end_site[k];
     }
-    for (int c = 0; c < joint->channel_count; c++) out->channels[c] = joint->channels[c];
+    /* the loader checked channel_count (at most 6); the bound keeps the copy inside regardless */
+    for (int c = 0; c < joint->channel_count && c < 6; c++) out->channels[c] = joint->channels[c];
 }
 
 /* ALGN (optional): the alignment method, the feet and the reference's gait events. */
@@ -255,7 +257,10 @@ static sw_result parse_algn(parsed *m) {
     for (int k = 0; k < SW__EVENT_COUNT; k++)
         if (!isfinite(m->events[k])) return SW_ERROR_NON_FINITE;
     if (!isfinite(m->events_band)) return SW_ERROR_NON_FINITE;
-    if (!sw__gait_events_valid(m->events) || !(m->events_band > 0.0 && m->events_band <= 1.0) ||
+    /* all zeros: the reference has no events, allowed where the method does not align on them */
+    m->no_events = m->events[0] == 0.0 && m->events[1] == 0.0 && m->events[2] == 0.0;
+    if (m->no_events && (m->method == SW__ALIGN_EVENTS || m->method == SW__ALIGN_EVENTS_DTW)) return SW_ERROR_BAD_SECTION;
+    if ((!m->no_events && !sw__gait_events_valid(m->events)) || !(m->events_band > 0.0 && m->events_band <= 1.0) ||
         m->smoothing > SW_ALGN_MAX_SMOOTHING)
         return SW_ERROR_BAD_SECTION;
     return SW_OK;
@@ -438,12 +443,12 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     info->dtw_max_run = (int)m.dtw_max_run;
     sw_model_alignment *al = &model->alignment;
     al->method = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
-    al->has_gait_events = m.algn.body != NULL;
+    al->has_gait_events = m.algn.body != NULL && !m.no_events;
     al->right_foot = m.algn.body ? (int)m.feet[0] : -1;
     al->left_foot = m.algn.body ? (int)m.feet[1] : -1;
     al->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
     al->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
-    if (m.algn.body)
+    if (al->has_gait_events)
         al->reference_events = (sw_gait_events){0.0f, (float)m.events[SW__EVENT_LEFT_TOE_OFF],
                                                 (float)m.events[SW__EVENT_LEFT_HEEL_STRIKE],
                                                 (float)m.events[SW__EVENT_RIGHT_TOE_OFF]};

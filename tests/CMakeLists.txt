@@ -3,16 +3,18 @@ pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 # Where the tests find the real captures beside the project (read-only, never copied in).
 # SW_CMU_DIR in the environment overrides it at run time.
 set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
+# The real ramp-walking curves (Camargo et al. 2021) beside the project; SW_REALDATA_DIR overrides.
+set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi alignment eval cmu_pipeline cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi alignment eval cmu_pipeline cli curves realdata)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
 endforeach()
 
-add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
+add_executable(sw_tests check_main.c test_util.c individual_study.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
 target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
@@ -21,6 +23,7 @@ target_compile_options(sw_tests PRIVATE -Wno-double-promotion)
 target_compile_definitions(sw_tests PRIVATE _DEFAULT_SOURCE)
 target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
 add_dependencies(sw_tests slopewalk_cli)
@@ -37,6 +40,13 @@ foreach(suite ${SW_SUITES})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
+# The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
+set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
+
+# The individual-differences study on a curves file prints its table (docs/evaluation.md).
+add_executable(study_individual study_individual.c individual_study.c)
+sw_target_defaults(study_individual)
+target_link_libraries(study_individual PRIVATE slopewalk_offline)
 
 # Every public header compiles on its own (it includes what it needs), twice in a row (its
 # guard works), with the project's warnings: a build-time check, one object per header.

@@ -370,8 +370,8 @@ typedef struct sw_model_alignment {
      * around that, 3 time normalisation (uniform from heel strike to heel strike); files
      * without an alignment section (format version 1): 0 */
     int method;
-    int has_gait_events;   /* 1: the model knows the feet and the reference's events */
-    int right_foot, left_foot; /* the feet's joints (has_gait_events), else -1 */
+    int has_gait_events;   /* 1: the model knows the reference's events */
+    int right_foot, left_foot; /* the feet's joints (models with an alignment section), else -1 */
     double events_band;    /* method 2: the band around the landmark map, fraction of the cycle */
     int events_smoothing;  /* method 2: passes of the [1 2 1]/4 kernel over the time map */
     sw_gait_events reference_events; /* the reference's (has_gait_events), else zeros */

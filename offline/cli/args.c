@@ -86,7 +86,7 @@ const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i) {
 
 int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o) {
     const char *a = argv[*i], *v;
-    int is_alignment = strcmp(a, "--alignment") == 0, is_reference = strcmp(a, "--reference") == 0,
+    int is_alignment = strcmp(a, "--alignment") == 0, is_reference = strcmp(a, "--reference-walk") == 0,
         is_slopes = strcmp(a, "--slope-walks") == 0, is_cycles = strcmp(a, "--cycles") == 0;
     if (!is_alignment && !is_reference && !is_slopes && !is_cycles) return 0;
     if (!(v = sw_arg_value(cmd, argc, argv, i))) return -1;
@@ -98,7 +98,7 @@ int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_opti
         fprintf(stderr, "slopewalk %s: %s takes %s, not '%s'\n", cmd, a,
                 is_alignment   ? "dtw, events, events-dtw or linear"
                 : is_reference ? "medoid or mean"
-                : is_slopes    ? "direct or own-level"
+                : is_slopes    ? "direct, own-level or auto"
                                : "medoid or mean",
                 v);
         return -1;
@@ -110,9 +110,10 @@ void sw_arg_alignment_help(FILE *out) {
     fprintf(out,
             "  --alignment NAME     level walks onto the reference (binding repeats it): dtw (the paper),\n"
             "                       events (landmark registration), events-dtw, linear  default %s\n"
-            "  --reference NAME     the reference: medoid (the paper) or mean           default %s\n"
-            "  --slope-walks NAME   slope walks onto it: direct (the paper) or own-level\n"
-            "                       (through the person's level walk, docs/alignment.md) default %s\n"
+            "  --reference-walk NAME  the reference walk: medoid (the paper) or mean   default %s\n"
+            "  --slope-walks NAME   slope walks onto it: direct (the paper), own-level (through the\n"
+            "                       person's level walk) or auto (own-level where a walk's heel\n"
+            "                       strikes are detected, direct where known)          default %s\n"
             "  --cycles NAME        a clip's cycle: medoid (the paper) or mean (of all)   default %s\n",
             sw_fit_alignment_name(SW_FIT_DEFAULT_ALIGNMENT), sw_fit_reference_name(SW_FIT_DEFAULT_REFERENCE),
             sw_fit_slope_walks_name(SW_FIT_DEFAULT_SLOPE_WALKS), sw_fit_cycles_name(SW_FIT_DEFAULT_CYCLES));

@@ -15,6 +15,7 @@ int sw_cmd_fit(int argc, char **argv);
 int sw_cmd_inspect(int argc, char **argv);
 int sw_cmd_synth(int argc, char **argv);
 int sw_cmd_eval(int argc, char **argv);
+int sw_cmd_compare(int argc, char **argv);
 
 /* Argument helpers: they print "slopewalk CMD: ..." on stderr and return 0 on a bad value. */
 int sw_arg_int(const char *cmd, const char *option, const char *text, long min, long max, int *out);
@@ -28,7 +29,7 @@ int sw_arg_double_list(const char *cmd, const char *option, const char *text, do
  * when it is missing. */
 const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i);
 
-/* The alignment options of the fit (--alignment, --reference, --slope-walks) at argv[*i]:
+/* The alignment options of the fit (--alignment, --reference-walk, --slope-walks, --cycles) at argv[*i]:
  * 1 when argv[*i] was one (its value read into *o, *i advanced), 0 when it is another argument,
  * -1 on a bad or missing value (with a message). */
 int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o);

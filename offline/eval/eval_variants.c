@@ -8,6 +8,7 @@
 #include "slopewalk/offline/eval.h"
 
 const sw_eval_variant sw_eval_variants[] = {
+    {"default: linear, auto", SW_FIT_ALIGNMENT_LINEAR, SW_FIT_REFERENCE_MEDOID, SW_FIT_SLOPE_WALKS_AUTO},
     {"paper: dtw, medoid, direct", SW_FIT_ALIGNMENT_DTW, SW_FIT_REFERENCE_MEDOID, SW_FIT_SLOPE_WALKS_DIRECT},
     {"dtw, mean reference", SW_FIT_ALIGNMENT_DTW, SW_FIT_REFERENCE_MEAN, SW_FIT_SLOPE_WALKS_DIRECT},
     {"events, direct", SW_FIT_ALIGNMENT_EVENTS, SW_FIT_REFERENCE_MEDOID, SW_FIT_SLOPE_WALKS_DIRECT},
@@ -31,12 +32,16 @@ static int summary_rows(const sw_eval_report *r, const sw_eval_row **rows, int m
     return n;
 }
 
-enum { CAPTURED, TRUTH, SHAPE, TABLES };
+enum { CAPTURED, TRUTH, PHASE, SHAPE, TABLES };
 
-/* One cell: the method / unchanged leg ratio (captured or truth), or the shape's mean r over
- * the channels that took part, then the worst channel's. */
+/* One cell: the method / unchanged leg ratio (captured or truth), the method / oracle floor leg
+ * ratio in true phase, or the shape's mean r over the channels that took part, then the worst
+ * channel's. "-" where the row has no such figure. */
 static void cell(const sw_eval_row *row, int table, int leg_count, char *buf, size_t size) {
-    if (table == CAPTURED) {
+    if (table == PHASE) {
+        if (!row->has_phase || !row->has_oracle) snprintf(buf, size, "-");
+        else snprintf(buf, size, "%.2f", row->phase[SW_EVAL_METHOD].rms_legs_deg / row->oracle.rms_legs_deg);
+    } else if (table == CAPTURED) {
         snprintf(buf, size, "%.2f", row->errors[SW_EVAL_METHOD].rms_legs_deg / row->errors[SW_EVAL_UNCHANGED].rms_legs_deg);
     } else if (table == TRUTH) {
         if (!row->truth_count) snprintf(buf, size, "-");
@@ -60,11 +65,22 @@ static void print_tables(const sw_eval_report *reports, int count, int markdown,
     static const char *const titles[TABLES] = {
         "Method / unchanged, RMS over the legs against the captured walks (both DTW-aligned onto the medoid)",
         "Method / unchanged, RMS over the legs against the truth walks (same phase of the level cycle)",
+        "Method / oracle floor, RMS over the legs in true phase (heel strikes known, no DTW)",
         "Shape of the predicted change: Pearson's r, mean over the changing leg channels (worst channel)"};
     const sw_eval_row *head[64];
     int columns = summary_rows(&reports[0], head, 64);
     char buf[64];
     for (int t = 0; t < TABLES; t++) {
+        int present = 0; /* a table with no figure at all (no truth walks, no known contacts) is left out */
+        for (int v = 0; v < count && !present; v++) {
+            const sw_eval_row *rows[64];
+            int n = summary_rows(&reports[v], rows, 64);
+            for (int c = 0; c < n && !present; c++) {
+                cell(rows[c], t, reports[v].leg_count, buf, sizeof buf);
+                present = strcmp(buf, "-") != 0;
+            }
+        }
+        if (!present) continue;
         fprintf(f, markdown ? "\n%s:\n\n| variant |" : "\n%s:\n%-28s", titles[t], markdown ? "" : "variant");
         for (int c = 0; c < columns; c++) {
             snprintf(buf, sizeof buf, "%g%s", head[c]->value, c >= reports[0].interpolation.summary_count ? " x" : "");

@@ -121,7 +121,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     /* The model's numbers are on its common character: scale this character's root travel
      * onto it, and back on the way out. */
     tb.scale = sw_root_scale_to_model(model, s, foot);
-    sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
+    sw_cycle_options co = {o.right_foot, o.left_foot, 0, name, o.right_contacts, o.right_contact_count};
     sw_level_cycle found = {0};
     const sw_level_cycle *cycle = o.cycle;
     if (!cycle) {

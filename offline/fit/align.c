@@ -25,7 +25,7 @@ _Static_assert((int)SW_GAIT_EVENT_COUNT == (int)SW__EVENT_COUNT &&
 
 static const char *const alignment_names[] = {"dtw", "events", "events-dtw", "linear"};
 static const char *const reference_names[] = {"medoid", "mean"};
-static const char *const slope_walk_names[] = {"direct", "own-level"};
+static const char *const slope_walk_names[] = {"direct", "own-level", "auto"};
 static const char *const cycles_names[] = {"medoid", "mean"};
 
 const char *sw_alignment_name(sw_alignment a) { return (unsigned)a < SW_ALIGN_COUNT ? alignment_names[a] : "?"; }
@@ -37,7 +37,7 @@ const char *sw_fit_reference_name(sw_fit_reference r) {
     return r >= SW_FIT_REFERENCE_MEDOID && r <= SW_FIT_REFERENCE_MEAN ? reference_names[r - 1] : "?";
 }
 const char *sw_fit_slope_walks_name(sw_fit_slope_walks s) {
-    return s >= SW_FIT_SLOPE_WALKS_DIRECT && s <= SW_FIT_SLOPE_WALKS_OWN_LEVEL ? slope_walk_names[s - 1] : "?";
+    return s >= SW_FIT_SLOPE_WALKS_DIRECT && s <= SW_FIT_SLOPE_WALKS_AUTO ? slope_walk_names[s - 1] : "?";
 }
 
 const char *sw_fit_cycles_name(sw_fit_cycles c) {
@@ -230,14 +230,24 @@ typedef struct weighted {
     double *weight;
 } weighted;
 
-/* The weighted squared distance between a slope cycle read at shift + n x stretch (periodic)
- * and the template frames n = 0..na-1, over the weighted channels. */
+/* The sample time of template frame n (fractional, 0..na-1) under a shift and a stretch: the
+ * stretch changes the speed of the sample's time by (stretch - base) / base, faster near the
+ * template's start and slower at mid-cycle (a sine of the cycle's period), so frame na-1 still
+ * reads frame shift + ns-1 and the aligned cycle stays closed. A uniform stretch would open it
+ * at the seam, which the runtime's loop plays as a jump. */
+static double own_time(double shift, double stretch, double base, double n, int na) {
+    const double P = (double)(na - 1), two_pi = 6.283185307179586;
+    return shift + n * base + (stretch - base) * P / two_pi * sin(two_pi * n / P);
+}
+
+/* The weighted squared distance between a slope cycle read at own_time (periodic) and the
+ * template frames n = 0..na-1, over the weighted channels. */
 static double shift_distance(const weighted *w, int C, const double *cycle, int ns, const double *template_, int na,
                              double shift, double stretch, int every) {
-    const double P = (double)(ns - 1);
+    const double P = (double)(ns - 1), base = P / (double)(na - 1);
     double total = 0.0;
     for (int n = 0; n < na; n += every) {
-        double t = shift + n * stretch;
+        double t = own_time(shift, stretch, base, n, na);
         t -= P * floor(t / P);
         int i = (int)t;
         if (i > ns - 2) i = ns - 2;
@@ -290,6 +300,16 @@ static double best_shift(const weighted *w, int C, const double *cycle, int ns, 
     return best;
 }
 
+/* 1 when sample i is a slope walk registered through its own level walk: always under
+ * own-level, under auto when its heel strikes were detected (a known contact has no phase
+ * error for the shift to correct, and the least-squares shift would move some of the slope's
+ * change of pose into time instead, docs/alignment.md). */
+static int through_own_level(const sw_fit *fit, int i) {
+    if (fit->samples[i].value == 0.0) return 0;
+    return fit->slope_walks == SW_FIT_SLOPE_WALKS_OWN_LEVEL ||
+           (fit->slope_walks == SW_FIT_SLOPE_WALKS_AUTO && !fit->samples[i].known_contacts);
+}
+
 /* The level sample of each sample's person. */
 static int level_of(const sw_fit *fit, int i) {
     for (int l = 0; l < fit->sample_count; l++)
@@ -321,7 +341,7 @@ static sw_result align_through_own_level(sw_fit *fit, double **cycles, const int
         }
     for (int it = 0; ok && it < SW_FIT_OWN_LEVEL_ITERATIONS; it++) {
         for (int i = 0; i < S; i++) {
-            if (fit->samples[i].value == 0.0) continue;
+            if (!through_own_level(fit, i)) continue;
             int l = level_of(fit, i), na = frames[l], ns = frames[i];
             const double *tau_a = fit->time_maps + (size_t)l * (size_t)M;
             const double *level = cycles[l], *delta = change + (size_t)i * mc;
@@ -334,7 +354,7 @@ static sw_result align_through_own_level(sw_fit *fit, double **cycles, const int
             double shift = fit->samples[i].shift, stretch = fit->samples[i].stretch;
             double distance = best_shift(&w, C, cycles[i], ns, template_, na, it > 0, &shift, &stretch);
             double *tau = fit->time_maps + (size_t)i * (size_t)M;
-            for (int m = 0; m < M; m++) tau[m] = shift + tau_a[m] * stretch;
+            for (int m = 0; m < M; m++) tau[m] = own_time(shift, stretch, (double)(ns - 1) / (na - 1), tau_a[m], na);
             sample_along(cycles[i], ns, C, tau, M, 1, fit->aligned + (size_t)i * mc);
             fit->samples[i].shift = shift;
             fit->samples[i].stretch = stretch;
@@ -400,6 +420,8 @@ sw_result sw__fit_align(sw_fit *fit, double **cycles, const int *frames, sw_erro
     for (int i = 0; i < S; i++) {
         to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
         int found = sw__cycle_events(fit, cycles[i], frames[i], fit->events + (size_t)i * SW_GAIT_EVENT_COUNT);
+        /* a slope walk aligned through its own level walk is registered without its events */
+        if (through_own_level(fit, i)) continue;
         if (!found && on_events) {
             sw__error_set(err, SW_ERROR_GAIT_EVENTS, fit->samples[i].path, 0, 0,
                           "the cycle's gait events (toe-offs, left heel strike) are not in walking order; "
@@ -420,13 +442,15 @@ sw_result sw__fit_align(sw_fit *fit, double **cycles, const int *frames, sw_erro
     }
     /* level samples (and, the paper's way, slope samples) by the registration binding repeats */
     for (int i = 0; r == SW_OK && i < S; i++) {
-        if (fit->samples[i].value != 0.0 && fit->slope_walks == SW_FIT_SLOPE_WALKS_OWN_LEVEL) continue;
+        if (through_own_level(fit, i)) continue;
         r = sw__align_onto(fit, fit->alignment, fit->reference, fit->reference_events, cycles[i], frames[i],
                            fit->events + (size_t)i * SW_GAIT_EVENT_COUNT, fit->time_maps + (size_t)i * (size_t)M,
                            fit->aligned + (size_t)i * mc, &fit->samples[i].dtw_cost, err);
         r = with_file(err, r, fit->samples[i].path);
     }
-    if (r == SW_OK && fit->slope_walks == SW_FIT_SLOPE_WALKS_OWN_LEVEL) r = align_through_own_level(fit, cycles, frames, err);
+    int own_level = 0;
+    for (int i = 0; i < S; i++) own_level |= through_own_level(fit, i);
+    if (r == SW_OK && own_level) r = align_through_own_level(fit, cycles, frames, err);
     free(means);
     free(scratch);
     return r;

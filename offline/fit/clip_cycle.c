@@ -44,7 +44,12 @@ sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait 
     if (!means || !sum || !resampled) r = SW_ERROR_OUT_OF_MEMORY;
     for (int f = 0; r == SW_OK && f < N; f++)
         for (int c = 0; c < C; c++) means[c] += rep[(size_t)f * (size_t)C + (size_t)c] / N;
+    int used = 0;
     for (int i = 0; r == SW_OK && i < cycles; i++) {
+        /* a cycle far from the representative's length is a detection's slip (a walk's first
+         * steps, a missed contact), not a cycle of the walk: left out */
+        const int frames_i = gait->contacts[i + 1] - gait->contacts[i];
+        if (abs(frames_i - (N - 1)) > SW__CLIP_CYCLE_TOLERANCE * (N - 1)) continue;
         double *cycle = NULL;
         sw_cycle_travel t;
         r = prepared(s, bvh, gait->contacts[i], gait->contacts[i + 1], means, o, &cycle, &t, err);
@@ -52,9 +57,10 @@ sw_result sw__clip_cycle(const sw_skeleton *s, const sw_bvh *bvh, const sw_gait 
         r = sw_resample_cycle(cycle, gait->contacts[i + 1] - gait->contacts[i] + 1, C, N, resampled);
         free(cycle);
         for (size_t e = 0; r == SW_OK && e < (size_t)N * (size_t)C; e++) sum[e] += resampled[e];
+        used++;
     }
-    if (r == SW_OK) {
-        for (size_t e = 0; e < (size_t)N * (size_t)C; e++) rep[e] = sum[e] / cycles;
+    if (r == SW_OK) { /* used >= 1: the representative itself is within the tolerance */
+        for (size_t e = 0; e < (size_t)N * (size_t)C; e++) rep[e] = sum[e] / used;
     } else if (r == SW_ERROR_OUT_OF_MEMORY) {
         sw__error_set(err, r, o->name, 0, 0, "out of memory");
     }

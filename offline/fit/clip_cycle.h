@@ -4,10 +4,14 @@
 
 #include "slopewalk/offline/motion.h"
 
+/* The mean leaves out a cycle whose length differs from the representative's by more than this
+ * fraction: a slip of the contact detection (a walk's first steps, a missed contact). */
+#define SW__CLIP_CYCLE_TOLERANCE 0.15
+
 /*
  * The sample cycle of a clip whose gait is `gait` and representative cycle `chosen`: that
  * cycle, prepared (sw_cycle_prepare); with `mean`, the mean of every complete cycle of the
- * clip, each prepared onto the representative's branch and resampled to its frame count (time
+ * clip within SW__CLIP_CYCLE_TOLERANCE of the representative's length, each prepared onto the representative's branch and resampled to its frame count (time
  * normalised from contact to contact, the way gait analysis averages strides). skeleton: the
  * fit's common character (the clip's layout). out: frames x C (malloc'ed); travel: the
  * representative's. The cycle-duration line keeps the representative's duration either way (the

@@ -191,9 +191,17 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sw_skeleton_free(&bvh.skeleton);
     sw_skeleton_copy(&fit->skeleton, &bvh.skeleton);
 
-    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path};
+    /* the capture's own heel strikes, when the set gives them beside the file */
+    int *known = NULL, known_count = 0;
+    r = sw_gait_contacts_read(row->path, &known, &known_count, err);
+    if (r != SW_OK) {
+        sw_bvh_free(&bvh);
+        return r;
+    }
+    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path, known, known_count};
     sw_gait gait;
     r = sw_gait_find(&bvh, &co, &gait, err);
+    free(known);
     if (r != SW_OK) {
         sw_bvh_free(&bvh);
         return r;
@@ -208,6 +216,7 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sample->person = person_index(fit, row->subject);
     sample->value = row->value;
     sample->path = row->path;
+    sample->known_contacts = known_count > 0;
     sample->cycle_count = gait.contact_count - 1;
     sample->first_frame = gait.contacts[chosen];
     sample->last_frame = gait.contacts[chosen + 1];
@@ -259,7 +268,7 @@ static int resolve_options(const sw_fit_options *options, sw_fit_options *o) {
              !(o->dtw_band >= 0 && o->dtw_band <= 1) || o->dtw_max_run < 0 ||
              !(o->dtw_slope_factor == 0 || (o->dtw_slope_factor >= 1 && o->dtw_slope_factor <= 1000)) ||
              (unsigned)o->alignment > SW_FIT_ALIGNMENT_LINEAR || (unsigned)o->reference > SW_FIT_REFERENCE_MEAN ||
-             (unsigned)o->slope_walks > SW_FIT_SLOPE_WALKS_OWN_LEVEL || (unsigned)o->cycles > SW_FIT_CYCLES_MEAN);
+             (unsigned)o->slope_walks > SW_FIT_SLOPE_WALKS_AUTO || (unsigned)o->cycles > SW_FIT_CYCLES_MEAN);
 }
 
 /* The manifest, its design checked, and room for one sample per row. */
@@ -323,9 +332,13 @@ static sw_result align_samples(sw_fit *fit, const sw_fit_options *o, double **cy
     fit->events_smoothing = SW__EVENTS_DTW_SMOOTHING;
     fit->right_foot = right;
     fit->left_foot = left;
-    PROGRESS(o, "aligning %d samples (%s, %s reference, slope walks %s, %d frames)\n", fit->sample_count,
+    int detected = 0; /* slope walks whose heel strikes the detector found: auto's own-level ones */
+    for (int i = 0; i < fit->sample_count; i++) detected += fit->samples[i].value != 0.0 && !fit->samples[i].known_contacts;
+    char how[64] = "";
+    if (fit->slope_walks == SW_FIT_SLOPE_WALKS_AUTO) snprintf(how, sizeof how, ": %d own-level", detected);
+    PROGRESS(o, "aligning %d samples (%s, %s reference, slope walks %s%s, %d frames)\n", fit->sample_count,
              sw_alignment_name(fit->alignment), sw_fit_reference_name(fit->reference_kind),
-             sw_fit_slope_walks_name(fit->slope_walks), fit->frames);
+             sw_fit_slope_walks_name(fit->slope_walks), how, fit->frames);
     return sw__fit_align(fit, cycles, frames, err);
 }
 
@@ -434,11 +447,13 @@ void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
     out->mean = fit->pca.mean;
     out->weights = fit->weights;
     out->ranges = fit->ranges;
-    out->has_alignment = fit->has_events;
+    /* DTW without events is what a file without the section means; every other method is
+     * written, with zeros for the events when the reference has none (they are then unused) */
+    out->has_alignment = fit->has_events || fit->alignment != SW_ALIGN_DTW;
     out->alignment = fit->alignment;
     out->right_foot = fit->right_foot;
     out->left_foot = fit->left_foot;
-    memcpy(out->reference_events, fit->reference_events, sizeof out->reference_events);
+    if (fit->has_events) memcpy(out->reference_events, fit->reference_events, sizeof out->reference_events);
     out->events_band = fit->events_band;
     out->events_smoothing = fit->events_smoothing;
     out->side_count = fit->side_count;

@@ -160,7 +160,11 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
         if (d->right_foot < 1 || d->right_foot >= s->joint_count || d->left_foot < 1 ||
             d->left_foot >= s->joint_count || d->right_foot == d->left_foot)
             BAD("the feet must be two joints below the root");
-        if (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events))
+        /* all zeros: no events, which only the methods that do not align on them allow */
+        int none = d->reference_events[0] == 0.0 && d->reference_events[1] == 0.0 && d->reference_events[2] == 0.0;
+        int on_events = d->alignment == SW_ALIGN_EVENTS || d->alignment == SW_ALIGN_EVENTS_DTW;
+        if (!(none && !on_events) &&
+            (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events)))
             BAD("the reference's gait events are not in walking order");
         if (!(d->events_band > 0.0 && d->events_band <= 1.0)) BAD("the events band must be in (0, 1]");
         if (d->events_smoothing < 0 || d->events_smoothing > (int)SW_ALGN_MAX_SMOOTHING)

@@ -40,6 +40,8 @@ typedef struct sw_eval_errors {
     double rms_all_deg;   /* RMS over the M reference frames and every rotation channel */
     double rms_legs_deg;  /* the same over the leg channels (sw_leg_weights > 0) */
     double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
+    double rms_sagittal_deg; /* true phase only: over the X rotations of both hips, knees and
+                                ankles (the sagittal axis of the built-in and CMU characters) */
 } sw_eval_errors;
 
 /* The shape of the predicted change through the cycle on the legs (docs/evaluation.md, "Shape
@@ -64,6 +66,17 @@ typedef struct sw_eval_row {
     double value;
     int count;                /* rows averaged: 1 for a person's row */
     sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+    /* In true phase, when the person's walks have known contacts (FILE.contacts): each cycle,
+     * heel strike to heel strike, resampled linearly to the fit's M frames, with no DTW.
+     * phase[k] for the four predictors, then oracle (when the training walks at the value
+     * have known contacts too): the training people's mean (slope - level) difference in
+     * true phase added to the person's level cycle, their mean ratio of cycle durations
+     * applied to its duration: the floor of any predictor that learns a person from the
+     * others by a mean, with perfect alignment. */
+    int has_phase;            /* the level and captured walks have known contacts */
+    sw_eval_errors phase[SW_EVAL_KIND_COUNT];
+    int has_oracle;           /* also every training walk at this value: not in extrapolation */
+    sw_eval_errors oracle;
     /* Against the truth walk (rows with one): RMS over the legs' rotation channels and
      * SW_EVAL_PHASES phases of the level cycle; truth_count: rows averaged. */
     int truth_count;
@@ -117,7 +130,8 @@ typedef struct sw_eval_report {
     char parameter[SW_NAME_MAX];
     int fold_count;                 /* people left out */
     int selected_min, selected_max; /* selected components over the interpolation folds */
-    int component_count;            /* PCA components of the fits (all_components uses them) */
+    int component_count;            /* PCA components of the fits times their sides (uphill and
+                                       downhill each select from every component) */
     sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
     sw_alignment alignment;         /* the fits' alignment, reference and slope walks, as used */
     sw_fit_reference reference;
@@ -165,8 +179,9 @@ extern const int sw_eval_variant_count;
 
 /* Runs sw_eval_run once per variant (options' alignment fields replaced; holdout ignored) and
  * prints the variants side by side: the method / unchanged leg ratio against the captured walks,
- * the same against the truth walks (options->truth), and the shape of the predicted change
- * (mean and worst r over the channels), per value and extrapolated. Errors: those of
+ * the same against the truth walks (options->truth), the method / oracle floor in true phase
+ * (walks with known contacts), and the shape of the predicted change (mean and worst r over the
+ * channels), per value and extrapolated; a table without any figure is left out. Errors: those of
  * sw_eval_run, SW_ERROR_IO when the stream fails. */
 sw_result sw_eval_variants_run(const char *manifest_path, const sw_eval_options *options, int markdown, FILE *out,
                                sw_error *err);

@@ -45,9 +45,12 @@ typedef enum sw_fit_reference {
 typedef enum sw_fit_slope_walks {
     SW_FIT_SLOPE_WALKS_DEFAULT = 0,
     SW_FIT_SLOPE_WALKS_DIRECT,   /* the paper: each slope walk onto the reference like a level walk */
-    SW_FIT_SLOPE_WALKS_OWN_LEVEL /* each slope walk onto the same person's level walk (a phase shift
-                                    and its cycle's length, against that walk plus the change at its
-                                    slope, iterated), then through that walk's map onto the reference */
+    SW_FIT_SLOPE_WALKS_OWN_LEVEL, /* each slope walk onto the same person's level walk (a phase shift
+                                     and a periodic stretch, against that walk plus the change at its
+                                     slope, iterated), then through that walk's map onto the reference */
+    SW_FIT_SLOPE_WALKS_AUTO       /* own-level for a slope walk whose heel strikes were detected, direct
+                                     for one whose heel strikes are known (FILE.contacts): the shift
+                                     corrects the detector's phase error, and a known contact has none */
 } sw_fit_slope_walks;
 
 /* The cycle that stands for a clip. */
@@ -58,12 +61,12 @@ typedef enum sw_fit_cycles {
 } sw_fit_cycles;
 
 /* What the zeroed options ask for: chosen by measurement (docs/alignment.md). */
-#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_EVENTS_DTW
+#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_LINEAR
 #define SW_FIT_DEFAULT_REFERENCE SW_FIT_REFERENCE_MEDOID
-#define SW_FIT_DEFAULT_SLOPE_WALKS SW_FIT_SLOPE_WALKS_OWN_LEVEL
+#define SW_FIT_DEFAULT_SLOPE_WALKS SW_FIT_SLOPE_WALKS_AUTO
 #define SW_FIT_DEFAULT_CYCLES SW_FIT_CYCLES_MEAN
 
-/* "dtw", "events", "events-dtw", "linear" / "medoid", "mean" / "direct", "own-level" /
+/* "dtw", "events", "events-dtw", "linear" / "medoid", "mean" / "direct", "own-level", "auto" /
  * "medoid", "mean"; parse returns 0 for an unknown name (and writes nothing). "default" is not
  * a name. */
 const char *sw_fit_alignment_name(sw_fit_alignment alignment);
@@ -105,8 +108,10 @@ typedef struct sw_fit_sample {
     double duration;           /* seconds, of the representative cycle */
     sw_cycle_travel travel;    /* what preparation removed */
     double dtw_cost;           /* mean weighted pose distance to the reference along the map */
+    int known_contacts;        /* 1: its heel strikes came from FILE.contacts, not the detector */
     double shift, stretch;     /* own-level slope walks: the phase shift found (frames) and the
-                                  sample frames per level frame */
+                                  stretch, sample frames per level frame at the cycle's start
+                                  (its mean over the cycle is the ratio of their lengths) */
 } sw_fit_sample;
 
 /* The fit of one side: uphill (values >= 0) or downhill (values <= 0). */
@@ -151,7 +156,8 @@ typedef struct sw_fit {
     double events_band;         /* SW_ALIGN_EVENTS_DTW's band and smoothing passes */
     int events_smoothing;
     int right_foot, left_foot;  /* the common character's feet */
-    int has_events;             /* 1 when every sample's gait events were found */
+    int has_events;             /* 1 when the gait events of every sample registered on them
+                                   were found (the level walks; the slope walks too when direct) */
     double *events;             /* sample_count x SW_GAIT_EVENT_COUNT: each sample's own, phases */
     double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's (when has_events) */
     double *medoid_reference;   /* M x C: the medoid level walk resampled (= reference for the

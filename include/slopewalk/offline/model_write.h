@@ -70,7 +70,8 @@ typedef struct sw_model_data {
     int has_alignment;
     int alignment;               /* SW_ALIGN_DTW, SW_ALIGN_EVENTS, SW_ALIGN_EVENTS_DTW, SW_ALIGN_LINEAR */
     int right_foot, left_foot;   /* joint indices, > 0, distinct */
-    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's, in walking order */
+    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's, in walking order; all 0: none
+                                                     (DTW and time normalisation only) */
     double events_band;          /* (0, 1] */
     int events_smoothing;        /* 0..64 */
 } sw_model_data;
