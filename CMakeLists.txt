@@ -1,23 +1,32 @@
 cmake_minimum_required(VERSION 3.16)
 project(slopewalk VERSION 0.2.0 LANGUAGES C)
 
+# Used through add_subdirectory or FetchContent, the project builds its libraries only: its
+# tests, demo and the cache's build type are the top-level project's business.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SW_TOP_LEVEL ON)
+else()
+  set(SW_TOP_LEVEL OFF)
+endif()
+
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(SW_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
 option(SW_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SW_BUILD_TESTS "Build the Check test suites and benchmarks" ON)
-option(SW_BUILD_DEMO "Build the GLFW demo and the OSMesa renderer" ON)
+option(SW_BUILD_TESTS "Build the Check test suites and benchmarks" ${SW_TOP_LEVEL})
+option(SW_BUILD_DEMO "Build the GLFW demo and the OSMesa renderer" ${SW_TOP_LEVEL})
+option(SW_BUILD_CLI "Build the slopewalk command-line tool" ON)
+option(SW_INSTALL "Generate the install rules and the package files" ${SW_TOP_LEVEL})
 
 include(GNUInstallDirs)
-find_package(PkgConfig REQUIRED)
-# cglm is header-only for us (we never call its compiled library), so only its include path is
-# taken. Its .pc file leaves libm out; every target links m itself.
-pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
+# cglm: headers only, and only inside the libraries' own sources (never in an installed
+# header), so consumers of the installed package need no cglm.
+include(${PROJECT_SOURCE_DIR}/cmake/sw_find_cglm.cmake)
 
 # Warnings: everything we can keep clean, as errors in CI.
 set(SW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes
@@ -36,11 +45,11 @@ function(sw_target_defaults target)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_include_directories(${target} SYSTEM PUBLIC $<BUILD_INTERFACE:${CGLM_INCLUDE_DIRS}>)
+  target_include_directories(${target} SYSTEM PRIVATE ${SW_CGLM_INCLUDE_DIR})
   target_link_libraries(${target} PUBLIC m) # by name, so exported targets stay relocatable
 endfunction()
 
-# --- the runtime: libc, libm and cglm's headers only -------------------------------------
+# --- the runtime: libc, libm and cglm's headers (private) only -------------------------------------
 # Built twice, shared (slopewalk::slopewalk) and static (slopewalk::slopewalk_static), for
 # engines that link either way. The offline side links the static one: it also uses the
 # runtime's private shared pieces (the DTW core, the model format).
@@ -94,7 +103,7 @@ set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
 endforeach()
-add_library(slopewalk_offline
+add_library(slopewalk_offline STATIC
   offline/io/error.c
   offline/io/fs.c
   offline/io/finite.c
@@ -125,53 +134,41 @@ add_library(slopewalk_offline
 sw_target_defaults(slopewalk_offline)
 set_target_properties(slopewalk_offline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(slopewalk_offline PUBLIC slopewalk_static)
+add_library(slopewalk::slopewalk_offline ALIAS slopewalk_offline)
 
 # The offline library's private headers (offline/<area>/*.h, included as "area/name.h"), for
 # the library itself and for the tests that check its internals. Never installed.
 add_library(slopewalk_offline_internal INTERFACE)
 target_include_directories(slopewalk_offline_internal INTERFACE ${PROJECT_SOURCE_DIR}/offline)
 target_link_libraries(slopewalk_offline_internal INTERFACE slopewalk_internal)
-target_link_libraries(slopewalk_offline PRIVATE $<BUILD_INTERFACE:slopewalk_offline_internal>)
+# By include path rather than by linking the INTERFACE targets, so that the exported targets
+# (installed and build tree) reference no target outside their export set.
+target_include_directories(slopewalk_offline PRIVATE ${PROJECT_SOURCE_DIR}/offline ${PROJECT_SOURCE_DIR}/src/shared)
 
 # --- the command-line tool -----------------------------------------------------------------
-add_executable(slopewalk_cli
-  offline/cli/main.c
-  offline/cli/args.c
-  offline/cli/cmd_info.c
-  offline/cli/cmd_gen.c
-  offline/cli/cmd_summary.c
-  offline/cli/cmd_fit.c
-  offline/cli/cmd_inspect.c
-  offline/cli/cmd_synth.c
-  offline/cli/cmd_eval.c)
-set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
-sw_target_defaults(slopewalk_cli)
-target_include_directories(slopewalk_cli PRIVATE offline/cli)
-target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline)
+if(SW_BUILD_CLI)
+  add_executable(slopewalk_cli
+    offline/cli/main.c
+    offline/cli/args.c
+    offline/cli/cmd_info.c
+    offline/cli/cmd_gen.c
+    offline/cli/cmd_summary.c
+    offline/cli/cmd_fit.c
+    offline/cli/cmd_inspect.c
+    offline/cli/cmd_synth.c
+    offline/cli/cmd_eval.c)
+  set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
+  sw_target_defaults(slopewalk_cli)
+  target_include_directories(slopewalk_cli PRIVATE offline/cli)
+  target_link_libraries(slopewalk_cli PRIVATE slopewalk_offline)
+endif()
 
-# --- install: the runtime (shared and static), its header, a CMake package and a pkg-config
-# file; the offline library and the tool beside it as separate targets -------------------------
-include(CMakePackageConfigHelpers)
-install(TARGETS slopewalk slopewalk_static slopewalk_offline EXPORT slopewalkTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS slopewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES include/slopewalk/slopewalk.h include/slopewalk/slopewalk_offline.h
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk)
-install(FILES ${SW_OFFLINE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk/offline)
-install(EXPORT slopewalkTargets NAMESPACE slopewalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
-configure_package_config_file(cmake/slopewalkConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
-file(RELATIVE_PATH SW_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
-configure_file(cmake/slopewalk.pc.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalk.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slopewalk.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+include(${PROJECT_SOURCE_DIR}/cmake/sw_package.cmake)
 
 if(SW_BUILD_TESTS)
+  if(NOT SW_BUILD_CLI)
+    message(FATAL_ERROR "slopewalk: the tests run the command-line tool: SW_BUILD_TESTS needs SW_BUILD_CLI")
+  endif()
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,6 +1,11 @@
 # The GLFW window demo (slopewalk-demo) and the OSMesa headless renderer (slopewalk-render).
 # They share the scene and drawing code (demo_scene); each links its own GL: libGL for the
 # window, libOSMesa (which exports the gl* functions itself) for the renderer, never both.
+find_package(PkgConfig QUIET)
+if(NOT PKG_CONFIG_FOUND)
+  message(WARNING "demo: not built; finding its libraries needs pkg-config")
+  return()
+endif()
 pkg_check_modules(DEMO_GLFW IMPORTED_TARGET glfw3>=3.3)
 pkg_check_modules(DEMO_GL IMPORTED_TARGET gl)
 pkg_check_modules(DEMO_OSMESA IMPORTED_TARGET osmesa)

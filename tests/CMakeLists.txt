@@ -1,4 +1,12 @@
-pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+# Check, through its pkg-config file (Debian: check), named when it is missing.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(CHECK QUIET IMPORTED_TARGET check)
+endif()
+if(NOT CHECK_FOUND)
+  message(FATAL_ERROR "slopewalk tests: the Check unit-test library was not found through pkg-config "
+                      "(Debian: apt-get install check pkg-config), or configure with -DSW_BUILD_TESTS=OFF")
+endif()
 
 # Where the tests find the real captures beside the project (read-only, never copied in).
 # SW_CMU_DIR in the environment overrides it at run time.
@@ -76,10 +84,18 @@ add_test(NAME abi_exports
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_exports.sh $<TARGET_FILE:slopewalk> ${PROJECT_SOURCE_DIR}/include
           ${PROJECT_VERSION})
 
-# An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
-# under the sanitizers: the consumer is built without them.
+# An engine's view, each way an engine links slopewalk (tests/consumer/run.sh): the installed
+# CMake package, the build tree's package, add_subdirectory, pkg-config shared and static; and
+# the configure error when cglm is missing. Then the README's engine snippet, compiled from the
+# README as C and C++ and run. Not under the sanitizers: the consumers are built without them.
 if(NOT SW_SANITIZE)
-  add_test(NAME install_consumer
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
-  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+  foreach(mode install-cmake build-tree subdirectory pkgconfig-shared pkgconfig-static missing-cglm)
+    add_test(NAME consumer_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${mode} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+              ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+    set_tests_properties(consumer_${mode} PROPERTIES TIMEOUT 120)
+  endforeach()
+  add_test(NAME readme_snippet
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.sh ${PROJECT_SOURCE_DIR}/README.md
+            ${PROJECT_SOURCE_DIR}/include $<TARGET_FILE:slopewalk_static> ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
 endif()
