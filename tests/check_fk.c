@@ -67,8 +67,8 @@ START_TEST(six_channel_root_any_position) {
                                          SW_CHANNEL_XROTATION, SW_CHANNEL_ZPOSITION, SW_CHANNEL_YROTATION};
     const double offset[3] = {0, 10, 0}, end[3] = {0, 0, 5};
     sw_skeleton s = two_joints(channels, 6, SW_ORDER_ZXY, offset, end);
-    s.joints[0].offset[1] = 1; /* OFFSET adds to the position channels */
-    const double frame[9] = {90, 10, 19, 0, 30, 0, 0, 0, 0};
+    s.joints[0].offset[1] = 7; /* replaced by the Yposition channel, not added to it */
+    const double frame[9] = {90, 10, 20, 0, 30, 0, 0, 0, 0};
     sw_joint_world w[2];
     ck_assert_int_eq(sw_fk_frame(&s, frame, w), SW_OK);
     const float root[3] = {10, 20, 30}, child[3] = {0, 20, 30}, tip[3] = {0, 20, 35};

@@ -31,7 +31,9 @@ static void turn_columns(m3 *m, int axis, double c, double s) {
 
 void sw__fk_place(const sw_joint *joint, const double *frame, const sw__fk_state *parent, sw__fk_state *out) {
     /* The local transform. Composing per channel (not through sw_rotation_order) also serves
-     * joints with one, two or repeated rotation channels, which BVH allows. */
+     * joints with one, two or repeated rotation channels, which BVH allows. A position channel
+     * replaces its component of OFFSET, as Blender's and assimp's importers read it (the
+     * channel is the joint's translation, not an addition to it; docs/bvh.md). */
     double t[3] = {joint->offset[0], joint->offset[1], joint->offset[2]};
     m3 local = identity();
     for (int c = 0; c < joint->channel_count; c++) {
@@ -41,7 +43,7 @@ void sw__fk_place(const sw_joint *joint, const double *frame, const sw__fk_state
             double angle = v * RAD;
             turn_columns(&local, (int)(type - SW_CHANNEL_XROTATION), cos(angle), sin(angle));
         } else if ((unsigned)type <= SW_CHANNEL_ZPOSITION) {
-            t[type] += v;
+            t[type] = v;
         }
     }
     if (!parent) { /* the root: placed from the identity */

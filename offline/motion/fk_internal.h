@@ -1,5 +1,5 @@
 /* Private: the library's one forward kinematics, in double (fk.c). sw_fk_frame and sw_fk_bvh
- * round its result to cglm's floats; the cycle preparation reads a foot's position from it in
+ * round its result to plain floats; the cycle preparation reads a foot's position from it in
  * double. */
 #ifndef SW_OFFLINE_FK_INTERNAL_H
 #define SW_OFFLINE_FK_INTERNAL_H
@@ -14,8 +14,8 @@ typedef struct sw__fk_state {
 } sw__fk_state;
 
 /* Places one joint from its parent's placement (parent NULL for the root, placed from the
- * identity). The joint's local transform is a translation by OFFSET plus its position
- * channels, then its rotation channels in the listed order (R = R1 R2 R3, so the last listed
+ * identity). The joint's local transform is a translation by OFFSET, each component that
+ * has a position channel replaced by the channel's value, then its rotation channels in the listed order (R = R1 R2 R3, so the last listed
  * axis turns a vector first); world rotation = parent rotation x local rotation; world position
  * = parent position + parent rotation x translation. frame: the skeleton's channel values for
  * one frame. Allocates nothing. */

@@ -34,10 +34,12 @@ typedef struct sw_joint_world {
 
 /*
  * World placement of every joint for one frame. frame: channel_count values in the
- * skeleton's layout. A joint's local transform is a translation by OFFSET plus its position
- * channels, then its rotation channels applied in the listed order (R = R1 * R2 * R3, so the
- * last listed axis turns a vector first), which is the BVH convention for every order and for
- * 6-channel joints wherever their position channels stand. out: joint_count entries.
+ * skeleton's layout. A joint's local transform is a translation, then its rotation channels
+ * applied in the listed order (R = R1 * R2 * R3, so the last listed axis turns a vector
+ * first), the BVH convention for every order. The translation is OFFSET with each component
+ * that has a position channel replaced by that channel's value, for the root and every other
+ * joint, wherever the position channels stand in the list: Blender's and assimp's reading
+ * (docs/bvh.md, "Position channels"). out: joint_count entries.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, malformed skeleton). Allocates nothing (it keeps
  * the double placements of up to 128 joints on the stack, about 12 KB; joints past them are
  * placed down their chains, to the same numbers, in time proportional to their depth).
