@@ -98,7 +98,7 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion gen dtw pca fit synth derive eval report)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion convert gen dtw pca fit synth derive eval report)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -118,6 +118,8 @@ add_library(slopewalk_offline STATIC
   offline/motion/cycle.c
   offline/motion/prepare.c
   offline/motion/level_cycle.c
+  offline/motion/up_axis.c
+  offline/motion/bvh_edit.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
@@ -156,7 +158,9 @@ if(SW_BUILD_CLI)
     offline/cli/cmd_fit.c
     offline/cli/cmd_inspect.c
     offline/cli/cmd_synth.c
-    offline/cli/cmd_eval.c)
+    offline/cli/cmd_eval.c
+    offline/cli/cmd_convert.c
+    offline/cli/read_clip.c)
   set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
   sw_target_defaults(slopewalk_cli)
   target_include_directories(slopewalk_cli PRIVATE offline/cli)

@@ -18,7 +18,7 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
     const char *base = strrchr(path, '/');
     snprintf(out->name, sizeof out->name, "%s", base ? base + 1 : path);
     sw_error err;
-    sw_result r = sw_bvh_read_file(path, NULL, &out->bvh, &err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &out->bvh, NULL, &err);
     if (r != SW_OK) {
         sw_error_print(&err, stderr);
         return r;

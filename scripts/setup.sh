@@ -8,8 +8,9 @@ cd "$(dirname "$0")/.."
 build_dir=${1:-build}
 shift || true
 
-# libstb-dev: the demo's text overlay; xvfb and xauth: the window test under a virtual display.
-packages=(gcc cmake make pkg-config libcglm-dev check libglfw3-dev libosmesa6-dev libpng-dev libstb-dev xvfb xauth)
+# libstb-dev: the demo's text overlay; xvfb and xauth: the window test under a virtual display;
+# g++: the README snippet compiled as C++; assimp-utils: the BVH cross-check against assimp.
+packages=(gcc g++ cmake make pkg-config libcglm-dev check assimp-utils libglfw3-dev libosmesa6-dev libpng-dev libstb-dev xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -59,6 +59,48 @@ START_TEST(each_order_hand_computed) {
 }
 END_TEST
 
+START_TEST(joint_position_channels_replace_offset) {
+    /* Blender's and assimp's reading: a joint's position channels are its translation in the
+     * parent's frame, replacing OFFSET (a component without a channel keeps OFFSET's).
+     * Root at (0, 100, 0) turned 90 deg about Z (x -> y, y -> -x). The leg's OFFSET (0, -40, 0)
+     * is replaced by its channels (3, -30, 5): turned, (30, 3, 5), so the leg is at
+     * (30, 103, 5) (adding them to OFFSET would give (70, 103, 5)); its End Site (0, -20, 0)
+     * turned is (20, 0, 0), at (50, 103, 5). The foot has one channel, Xposition 9, and
+     * OFFSET (1, -2, 3): its translation is (9, -2, 3), turned (2, 9, 3), at (32, 112, 8). */
+    static sw_joint j[3];
+    memset(j, 0, sizeof j);
+    const sw_channel_type six[6] = {SW_CHANNEL_XPOSITION, SW_CHANNEL_YPOSITION, SW_CHANNEL_ZPOSITION,
+                                    SW_CHANNEL_ZROTATION, SW_CHANNEL_XROTATION, SW_CHANNEL_YROTATION};
+    strcpy(j[0].name, "Hips");
+    j[0].parent = -1;
+    j[0].offset[1] = 50; /* replaced by Yposition as well */
+    strcpy(j[1].name, "Leg");
+    j[1].parent = 0;
+    j[1].offset[1] = -40;
+    j[1].first_channel = 6;
+    j[1].has_end_site = 1;
+    j[1].end_site[1] = -20;
+    for (int i = 0; i < 2; i++) {
+        j[i].channel_count = 6;
+        memcpy(j[i].channels, six, sizeof six);
+    }
+    strcpy(j[2].name, "Foot");
+    j[2].parent = 1;
+    j[2].offset[0] = 1, j[2].offset[1] = -2, j[2].offset[2] = 3;
+    j[2].first_channel = 12;
+    j[2].channel_count = 1;
+    j[2].channels[0] = SW_CHANNEL_XPOSITION;
+    sw_skeleton s = {3, 13, j};
+    const double frame[13] = {0, 100, 0, 90, 0, 0, 3, -30, 5, 0, 0, 0, 9};
+    sw_joint_world w[3];
+    ck_assert_int_eq(sw_fk_frame(&s, frame, w), SW_OK);
+    const float want[4][3] = {{0, 100, 0}, {30, 103, 5}, {50, 103, 5}, {32, 112, 8}};
+    const float *got[4] = {w[0].position, w[1].position, w[1].end_site, w[2].position};
+    for (int p = 0; p < 4; p++)
+        for (int k = 0; k < 3; k++) ck_assert_float_eq_tol(got[p][k], want[p][k], 1e-4f);
+}
+END_TEST
+
 START_TEST(six_channel_root_any_position) {
     /* Root: translation channels mixed in between rotations, as BVH allows. The translation
      * applies whatever its place in the list; the rotations compose in listed order. Root at
@@ -238,6 +280,7 @@ Suite *sw_fk_suite(void) {
     TCase *tc = tcase_create("hand");
     tcase_add_loop_test(tc, each_order_hand_computed, 0, 6);
     tcase_add_test(tc, six_channel_root_any_position);
+    tcase_add_test(tc, joint_position_channels_replace_offset);
     tcase_add_test(tc, rotations_compose_down_a_chain);
     tcase_add_test(tc, long_chain_past_the_kept_joints);
     tcase_add_test(tc, rejects_malformed_skeletons);

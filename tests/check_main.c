@@ -10,6 +10,7 @@ Suite *sw_bvh_suite(void);
 Suite *sw_bvh_cmu_suite(void);
 Suite *sw_bvh_write_suite(void);
 Suite *sw_fk_suite(void);
+Suite *sw_convert_suite(void);
 Suite *sw_manifest_suite(void);
 Suite *sw_gen_suite(void);
 Suite *sw_cycle_suite(void);
@@ -33,7 +34,7 @@ static const struct {
     Suite *(*make)(void);
 } suites[] = {
     {"rotation", sw_rotation_suite}, {"bvh", sw_bvh_suite}, {"bvh_cmu", sw_bvh_cmu_suite},
-    {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
+    {"bvh_write", sw_bvh_write_suite}, {"fk", sw_fk_suite}, {"convert", sw_convert_suite}, {"manifest", sw_manifest_suite}, {"gen", sw_gen_suite}, {"cycle", sw_cycle_suite}, {"prepare", sw_prepare_suite},
     {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},

@@ -29,6 +29,8 @@
  *             slopewalk/offline/json.h                   JSON string literals
  *     motion  slopewalk/offline/motion.h   offline/motion  forward kinematics, gait cycles,
  *                                                        cycle preparation, level cycles
+ *             slopewalk/offline/convert.h                the up axis, rotation order, units
+ *                                                        and frames of a clip changed
  *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator
  *     fit     slopewalk/offline/dtw.h      offline/fit   time alignment of cycles
  *             slopewalk/offline/pca.h                    eigenproblems and PCA
@@ -60,6 +62,7 @@
 #include "offline/model_write.h"
 #include "offline/json.h"
 #include "offline/motion.h"
+#include "offline/convert.h"
 #include "offline/gen.h"
 #include "offline/dtw.h"
 #include "offline/pca.h"

@@ -15,6 +15,7 @@ int sw_cmd_fit(int argc, char **argv);
 int sw_cmd_inspect(int argc, char **argv);
 int sw_cmd_synth(int argc, char **argv);
 int sw_cmd_eval(int argc, char **argv);
+int sw_cmd_convert(int argc, char **argv);
 
 /* Argument helpers: they print "slopewalk CMD: ..." on stderr and return 0 on a bad value. */
 int sw_arg_int(const char *cmd, const char *option, const char *text, long min, long max, int *out);
@@ -27,5 +28,18 @@ int sw_arg_double_list(const char *cmd, const char *option, const char *text, do
 /* The value of an option that takes one: argv[*i + 1], advancing *i; NULL (with a message)
  * when it is missing. */
 const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i);
+
+/* --up's value: auto (SW_UP_UNKNOWN: detect), y or z. */
+int sw_arg_up(const char *cmd, const char *option, const char *text, sw_up_axis *out);
+
+/* Reads a BVH as the commands do (read_clip.c): the reader with `options` (NULL for the
+ * defaults), then sw_bvh_orient with `up` (SW_UP_UNKNOWN: detect; a Z-up clip is turned to Y
+ * up and, since nobody said so, a warning names the file). Prints any error and returns 0;
+ * 1 with *out filled (sw_bvh_free) and *detection (optional) saying what was found. */
+int sw_cli_read_clip(const char *cmd, const char *path, const sw_bvh_read_options *options, sw_up_axis up,
+                     sw_bvh *out, sw_up_detection *detection);
+
+/* The warning for a clip that looks Z up (nothing for any other verdict). */
+void sw_cli_warn_up(const char *cmd, const char *path, const sw_up_detection *d);
 
 #endif

@@ -66,6 +66,14 @@ int sw_cmd_info(int argc, char **argv) {
     printf("frames:     %d\n", bvh.frame_count);
     printf("frame time: %.9g s (%.6g fps)\n", bvh.frame_time, 1.0 / bvh.frame_time);
     printf("duration:   %.4f s (frames x frame time)\n", bvh.frame_count * bvh.frame_time);
+    sw_up_detection up;
+    if (sw_bvh_detect_up(&bvh, &up) == SW_OK) {
+        if (up.feet_found)
+            printf("up axis:    %s (legs hang along (%.3f, %.3f, %.3f); the tools read %s)\n", sw_up_axis_name(up.axis),
+                   up.hang[0], up.hang[1], up.hang[2], up.axis == SW_UP_Z ? "it as Y up" : "it as it is");
+        else
+            printf("up axis:    unknown (no feet found by name); the tools read it as it is\n");
+    }
     printf("\n  %3s  %-28s %-20s %s\n", "#", "joint", "parent", "channels");
     for (int j = 0; j < s->joint_count; j++) {
         const sw_joint *joint = &s->joints[j];

@@ -44,8 +44,7 @@ int sw_cmd_summary(int argc, char **argv) {
     for (int i = 0; i < manifest.row_count; i++) {
         const sw_manifest_row *row = &manifest.rows[i];
         sw_bvh bvh;
-        if (sw_bvh_read_file(row->path, NULL, &bvh, &err) != SW_OK) {
-            sw_error_print(&err, stderr);
+        if (!sw_cli_read_clip("summary", row->path, NULL, SW_UP_UNKNOWN, &bvh, NULL)) {
             failed++;
             continue;
         }

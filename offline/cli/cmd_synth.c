@@ -18,6 +18,7 @@ static void help(FILE *out) {
                  "  --cycles N           cycles to write, 1..1000                         default 4\n"
                  "  --extrapolation F    limit as a factor of the largest fitted slope    default 1.5\n"
                  "  --limits             clamp channels to the fitted ranges (+10 deg margin)\n"
+                 "  --up auto|y|z        LEVEL.bvh's up axis; a Z-up walk is written back Z up  default auto\n"
                  "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n");
 }
 
@@ -25,6 +26,7 @@ static void help(FILE *out) {
 typedef struct synth_args {
     sw_synth_options o;
     const char *model_path, *input, *output;
+    sw_up_axis up;
 } synth_args;
 
 /* Reads the arguments into *a; returns -1 to go on, else the exit status (help shown, or a
@@ -53,6 +55,8 @@ static int parse_args(int argc, char **argv, synth_args *a) {
                 return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--limits") == 0) {
             o->limits = 1;
+        } else if (strcmp(arg, "--up") == 0) {
+            if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_up("synth", arg, v, &a->up)) return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--right-foot") == 0) {
             if (!(o->right_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--left-foot") == 0) {
@@ -107,8 +111,8 @@ int sw_cmd_synth(int argc, char **argv) {
     }
     sw_bvh level, out;
     sw_error err;
-    if (sw_bvh_read_file(a.input, NULL, &level, &err) != SW_OK) {
-        sw_error_print(&err, stderr);
+    sw_up_detection up;
+    if (!sw_cli_read_clip("synth", a.input, NULL, a.up, &level, &up)) {
         sw_model_destroy(model);
         return SW_EXIT_FAILURE;
     }
@@ -117,6 +121,10 @@ int sw_cmd_synth(int argc, char **argv) {
     if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         status = SW_EXIT_FAILURE;
+    } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
+        fprintf(stderr, "%s: %s\n", a.input, err.message);
+        status = SW_EXIT_FAILURE;
+        sw_bvh_free(&out);
     } else {
         status = write_result(model, &a, &out, &res);
         sw_bvh_free(&out);

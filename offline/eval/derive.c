@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/derive.h"
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
@@ -176,7 +177,7 @@ static sw_result write_set(const sw_derive_desc *d, const double *slopes, int sl
                 return SW_ERROR_INVALID_ARGUMENT;
             }
             sw_bvh in, walk;
-            sw_result r = sw_bvh_read_file(path, NULL, &in, err);
+            sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &in, NULL, err);
             if (r != SW_OK) return r;
             r = sw_derive_walk(&in, src->subject, slopes[i], &walk, err);
             sw_bvh_free(&in);

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/eval.h"
 #include "slopewalk/offline/json.h"
 #include "slopewalk/offline/synth.h"
@@ -253,7 +254,7 @@ static sw_result predict(const fold_context *fc, const sw_model *model, const sw
 static sw_result captured(const fold_context *fc, const char *path, double *out_aligned, double *out_duration,
                           sw_error *err) {
     sw_bvh bvh;
-    sw_result r = sw_bvh_read_file(path, NULL, &bvh, err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &bvh, NULL, err);
     if (r != SW_OK) return r;
     sw_cycle_options co = {NULL, NULL, 0, path};
     sw_gait gait;
@@ -394,7 +395,7 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     sw_eval_fold *fold = NULL;
     sw_bvh level = {0};
     r = sw_eval_fold_create(&fit, &fo, &fold, err);
-    if (r == SW_OK) r = sw_bvh_read_file(level_path, NULL, &level, err);
+    if (r == SW_OK) r = sw_bvh_read_file_oriented(level_path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
     for (int i = 0; r == SW_OK && i < run->manifest.row_count; i++) {
         const sw_manifest_row *row = &run->manifest.rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0 || (drop && row->value != drop_value)) continue;
