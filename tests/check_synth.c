@@ -405,6 +405,167 @@ START_TEST(cli_missing_model_and_clamping) {
 }
 END_TEST
 
+/* ---- a Blender-shaped set: position channels on every joint, XYZ rotations --------------- */
+
+static sw_model *b_model;
+static char b_dir[256], b_model_path[300];
+static char b_setup_error[SW_ERROR_FILE_MAX + SW_ERROR_MESSAGE_MAX + 8] = "the fixture did not run";
+
+/* The clip as Blender's default export has it: every joint with Xposition Yposition Zposition
+ * (its translation: OFFSET, or the root's channels) and then its rotations, re-expressed in
+ * XYZ. Returns 0 on failure. */
+static int blender_shape(const sw_bvh *in, sw_bvh *out) {
+    sw_skeleton s;
+    if (sw_skeleton_copy(&in->skeleton, &s) != SW_OK) return 0;
+    for (int i = 0, first = 0; i < s.joint_count; i++, first += 6) {
+        sw_joint *j = &s.joints[i];
+        sw_channel_type rot[6];
+        int n = 0;
+        for (int c = 0; c < j->channel_count; c++)
+            if (j->channels[c] >= SW_CHANNEL_XROTATION) rot[n++] = j->channels[c];
+        if (n != 3) return 0;
+        for (int k = 0; k < 3; k++) j->channels[k] = (sw_channel_type)(SW_CHANNEL_XPOSITION + k), j->channels[3 + k] = rot[k];
+        j->channel_count = 6;
+        j->first_channel = first;
+    }
+    s.channel_count = 6 * s.joint_count;
+    sw_result r = sw_bvh_create(&s, in->frame_count, in->frame_time, out);
+    for (int f = 0; r == SW_OK && f < in->frame_count; f++)
+        for (int i = 0; i < s.joint_count; i++) {
+            const sw_joint *old = &in->skeleton.joints[i];
+            const double *src = in->values + (size_t)f * (size_t)in->skeleton.channel_count + old->first_channel;
+            double *dst = out->values + (size_t)f * (size_t)s.channel_count + 6 * i, *rot = dst + 3;
+            memcpy(dst, old->offset, 3 * sizeof *dst);
+            for (int c = 0; c < old->channel_count; c++) {
+                if (old->channels[c] <= SW_CHANNEL_ZPOSITION) dst[old->channels[c]] = src[c];
+                else *rot++ = src[c];
+            }
+        }
+    sw_skeleton_free(&s);
+    return r == SW_OK && sw_bvh_set_rotation_order(out, SW_ORDER_XYZ, NULL) == SW_OK;
+}
+
+static void setup_blender_model(void) {
+    sw_gen_desc gen = sw_test_small_set(3);
+    sw_error err = {0};
+    char manifest[300];
+    if (!sw_test_temp_dir(b_dir, sizeof b_dir)) return;
+    sw_manifest m = {0};
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", b_dir);
+    if (sw_gen_write_set(&gen, b_dir, NULL, &err) != SW_OK || sw_manifest_read(manifest, &m, &err) != SW_OK) {
+        snprintf(b_setup_error, sizeof b_setup_error, "%s", err.message);
+        return;
+    }
+    for (int i = 0; i < m.row_count; i++) {
+        sw_bvh in, shaped;
+        if (sw_bvh_read_file(m.rows[i].path, NULL, &in, &err) != SW_OK || !blender_shape(&in, &shaped) ||
+            sw_bvh_write_file(&shaped, m.rows[i].path, &(sw_bvh_write_options){17}, &err) != SW_OK) {
+            snprintf(b_setup_error, sizeof b_setup_error, "%s: reshaping failed", m.rows[i].path);
+            sw_manifest_free(&m);
+            return;
+        }
+        sw_bvh_free(&in);
+        sw_bvh_free(&shaped);
+    }
+    sw_manifest_free(&m);
+    sw_fit fit;
+    sw_model_data data;
+    snprintf(b_model_path, sizeof b_model_path, "%s/blender.swm", b_dir);
+    if (sw_fit_run(manifest, NULL, &fit, &err) != SW_OK) {
+        snprintf(b_setup_error, sizeof b_setup_error, "fit: %s", err.message);
+        return;
+    }
+    sw_fit_model_data(&fit, &data);
+    sw_result r = sw_model_write_file(&data, b_model_path, &err);
+    if (r == SW_OK) r = sw_model_from_data(&data, NULL, &b_model, &err);
+    sw_fit_free(&fit);
+    if (r != SW_OK) snprintf(b_setup_error, sizeof b_setup_error, "model: %s", err.message);
+    else b_setup_error[0] = '\0';
+}
+
+static void teardown_blender_model(void) {
+    sw_model_destroy(b_model);
+    b_model = NULL;
+    sw_test_remove_dir(b_dir);
+}
+
+/* The largest distance between the joints of got's frames from.. and want's want_from.. */
+static double max_joint_distance(const sw_bvh *got, int from, const sw_bvh *want, int want_from, int count) {
+    int J = want->skeleton.joint_count;
+    sw_joint_world *a = malloc((size_t)J * sizeof *a), *b = malloc((size_t)J * sizeof *b);
+    double worst = 0.0;
+    for (int f = 0; f < count; f++) {
+        sw_fk_frame(&got->skeleton, got->values + (size_t)(from + f) * (size_t)got->skeleton.channel_count, a);
+        sw_fk_frame(&want->skeleton, want->values + (size_t)(want_from + f) * (size_t)want->skeleton.channel_count, b);
+        for (int j = 0; j < J; j++) {
+            double d = 0.0;
+            for (int k = 0; k < 3; k++) d += pow((double)a[j].position[k] - (double)b[j].position[k], 2);
+            worst = fmax(worst, sqrt(d));
+        }
+    }
+    free(a);
+    free(b);
+    return worst;
+}
+
+START_TEST(per_joint_positions_pass_through_synth) {
+    /* A model fitted on the Blender-shaped set plays a Blender-shaped level walk at slope 0:
+     * every joint lands where the input's cycle frames put it, the position channels of every
+     * joint (bone vectors, read as the translation) passing the runtime as they came, on a
+     * person whose root travel synthesis scales onto the model's character and back. The
+     * runtime keeps channels in floats (2^-24 x 180 deg, x 100 cm levers: ~1e-4 cm); 1e-3 cm. */
+    ck_assert_msg(b_setup_error[0] == '\0', "fixture: %s", b_setup_error);
+    sw_gen_desc gen = sw_test_small_set(3);
+    sw_bvh level, shaped, out;
+    ck_assert_int_eq(sw_gen_walk(&gen, 1, 0.0, &level, NULL), SW_OK);
+    ck_assert(blender_shape(&level, &shaped));
+    ck_assert_msg(max_joint_distance(&shaped, 0, &level, 0, level.frame_count) < 1e-4, "reshaping moved joints");
+    sw_level_cycle lc;
+    sw_error err;
+    ck_assert_int_eq(sw_level_cycle_from_bvh(&shaped, NULL, 1.0, &lc, &err), SW_OK);
+    sw_synth_options o = {0};
+    o.cycles = 1;
+    sw_synth_result res;
+    ck_assert_msg(sw_synth(b_model, &shaped, &o, &out, &res, &err) == SW_OK, "%s", err.message);
+    double d = max_joint_distance(&out, 0, &shaped, lc.first_frame, lc.frame_count - 1);
+    printf("per_joint_positions_pass_through_synth: %d frames, joints within %.2g cm\n", lc.frame_count - 1, d);
+    ck_assert_msg(d < 1e-3, "a joint %.3g cm off", d);
+    sw_level_cycle_free(&lc);
+    sw_bvh_free(&level);
+    sw_bvh_free(&shaped);
+    sw_bvh_free(&out);
+}
+END_TEST
+
+START_TEST(cli_synth_of_a_z_up_walk_writes_z_up) {
+    /* `slopewalk synth` on Blender's Z-up export (tests/data/blender/zup.bvh, Blender-shaped like
+     * the set): it warns, reads the walk as Y up, and writes the result Z up again, so that
+     * turned back it is the walk's own cycle at slope 0. */
+    ck_assert_msg(b_setup_error[0] == '\0', "fixture: %s", b_setup_error);
+    char args[2048], path[300];
+    snprintf(path, sizeof path, "%s/zup_out.bvh", b_dir);
+    snprintf(args, sizeof args, "synth '%s' '%s/blender/zup.bvh' --slope 0 --cycles 1 -o '%s'", b_model_path,
+             SW_TEST_DATA_DIR, path);
+    ck_assert_int_eq(sw_test_run_cli(args, out_text, sizeof out_text), 0);
+    ck_assert_msg(strstr(out_text, "zup.bvh looks Z up"), "%s", out_text);
+    sw_bvh got, want;
+    sw_error err;
+    ck_assert_int_eq(sw_bvh_read_file(path, NULL, &got, &err), SW_OK);
+    snprintf(args, sizeof args, "%s/blender/zup.bvh", SW_TEST_DATA_DIR);
+    ck_assert_int_eq(sw_bvh_read_file_oriented(args, NULL, SW_UP_UNKNOWN, &want, NULL, &err), SW_OK);
+    sw_up_detection d;
+    ck_assert_int_eq(sw_bvh_orient(&got, SW_UP_UNKNOWN, &d, &err), SW_OK);
+    ck_assert_int_eq(d.axis, SW_UP_Z);
+    sw_level_cycle lc;
+    ck_assert_int_eq(sw_level_cycle_from_bvh(&want, NULL, 1.0, &lc, &err), SW_OK);
+    double dist = max_joint_distance(&got, 0, &want, lc.first_frame, lc.frame_count - 1);
+    ck_assert_msg(dist < 1e-3, "a joint %.3g cm off", dist);
+    sw_level_cycle_free(&lc);
+    sw_bvh_free(&got);
+    sw_bvh_free(&want);
+}
+END_TEST
+
 Suite *sw_synth_suite(void) {
     Suite *s = suite_create("synth");
     TCase *tc = tcase_create("synth");
@@ -420,5 +581,11 @@ Suite *sw_synth_suite(void) {
     tcase_add_loop_test(tc, cli_bad_arguments_exit_2, 0, (int)(sizeof bad_synth_args / sizeof bad_synth_args[0]));
     tcase_add_test(tc, cli_missing_model_and_clamping);
     suite_add_tcase(s, tc);
+    TCase *blender = tcase_create("blender-shaped");
+    tcase_set_timeout(blender, 120);
+    tcase_add_unchecked_fixture(blender, setup_blender_model, teardown_blender_model);
+    tcase_add_test(blender, per_joint_positions_pass_through_synth);
+    tcase_add_test(blender, cli_synth_of_a_z_up_walk_writes_z_up);
+    suite_add_tcase(s, blender);
     return s;
 }
