@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/eval.h"
 #include "slopewalk/offline/json.h"
 #include "slopewalk/offline/synth.h"
@@ -319,7 +320,7 @@ static sw_result captured(const fold_context *fc, const char *path, double *out_
                           int *out_known, double *out_duration, sw_error *err) {
     *out_known = 0;
     sw_bvh bvh;
-    sw_result r = sw_bvh_read_file(path, NULL, &bvh, err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &bvh, NULL, err);
     if (r != SW_OK) return r;
     sw_gait_known known = {NULL, 0};
     r = sw_gait_contacts_read(path, &known.frames, &known.count, err);
@@ -451,7 +452,7 @@ static sw_result sample_phase(const fold_context *fc, const sw_fit_sample *sampl
     *known = count > 0;
     if (r != SW_OK || !*known) return r;
     sw_bvh bvh;
-    r = sw_bvh_read_file(sample->path, NULL, &bvh, err);
+    r = sw_bvh_read_file_oriented(sample->path, NULL, SW_UP_UNKNOWN, &bvh, NULL, err);
     if (r != SW_OK) return r;
     if (bvh.skeleton.channel_count != fc->fit->channels || sample->last_frame >= bvh.frame_count)
         r = set_error(err, SW_ERROR_INVALID_ARGUMENT, sample->path, "the file changed since the fit read it");
@@ -583,7 +584,7 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     sw_eval_fold *fold = NULL;
     sw_bvh level = {0};
     r = sw_eval_fold_create(&fit, &fo, &fold, err);
-    if (r == SW_OK) r = sw_bvh_read_file(level_path, NULL, &level, err);
+    if (r == SW_OK) r = sw_bvh_read_file_oriented(level_path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
     for (int i = 0; r == SW_OK && i < run->manifest.row_count; i++) {
         const sw_manifest_row *row = &run->manifest.rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0 || (drop && row->value != drop_value)) continue;
