@@ -28,9 +28,12 @@ double sw__chain_forward(const sw__chain *chain, const double *frame, int entry)
     for (int j = entry; j >= 1; j--) {
         const sw__chain_joint *joint = &chain->joints[j];
         if (j < entry) apply_rotations(joint, frame, v);
-        for (int k = 0; k < 3; k++) v[k] += joint->offset[k];
+        /* a position channel replaces its component of the offset, as the forward kinematics
+         * of both sides reads BVH (docs/bvh.md) */
+        double t[3] = {joint->offset[0], joint->offset[1], joint->offset[2]};
         for (int k = 0; k < joint->channel_count; k++)
-            if (joint->channels[k] < 3) v[joint->channels[k]] += frame[joint->first_channel + k];
+            if (joint->channels[k] < 3) t[joint->channels[k]] = frame[joint->first_channel + k];
+        for (int k = 0; k < 3; k++) v[k] += t[k];
     }
     apply_rotations(&chain->joints[0], frame, v); /* the root's orientation, not its position */
     return v[2];

@@ -31,6 +31,8 @@
  *                                                        (JSON) and pooled (CSV) readers
  *     motion  slopewalk/offline/motion.h   offline/motion  forward kinematics, gait cycles,
  *                                                        cycle preparation, level cycles
+ *             slopewalk/offline/convert.h                the up axis, rotation order, units
+ *                                                        and frames of a clip changed
  *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator, walks
  *                                                        from measured curves, its calibration
  *     fit     slopewalk/offline/dtw.h      offline/fit   time alignment of cycles
@@ -67,6 +69,7 @@
 #include "offline/json.h"
 #include "offline/curves.h"
 #include "offline/motion.h"
+#include "offline/convert.h"
 #include "offline/gen.h"
 #include "offline/dtw.h"
 #include "offline/pca.h"

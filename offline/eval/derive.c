@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/derive.h"
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
@@ -205,7 +206,7 @@ static sw_result write_one(const sw_derive_desc *d, const char *clip, const char
         return SW_ERROR_INVALID_ARGUMENT;
     }
     sw_bvh in, walk;
-    sw_result r = sw_bvh_read_file(path, NULL, &in, err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &in, NULL, err);
     if (r != SW_OK) return r;
     r = sw_derive_walk_with(&in, subject, slope, options, &walk, err);
     sw_bvh_free(&in);

@@ -9,6 +9,7 @@
 #include "angle.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/stages.h"
 #include "slopewalk/offline/synth.h"
 
@@ -58,7 +59,7 @@ static sw_result read_in(const char *dir, const char *name, sw_bvh *out, sw_erro
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, dir, 0, 0, "the path is too long");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    return sw_bvh_read_file(path, NULL, out, err);
+    return sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, out, NULL, err);
 }
 
 /* One person's clips, read once: the level clip, and per slope the captured clip, its level

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/realism.h"
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/manifest.h"
 #include "slopewalk/offline/motion.h"
 #include "slopewalk/offline/synth.h"
@@ -163,7 +164,7 @@ static sw_result add_walk(const sw_model *model, const char *path, const sw_real
                           double *acc[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT], sw_error *err) {
     sw_bvh level;
     int *known = NULL, known_count = 0;
-    sw_result r = sw_bvh_read_file(path, NULL, &level, err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
     if (r != SW_OK) return r;
     r = sw_gait_contacts_read(path, &known, &known_count, err);
     for (int c = 0; r == SW_OK && c < SW_RAMP_CONDITION_COUNT; c++) {
