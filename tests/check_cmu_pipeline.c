@@ -138,9 +138,9 @@ START_TEST(synth_of_every_walk_reads_back) {
 END_TEST
 
 /* Fit on 35, 37, 38; predict 39 at 10 and 20 deg from its level walk. The margin: the method's
- * leg error is at most 0.75 x the unchanged walk's at each slope (measured: 1.97 vs 2.95 deg at
- * 10, 2.11 vs 4.81 at 20, ratios 0.67 and 0.44), and its error over all channels is below the
- * unchanged walk's (2.14 vs 2.48, 2.96 vs 3.63). Why not more: at 10 deg the
+ * leg error is at most 0.75 x the unchanged walk's at each slope (measured: 1.99 vs 2.95 deg at
+ * 10, 1.66 vs 4.81 at 20, ratios 0.67 and 0.35), and its error over all channels is below the
+ * unchanged walk's (2.33 vs 2.49, 2.85 vs 3.64). Why not more: at 10 deg the
  * derived change (a few degrees) is of the size of the difference between two real cycles of
  * one person (39's slope walks come from other captures than its level walk), which no
  * predictor removes; the unchanged walk carries that noise too, so the margin is over it. */

@@ -345,12 +345,12 @@ END_TEST
 
 /*
  * Issue 11 item 5, the default model (the generator's default set, 8-second walks here, the
- * default fit) against the real curves: at level its walks are the people's own, within the
- * real SD over the whole stride; on the ramps its change from level follows the real change
- * in shape (correlation over 0.6). The issue's goals (75 % within the SD and a change within
- * 4.5 deg RMS, up and down) are not met with the fit's default DTW (docs/evaluation.md,
- * "Against real ramp walking": the DTW moves the swing's timing, the decline knee most); the
- * figures are printed.
+ * default fit) against the real curves: the goals, 75 % of the stride within the real SD in
+ * every condition and a change from level within 4.5 deg RMS up and down, with the change
+ * following the real one in shape (correlation over 0.9). Measured on the 20-second default set
+ * (docs/evaluation.md, "Against real ramp walking"): 1.00 of the stride everywhere, changes of
+ * 0.3-0.7 deg RMS, r = 1.00; the paper's alignment had 0.41-0.84 and up to 10.3 deg, its DTW
+ * moving the swing's timing. The figures are printed.
  */
 START_TEST(default_model_realism) {
     char dir[256], set[300], m[400];
@@ -368,7 +368,11 @@ START_TEST(default_model_realism) {
     sw_realism_print_text(&real, stdout);
     for (int j = 0; j < 3; j++) {
         ck_assert_double_ge(real.figures[SW_RAMP_LEVEL][j].share_within_sd, 0.9);
-        for (int c = 1; c < 3; c++) ck_assert_double_gt(real.figures[c][j].change_corr, 0.6);
+        for (int c = 1; c < 3; c++) {
+            ck_assert_double_ge(real.figures[c][j].share_within_sd, 0.75);
+            ck_assert_double_le(real.figures[c][j].change_rms_deg, 4.5);
+            ck_assert_double_gt(real.figures[c][j].change_corr, 0.9);
+        }
     }
     sw_realism_free(&real);
     sw_model_destroy(model);
