@@ -79,6 +79,7 @@ add_library(slopewalk_offline
   offline/gen_walk.c
   offline/gen_set.c
   offline/fs.c
+  offline/atomic_file.c
   offline/manifest.c
   offline/json.c
   offline/model_write.c

@@ -18,7 +18,7 @@
 
 #include "bvh_number.h"
 #include "error.h"
-#include "fs.h"
+#include "atomic_file.h"
 #include "slopewalk/slopewalk_offline.h"
 
 /* Output state: a line buffer flushed with fwrite, and the locale's decimal point. */
@@ -325,7 +325,7 @@ sw_result sw_bvh_write_file(const sw_bvh *bvh, const char *path, const sw_bvh_wr
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "the path is NULL");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    /* Validate before fopen, so that bad input never truncates an existing file. */
+    /* Validate first: bad input never reaches the file system. */
     int digits = check_digits(options, err);
     if (!digits) return SW_ERROR_INVALID_ARGUMENT;
     sw_result res = validate(bvh, err);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "error.h"
 #include "fs.h"
 
@@ -213,17 +214,13 @@ sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, F
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    FILE *manifest = fopen(path, "w");
-    if (!manifest) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the manifest");
-        return SW_ERROR_IO;
-    }
-    fprintf(manifest, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
-                      "subject\tslope_deg\tpath\n");
-    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest, err);
-    if (fclose(manifest) != 0 && r == SW_OK) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the manifest");
-        r = SW_ERROR_IO;
-    }
-    return r;
+    /* The manifest goes first and comes back last: a directory with one holds a whole set. */
+    r = sw__remove_if_present(path, err);
+    if (r != SW_OK) return r;
+    sw__text_file manifest;
+    if (!sw__text_open(&manifest, err)) return SW_ERROR_OUT_OF_MEMORY;
+    fprintf(manifest.f, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
+                        "subject\tslope_deg\tpath\n");
+    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest.f, err);
+    return sw__text_commit(&manifest, path, r, err);
 }

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "atomic_file.h"
 #include "error.h"
 #include "json.h"
 
@@ -43,17 +44,29 @@ static sw_result set_error(sw_error *err, sw_result r, const char *file, const c
 
 /* Writes the manifest without `person`'s rows and, when `drop_value` is set, without the rows
  * at that value. Paths are absolute, so the subset may live anywhere. */
-static sw_result write_subset(eval_run *run, const char *person, int drop, double drop_value) {
-    FILE *f = fopen(run->subset, "w");
-    if (!f) return set_error(run->err, SW_ERROR_IO, run->subset, "cannot write the subset manifest");
+typedef struct subset {
+    const eval_run *run;
+    const char *person;
+    int drop;
+    double drop_value;
+} subset;
+
+static sw_result write_subset_rows(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const subset *sub = context;
+    const eval_run *run = sub->run;
     fprintf(f, "subject\t%s\tpath\n", run->manifest.parameter);
     for (int i = 0; i < run->manifest.row_count; i++) {
         const sw_manifest_row *row = &run->manifest.rows[i];
-        if (strcmp(row->subject, person) == 0 || (drop && row->value == drop_value)) continue;
+        if (strcmp(row->subject, sub->person) == 0 || (sub->drop && row->value == sub->drop_value)) continue;
         fprintf(f, "%s\t%.17g\t%s\n", row->subject, row->value, run->absolute[i]);
     }
-    if (fclose(f) != 0) return set_error(run->err, SW_ERROR_IO, run->subset, "cannot write the subset manifest");
     return SW_OK;
+}
+
+static sw_result write_subset(eval_run *run, const char *person, int drop, double drop_value) {
+    subset sub = {run, person, drop, drop_value};
+    return sw__write_file(run->subset, write_subset_rows, &sub, run->err);
 }
 
 /* ---- models from a fit ------------------------------------------------------------------- */
@@ -691,4 +704,25 @@ int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
     }
     fprintf(f, "\n}\n");
     return !ferror(f);
+}
+
+typedef struct eval_output {
+    const sw_eval_report *report;
+    sw_eval_format format;
+} eval_output;
+
+static sw_result write_report(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const eval_output *o = context;
+    if (o->format == SW_EVAL_JSON) sw_eval_print_json(o->report, f);
+    else if (o->format == SW_EVAL_MARKDOWN) sw_eval_print_markdown(o->report, f);
+    else sw_eval_print_text(o->report, f);
+    return SW_OK;
+}
+
+sw_result sw_eval_write_file(const sw_eval_report *report, sw_eval_format format, const char *path, sw_error *err) {
+    sw__error_clear(err);
+    if (!report || !path) return set_error(err, SW_ERROR_INVALID_ARGUMENT, path, "no report or no path");
+    eval_output o = {report, format};
+    return sw__write_file(path, write_report, &o, err);
 }

@@ -98,4 +98,9 @@ int sw_eval_print_text(const sw_eval_report *report, FILE *out);
 int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
 int sw_eval_print_json(const sw_eval_report *report, FILE *out);
 
+/* The same into a file, written atomically (docs/reliability.md): a failed write leaves an
+ * old file unchanged. Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_IO with *err filled. */
+typedef enum sw_eval_format { SW_EVAL_TEXT = 0, SW_EVAL_MARKDOWN, SW_EVAL_JSON } sw_eval_format;
+sw_result sw_eval_write_file(const sw_eval_report *report, sw_eval_format format, const char *path, sw_error *err);
+
 #endif

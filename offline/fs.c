@@ -1,4 +1,4 @@
-/* Small file-system helpers: mkdir -p, whole-file reads, path joins. */
+/* Small file-system helpers: mkdir -p, whole-file reads, path joins (writes: atomic_file.c). */
 #define _POSIX_C_SOURCE 200809L
 #include "fs.h"
 
@@ -78,30 +78,6 @@ sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size
     *out_data = data;
     *out_size = size;
     return SW_OK;
-}
-
-void sw__remove_partial_output(const char *path) {
-    struct stat st;
-    if (path && stat(path, &st) == 0 && S_ISREG(st.st_mode)) remove(path);
-}
-
-sw_result sw__write_file(const char *path, sw__stream_writer write, const void *context, sw_error *err) {
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    sw_result res = write(f, context, err);
-    int closed = fclose(f) == 0;
-    if (res == SW_OK && !closed) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "closing the file failed: %s", strerror(errno));
-        res = SW_ERROR_IO;
-    }
-    if (res != SW_OK) {
-        if (err) snprintf(err->file, sizeof err->file, "%s", path);
-        sw__remove_partial_output(path);
-    }
-    return res;
 }
 
 int sw__path_join(char *buf, size_t size, const char *dir, const char *name) {

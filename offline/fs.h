@@ -3,7 +3,6 @@
 #define SW_OFFLINE_FS_H
 
 #include <stddef.h>
-#include <stdio.h>
 
 #include "slopewalk/slopewalk_offline.h"
 
@@ -16,16 +15,6 @@ sw_result sw__mkdir_p(const char *path, sw_error *err);
  * Errors: SW_ERROR_IO, SW_ERROR_FILE_TOO_LARGE, SW_ERROR_OUT_OF_MEMORY, with *err filled. */
 sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size_t *out_size,
                         sw_error *err);
-
-/* Removes a half-written output after a failure, but only when it is a regular file: a device
- * or pipe the caller named (/dev/full, /dev/stdout) is never unlinked, which remove() would do
- * for root. */
-void sw__remove_partial_output(const char *path);
-
-/* Writes a file through a stream writer: creates `path`, calls write(f, context, err), closes it,
- * and on any failure fills *err with the path and removes the partial output (as above). */
-typedef sw_result (*sw__stream_writer)(FILE *f, const void *context, sw_error *err);
-sw_result sw__write_file(const char *path, sw__stream_writer write, const void *context, sw_error *err);
 
 /* Joins dir and name with one '/' into buf; returns 0 when it does not fit. */
 int sw__path_join(char *buf, size_t size, const char *dir, const char *name);

@@ -1,11 +1,11 @@
 /* Writing a model file (docs/model-format.md). Validates first, against the same rules the
  * runtime's loader applies, so the tool never writes a file the runtime refuses. */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../src/model_format.h"
+#include "atomic_file.h"
 #include "error.h"
 
 /* A growing byte buffer; `failed` sticks after the first allocation failure. */
@@ -251,24 +251,17 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
 }
 
 sw_result sw_model_write_file(const sw_model_data *d, const char *path, sw_error *err) {
+    if (!path) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "the path is NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     unsigned char *data;
     size_t size;
     sw_result r = sw_model_write_memory(d, &data, &size, err);
     if (r != SW_OK) return r;
-    FILE *f = path ? fopen(path, "wb") : NULL;
-    if (!f) {
-        free(data);
-        sw__error_set(err, SW_ERROR_IO, path ? path : "", 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    int ok = fwrite(data, 1, size, f) == size;
-    ok &= fclose(f) == 0;
+    r = sw__write_bytes(path, data, size, err);
     free(data);
-    if (!ok) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    return SW_OK;
+    return r;
 }
 
 sw_result sw_model_from_data(const sw_model_data *d, const sw_model_desc *desc, sw_model **out, sw_error *err) {

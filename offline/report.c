@@ -1,13 +1,13 @@
 /* The fit's report: report.json, one SVG per figure of the paper, and index.html. */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "error.h"
-#include "json.h"
 #include "fs.h"
+#include "json.h"
 #include "svg_plot.h"
 
 static void json_numbers(FILE *f, const double *v, int n) {
@@ -18,12 +18,10 @@ static void json_numbers(FILE *f, const double *v, int n) {
 
 static const char *side_name(const sw_fit_side *side) { return side->side ? "downhill" : "uphill"; }
 
-static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) {
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
+/* sw__write_file's writer of report.json. */
+static sw_result write_json(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const sw_fit *fit = context;
     const sw_pca *pca = &fit->pca;
     int k = pca->component_count;
     fprintf(f, "{\n  \"parameter\": ");
@@ -73,10 +71,6 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
         fprintf(f, "}%s\n", i + 1 < fit->sample_count ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
-    if (ferror(f) | (fclose(f) != 0)) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
     return SW_OK;
 }
 
@@ -108,6 +102,13 @@ typedef struct figure {
     const char *file, *caption;
 } figure;
 
+static sw_result write_index(FILE *f, const void *context, sw_error *err);
+typedef struct index_page {
+    const sw_fit *fit;
+    const figure *figures;
+    int figure_count;
+} index_page;
+
 sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
     sw__error_clear(err);
     if (!fit || !dir) return SW_ERROR_INVALID_ARGUMENT;
@@ -117,8 +118,12 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
     snprintf(label_x, sizeof label_x, "%s", fit->parameter);
     if (strcmp(fit->parameter, "slope_deg") == 0) snprintf(label_x, sizeof label_x, "slope (deg)");
 
-    if (!sw__path_join(path, sizeof path, dir, "report.json")) return SW_ERROR_INVALID_ARGUMENT;
-    r = write_json(fit, path, err);
+    /* index.html is written last and removed first, so a report that has one is complete. */
+    if (!sw__path_join(path, sizeof path, dir, "index.html")) return SW_ERROR_INVALID_ARGUMENT;
+    r = sw__remove_if_present(path, err);
+    if (r != SW_OK) return r;
+    sw__path_join(path, sizeof path, dir, "report.json");
+    r = sw__write_file(path, write_json, fit, err);
     if (r != SW_OK) return r;
 
     const sw_pca *pca = &fit->pca;
@@ -266,11 +271,17 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
     if (r != SW_OK) return r;
 
     sw__path_join(path, sizeof path, dir, "index.html");
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
+    index_page page = {fit, figures, figure_count};
+    return sw__write_file(path, write_index, &page, err);
+}
+
+/* sw__write_file's writer of index.html. */
+static sw_result write_index(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const index_page *page = context;
+    const sw_fit *fit = page->fit;
+    const figure *figures = page->figures;
+    int k = fit->pca.component_count, figure_count = page->figure_count;
     fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>slopewalk fit report</title>\n"
                "<style>body{font-family:sans-serif;max-width:820px;margin:2em auto;color:#222}"
                "figure{margin:2em 0}figcaption{color:#444}table{border-collapse:collapse}"
@@ -294,9 +305,5 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
         fprintf(f, "<figure><img src=\"%s\" alt=\"%s\" width=\"760\"><figcaption>%s</figcaption></figure>\n",
                 figures[i].file, figures[i].file, figures[i].caption);
     fprintf(f, "</body></html>\n");
-    if (ferror(f) | (fclose(f) != 0)) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
     return SW_OK;
 }

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "error.h"
-#include "fs.h"
+#include "atomic_file.h"
 
 #define DEFAULT_WIDTH 640
 #define DEFAULT_HEIGHT 420

@@ -15,6 +15,7 @@ static void help(FILE *out) {
             "captured walk; the same for three baselines (the level walk unchanged, the people's mean\n"
             "slope-minus-level difference, the method with every component) and for the steepest\n"
             "slope left out of the fit too (extrapolation). See docs/evaluation.md.\n\n"
+            "  -o, --output FILE    write the table into FILE (atomically) instead of stdout\n"
             "  --holdout PERSON     leave out only this person\n"
             "  --json               print JSON instead of the table\n"
             "  --markdown           print the per-slope means as Markdown tables\n"
@@ -45,7 +46,7 @@ static int derive_cmu(int argc, char **argv, int i) {
 int sw_cmd_eval(int argc, char **argv) {
     sw_eval_options o = {0};
     o.progress = stderr;
-    const char *manifest = NULL;
+    const char *manifest = NULL, *output = NULL;
     int json = 0, markdown = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
@@ -62,6 +63,8 @@ int sw_cmd_eval(int argc, char **argv) {
             markdown = 1;
         } else if (strcmp(a, "--no-extrapolation") == 0) {
             o.no_extrapolation = 1;
+        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            if (!(output = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--holdout") == 0) {
             if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
@@ -99,12 +102,21 @@ int sw_cmd_eval(int argc, char **argv) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
-    int ok = json ? sw_eval_print_json(&report, stdout)
-                  : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
-    sw_eval_report_free(&report);
-    if (!ok || fflush(stdout) != 0) {
-        fprintf(stderr, "slopewalk eval: cannot write the output\n");
-        return SW_EXIT_FAILURE;
+    sw_eval_format format = json ? SW_EVAL_JSON : markdown ? SW_EVAL_MARKDOWN : SW_EVAL_TEXT;
+    int status = SW_EXIT_OK;
+    if (output) {
+        if (sw_eval_write_file(&report, format, output, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+            status = SW_EXIT_FAILURE;
+        }
+    } else {
+        int ok = json ? sw_eval_print_json(&report, stdout)
+                      : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
+        if (!ok || fflush(stdout) != 0) {
+            fprintf(stderr, "slopewalk eval: cannot write the output\n");
+            status = SW_EXIT_FAILURE;
+        }
     }
-    return SW_EXIT_OK;
+    sw_eval_report_free(&report);
+    return status;
 }
