@@ -6,7 +6,7 @@ set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character eval cmu_pipeline cli faults)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -22,8 +22,14 @@ target_compile_definitions(sw_tests PRIVATE _DEFAULT_SOURCE)
 target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
-add_dependencies(sw_tests slopewalk_cli)
+  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>"
+  SW_FAULT_SHIM_PATH="$<TARGET_FILE:sw_fault_shim>")
+add_dependencies(sw_tests slopewalk_cli sw_fault_shim)
+
+# The faults suite's LD_PRELOAD shim: fails or stalls the file writer's system calls.
+add_library(sw_fault_shim MODULE fault_shim.c)
+target_compile_options(sw_fault_shim PRIVATE ${SW_WARNINGS})
+target_link_libraries(sw_fault_shim PRIVATE ${CMAKE_DL_LIBS})
 
 foreach(suite ${SW_SUITES})
   add_test(NAME ${suite} COMMAND sw_tests ${suite})

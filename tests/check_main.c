@@ -24,6 +24,7 @@ Suite *sw_synth_suite(void);
 Suite *sw_character_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
+Suite *sw_faults_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 static const struct {
@@ -36,6 +37,7 @@ static const struct {
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
+    {"faults", sw_faults_suite},
 };
 
 int main(int argc, char **argv) {
