@@ -55,15 +55,9 @@ static sw_result fail(sw_manifest *out, sw_error *err, sw_result r, const char *
     return r;
 }
 
-sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
-    sw__error_clear(err);
-    if (!out) return SW_ERROR_INVALID_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    if (!path) return SW_ERROR_INVALID_ARGUMENT;
-    char *data;
-    size_t size;
-    sw_result r = sw__read_file(path, (size_t)SW_MANIFEST_MAX_ROWS * SW_MANIFEST_MAX_LINE, &data, &size, err);
-    if (r != SW_OK) return r;
+/* Parses the text in data (size bytes and a NUL after them; modified in place, freed here).
+ * path names the manifest in messages and is where relative paths start from. */
+static sw_result parse(char *data, size_t size, const char *path, sw_manifest *out, sw_error *err) {
     if (memchr(data, '\0', size)) {
         return fail(out, err, SW_ERROR_BINARY_DATA, path, 0, "the manifest holds a NUL byte; it must be text", NULL, data);
     }
@@ -144,4 +138,38 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
     if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);
     if (out->row_count == 0) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest lists no files", NULL, NULL);
     return SW_OK;
+}
+
+sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!path) return SW_ERROR_INVALID_ARGUMENT;
+    char *data;
+    size_t size;
+    sw_result r = sw__read_file(path, SW_MANIFEST_MAX_SIZE, &data, &size, err);
+    if (r != SW_OK) return r;
+    return parse(data, size, path, out, err);
+}
+
+sw_result sw_manifest_read_memory(const void *data, size_t size, const char *name, sw_manifest *out,
+                                  sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!name) name = "<memory>";
+    if (!data && size) return SW_ERROR_INVALID_ARGUMENT;
+    if (size > SW_MANIFEST_MAX_SIZE) {
+        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0, "the manifest has %zu bytes, more than the cap of %zu bytes",
+                      size, (size_t)SW_MANIFEST_MAX_SIZE);
+        return SW_ERROR_FILE_TOO_LARGE;
+    }
+    char *copy = malloc(size + 1);
+    if (!copy) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    if (size) memcpy(copy, data, size);
+    copy[size] = '\0';
+    return parse(copy, size, name, out, err);
 }

@@ -85,6 +85,18 @@ static int finite_all(const double *v, size_t n) {
     return 1;
 }
 
+/* The first value of the side's difference vector sum_k slope_k e_k that is not a finite
+ * float, computed as the loader computes it (double sums of the stored floats); mc when none. */
+static size_t direction_overflow(const sw_model_side_data *side, size_t mc) {
+    for (size_t i = 0; i < mc; i++) {
+        double sum = 0.0;
+        for (int q = 0; q < side->component_count; q++)
+            sum += side->slope[q] * (double)(float)side->components[(size_t)q * mc + i];
+        if (!isfinite((float)sum)) return i;
+    }
+    return mc;
+}
+
 #define BAD(...)                                                                   \
     do {                                                                           \
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "model", 0, 0, __VA_ARGS__); \
@@ -102,7 +114,8 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     for (int j = 0; j < s->joint_count; j++) {
         const sw_joint *joint = &s->joints[j];
         if (!name_ok(joint->name)) BAD("joint %d's name must be 1 to 63 printable characters without spaces", j);
-        if ((j == 0) != (joint->parent == -1) || joint->parent >= j) BAD("joint %s has a bad parent", joint->name);
+        if (j == 0 ? joint->parent != -1 : joint->parent < 0 || joint->parent >= j)
+            BAD("joint %s has a bad parent", joint->name);
         if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
             BAD("joint %s has a bad channel layout", joint->name);
         if (!finite_all(joint->offset, 3) || (joint->has_end_site && !finite_all(joint->end_site, 3)))
@@ -113,8 +126,9 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     }
     if (channels != c) BAD("the joints have %d channels, the skeleton says %d", channels, c);
     if (!name_ok(d->parameter)) BAD("the parameter name must be 1 to 63 printable characters without spaces");
-    if (d->sample_count < 1 || d->people_count < 0 || d->people_count > d->sample_count)
-        BAD("%d people in %d samples", d->people_count, d->sample_count);
+    if (d->sample_count < 1 || (unsigned)d->sample_count > SW_MODEL_MAX_SAMPLES || d->people_count < 0 ||
+        d->people_count > d->sample_count)
+        BAD("%d people in %d samples (at most %u samples)", d->people_count, d->sample_count, SW_MODEL_MAX_SAMPLES);
     if (!isfinite(d->parameter_min) || !isfinite(d->parameter_max) || d->parameter_min > d->parameter_max)
         BAD("the parameter range [%g, %g] is not a finite range", d->parameter_min, d->parameter_max);
     if (!(d->reference_duration > 0.0) || !isfinite(d->reference_duration)) BAD("the reference duration must be > 0");
@@ -151,6 +165,8 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             BAD("side %d holds a non-finite value", i);
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
+        size_t at = direction_overflow(side, mc);
+        if (at < mc) BAD("side %d: the difference vector overflows a float at value %zu", i, at);
     }
     return SW_OK;
 }

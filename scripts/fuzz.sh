@@ -1,23 +1,81 @@
 #!/usr/bin/env bash
 # On-demand fuzzing (not part of CI): builds the libFuzzer targets in tests/fuzz with clang,
-# ASan and UBSan, and runs each for SECONDS (default 120) on seeds from tests/data and, when
-# present, the CMU files beside the project.
-#   scripts/fuzz.sh [SECONDS]
+# ASan and UBSan, runs each for SECONDS (default 600) from its seeds in the repository
+# (tests/fuzz/corpus/TARGET and the fixtures under tests/data), and prints per target the
+# inputs executed, libFuzzer's coverage (cov: code edges reached, ft: features) and the
+# findings. docs/reliability.md has the figures of the last long run.
+#   scripts/fuzz.sh [-j JOBS] [SECONDS [TARGET...]]
+#   targets: bvh model manifest model_roundtrip (default: all); -j: targets run at once (1)
+# The corpus grows in build-fuzz/corpus/TARGET across runs. A finding (crash-*, leak-*,
+# timeout-*, oom-*) lands in build-fuzz/findings/TARGET/; once fixed it is copied into
+# tests/data/fuzz/TARGET/, which CTest replays under the sanitizers (the fuzz_TARGET tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-120}
-command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
-out=build-fuzz
-mkdir -p "$out/corpus-bvh" "$out/corpus-model"
-flags=(-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Iinclude $(pkg-config --cflags cglm))
-runtime=(src/*.c)
-offline=(offline/*.c)
-clang "${flags[@]}" -Isrc -Ioffline tests/fuzz/fuzz_bvh.c "${offline[@]}" "${runtime[@]}" -lm -o "$out/fuzz_bvh"
-clang "${flags[@]}" -Isrc tests/fuzz/fuzz_model.c "${runtime[@]}" -lm -o "$out/fuzz_model"
-cp tests/data/bad/*.bvh "$out/corpus-bvh/" 2>/dev/null || true
-cp tests/data/model_v1.swm "$out/corpus-model/"
-if [ -d ../shared/data/cmu ]; then
-  for f in ../shared/data/cmu/35_17.bvh ../shared/data/cmu/131_01_max.bvh; do head -c 20000 "$f" > "$out/corpus-bvh/$(basename "$f")"; done
+jobs=1
+if [ "${1:-}" = "-j" ]; then
+  jobs=${2:?-j needs a number}
+  shift 2
 fi
-"$out/fuzz_bvh" -max_total_time="$seconds" -max_len=65536 -timeout=10 "$out/corpus-bvh"
-"$out/fuzz_model" -max_total_time="$seconds" -max_len=65536 -timeout=10 "$out/corpus-model"
+seconds=${1:-600}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest model_roundtrip)
+command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
+
+# Seeds of each target besides tests/fuzz/corpus/TARGET (files or directories).
+seeds_bvh=(tests/data/bad)
+seeds_model=(tests/data/model_v1.swm)
+seeds_manifest=()
+seeds_model_roundtrip=()
+
+out=build-fuzz
+mkdir -p "$out/obj"
+flags=(-std=c11 -g -O1 -fno-sanitize-recover=all -Iinclude -Isrc $(pkg-config --cflags cglm))
+lib_flags=(-fsanitize=fuzzer-no-link,address,undefined)
+echo "== building the libraries with clang (ASan, UBSan, fuzzer coverage)"
+objects=()
+while IFS= read -r src; do
+  obj="$out/obj/$(echo "$src" | tr / _).o"
+  clang "${flags[@]}" "${lib_flags[@]}" -I"$(dirname "$src")" -Ioffline -c "$src" -o "$obj"
+  objects+=("$obj")
+done < <(find src offline -name '*.c' -not -path 'offline/cli/*' | sort)
+rm -f "$out/libsw_fuzz.a"
+ar rcs "$out/libsw_fuzz.a" "${objects[@]}"
+for t in "${targets[@]}"; do
+  [ -f "tests/fuzz/fuzz_$t.c" ] || { echo "fuzz.sh: no target '$t' (tests/fuzz/fuzz_$t.c)" >&2; exit 2; }
+  clang "${flags[@]}" -fsanitize=fuzzer,address,undefined "tests/fuzz/fuzz_$t.c" "$out/libsw_fuzz.a" -lm -o "$out/fuzz_$t"
+done
+
+# One target: its log in build-fuzz/TARGET.log, its summary line in build-fuzz/TARGET.summary.
+run_one() {
+  local t=$1 corpus="$out/corpus/$t" findings="$out/findings/$t" log="$out/$t.log"
+  mkdir -p "$corpus" "$findings"
+  local seeds_var="seeds_$t[@]" before
+  before=$(find "$findings" -type f | wc -l)
+  local status=0
+  "$out/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$findings/" \
+    "$corpus" "tests/fuzz/corpus/$t" "${!seeds_var}" >"$log" 2>&1 || status=$?
+  local runs cov ft found
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
+  found=$(( $(find "$findings" -type f | wc -l) - before ))
+  [ "$status" -eq 0 ] || [ "$found" -gt 0 ] || found="exit $status"
+  printf '%-16s %14s %8s %8s %10s   %s\n' "$t" "${runs:-?}" "${cov:-?}" "${ft:-?}" "$found" "$log" >"$out/$t.summary"
+}
+
+echo "== fuzzing ${targets[*]} for $seconds s each, $jobs at a time"
+running=0
+for t in "${targets[@]}"; do
+  run_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+printf '%-16s %14s %8s %8s %10s   %s\n' target inputs cov ft findings log
+for t in "${targets[@]}"; do cat "$out/$t.summary"; done
+for t in "${targets[@]}"; do cat "$out/$t.summary"; done | awk '$5 != "0" { found = 1 } END { exit found }'

@@ -9,6 +9,7 @@
 #define SW_MODEL_HEADER_SIZE 40u
 #define SW_MODEL_FLAG_DOWNHILL 1u
 #define SW_MODEL_NAME_MAX 63u
+#define SW_MODEL_MAX_SAMPLES 1000000u /* samples (and people) a fit may have had */
 
 static const unsigned char sw__model_magic[8] = {0x53, 0x57, 0x4D, 0x44, 0x0D, 0x0A, 0x1A, 0x0A};
 

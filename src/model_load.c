@@ -93,7 +93,7 @@ static sw_result parse_meta(parsed *m) {
     m->name_len = sw__rd_u32(b + 68);
     if (m->channels < 1 || m->channels > SW_MODEL_MAX_CHANNELS || m->frames < 4 ||
         m->frames > SW_MODEL_MAX_FRAMES || m->joints < 1 || m->joints > SW_MODEL_MAX_JOINTS ||
-        m->name_len < 1 || m->name_len > SW_MODEL_NAME_MAX || m->samples > 1000000u ||
+        m->name_len < 1 || m->name_len > SW_MODEL_NAME_MAX || m->samples > SW_MODEL_MAX_SAMPLES ||
         m->people > m->samples || m->dtw_max_run > SW_MODEL_MAX_FRAMES)
         return SW_ERROR_LIMIT_EXCEEDED;
     if (m->side_count < 1 || m->side_count > 2) return SW_ERROR_INDEX_OUT_OF_RANGE;

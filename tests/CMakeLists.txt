@@ -37,6 +37,24 @@ foreach(suite ${SW_SUITES})
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
 
+# The fuzz targets (tests/fuzz; scripts/fuzz.sh runs them long with libFuzzer) replayed once
+# over their seeds and over every input that once failed (tests/data/fuzz/TARGET): a finding,
+# once fixed, stays a regression test, under the sanitizers in the ASan build.
+set(SW_FUZZ_TARGETS bvh model manifest model_roundtrip)
+set(SW_FUZZ_SEEDS_bvh ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set(SW_FUZZ_SEEDS_model ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+foreach(target ${SW_FUZZ_TARGETS})
+  add_executable(fuzz_replay_${target} fuzz/replay.c fuzz/fuzz_${target}.c)
+  sw_target_defaults(fuzz_replay_${target})
+  target_link_libraries(fuzz_replay_${target} PRIVATE slopewalk_offline)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE _DEFAULT_SOURCE)
+  set(paths ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target} ${SW_FUZZ_SEEDS_${target}})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${target})
+    list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${target})
+  endif()
+  add_test(NAME fuzz_${target} COMMAND fuzz_replay_${target} ${paths})
+endforeach()
+
 # Benchmarks print figures; they are programs, never timed tests.
 add_executable(bench_bvh bench_bvh.c)
 sw_target_defaults(bench_bvh)

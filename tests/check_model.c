@@ -508,6 +508,37 @@ START_TEST(writer_refuses_what_the_loader_would) {
 }
 END_TEST
 
+/* What the writer -> loader fuzz target found the writer letting through, though the loader
+ * refuses it (the inputs are in tests/data/fuzz/model_roundtrip, replayed by fuzz_model_roundtrip). */
+START_TEST(writer_refuses_the_fuzz_findings) {
+    test_model t;
+    unsigned char *bytes = NULL;
+    size_t size;
+    sw_error err;
+    make_test_model(&t, 0);
+    t.joints[2].parent = -5; /* the loader: SW_ERROR_INDEX_OUT_OF_RANGE */
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(err.message, "RightUpLeg has a bad parent"));
+    make_test_model(&t, 0);
+    t.data.sample_count = 2000000; /* the loader: SW_ERROR_LIMIT_EXCEEDED */
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(err.message, "at most 1000000 samples"));
+    make_test_model(&t, 0);
+    /* each term fits a float, their sum does not: the loader's difference vector would be
+     * infinite (SW_ERROR_NON_FINITE) */
+    t.slope[0] = t.slope[1] = 1.0;
+    t.components[5] = t.components[TM * TC + 5] = 2.0e38;
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(err.message, "side 0: the difference vector overflows a float at value 5"));
+    t.components[TM * TC + 5] = -2.0e38; /* cancelling terms are fine */
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_OK);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_OK);
+    sw_model_destroy(model);
+    free(bytes);
+}
+END_TEST
+
 START_TEST(crc32_known_value) {
     /* the standard check value of CRC-32/ISO-HDLC */
     ck_assert_uint_eq(sw_crc32(0, "123456789", 9), 0xCBF43926u);
@@ -533,6 +564,7 @@ Suite *sw_model_suite(void) {
     tcase_add_test(tc, random_corruption_never_crashes);
     tcase_add_test(tc, one_allocation_through_the_allocator);
     tcase_add_test(tc, writer_refuses_what_the_loader_would);
+    tcase_add_test(tc, writer_refuses_the_fuzz_findings);
     tcase_add_test(tc, crc32_known_value);
     suite_add_tcase(s, tc);
     return s;

@@ -268,6 +268,7 @@ sw_result sw_gen_write_set(const sw_gen_desc *desc, const char *out_dir, FILE *p
 
 #define SW_MANIFEST_MAX_ROWS 100000
 #define SW_MANIFEST_MAX_LINE 8192
+#define SW_MANIFEST_MAX_SIZE ((size_t)SW_MANIFEST_MAX_ROWS * SW_MANIFEST_MAX_LINE) /* bytes */
 
 /* One data row. path is resolved against the manifest's directory (absolute paths kept). */
 typedef struct sw_manifest_row {
@@ -292,6 +293,11 @@ typedef struct sw_manifest {
  * the manifest and the line.
  */
 sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err);
+/* The same from memory (data need not be NUL-terminated). name (NULL: "<memory>") is used in
+ * messages and as the manifest's path: relative paths are resolved against its directory.
+ * Adds SW_ERROR_FILE_TOO_LARGE over SW_MANIFEST_MAX_SIZE bytes. */
+sw_result sw_manifest_read_memory(const void *data, size_t size, const char *name, sw_manifest *out,
+                                  sw_error *err);
 void sw_manifest_free(sw_manifest *manifest);
 
 /* ---------------------------------------------------------------------------------------
