@@ -1,6 +1,7 @@
 /* Manifests: the TSV that says which file is which person at which parameter value. */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,9 +56,63 @@ static sw_result fail(sw_manifest *out, sw_error *err, sw_result r, const char *
     return r;
 }
 
+/* The rows by subject and value, so that a repeated row is found at once, also in a manifest
+ * of SW_MANIFEST_MAX_ROWS rows: open addressing, slots hold a row's index + 1 (0: empty),
+ * never more than half full. */
+typedef struct row_index {
+    int *slots;
+    size_t mask;
+} row_index;
+
+static size_t row_hash(const char *subject, double value) {
+    uint64_t h = 1469598103934665603ull; /* FNV-1a over the subject and the value's bytes */
+    for (const unsigned char *p = (const unsigned char *)subject; *p; p++) h = (h ^ *p) * 1099511628211ull;
+    if (value == 0.0) value = 0.0; /* -0 == 0: one hash for both */
+    uint64_t bits;
+    memcpy(&bits, &value, sizeof bits);
+    for (int i = 0; i < 8; i++) h = (h ^ ((bits >> (8 * i)) & 0xffu)) * 1099511628211ull;
+    return (size_t)h;
+}
+
+/* The earlier row with this subject and value, or -1. */
+static int index_find(const row_index *ix, const sw_manifest *m, const char *subject, double value) {
+    if (!ix->slots) return -1;
+    for (size_t i = row_hash(subject, value) & ix->mask;; i = (i + 1) & ix->mask) {
+        int slot = ix->slots[i];
+        if (!slot) return -1;
+        const sw_manifest_row *row = &m->rows[slot - 1];
+        if (row->value == value && strcmp(row->subject, subject) == 0) return slot - 1;
+    }
+}
+
+static void index_insert(row_index *ix, const sw_manifest *m, int r) {
+    for (size_t i = row_hash(m->rows[r].subject, m->rows[r].value) & ix->mask;; i = (i + 1) & ix->mask) {
+        if (!ix->slots[i]) {
+            ix->slots[i] = r + 1;
+            return;
+        }
+    }
+}
+
+/* Adds row r, the last of m; 0 when out of memory. */
+static int index_add(row_index *ix, const sw_manifest *m, int r) {
+    if (!ix->slots || 2 * ((size_t)r + 1) > ix->mask + 1) {
+        size_t capacity = ix->slots ? 2 * (ix->mask + 1) : 64;
+        int *slots = calloc(capacity, sizeof *slots);
+        if (!slots) return 0;
+        free(ix->slots);
+        ix->slots = slots;
+        ix->mask = capacity - 1;
+        for (int earlier = 0; earlier < r; earlier++) index_insert(ix, m, earlier);
+    }
+    index_insert(ix, m, r);
+    return 1;
+}
+
 /* Parses the text in data (size bytes and a NUL after them; modified in place, freed here).
  * path names the manifest in messages and is where relative paths start from. */
-static sw_result parse(char *data, size_t size, const char *path, sw_manifest *out, sw_error *err) {
+static sw_result parse_lines(char *data, size_t size, const char *path, sw_manifest *out, row_index *index,
+                             sw_error *err) {
     if (memchr(data, '\0', size)) {
         return fail(out, err, SW_ERROR_BINARY_DATA, path, 0, "the manifest holds a NUL byte; it must be text", NULL, data);
     }
@@ -105,12 +160,11 @@ static sw_result parse(char *data, size_t size, const char *path, sw_manifest *o
         if (end == f[1] || *end != '\0' || errno == ERANGE || !isfinite(v)) {
             return fail(out, err, SW_ERROR_BAD_NUMBER, path, line_no, "the parameter value is not a finite number: ", f[1], data);
         }
-        for (int i = 0; i < out->row_count; i++) {
-            if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
-                char detail[128];
-                snprintf(detail, sizeof detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
-                return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, line_no, "a second row for ", detail, data);
-            }
+        int earlier = index_find(index, out, f[0], v);
+        if (earlier >= 0) {
+            char detail[128];
+            snprintf(detail, sizeof detail, "%s at %g (first on line %d)", f[0], v, out->rows[earlier].line);
+            return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, line_no, "a second row for ", detail, data);
         }
         if (out->row_count == SW_MANIFEST_MAX_ROWS) {
             return fail(out, err, SW_ERROR_LIMIT_EXCEEDED, path, line_no, "more than 100000 rows", NULL, data);
@@ -133,11 +187,21 @@ static sw_result parse(char *data, size_t size, const char *path, sw_manifest *o
             return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
         }
         out->row_count++;
+        if (!index_add(index, out, out->row_count - 1)) {
+            return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, line_no, "out of memory", NULL, data);
+        }
     }
     free(data);
     if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);
     if (out->row_count == 0) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest lists no files", NULL, NULL);
     return SW_OK;
+}
+
+static sw_result parse(char *data, size_t size, const char *path, sw_manifest *out, sw_error *err) {
+    row_index index = {NULL, 0};
+    sw_result r = parse_lines(data, size, path, out, &index, err);
+    free(index.slots);
+    return r;
 }
 
 sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {

@@ -102,12 +102,63 @@ START_TEST(nul_byte_and_missing_file) {
 }
 END_TEST
 
+/* A manifest of rows subject i % 500 at value i / 500 (all distinct), after the header. */
+static char *many_rows(int rows, size_t *size) {
+    char *text = malloc((size_t)rows * 40 + 64);
+    ck_assert_ptr_nonnull(text);
+    size_t n = (size_t)sprintf(text, "subject\tslope_deg\tpath\n");
+    for (int i = 0; i < rows; i++) n += (size_t)sprintf(text + n, "person%d\t%d\tp.bvh\n", i % 500, i / 500);
+    *size = n;
+    return text;
+}
+
+/* The caps: SW_MANIFEST_MAX_ROWS rows read (the duplicate check hashes, so this takes
+ * milliseconds, not the minute a pairwise check took), one more refused naming the cap, a
+ * duplicate found at the end; text over SW_MANIFEST_MAX_SIZE refused before it is read. */
+START_TEST(row_cap_and_size_cap) {
+    size_t size;
+    char *text = many_rows(SW_MANIFEST_MAX_ROWS + 1, &size);
+    sw_manifest m;
+    sw_error err;
+    ck_assert_int_eq(sw_manifest_read_memory(text, size, "big.tsv", &m, &err), SW_ERROR_LIMIT_EXCEEDED);
+    ck_assert_int_eq(err.line, SW_MANIFEST_MAX_ROWS + 2);
+    ck_assert_ptr_nonnull(strstr(err.message, "more than 100000 rows"));
+    size_t cap_size = size - strlen("person0\t200\tp.bvh\n");
+    ck_assert_int_eq(sw_manifest_read_memory(text, cap_size, "big.tsv", &m, &err), SW_OK);
+    ck_assert_int_eq(m.row_count, SW_MANIFEST_MAX_ROWS);
+    ck_assert_str_eq(m.rows[SW_MANIFEST_MAX_ROWS - 1].subject, "person499");
+    ck_assert_double_eq(m.rows[SW_MANIFEST_MAX_ROWS - 1].value, 199.0);
+    sw_manifest_free(&m);
+    /* the last row repeats the first (person 0 at -0 is person 0 at 0) */
+    char *dup = malloc(cap_size + 64);
+    memcpy(dup, text, cap_size);
+    size_t dup_size = cap_size + (size_t)sprintf(dup + cap_size, "person0\t-0\tq.bvh\n");
+    ck_assert_int_eq(sw_manifest_read_memory(dup, dup_size, "big.tsv", &m, &err), SW_ERROR_DUPLICATE_NAME);
+    ck_assert_int_eq(err.line, SW_MANIFEST_MAX_ROWS + 2);
+    ck_assert_ptr_nonnull(strstr(err.message, "person0 at -0 (first on line 2)"));
+    free(dup);
+    free(text);
+    /* a sparse file one byte over the cap: refused from its size, before it is read */
+    char dir[64], path[128];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/huge.tsv", dir);
+    FILE *f = fopen(path, "wb");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq(ftruncate(fileno(f), (off_t)SW_MANIFEST_MAX_SIZE + 1), 0);
+    fclose(f);
+    ck_assert_int_eq(sw_manifest_read(path, &m, &err), SW_ERROR_FILE_TOO_LARGE);
+    ck_assert_ptr_nonnull(strstr(err.message, "more than the cap of 67108864 bytes"));
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
+}
+END_TEST
+
 Suite *sw_manifest_suite(void) {
     Suite *s = suite_create("manifest");
     TCase *tc = tcase_create("manifest");
     tcase_add_test(tc, reads_rows_comments_crlf_and_parameter_name);
     tcase_add_loop_test(tc, bad_manifests, 0, (int)(sizeof bad / sizeof bad[0]));
     tcase_add_test(tc, nul_byte_and_missing_file);
+    tcase_add_test(tc, row_cap_and_size_cap);
     suite_add_tcase(s, tc);
     return s;
 }

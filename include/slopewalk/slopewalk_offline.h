@@ -268,7 +268,10 @@ sw_result sw_gen_write_set(const sw_gen_desc *desc, const char *out_dir, FILE *p
 
 #define SW_MANIFEST_MAX_ROWS 100000
 #define SW_MANIFEST_MAX_LINE 8192
-#define SW_MANIFEST_MAX_SIZE ((size_t)SW_MANIFEST_MAX_ROWS * SW_MANIFEST_MAX_LINE) /* bytes */
+#define SW_MANIFEST_MAX_SIZE ((size_t)64 << 20) /* bytes of text: 100000 rows of 670 bytes */
+
+/* Memory: the file's text while it is read, then per row this struct (88 bytes), the resolved
+ * path and 8 bytes of index; a row repeated is found by hashing, in constant time. */
 
 /* One data row. path is resolved against the manifest's directory (absolute paths kept). */
 typedef struct sw_manifest_row {
