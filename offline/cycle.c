@@ -285,6 +285,13 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
 
     sw_joint_world *w = NULL;
     sw_result r = sw_fk_bvh(bvh, &w);
+    if (r == SW_ERROR_LIMIT_EXCEEDED) {
+        sw__error_set(err, r, clip, 0, 0,
+                      "%d frames x %d joints are more than the %zu joint placements forward kinematics "
+                      "computes at once (SW_FK_MAX_PLACEMENTS); cut the clip", bvh->frame_count,
+                      bvh->skeleton.joint_count, SW_FK_MAX_PLACEMENTS);
+        return r;
+    }
     if (r != SW_OK) {
         sw__error_set(err, r, clip, 0, 0, "forward kinematics failed: %s", sw_result_string(r));
         return r;

@@ -71,6 +71,7 @@ sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out) {
         return SW_ERROR_INVALID_ARGUMENT;
     size_t joints = (size_t)bvh->skeleton.joint_count, channels = (size_t)bvh->skeleton.channel_count;
     size_t count = (size_t)bvh->frame_count * joints; /* both capped: no overflow */
+    if (count > SW_FK_MAX_PLACEMENTS) return SW_ERROR_LIMIT_EXCEEDED;
     sw_joint_world *w = malloc((count ? count : 1) * sizeof *w);
     if (!w) return SW_ERROR_OUT_OF_MEMORY;
     for (int f = 0; f < bvh->frame_count; f++)

@@ -25,6 +25,7 @@ Suite *sw_character_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
 Suite *sw_faults_suite(void);
+Suite *sw_limits_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 static const struct {
@@ -38,6 +39,7 @@ static const struct {
     {"synth", sw_synth_suite}, {"character", sw_character_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
     {"faults", sw_faults_suite},
+    {"limits", sw_limits_suite},
 };
 
 int main(int argc, char **argv) {

@@ -208,8 +208,13 @@ typedef struct sw_joint_world {
  */
 sw_result sw_fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint_world *out);
 
+/* The most frame x joint placements sw_fk_bvh computes at once: 2^24, 768 MiB of output
+ * (800,000 frames of a 21-joint character, 1.9 hours at 120 fps). */
+#define SW_FK_MAX_PLACEMENTS ((size_t)1 << 24)
+
 /* World placements for all frames: *out gets frame_count x joint_count entries, frame-major,
- * allocated with malloc (free()). Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_OUT_OF_MEMORY. */
+ * allocated with malloc (free()). Errors: SW_ERROR_INVALID_ARGUMENT, SW_ERROR_LIMIT_EXCEEDED
+ * (more than SW_FK_MAX_PLACEMENTS, refused before allocating), SW_ERROR_OUT_OF_MEMORY. */
 sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out);
 
 /* ---------------------------------------------------------------------------------------
