@@ -354,6 +354,25 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
         return r;
     }
     double common_leg = sw_skeleton_leg_length(&fit->skeleton, right);
+    /* The PCA's data matrix is the largest thing the fit holds (with the cycles, about twice
+     * its size): refused here, before any clip is read, rather than after all of them. */
+    if ((size_t)fit->sample_count > SW_PCA_MAX_VALUES / ((size_t)fit->frames * (size_t)fit->channels)) {
+        char why[256];
+        snprintf(why, sizeof why,
+                 "%d samples x %d frames x %d channels are more than the PCA's cap of %zu values "
+                 "(SW_PCA_MAX_VALUES, 1 GiB); fit fewer samples or fewer --frames",
+                 fit->sample_count, fit->frames, fit->channels, (size_t)SW_PCA_MAX_VALUES);
+        return fail(fit, err, SW_ERROR_LIMIT_EXCEEDED, manifest_path, why);
+    }
+    size_t values_per_sample = (size_t)fit->frames * (size_t)fit->channels;
+    if ((size_t)fit->sample_count > SW_EIGEN_MAX_N && values_per_sample > SW_EIGEN_MAX_N) {
+        char why[256];
+        snprintf(why, sizeof why,
+                 "%d samples of %zu values need a %d x %d eigenproblem (the smaller of the two), more than "
+                 "the cap of %d (SW_EIGEN_MAX_N); fit fewer samples or fewer --frames",
+                 fit->sample_count, values_per_sample, fit->sample_count, fit->sample_count, SW_EIGEN_MAX_N);
+        return fail(fit, err, SW_ERROR_LIMIT_EXCEEDED, manifest_path, why);
+    }
 
     /* 1-2. One prepared cycle per clip. */
     double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);

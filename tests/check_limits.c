@@ -112,12 +112,52 @@ START_TEST(forward_kinematics_cap) {
 }
 END_TEST
 
+/* The fit refuses a design too big for its PCA right after the manifest and the first file,
+ * before reading the clips: the data matrix's cap and the eigenproblem's. */
+START_TEST(fit_too_big_for_the_pca_is_refused_before_reading_the_clips) {
+    char dir[256], walk[512], manifest[512];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(walk, sizeof walk, "%s/walk.bvh", dir);
+    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
+    sw_gen_desc g = {0};
+    g.people = 1;
+    g.duration_s = 2.0;
+    sw_bvh bvh;
+    sw_error err;
+    ck_assert_int_eq(sw_gen_walk(&g, 0, 0.0, &bvh, NULL), SW_OK);
+    ck_assert_int_eq(sw_bvh_write_file(&bvh, walk, NULL, &err), SW_OK);
+    sw_bvh_free(&bvh);
+    const struct {
+        int people, frames;
+        const char *says;
+    } cases[] = {
+        {1000, 1024, "2000 samples x 1024 frames x 66 channels are more than the PCA's cap of 134217728 values"},
+        {2500, 100, "5000 samples of 6600 values need a 5000 x 5000 eigenproblem"},
+    };
+    for (int c = 0; c < 2; c++) {
+        FILE *f = fopen(manifest, "w");
+        ck_assert_ptr_nonnull(f);
+        fprintf(f, "subject\tslope_deg\tpath\n");
+        for (int p = 0; p < cases[c].people; p++) fprintf(f, "s%d\t0\twalk.bvh\ns%d\t10\twalk.bvh\n", p, p);
+        fclose(f);
+        sw_fit_options o = {0};
+        o.frames = cases[c].frames;
+        sw_fit fit;
+        ck_assert_int_eq(sw_fit_run(manifest, &o, &fit, &err), SW_ERROR_LIMIT_EXCEEDED);
+        ck_assert_msg(strstr(err.message, cases[c].says), "%s", err.message);
+        ck_assert_str_eq(err.file, manifest);
+    }
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
+}
+END_TEST
+
 Suite *sw_limits_suite(void) {
     Suite *s = suite_create("limits");
     TCase *tc = tcase_create("limits");
     tcase_add_test(tc, bvh_of_two_million_frames_reads);
     tcase_add_test(tc, bvh_over_the_caps_is_refused_at_the_header);
     tcase_add_test(tc, forward_kinematics_cap);
+    tcase_add_test(tc, fit_too_big_for_the_pca_is_refused_before_reading_the_clips);
     suite_add_tcase(s, tc);
     return s;
 }
