@@ -182,6 +182,13 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
     if (r != SW_OK) return r;
     const sw_skeleton *s = d->skeleton;
     size_t mc = (size_t)d->frame_count * (size_t)s->channel_count;
+    /* The loader refuses files over SW_MODEL_MAX_SIZE: the arrays (all but a few bytes per
+     * joint and component) are counted before gigabytes are allocated for them. */
+    size_t k_total = (size_t)d->sides[0].component_count + (d->side_count == 2 ? (size_t)d->sides[1].component_count : 0);
+    size_t arrays_size = 4 * (2 * mc + 3 * (size_t)s->channel_count + k_total * mc);
+    if (arrays_size > SW_MODEL_MAX_SIZE)
+        BAD("the model would be more than %zu MiB, over the loader's cap of %zu MiB (SW_MODEL_MAX_SIZE)",
+            arrays_size >> 20, SW_MODEL_MAX_SIZE >> 20);
 
     bytes b = {0};
     grow(&b, SW_MODEL_HEADER_SIZE);
@@ -249,6 +256,10 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         free(b.data);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");
         return SW_ERROR_OUT_OF_MEMORY;
+    }
+    if (b.size > SW_MODEL_MAX_SIZE) {
+        free(b.data);
+        BAD("the model is %zu bytes, over the loader's cap of %zu (SW_MODEL_MAX_SIZE)", b.size, SW_MODEL_MAX_SIZE);
     }
 
     int downhill = d->side_count == 2;
