@@ -50,16 +50,21 @@ done
 run_one() {
   local t=$1 corpus="$out/corpus/$t" findings="$out/findings/$t" log="$out/$t.log"
   mkdir -p "$corpus" "$findings"
-  local seeds_var="seeds_$t[@]" before
+  local seeds_var="seeds_$t[@]" before seed dirs=()
+  # libFuzzer takes directories: seed files join the (writable) corpus, seed directories
+  # are read as they are.
+  for seed in "${!seeds_var}"; do
+    if [ -d "$seed" ]; then dirs+=("$seed"); else cp "$seed" "$corpus/"; fi
+  done
   before=$(find "$findings" -type f | wc -l)
   local status=0
   "$out/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" \
-    "$corpus" "tests/fuzz/corpus/$t" "${!seeds_var}" >"$log" 2>&1 || status=$?
+    "$corpus" "tests/fuzz/corpus/$t" "${dirs[@]}" >"$log" 2>&1 || status=$?
   local runs cov ft found
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
-  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2 || true)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2 || true)
   found=$(( $(find "$findings" -type f | wc -l) - before ))
   [ "$status" -eq 0 ] || [ "$found" -gt 0 ] || found="exit $status"
   printf '%-16s %14s %8s %8s %10s   %s\n' "$t" "${runs:-?}" "${cov:-?}" "${ft:-?}" "$found" "$log" >"$out/$t.summary"
