@@ -83,6 +83,7 @@ add_library(slopewalk_offline
   offline/manifest.c
   offline/json.c
   offline/model_write.c
+  offline/model_check.c
   offline/fit.c
   offline/fit_stats.c
   offline/report.c

@@ -1,10 +1,12 @@
 /* Loading a model file: validate every byte first (docs/model-format.md), then copy what the
  * runtime keeps into one allocation. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "allocator.h"
+#include "model_check.h"
 #include "model_format.h"
 #include "model_internal.h"
 
@@ -23,27 +25,66 @@ typedef struct parsed {
     const unsigned char *name;
     uint32_t component_count[2];
     uint64_t name_bytes; /* all joint names with their NULs */
+    char *why;           /* sw__model_check's sentence, or NULL when loading */
+    size_t why_size;
 } parsed;
 
-static int all_finite_f32(const unsigned char *p, uint64_t count) {
+/* Returns r, and for sw__model_check says where and why: the section, the field and the value
+ * ("SKEL, joint 3: parent 7 is not an earlier joint"). Loading passes no buffer: the runtime
+ * has no message channel, only the code. */
+static sw_result refuse(parsed *m, sw_result r, const char *format, ...) {
+    if (m->why && m->why_size) {
+        va_list args;
+        va_start(args, format);
+        vsnprintf(m->why, m->why_size, format, args);
+        va_end(args);
+    }
+    return r;
+}
+
+/* The index of the first non-finite binary32 of count, or count when all are finite. */
+static uint64_t first_non_finite(const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++)
-        if (!isfinite(sw__rd_f32(p + 4 * i))) return 0;
-    return 1;
+        if (!isfinite(sw__rd_f32(p + 4 * i))) return i;
+    return count;
+}
+
+/* The tag as text ("SKEL"), or its hex value when it is not four printable bytes. */
+typedef struct tag_text {
+    char s[16];
+} tag_text;
+static tag_text tag_name(uint32_t tag) {
+    tag_text t;
+    unsigned char c[4] = {(unsigned char)tag, (unsigned char)(tag >> 8), (unsigned char)(tag >> 16),
+                          (unsigned char)(tag >> 24)};
+    int printable = 1;
+    for (int i = 0; i < 4; i++) printable &= c[i] >= 0x20 && c[i] < 0x7f;
+    if (printable) snprintf(t.s, sizeof t.s, "%c%c%c%c", c[0], c[1], c[2], c[3]);
+    else snprintf(t.s, sizeof t.s, "0x%08x", (unsigned)tag);
+    return t;
 }
 
 /* Walks the payload's sections, remembering the known ones. */
 static sw_result find_sections(const unsigned char *payload, uint64_t size, uint32_t count, parsed *m) {
     uint64_t pos = 0;
     for (uint32_t s = 0; s < count; s++) {
-        if (size - pos < 8) return SW_ERROR_BAD_SECTION;
+        if (size - pos < 8)
+            return refuse(m, SW_ERROR_BAD_SECTION, "section %u of %u: its header would end past the payload at byte %llu",
+                          s + 1, count, (unsigned long long)size);
         uint32_t tag = sw__rd_u32(payload + pos), body = sw__rd_u32(payload + pos + 4);
+        tag_text name = tag_name(tag);
         pos += 8;
-        if (body > size - pos) return SW_ERROR_BAD_SECTION;
+        if (body > size - pos)
+            return refuse(m, SW_ERROR_BAD_SECTION, "section %u (%s): its size %u runs past the payload", s + 1, name.s,
+                          body);
         const unsigned char *b = payload + pos;
         uint64_t padded = ((uint64_t)body + 3u) & ~(uint64_t)3u;
-        if (padded > size - pos) return SW_ERROR_BAD_SECTION;
+        if (padded > size - pos)
+            return refuse(m, SW_ERROR_BAD_SECTION, "section %u (%s): its padding to 4 bytes runs past the payload", s + 1,
+                          name.s);
         for (uint64_t k = body; k < padded; k++)
-            if (payload[pos + k] != 0) return SW_ERROR_BAD_SECTION; /* keeps files canonical */
+            if (payload[pos + k] != 0) /* keeps files canonical */
+                return refuse(m, SW_ERROR_BAD_SECTION, "section %u (%s): a padding byte is not 0", s + 1, name.s);
         pos += padded;
         section *slot = NULL;
         switch (tag) {
@@ -54,30 +95,38 @@ static sw_result find_sections(const unsigned char *payload, uint64_t size, uint
         case SW_TAG_MEAN: slot = &m->mean; break;
         case SW_TAG_RANG: slot = &m->rang; break;
         case SW_TAG_SIDE: {
-            if (body < 4) return SW_ERROR_BAD_SECTION;
+            if (body < 4) return refuse(m, SW_ERROR_BAD_SECTION, "SIDE: %u bytes, too short for its side field", body);
             uint32_t side = sw__rd_u32(b);
-            if (side > 1) return SW_ERROR_INDEX_OUT_OF_RANGE;
-            if (m->side_seen[side]) return SW_ERROR_BAD_SECTION;
+            if (side > 1) return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SIDE, side: %u is neither 0 (uphill) nor 1 (downhill)", side);
+            if (m->side_seen[side]) return refuse(m, SW_ERROR_BAD_SECTION, "SIDE: side %u appears twice", side);
             m->side_seen[side] = 1;
             slot = &m->side[side];
             break;
         }
         default: continue; /* unknown: skipped, for files that add sections */
         }
-        if (slot->body) return SW_ERROR_BAD_SECTION;
+        if (slot->body) return refuse(m, SW_ERROR_BAD_SECTION, "%s: the section appears twice", name.s);
         slot->body = b;
         slot->size = body;
     }
-    if (pos != size) return SW_ERROR_BAD_SECTION; /* bytes after the last section */
-    if (!m->meta.body || !m->skel.body || !m->refc.body || !m->wght.body || !m->mean.body ||
-        !m->rang.body || (!m->side_seen[0] && !m->side_seen[1]))
-        return SW_ERROR_MISSING_SECTION;
+    if (pos != size)
+        return refuse(m, SW_ERROR_BAD_SECTION, "%llu bytes after the last of the %u sections",
+                      (unsigned long long)(size - pos), count);
+    const struct {
+        const section *sec;
+        const char *name;
+    } required[] = {{&m->meta, "META"}, {&m->skel, "SKEL"}, {&m->refc, "REFC"},
+                    {&m->wght, "WGHT"}, {&m->mean, "MEAN"}, {&m->rang, "RANG"}};
+    for (size_t i = 0; i < sizeof required / sizeof required[0]; i++)
+        if (!required[i].sec->body) return refuse(m, SW_ERROR_MISSING_SECTION, "%s: the required section is missing", required[i].name);
+    if (!m->side_seen[0] && !m->side_seen[1]) return refuse(m, SW_ERROR_MISSING_SECTION, "SIDE: no side section");
     return SW_OK;
 }
 
 static sw_result parse_meta(parsed *m) {
     const unsigned char *b = m->meta.body;
-    if (m->meta.size < SW_META_FIXED_SIZE) return SW_ERROR_BAD_SECTION;
+    if (m->meta.size < SW_META_FIXED_SIZE)
+        return refuse(m, SW_ERROR_BAD_SECTION, "META: %u bytes, the fixed fields need %u", m->meta.size, SW_META_FIXED_SIZE);
     m->channels = sw__rd_u32(b);
     m->frames = sw__rd_u32(b + 4);
     m->joints = sw__rd_u32(b + 8);
@@ -91,70 +140,113 @@ static sw_result parse_meta(parsed *m) {
     m->dtw_slope_factor = sw__rd_f64(b + 56);
     m->dtw_max_run = sw__rd_u32(b + 64);
     m->name_len = sw__rd_u32(b + 68);
-    if (m->channels < 1 || m->channels > SW_MODEL_MAX_CHANNELS || m->frames < 4 ||
-        m->frames > SW_MODEL_MAX_FRAMES || m->joints < 1 || m->joints > SW_MODEL_MAX_JOINTS ||
-        m->name_len < 1 || m->name_len > SW_MODEL_NAME_MAX || m->samples > SW_MODEL_MAX_SAMPLES ||
-        m->people > m->samples || m->dtw_max_run > SW_MODEL_MAX_FRAMES)
-        return SW_ERROR_LIMIT_EXCEEDED;
-    if (m->side_count < 1 || m->side_count > 2) return SW_ERROR_INDEX_OUT_OF_RANGE;
-    if ((uint64_t)m->meta.size != (uint64_t)SW_META_FIXED_SIZE + m->name_len) return SW_ERROR_BAD_SECTION;
-    if (!isfinite(m->parameter_min) || !isfinite(m->parameter_max) || !isfinite(m->reference_duration) ||
-        !isfinite(m->dtw_band) || !isfinite(m->dtw_slope_factor))
-        return SW_ERROR_NON_FINITE;
-    if (m->parameter_min > m->parameter_max || !(m->reference_duration > 0.0) || !(m->dtw_band > 0.0) ||
-        m->dtw_band > 1.0 || !(m->dtw_slope_factor >= 1.0) || m->dtw_slope_factor > 1000.0)
-        return SW_ERROR_BAD_SECTION;
+    const struct {
+        const char *field;
+        uint32_t value, min, max;
+    } counts[] = {{"channel_count", m->channels, 1, SW_MODEL_MAX_CHANNELS},
+                  {"frame_count", m->frames, 4, SW_MODEL_MAX_FRAMES},
+                  {"joint_count", m->joints, 1, SW_MODEL_MAX_JOINTS},
+                  {"parameter name length", m->name_len, 1, SW_MODEL_NAME_MAX},
+                  {"samples", m->samples, 0, SW_MODEL_MAX_SAMPLES},
+                  {"people", m->people, 0, m->samples},
+                  {"dtw_max_run", m->dtw_max_run, 0, SW_MODEL_MAX_FRAMES}};
+    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++)
+        if (counts[i].value < counts[i].min || counts[i].value > counts[i].max)
+            return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "META, %s: %u is outside %u..%u", counts[i].field, counts[i].value,
+                          counts[i].min, counts[i].max);
+    if (m->side_count < 1 || m->side_count > 2)
+        return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "META, side_count: %u is neither 1 nor 2", m->side_count);
+    if ((uint64_t)m->meta.size != (uint64_t)SW_META_FIXED_SIZE + m->name_len)
+        return refuse(m, SW_ERROR_BAD_SECTION, "META: %u bytes, the fixed fields and a %u-byte name make %u", m->meta.size,
+                      m->name_len, SW_META_FIXED_SIZE + m->name_len);
+    const struct {
+        const char *field;
+        double value;
+    } reals[] = {{"parameter_min", m->parameter_min},       {"parameter_max", m->parameter_max},
+                 {"reference_duration", m->reference_duration}, {"dtw_band", m->dtw_band},
+                 {"dtw_slope_factor", m->dtw_slope_factor}};
+    for (size_t i = 0; i < sizeof reals / sizeof reals[0]; i++)
+        if (!isfinite(reals[i].value)) return refuse(m, SW_ERROR_NON_FINITE, "META, %s: %g is not finite", reals[i].field, reals[i].value);
+    if (m->parameter_min > m->parameter_max)
+        return refuse(m, SW_ERROR_BAD_SECTION, "META, parameter_min: %g is above parameter_max %g", m->parameter_min, m->parameter_max);
+    if (!(m->reference_duration > 0.0))
+        return refuse(m, SW_ERROR_BAD_SECTION, "META, reference_duration: %g is not above 0", m->reference_duration);
+    if (!(m->dtw_band > 0.0) || m->dtw_band > 1.0)
+        return refuse(m, SW_ERROR_BAD_SECTION, "META, dtw_band: %g is outside (0, 1]", m->dtw_band);
+    if (!(m->dtw_slope_factor >= 1.0) || m->dtw_slope_factor > 1000.0)
+        return refuse(m, SW_ERROR_BAD_SECTION, "META, dtw_slope_factor: %g is outside [1, 1000]", m->dtw_slope_factor);
     m->name = b + SW_META_FIXED_SIZE;
     for (uint32_t i = 0; i < m->name_len; i++)
-        if (m->name[i] < 0x21 || m->name[i] > 0x7e) return SW_ERROR_BAD_SECTION;
-    if ((uint32_t)(m->side_seen[0] + m->side_seen[1]) != m->side_count) return SW_ERROR_MISSING_SECTION;
+        if (m->name[i] < 0x21 || m->name[i] > 0x7e)
+            return refuse(m, SW_ERROR_BAD_SECTION, "META, parameter name: byte %u (0x%02x) is not a printable character", i,
+                          m->name[i]);
+    if ((uint32_t)(m->side_seen[0] + m->side_seen[1]) != m->side_count)
+        return refuse(m, SW_ERROR_MISSING_SECTION, "META, side_count: %u, but the file has %d SIDE section%s", m->side_count,
+                      m->side_seen[0] + m->side_seen[1], m->side_seen[0] + m->side_seen[1] == 1 ? "" : "s");
     return SW_OK;
 }
 
 /* Walks SKEL once to validate it; `fill` (optional) receives the joints. */
-static sw_result parse_skel(const parsed *m, sw_model *fill, char *names, unsigned char *types,
-                            uint64_t *out_name_bytes) {
+static sw_result parse_skel(parsed *m, sw_model *fill, char *names, unsigned char *types, uint64_t *out_name_bytes) {
     const unsigned char *b = m->skel.body, *end = b + m->skel.size;
     uint32_t channels = 0;
     uint64_t name_bytes = 0;
     for (uint32_t j = 0; j < m->joints; j++) {
-        if (end - b < 1) return SW_ERROR_BAD_SECTION;
+        if (end - b < 1) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: ends before joint %u of %u", j, m->joints);
         uint32_t len = *b++;
-        if (len < 1 || len > SW_MODEL_NAME_MAX) return SW_ERROR_BAD_SECTION;
-        if ((uint64_t)(end - b) < (uint64_t)len + 4 + 24 + 1) return SW_ERROR_BAD_SECTION;
+        if (len < 1 || len > SW_MODEL_NAME_MAX)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: a name of %u bytes, outside 1..%u", j, len, SW_MODEL_NAME_MAX);
+        if ((uint64_t)(end - b) < (uint64_t)len + 4 + 24 + 1)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint", j);
         const unsigned char *name = b;
         for (uint32_t i = 0; i < len; i++)
-            if (name[i] < 0x21 || name[i] > 0x7e) return SW_ERROR_BAD_SECTION;
+            if (name[i] < 0x21 || name[i] > 0x7e)
+                return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u name: byte %u (0x%02x) is not a printable character", j,
+                              i, name[i]);
         b += len;
         int32_t parent = (int32_t)sw__rd_u32(b);
         b += 4;
         if ((j == 0 && parent != -1) || (j > 0 && (parent < 0 || (uint32_t)parent >= j)))
-            return SW_ERROR_INDEX_OUT_OF_RANGE;
+            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) parent: %d is not %s", j, (int)len, name,
+                          (int)parent, j == 0 ? "-1 (the root)" : "an earlier joint");
         double offset[3];
         for (int k = 0; k < 3; k++) {
             offset[k] = sw__rd_f64(b + 8 * k);
-            if (!isfinite(offset[k])) return SW_ERROR_NON_FINITE;
+            if (!isfinite(offset[k]))
+                return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) offset[%d]: %g is not finite", j, (int)len, name, k,
+                              offset[k]);
         }
         b += 24;
         uint32_t count = *b++;
-        if (count > 6) return SW_ERROR_LIMIT_EXCEEDED;
-        if ((uint64_t)(end - b) < (uint64_t)count + 1) return SW_ERROR_BAD_SECTION;
+        if (count > 6)
+            return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "SKEL, joint %u (%.*s) channel count: %u is more than 6", j, (int)len, name,
+                          count);
+        if ((uint64_t)(end - b) < (uint64_t)count + 1)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint's channels", j);
         const unsigned char *chan = b;
         for (uint32_t c = 0; c < count; c++)
-            if (chan[c] > 5) return SW_ERROR_INDEX_OUT_OF_RANGE;
+            if (chan[c] > 5)
+                return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) channel %u type: %u is not 0..5", j, (int)len,
+                              name, c, chan[c]);
         b += count;
         uint32_t has_end = *b++;
-        if (has_end > 1) return SW_ERROR_BAD_SECTION;
+        if (has_end > 1)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u (%.*s) has_end_site: %u is neither 0 nor 1", j, (int)len, name,
+                          has_end);
         double end_site[3] = {0, 0, 0};
         if (has_end) {
-            if (end - b < 24) return SW_ERROR_BAD_SECTION;
+            if (end - b < 24) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the end site", j);
             for (int k = 0; k < 3; k++) {
                 end_site[k] = sw__rd_f64(b + 8 * k);
-                if (!isfinite(end_site[k])) return SW_ERROR_NON_FINITE;
+                if (!isfinite(end_site[k]))
+                    return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) end_site[%d]: %g is not finite", j, (int)len,
+                                  name, k, end_site[k]);
             }
             b += 24;
         }
-        if (channels + count > m->channels) return SW_ERROR_BAD_SECTION;
+        if (channels + count > m->channels)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: the joints' channels pass META's channel_count %u", j,
+                          m->channels);
         if (fill) {
             sw_model_joint *out = &fill->joints[j];
             memcpy(names + name_bytes, name, len);
@@ -172,75 +264,160 @@ static sw_result parse_skel(const parsed *m, sw_model *fill, char *names, unsign
         channels += count;
         name_bytes += len + 1;
     }
-    if (b != end || channels != m->channels) return SW_ERROR_BAD_SECTION;
+    if (b != end) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: %lld bytes after joint %u", (long long)(end - b), m->joints - 1);
+    if (channels != m->channels)
+        return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: the joints have %u channels, META's channel_count says %u", channels,
+                      m->channels);
     if (out_name_bytes) *out_name_bytes = name_bytes;
+    return SW_OK;
+}
+
+/* One binary32 array section's size, and then (finite = 1) its values. */
+static sw_result check_array(parsed *m, const section *sec, const char *name, uint64_t count, const char *shape,
+                             int finite) {
+    if (!finite) {
+        if ((uint64_t)sec->size == 4 * count) return SW_OK;
+        return refuse(m, SW_ERROR_BAD_SECTION, "%s: %u bytes, %s binary32 make %llu", name, sec->size, shape,
+                      (unsigned long long)(4 * count));
+    }
+    uint64_t bad = first_non_finite(sec->body, count);
+    if (bad == count) return SW_OK;
+    return refuse(m, SW_ERROR_NON_FINITE, "%s, value %llu: %g is not finite", name, (unsigned long long)bad,
+                  (double)sw__rd_f32(sec->body + 4 * bad));
+}
+
+/* The side's difference vector D = sum_k slope_k e_k, as the loader computes it for every
+ * character: finite lines and components can still overflow a float. */
+static sw_result check_direction(parsed *m, int s, uint64_t mc) {
+    const unsigned char *b = m->side[s].body, *comp = b + SW_SIDE_FIXED_SIZE + (size_t)m->component_count[s] * SW_SIDE_PER_COMPONENT;
+    for (uint64_t i = 0; i < mc; i++) {
+        double sum = 0.0;
+        for (uint32_t q = 0; q < m->component_count[s]; q++)
+            sum += sw__rd_f64(b + SW_SIDE_FIXED_SIZE + (size_t)q * SW_SIDE_PER_COMPONENT + 20) *
+                   (double)sw__rd_f32(comp + 4 * ((uint64_t)q * mc + i));
+        if (!isfinite((float)sum))
+            return refuse(m, SW_ERROR_NON_FINITE, "SIDE %d, difference vector value %llu: the components times their slopes "
+                          "overflow a float (%g)", s, (unsigned long long)i, sum);
+    }
     return SW_OK;
 }
 
 static sw_result parse_arrays(parsed *m) {
     uint64_t mc = (uint64_t)m->frames * m->channels; /* both capped: <= 2^23 */
-    if (m->refc.size != 4 * mc || m->mean.size != 4 * mc || m->wght.size != 4ull * m->channels ||
-        m->rang.size != 8ull * m->channels)
-        return SW_ERROR_BAD_SECTION;
-    if (!all_finite_f32(m->refc.body, mc) || !all_finite_f32(m->mean.body, mc) ||
-        !all_finite_f32(m->wght.body, m->channels) || !all_finite_f32(m->rang.body, 2ull * m->channels))
-        return SW_ERROR_NON_FINITE;
+    sw_result r = SW_OK;
+    for (int finite = 0; finite < 2 && r == SW_OK; finite++) { /* every size, then every value */
+        r = check_array(m, &m->refc, "REFC", mc, "M x C", finite);
+        if (r == SW_OK) r = check_array(m, &m->mean, "MEAN", mc, "M x C", finite);
+        if (r == SW_OK) r = check_array(m, &m->wght, "WGHT", m->channels, "C", finite);
+        if (r == SW_OK) r = check_array(m, &m->rang, "RANG", 2ull * m->channels, "2 x C", finite);
+    }
+    if (r != SW_OK) return r;
     int any_weight = 0;
     for (uint32_t c = 0; c < m->channels; c++) {
         float w = sw__rd_f32(m->wght.body + 4 * c);
-        if (w < 0.0f) return SW_ERROR_BAD_SECTION;
+        if (w < 0.0f) return refuse(m, SW_ERROR_BAD_SECTION, "WGHT, channel %u: the weight %g is negative", c, (double)w);
         any_weight |= w > 0.0f;
-        if (sw__rd_f32(m->rang.body + 8 * c) > sw__rd_f32(m->rang.body + 8 * c + 4)) return SW_ERROR_BAD_SECTION;
+        float lo = sw__rd_f32(m->rang.body + 8 * c), hi = sw__rd_f32(m->rang.body + 8 * c + 4);
+        if (lo > hi) return refuse(m, SW_ERROR_BAD_SECTION, "RANG, channel %u: min %g is above max %g", c, (double)lo, (double)hi);
     }
-    if (!any_weight) return SW_ERROR_BAD_SECTION;
+    if (!any_weight) return refuse(m, SW_ERROR_BAD_SECTION, "WGHT: every weight is 0");
     for (int s = 0; s < 2; s++) {
         if (!m->side_seen[s]) continue;
         const section *sec = &m->side[s];
-        if (sec->size < SW_SIDE_FIXED_SIZE) return SW_ERROR_BAD_SECTION;
+        if (sec->size < SW_SIDE_FIXED_SIZE)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SIDE %d: %u bytes, the fixed fields need %u", s, sec->size, SW_SIDE_FIXED_SIZE);
         uint32_t k = sw__rd_u32(sec->body + 4);
-        if (k < 1 || k > SW_MODEL_MAX_COMPONENTS) return SW_ERROR_LIMIT_EXCEEDED;
+        if (k < 1 || k > SW_MODEL_MAX_COMPONENTS)
+            return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "SIDE %d, component count: %u is outside 1..%d", s, k, SW_MODEL_MAX_COMPONENTS);
         uint64_t expected = SW_SIDE_FIXED_SIZE + (uint64_t)k * SW_SIDE_PER_COMPONENT + (uint64_t)k * mc * 4;
-        if (sec->size != expected) return SW_ERROR_BAD_SECTION;
-        for (int f = 0; f < 2; f++)
-            if (!isfinite(sw__rd_f64(sec->body + 8 + 8 * f))) return SW_ERROR_NON_FINITE;
-        if (!(sw__rd_f64(sec->body + 8) > 0.0)) return SW_ERROR_BAD_SECTION; /* cycle time at 0 */
-        const unsigned char *c = sec->body + SW_SIDE_FIXED_SIZE;
-        for (uint32_t i = 0; i < k; i++, c += SW_SIDE_PER_COMPONENT) {
-            if (sw__rd_u32(c) >= m->samples) return SW_ERROR_INDEX_OUT_OF_RANGE;
-            for (int f = 0; f < 3; f++)
-                if (!isfinite(sw__rd_f64(c + 4 + 8 * f))) return SW_ERROR_NON_FINITE;
-            double r = sw__rd_f64(c + 4);
-            if (r < -1.0 || r > 1.0) return SW_ERROR_BAD_SECTION;
+        if (sec->size != expected)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SIDE %d: %u bytes, %u components of %u x %u make %llu", s, sec->size, k,
+                          m->frames, m->channels, (unsigned long long)expected);
+        static const char *const line[2] = {"cycle_intercept", "cycle_slope"};
+        for (int f = 0; f < 2; f++) {
+            double v = sw__rd_f64(sec->body + 8 + 8 * f);
+            if (!isfinite(v)) return refuse(m, SW_ERROR_NON_FINITE, "SIDE %d, %s: %g is not finite", s, line[f], v);
         }
-        if (!all_finite_f32(c, (uint64_t)k * mc)) return SW_ERROR_NON_FINITE;
+        double at_zero = sw__rd_f64(sec->body + 8);
+        if (!(at_zero > 0.0))
+            return refuse(m, SW_ERROR_BAD_SECTION, "SIDE %d, cycle_intercept: %g seconds is not above 0", s, at_zero);
+        const unsigned char *c = sec->body + SW_SIDE_FIXED_SIZE;
+        static const char *const fields[3] = {"r", "intercept", "slope"};
+        for (uint32_t i = 0; i < k; i++, c += SW_SIDE_PER_COMPONENT) {
+            uint32_t index = sw__rd_u32(c);
+            if (index >= m->samples)
+                return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SIDE %d, component %u pca_index: %u is not below the %u samples", s,
+                              i, index, m->samples);
+            for (int f = 0; f < 3; f++) {
+                double v = sw__rd_f64(c + 4 + 8 * f);
+                if (!isfinite(v))
+                    return refuse(m, SW_ERROR_NON_FINITE, "SIDE %d, component %u %s: %g is not finite", s, i, fields[f], v);
+            }
+            double corr = sw__rd_f64(c + 4);
+            if (corr < -1.0 || corr > 1.0)
+                return refuse(m, SW_ERROR_BAD_SECTION, "SIDE %d, component %u r: %g is outside [-1, 1]", s, i, corr);
+        }
+        uint64_t bad = first_non_finite(c, (uint64_t)k * mc);
+        if (bad < (uint64_t)k * mc)
+            return refuse(m, SW_ERROR_NON_FINITE, "SIDE %d, component %llu, value %llu: %g is not finite", s,
+                          (unsigned long long)(bad / mc), (unsigned long long)(bad % mc), (double)sw__rd_f32(c + 4 * bad));
         m->component_count[s] = k;
+        r = check_direction(m, s, mc);
+        if (r != SW_OK) return r;
     }
     return SW_OK;
 }
 
 static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
-    if (size < SW_MODEL_HEADER_SIZE) return SW_ERROR_TRUNCATED;
-    if (memcmp(p, sw__model_magic, sizeof sw__model_magic) != 0) return SW_ERROR_BAD_MAGIC;
+    if (size < SW_MODEL_HEADER_SIZE)
+        return refuse(m, SW_ERROR_TRUNCATED, "header: %zu bytes, shorter than the %u-byte header", size, SW_MODEL_HEADER_SIZE);
+    if (memcmp(p, sw__model_magic, sizeof sw__model_magic) != 0)
+        return refuse(m, SW_ERROR_BAD_MAGIC, "header, magic: not a slopewalk model file");
     uint32_t version = sw__rd_u32(p + 8);
-    if (version < SW_MODEL_FORMAT_VERSION) return SW_ERROR_VERSION_TOO_OLD;
-    if (version > SW_MODEL_FORMAT_VERSION) return SW_ERROR_VERSION_TOO_NEW;
+    if (version < SW_MODEL_FORMAT_VERSION)
+        return refuse(m, SW_ERROR_VERSION_TOO_OLD, "header, format_version: %u, older than %u", version, SW_MODEL_FORMAT_VERSION);
+    if (version > SW_MODEL_FORMAT_VERSION)
+        return refuse(m, SW_ERROR_VERSION_TOO_NEW, "header, format_version: %u, newer than this library's %u", version,
+                      SW_MODEL_FORMAT_VERSION);
     uint32_t header_size = sw__rd_u32(p + 12), flags = sw__rd_u32(p + 16), sections = sw__rd_u32(p + 20);
     uint64_t payload = sw__rd_u64(p + 24);
-    if (header_size != SW_MODEL_HEADER_SIZE || (flags & ~SW_MODEL_FLAG_DOWNHILL) || sw__rd_u32(p + 36) != 0 ||
-        sections < 1 || sections > SW_MODEL_MAX_SECTIONS)
-        return SW_ERROR_BAD_HEADER;
-    if (payload > size - header_size) return SW_ERROR_TRUNCATED; /* subtraction: cannot overflow */
-    if (payload < size - header_size) return SW_ERROR_BAD_HEADER;
+    if (header_size != SW_MODEL_HEADER_SIZE)
+        return refuse(m, SW_ERROR_BAD_HEADER, "header, header_size: %u, not %u", header_size, SW_MODEL_HEADER_SIZE);
+    if (flags & ~SW_MODEL_FLAG_DOWNHILL) return refuse(m, SW_ERROR_BAD_HEADER, "header, flags: unknown bits 0x%x", flags);
+    if (sw__rd_u32(p + 36) != 0) return refuse(m, SW_ERROR_BAD_HEADER, "header, reserved: not 0");
+    if (sections < 1 || sections > SW_MODEL_MAX_SECTIONS)
+        return refuse(m, SW_ERROR_BAD_HEADER, "header, section_count: %u is outside 1..%d", sections, SW_MODEL_MAX_SECTIONS);
+    if (payload > size - header_size) /* subtraction: cannot overflow */
+        return refuse(m, SW_ERROR_TRUNCATED, "header, payload_size: %llu bytes, the file holds %zu after the header",
+                      (unsigned long long)payload, size - header_size);
+    if (payload < size - header_size)
+        return refuse(m, SW_ERROR_BAD_HEADER, "header, payload_size: %llu bytes, and %llu more follow it",
+                      (unsigned long long)payload, (unsigned long long)(size - header_size - payload));
     const unsigned char *body = p + header_size;
-    if (sw_crc32(0, body, (size_t)payload) != sw__rd_u32(p + 32)) return SW_ERROR_CHECKSUM_MISMATCH;
+    uint32_t crc = sw_crc32(0, body, (size_t)payload), stored = sw__rd_u32(p + 32);
+    if (crc != stored)
+        return refuse(m, SW_ERROR_CHECKSUM_MISMATCH, "header, payload_crc32: 0x%08x, the payload's is 0x%08x", stored, crc);
     sw_result r = find_sections(body, payload, sections, m);
     if (r == SW_OK) r = parse_meta(m);
-    if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0)) r = SW_ERROR_BAD_HEADER;
+    if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0))
+        r = refuse(m, SW_ERROR_BAD_HEADER, "header, flags: the downhill bit is %s, and the file has %s downhill SIDE",
+                   (flags & SW_MODEL_FLAG_DOWNHILL) ? "set" : "clear", m->side_seen[1] ? "a" : "no");
     if (r == SW_OK) r = parse_skel(m, NULL, NULL, NULL, &m->name_bytes);
     if (r == SW_OK) r = parse_arrays(m);
     return r;
 }
 
+sw_result sw__model_check(const void *data, size_t size, char *why, size_t why_size) {
+    if (why && why_size) why[0] = '\0';
+    parsed m;
+    memset(&m, 0, sizeof m);
+    m.why = why;
+    m.why_size = why_size;
+    if (!data) return refuse(&m, SW_ERROR_INVALID_ARGUMENT, "no data");
+    if (size > SW_MODEL_MAX_SIZE)
+        return refuse(&m, SW_ERROR_FILE_TOO_LARGE, "%zu bytes, over the cap of %zu (SW_MODEL_MAX_SIZE)", size, SW_MODEL_MAX_SIZE);
+    return validate(data, size, &m);
+}
 
 static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
@@ -321,11 +498,7 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
         for (size_t i = 0; i < mc; i++) {
             double sum = 0.0;
             for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
-            d[i] = (float)sum;
-            if (!isfinite(d[i])) { /* finite lines and components can still overflow a float */
-                a.free(block, a.user);
-                return SW_ERROR_NON_FINITE;
-            }
+            d[i] = (float)sum; /* finite: check_direction computed the same sums */
         }
         model->has_side[s] = 1;
         k_at += m.component_count[s];

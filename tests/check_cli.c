@@ -125,6 +125,34 @@ START_TEST(summary_reports_broken_manifest_line) {
 }
 END_TEST
 
+/* A model the loader refuses: inspect and synth say which section and field, not only the code. */
+START_TEST(refused_model_names_section_and_field) {
+    char dir[64], path[128], args[512];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(path, sizeof path, "%s/m.swm", dir);
+    FILE *in = fopen(SW_TEST_DATA_DIR "/model_v1.swm", "rb");
+    ck_assert_ptr_nonnull(in);
+    unsigned char bytes[4096];
+    size_t n = fread(bytes, 1, sizeof bytes, in);
+    fclose(in);
+    ck_assert_uint_gt(n, 40);
+    bytes[8] = 9; /* format_version */
+    FILE *f = fopen(path, "wb");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_uint_eq(fwrite(bytes, 1, n, f), n);
+    fclose(f);
+    char expected[256];
+    snprintf(expected, sizeof expected, "%s: header, format_version: 9, newer than this library's 1 (SW_ERROR_VERSION_TOO_NEW", path);
+    snprintf(args, sizeof args, "inspect %s", path);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
+    ck_assert_msg(strstr(out, expected), "printed: %s", out);
+    snprintf(args, sizeof args, "synth %s %s/bad/empty.bvh --slope 5 -o %s/out.bvh", path, SW_TEST_DATA_DIR, dir);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
+    ck_assert_msg(strstr(out, expected), "printed: %s", out);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
+}
+END_TEST
+
 Suite *sw_cli_suite(void) {
     Suite *s = suite_create("cli");
     TCase *tc = tcase_create("cli");
@@ -136,6 +164,7 @@ Suite *sw_cli_suite(void) {
     tcase_add_test(tc, info_on_a_real_capture);
     tcase_add_test(tc, gen_then_summary);
     tcase_add_test(tc, summary_reports_broken_manifest_line);
+    tcase_add_test(tc, refused_model_names_section_and_field);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -199,29 +199,40 @@ START_TEST(writer_reproduces_the_fixture) {
 }
 END_TEST
 
+/* The offline check gives the loader's code and names the section and field. */
+static void assert_explained(const unsigned char *bytes, size_t size, sw_result loader, const char *says) {
+    sw_error err;
+    ck_assert_int_eq(sw_model_check_memory(bytes, size, "m.swm", &err), loader);
+    ck_assert_int_eq(err.result, loader);
+    ck_assert_str_eq(err.file, "m.swm");
+    ck_assert_msg(strstr(err.message, says), "expected '%s' in '%s'", says, err.message);
+    ck_assert_ptr_nonnull(strstr(err.message, sw_result_string(loader)));
+}
+
 /* Corruptions of the header: each field in turn. */
 static const struct {
     const char *what;
     size_t offset;
     uint32_t value;
     sw_result expected;
+    const char *says; /* in sw_model_check_memory's message */
 } header_cases[] = {
-    {"magic", 0, 0x4D4F4443u, SW_ERROR_BAD_MAGIC},
-    {"magic line ending", 4, 0x0A1A0A0Au, SW_ERROR_BAD_MAGIC},
-    {"version 0", 8, 0, SW_ERROR_VERSION_TOO_OLD},
-    {"version 2", 8, 2, SW_ERROR_VERSION_TOO_NEW},
-    {"version huge", 8, 0xFFFFFFFFu, SW_ERROR_VERSION_TOO_NEW},
-    {"header size", 12, 48, SW_ERROR_BAD_HEADER},
-    {"header size 0", 12, 0, SW_ERROR_BAD_HEADER},
-    {"unknown flag", 16, 2, SW_ERROR_BAD_HEADER},
-    {"flag without downhill side", 16, 1, SW_ERROR_BAD_HEADER},
-    {"no sections", 20, 0, SW_ERROR_BAD_HEADER},
-    {"too many sections", 20, 65, SW_ERROR_BAD_HEADER},
-    {"one section fewer", 20, 6, SW_ERROR_BAD_SECTION},
-    {"payload size low word up", 24, 0xFFFFFFF0u, SW_ERROR_TRUNCATED},
-    {"payload size high word", 28, 1, SW_ERROR_TRUNCATED},
-    {"crc", 32, 0x12345678u, SW_ERROR_CHECKSUM_MISMATCH},
-    {"reserved", 36, 1, SW_ERROR_BAD_HEADER},
+    {"magic", 0, 0x4D4F4443u, SW_ERROR_BAD_MAGIC, "header, magic: not a slopewalk model file"},
+    {"magic line ending", 4, 0x0A1A0A0Au, SW_ERROR_BAD_MAGIC, "header, magic"},
+    {"version 0", 8, 0, SW_ERROR_VERSION_TOO_OLD, "header, format_version: 0, older than 1"},
+    {"version 2", 8, 2, SW_ERROR_VERSION_TOO_NEW, "header, format_version: 2, newer than this library's 1"},
+    {"version huge", 8, 0xFFFFFFFFu, SW_ERROR_VERSION_TOO_NEW, "header, format_version: 4294967295"},
+    {"header size", 12, 48, SW_ERROR_BAD_HEADER, "header, header_size: 48, not 40"},
+    {"header size 0", 12, 0, SW_ERROR_BAD_HEADER, "header, header_size: 0"},
+    {"unknown flag", 16, 2, SW_ERROR_BAD_HEADER, "header, flags: unknown bits 0x2"},
+    {"flag without downhill side", 16, 1, SW_ERROR_BAD_HEADER, "header, flags: the downhill bit is set, and the file has no downhill SIDE"},
+    {"no sections", 20, 0, SW_ERROR_BAD_HEADER, "header, section_count: 0 is outside 1..64"},
+    {"too many sections", 20, 65, SW_ERROR_BAD_HEADER, "header, section_count: 65"},
+    {"one section fewer", 20, 6, SW_ERROR_BAD_SECTION, "bytes after the last of the 6 sections"},
+    {"payload size low word up", 24, 0xFFFFFFF0u, SW_ERROR_TRUNCATED, "header, payload_size: "},
+    {"payload size high word", 28, 1, SW_ERROR_TRUNCATED, "header, payload_size: "},
+    {"crc", 32, 0x12345678u, SW_ERROR_CHECKSUM_MISMATCH, "header, payload_crc32: 0x12345678, the payload's is 0x"},
+    {"reserved", 36, 1, SW_ERROR_BAD_HEADER, "header, reserved: not 0"},
 };
 
 START_TEST(every_header_field_wrong) {
@@ -232,6 +243,7 @@ START_TEST(every_header_field_wrong) {
     sw_result r = sw_model_load_memory(bytes, size, NULL, &model);
     ck_assert_msg(r == header_cases[_i].expected, "%s: got %s", header_cases[_i].what, sw_result_string(r));
     ck_assert_ptr_null(model);
+    assert_explained(bytes, size, r, header_cases[_i].says);
     free(bytes);
 }
 END_TEST
@@ -296,36 +308,37 @@ static const struct {
     edit_kind kind;
     double value;
     sw_result expected;
+    const char *says; /* in sw_model_check_memory's message */
 } payload_cases[] = {
-    {"channels over the cap", 0, 0, SET_U32, 1e6, SW_ERROR_LIMIT_EXCEEDED},
-    {"channels that overflow 32 bits in M x C", 0, 0, SET_U32, 4294967295.0, SW_ERROR_LIMIT_EXCEEDED},
-    {"channels 0", 0, 0, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED},
-    {"channels one fewer", 0, 0, SET_U32, TC - 1, SW_ERROR_BAD_SECTION},
-    {"frames 3", 0, 4, SET_U32, 3, SW_ERROR_LIMIT_EXCEEDED},
-    {"frames one more", 0, 4, SET_U32, TM + 1, SW_ERROR_BAD_SECTION},
-    {"joints over the cap", 0, 8, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED},
-    {"joints one more", 0, 8, SET_U32, TJ + 1, SW_ERROR_BAD_SECTION},
-    {"people above samples", 0, 12, SET_U32, 31, SW_ERROR_LIMIT_EXCEEDED},
-    {"side count 3", 0, 20, SET_U32, 3, SW_ERROR_INDEX_OUT_OF_RANGE},
-    {"side count 2 with one side", 0, 20, SET_U32, 2, SW_ERROR_MISSING_SECTION},
-    {"parameter min NaN", 0, 24, SET_F64, NAN, SW_ERROR_NON_FINITE},
-    {"parameter max infinite", 0, 32, SET_F64, INFINITY, SW_ERROR_NON_FINITE},
-    {"parameter range inverted", 0, 24, SET_F64, 50.0, SW_ERROR_BAD_SECTION},
-    {"reference duration 0", 0, 40, SET_F64, 0.0, SW_ERROR_BAD_SECTION},
-    {"DTW band above 1", 0, 48, SET_F64, 1.5, SW_ERROR_BAD_SECTION},
-    {"DTW slope factor below 1", 0, 56, SET_F64, 0.5, SW_ERROR_BAD_SECTION},
-    {"DTW slope factor NaN", 0, 56, SET_F64, NAN, SW_ERROR_NON_FINITE},
-    {"DTW run limit huge", 0, 64, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED},
-    {"name length 0", 0, 68, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED},
-    {"name length 64", 0, 68, SET_U32, 64, SW_ERROR_LIMIT_EXCEEDED},
-    {"name with a space", 0, SW_META_FIXED_SIZE, SET_BYTE, ' ', SW_ERROR_BAD_SECTION},
-    {"root with a parent", 1, 1 + 4, SET_U32, 0, SW_ERROR_INDEX_OUT_OF_RANGE},
-    {"joint name length 0", 1, 0, SET_BYTE, 0, SW_ERROR_BAD_SECTION},
-    {"joint name length 255", 1, 0, SET_BYTE, 255, SW_ERROR_BAD_SECTION},
-    {"root offset NaN", 1, 1 + 4 + 4, SET_F64, NAN, SW_ERROR_NON_FINITE},
-    {"root channel count 7", 1, 1 + 4 + 4 + 24, SET_BYTE, 7, SW_ERROR_LIMIT_EXCEEDED},
-    {"root channel type 6", 1, 1 + 4 + 4 + 24 + 1, SET_BYTE, 6, SW_ERROR_INDEX_OUT_OF_RANGE},
-    {"root end-site flag 2", 1, 1 + 4 + 4 + 24 + 1 + 6, SET_BYTE, 2, SW_ERROR_BAD_SECTION},
+    {"channels over the cap", 0, 0, SET_U32, 1e6, SW_ERROR_LIMIT_EXCEEDED, "META, channel_count: 1000000 is outside 1..6144"},
+    {"channels that overflow 32 bits in M x C", 0, 0, SET_U32, 4294967295.0, SW_ERROR_LIMIT_EXCEEDED, "META, channel_count: 4294967295"},
+    {"channels 0", 0, 0, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED, "META, channel_count: 0"},
+    {"channels one fewer", 0, 0, SET_U32, TC - 1, SW_ERROR_BAD_SECTION, "SKEL, joint 2: the joints' channels pass META's channel_count 11"},
+    {"frames 3", 0, 4, SET_U32, 3, SW_ERROR_LIMIT_EXCEEDED, "META, frame_count: 3 is outside 4..1024"},
+    {"frames one more", 0, 4, SET_U32, TM + 1, SW_ERROR_BAD_SECTION, "REFC: 384 bytes, M x C binary32 make 432"},
+    {"joints over the cap", 0, 8, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED, "META, joint_count: 5000"},
+    {"joints one more", 0, 8, SET_U32, TJ + 1, SW_ERROR_BAD_SECTION, "SKEL: ends before joint 3 of 4"},
+    {"people above samples", 0, 12, SET_U32, 31, SW_ERROR_LIMIT_EXCEEDED, "META, people: 31 is outside 0..30"},
+    {"side count 3", 0, 20, SET_U32, 3, SW_ERROR_INDEX_OUT_OF_RANGE, "META, side_count: 3 is neither 1 nor 2"},
+    {"side count 2 with one side", 0, 20, SET_U32, 2, SW_ERROR_MISSING_SECTION, "META, side_count: 2, but the file has 1 SIDE section"},
+    {"parameter min NaN", 0, 24, SET_F64, NAN, SW_ERROR_NON_FINITE, "META, parameter_min: "},
+    {"parameter max infinite", 0, 32, SET_F64, INFINITY, SW_ERROR_NON_FINITE, "META, parameter_max: inf is not finite"},
+    {"parameter range inverted", 0, 24, SET_F64, 50.0, SW_ERROR_BAD_SECTION, "META, parameter_min: 50 is above parameter_max 20"},
+    {"reference duration 0", 0, 40, SET_F64, 0.0, SW_ERROR_BAD_SECTION, "META, reference_duration: 0 is not above 0"},
+    {"DTW band above 1", 0, 48, SET_F64, 1.5, SW_ERROR_BAD_SECTION, "META, dtw_band: 1.5 is outside (0, 1]"},
+    {"DTW slope factor below 1", 0, 56, SET_F64, 0.5, SW_ERROR_BAD_SECTION, "META, dtw_slope_factor: 0.5 is outside [1, 1000]"},
+    {"DTW slope factor NaN", 0, 56, SET_F64, NAN, SW_ERROR_NON_FINITE, "META, dtw_slope_factor: "},
+    {"DTW run limit huge", 0, 64, SET_U32, 5000, SW_ERROR_LIMIT_EXCEEDED, "META, dtw_max_run: 5000"},
+    {"name length 0", 0, 68, SET_U32, 0, SW_ERROR_LIMIT_EXCEEDED, "META, parameter name length: 0 is outside 1..63"},
+    {"name length 64", 0, 68, SET_U32, 64, SW_ERROR_LIMIT_EXCEEDED, "META, parameter name length: 64"},
+    {"name with a space", 0, SW_META_FIXED_SIZE, SET_BYTE, ' ', SW_ERROR_BAD_SECTION, "META, parameter name: byte 0 (0x20) is not a printable character"},
+    {"root with a parent", 1, 1 + 4, SET_U32, 0, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint 0 (Hips) parent: 0 is not -1 (the root)"},
+    {"joint name length 0", 1, 0, SET_BYTE, 0, SW_ERROR_BAD_SECTION, "SKEL, joint 0: a name of 0 bytes, outside 1..63"},
+    {"joint name length 255", 1, 0, SET_BYTE, 255, SW_ERROR_BAD_SECTION, "SKEL, joint 0: a name of 255 bytes"},
+    {"root offset NaN", 1, 1 + 4 + 4, SET_F64, NAN, SW_ERROR_NON_FINITE, "SKEL, joint 0 (Hips) offset[0]: "},
+    {"root channel count 7", 1, 1 + 4 + 4 + 24, SET_BYTE, 7, SW_ERROR_LIMIT_EXCEEDED, "SKEL, joint 0 (Hips) channel count: 7 is more than 6"},
+    {"root channel type 6", 1, 1 + 4 + 4 + 24 + 1, SET_BYTE, 6, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint 0 (Hips) channel 0 type: 6 is not 0..5"},
+    {"root end-site flag 2", 1, 1 + 4 + 4 + 24 + 1 + 6, SET_BYTE, 2, SW_ERROR_BAD_SECTION, "SKEL, joint 0 (Hips) has_end_site: 2 is neither 0 nor 1"},
 };
 
 START_TEST(payload_corruptions_behind_a_valid_crc) {
@@ -342,6 +355,7 @@ START_TEST(payload_corruptions_behind_a_valid_crc) {
     sw_result r = sw_model_load_memory(b, size, NULL, &model);
     ck_assert_msg(r == payload_cases[_i].expected, "%s: got %s", payload_cases[_i].what, sw_result_string(r));
     ck_assert_ptr_null(model);
+    assert_explained(b, size, r, payload_cases[_i].says);
     free(b);
 }
 END_TEST
@@ -369,54 +383,64 @@ START_TEST(section_level_corruptions) {
     sw__wr_f32(c + mean + 4 * 5, NAN);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_NON_FINITE);
+    assert_explained(c, size, SW_ERROR_NON_FINITE, "MEAN, value 5: ");
     /* an infinite component value */
     memcpy(c, b, size);
     size_t side = find_section(c, size, SW_TAG_SIDE);
     sw__wr_f32(c + side + SW_SIDE_FIXED_SIZE + 2 * SW_SIDE_PER_COMPONENT + 4 * 3, INFINITY);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_NON_FINITE);
+    assert_explained(c, size, SW_ERROR_NON_FINITE, "SIDE 0, component 0, value 3: inf is not finite");
     /* a component count that overflows K x M x C */
     memcpy(c, b, size);
     sw__wr_u32(c + side + 4, 0xFFFFFFFFu);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_LIMIT_EXCEEDED);
+    assert_explained(c, size, SW_ERROR_LIMIT_EXCEEDED, "SIDE 0, component count: 4294967295 is outside 1..64");
     /* a PCA index past the samples */
     memcpy(c, b, size);
     sw__wr_u32(c + side + SW_SIDE_FIXED_SIZE, 30);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
+    assert_explained(c, size, SW_ERROR_INDEX_OUT_OF_RANGE, "SIDE 0, component 0 pca_index: 30 is not below the 30 samples");
     /* r out of [-1, 1] */
     memcpy(c, b, size);
     sw__wr_f64(c + side + SW_SIDE_FIXED_SIZE + 4, 1.5);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size, SW_ERROR_BAD_SECTION, "SIDE 0, component 0 r: 1.5 is outside [-1, 1]");
     /* side number 2 */
     memcpy(c, b, size);
     sw__wr_u32(c + side, 2);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
+    assert_explained(c, size, SW_ERROR_INDEX_OUT_OF_RANGE, "SIDE, side: 2 is neither 0 (uphill) nor 1 (downhill)");
     /* the same side twice */
     memcpy(c, b, size);
     size_t second = side + ((sw__rd_u32(c + side - 4) + 3u) & ~3u) + 8;
     sw__wr_u32(c + second, 0);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size, SW_ERROR_BAD_SECTION, "SIDE: side 0 appears twice");
     /* a section size past the payload */
     memcpy(c, b, size);
     sw__wr_u32(c + mean - 4, 0x7FFFFFF0u);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size, SW_ERROR_BAD_SECTION, "(MEAN): its size 2147483632 runs past the payload");
     /* a required section renamed: unknown sections are skipped, so it is missing */
     memcpy(c, b, size);
     sw__wr_u32(c + mean - 8, SW_TAG('X', 'X', 'X', 'X'));
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_MISSING_SECTION);
+    assert_explained(c, size, SW_ERROR_MISSING_SECTION, "MEAN: the required section is missing");
     /* all DTW weights zero */
     memcpy(c, b, size);
     size_t w = find_section(c, size, SW_TAG_WGHT);
     memset(c + w, 0, 4 * TC);
     fix_crc(c, size);
     ck_assert_int_eq(sw_model_load_memory(c, size, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size, SW_ERROR_BAD_SECTION, "WGHT: every weight is 0");
     free(c);
     free(b);
 }
@@ -535,6 +559,13 @@ START_TEST(writer_refuses_the_fuzz_findings) {
     sw_model *model;
     ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_OK);
     sw_model_destroy(model);
+    /* the same file with the second term's sign flipped: the loader refuses it, and says where */
+    size_t side = find_section(bytes, size, SW_TAG_SIDE);
+    sw__wr_f32(bytes + side + SW_SIDE_FIXED_SIZE + 2 * SW_SIDE_PER_COMPONENT + 4 * (TM * TC + 5), 2.0e38f);
+    fix_crc(bytes, size);
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_ERROR_NON_FINITE);
+    assert_explained(bytes, size, SW_ERROR_NON_FINITE, "SIDE 0, difference vector value 5: the components times their "
+                                                        "slopes overflow a float");
     free(bytes);
 }
 END_TEST

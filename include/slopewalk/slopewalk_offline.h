@@ -353,6 +353,18 @@ sw_result sw_model_write_memory(const sw_model_data *data, unsigned char **out_b
 /* The same into a file. Adds SW_ERROR_IO. */
 sw_result sw_model_write_file(const sw_model_data *data, const char *path, sw_error *err);
 
+/* Checks model bytes exactly as the runtime's loader does; when they fail, *err gets the
+ * loader's result and a sentence naming the section, the field and the value ("SKEL, joint 3
+ * (RightUpLeg) parent: 7 is not an earlier joint"), which the runtime, returning a code alone,
+ * cannot give. name (NULL: "<memory>") goes into err->file. Returns the loader's result: SW_OK
+ * for bytes it loads. Allocates nothing. */
+sw_result sw_model_check_memory(const void *data, size_t size, const char *name, sw_error *err);
+
+/* The runtime's sw_model_load_file, with a message: on failure *err names the file and, for a
+ * file the loader refuses, what sw_model_check_memory says. Errors: those of
+ * sw_model_load_file. */
+sw_result sw_model_read_file(const char *path, const sw_model_desc *desc, sw_model **out, sw_error *err);
+
 /* Serialises and loads at once: the runtime model an engine would get from the file, for
  * tools and tests that fit and play in one process. desc as sw_model_load_memory's.
  * Errors: those of sw_model_write_memory and sw_model_load_memory (the latter in *err too). */

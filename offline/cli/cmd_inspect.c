@@ -103,9 +103,9 @@ int sw_cmd_inspect(int argc, char **argv) {
         return SW_EXIT_USAGE;
     }
     sw_model *model;
-    sw_result r = sw_model_load_file(path, NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", path, sw_result_string(r));
+    sw_error err;
+    if (sw_model_read_file(path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     if (json) print_json(model);

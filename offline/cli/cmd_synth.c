@@ -66,13 +66,13 @@ int sw_cmd_synth(int argc, char **argv) {
         return SW_EXIT_USAGE;
     }
     sw_model *model;
-    sw_result r = sw_model_load_file(model_path, NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(r));
+    sw_error err;
+    if (sw_model_read_file(model_path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     sw_bvh level, out;
-    sw_error err;
+    sw_result r;
     if (sw_bvh_read_file(input, NULL, &level, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         sw_model_destroy(model);
