@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(slopewalk VERSION 0.1.0 LANGUAGES C)
+project(slopewalk VERSION 0.2.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -48,18 +48,32 @@ set(SW_RUNTIME_SOURCES
   src/result.c
   src/allocator.c
   src/rotation.c
+  src/angle.c
   src/crc32.c
   src/model_load.c
+  src/layout.c
   src/dtw_core.c
   src/walk.c
   src/character.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
 add_library(slopewalk_static STATIC ${SW_RUNTIME_SOURCES})
-set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# While the major version is 0 every minor version may break the ABI, so the soname carries
+# MAJOR.MINOR (libslopewalk.so.0.2); from 1.0 on, MAJOR alone.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(SW_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(SW_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(slopewalk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${SW_SOVERSION})
 set_target_properties(slopewalk_static PROPERTIES OUTPUT_NAME slopewalk POSITION_INDEPENDENT_CODE ON)
+# Only what slopewalk.h marks SW_API is exported; the sw__ helpers the files share stay inside.
+# SW_BUILD_SHARED selects dllexport on Windows; users of the static library get SW_STATIC.
+target_compile_definitions(slopewalk PRIVATE SW_BUILD_SHARED)
+target_compile_definitions(slopewalk_static PUBLIC SW_STATIC)
 foreach(t slopewalk slopewalk_static)
   sw_target_defaults(${t})
-  target_include_directories(${t} PRIVATE src)
+  target_include_directories(${t} PRIVATE src src/shared)
+  set_target_properties(${t} PROPERTIES C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 # The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.
@@ -67,39 +81,59 @@ set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:
 add_library(slopewalk::slopewalk ALIAS slopewalk)
 add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 
+# The runtime's private headers that the offline side shares (src/shared: the DTW core, the
+# model file's layout, the angle helpers), so that the fit and binding compute alike and the
+# writer and the loader agree byte for byte. Never installed: engines see slopewalk.h only.
+add_library(slopewalk_internal INTERFACE)
+target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/src/shared)
+
 # --- the offline library: may link the runtime, never the other way round ----------------
+# Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json motion gen dtw pca fit synth derive eval report)
+set(SW_OFFLINE_HEADERS)
+foreach(h ${SW_OFFLINE_HEADER_NAMES})
+  list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
+endforeach()
 add_library(slopewalk_offline
-  offline/error.c
-  offline/skeleton.c
-  offline/bvh_number.c
-  offline/bvh_read.c
-  offline/bvh_write.c
-  offline/fk.c
-  offline/gen_skeleton.c
-  offline/gen_walk.c
-  offline/gen_set.c
-  offline/fs.c
-  offline/atomic_file.c
-  offline/manifest.c
-  offline/json.c
-  offline/model_write.c
-  offline/model_check.c
-  offline/fit.c
-  offline/fit_stats.c
-  offline/report.c
-  offline/level_cycle.c
-  offline/synth.c
-  offline/derive.c
-  offline/eval.c
-  offline/svg_plot.c
-  offline/cycle.c
-  offline/prepare.c
-  offline/dtw.c
-  offline/pca.c)
+  offline/io/error.c
+  offline/io/fs.c
+  offline/io/atomic_file.c
+  offline/io/finite.c
+  offline/io/skeleton.c
+  offline/io/bvh_number.c
+  offline/io/bvh_read.c
+  offline/io/bvh_write.c
+  offline/io/manifest.c
+  offline/io/json.c
+  offline/io/model_write.c
+  offline/io/model_check.c
+  offline/motion/fk.c
+  offline/motion/cycle.c
+  offline/motion/prepare.c
+  offline/motion/level_cycle.c
+  offline/gen/gen_desc.c
+  offline/gen/gen_skeleton.c
+  offline/gen/gen_walk.c
+  offline/gen/gen_set.c
+  offline/fit/dtw.c
+  offline/fit/pca.c
+  offline/fit/fit.c
+  offline/fit/fit_stats.c
+  offline/eval/synth.c
+  offline/eval/derive.c
+  offline/eval/eval.c
+  offline/report/report.c
+  offline/report/svg_plot.c)
 sw_target_defaults(slopewalk_offline)
-target_include_directories(slopewalk_offline PRIVATE offline)
 set_target_properties(slopewalk_offline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(slopewalk_offline PUBLIC slopewalk_static)
+
+# The offline library's private headers (offline/<area>/*.h, included as "area/name.h"), for
+# the library itself and for the tests that check its internals. Never installed.
+add_library(slopewalk_offline_internal INTERFACE)
+target_include_directories(slopewalk_offline_internal INTERFACE ${PROJECT_SOURCE_DIR}/offline)
+target_link_libraries(slopewalk_offline_internal INTERFACE slopewalk_internal)
+target_link_libraries(slopewalk_offline PRIVATE $<BUILD_INTERFACE:slopewalk_offline_internal>)
 
 # --- the command-line tool -----------------------------------------------------------------
 add_executable(slopewalk_cli
@@ -127,6 +161,7 @@ install(TARGETS slopewalk slopewalk_static slopewalk_offline EXPORT slopewalkTar
 install(TARGETS slopewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/slopewalk/slopewalk.h include/slopewalk/slopewalk_offline.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk)
+install(FILES ${SW_OFFLINE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slopewalk/offline)
 install(EXPORT slopewalkTargets NAMESPACE slopewalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)
 configure_package_config_file(cmake/slopewalkConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slopewalkConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slopewalk)

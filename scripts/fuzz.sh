@@ -30,13 +30,13 @@ seeds_model_roundtrip=()
 
 out=build-fuzz
 mkdir -p "$out/obj"
-flags=(-std=c11 -g -O1 -fno-sanitize-recover=all -Iinclude -Isrc $(pkg-config --cflags cglm))
+flags=(-std=c11 -g -O1 -fno-sanitize-recover=all -Iinclude -Isrc -Isrc/shared -Ioffline $(pkg-config --cflags cglm))
 lib_flags=(-fsanitize=fuzzer-no-link,address,undefined)
 echo "== building the libraries with clang (ASan, UBSan, fuzzer coverage)"
 objects=()
 while IFS= read -r src; do
   obj="$out/obj/$(echo "$src" | tr / _).o"
-  clang "${flags[@]}" "${lib_flags[@]}" -I"$(dirname "$src")" -Ioffline -c "$src" -o "$obj"
+  clang "${flags[@]}" "${lib_flags[@]}" -I"$(dirname "$src")" -c "$src" -o "$obj"
   objects+=("$obj")
 done < <(find src offline -name '*.c' -not -path 'offline/cli/*' | sort)
 rm -f "$out/libsw_fuzz.a"

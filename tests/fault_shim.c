@@ -1,6 +1,6 @@
 /*
  * Fault injection for the tests (LD_PRELOAD): makes the system calls of the offline library's
- * file writer (offline/atomic_file.c) fail or stall, in an unmodified slopewalk binary.
+ * file writer (offline/io/atomic_file.c) fail or stall, in an unmodified slopewalk binary.
  *
  *   SW_FAULT="write N ERRNO"  the Nth write(2) to a regular file writes half its bytes and
  *                             returns short; it and every later one then fail with ERRNO

@@ -35,4 +35,28 @@ int sw_test_remove_dir(const char *dir);
  * or -1 when it could not be run. */
 int sw_test_run_cli(const char *args, char *out, size_t size);
 
+#if defined(SW_TEST_MALLOC_WRAP)
+/* Makes every later malloc of exactly `size` bytes in this process fail (return NULL), until
+ * sw_test_fail_malloc(0). Check runs each test in its own process, so nothing leaks into the
+ * next test. Only where the runner is linked with -Wl,--wrap=malloc (SW_TEST_MALLOC_WRAP). */
+void sw_test_fail_malloc(size_t size);
+/* Allocations refused since the last sw_test_fail_malloc call. */
+int sw_test_malloc_failures(void);
+void *__wrap_malloc(size_t size);
+void *__real_malloc(size_t size);
+#endif
+
+/* A small set for fixtures that need a model on the generator's skeleton: 2 people at 0 and
+ * 10 degrees, 5 s each (a fit of it takes well under a second). */
+sw_gen_desc sw_test_small_set(uint64_t seed);
+
+/* Generates the set `gen` describes into a temporary directory, fits it, loads the model from
+ * memory into *out_model and removes the directory. out_fit (optional) keeps the fit (free
+ * with sw_fit_free). Aborts the process on failure (for fixtures). */
+void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model);
+
+/* Person `person`'s prepared level cycle at `slope` from the generator (sw_level_cycle_free).
+ * Aborts the process on failure. */
+void sw_test_level_cycle(const sw_gen_desc *gen, int person, double slope, sw_level_cycle *out);
+
 #endif

@@ -89,7 +89,7 @@ static void compare(const sw_model *model, const sw_model_data *d) {
     for (int j = 0; j < sk->joint_count; j++) {
         const sw_joint *w = &sk->joints[j];
         sw_model_joint r;
-        if (!sw_model_get_joint(model, j, &r)) FAIL("joint %d is missing", j);
+        if (sw_model_get_joint(model, j, &r) != SW_OK) FAIL("joint %d is missing", j);
         if (strcmp(r.name, w->name) != 0 || r.parent != w->parent || r.channel_count != w->channel_count ||
             r.first_channel != w->first_channel || r.has_end_site != (w->has_end_site != 0))
             FAIL("joint %d differs", j);
@@ -107,7 +107,7 @@ static void compare(const sw_model *model, const sw_model_data *d) {
     for (int s = 0; s < d->side_count; s++) {
         const sw_model_side_data *w = &d->sides[s];
         sw_model_side r;
-        if (!sw_model_get_side(model, w->side, &r)) FAIL("side %d is missing", w->side);
+        if (sw_model_get_side(model, w->side, &r) != SW_OK) FAIL("side %d is missing", w->side);
         if (r.component_count != w->component_count) FAIL("side %d: K differs", s);
         same_f64(r.cycle_intercept, w->cycle_intercept, "cycle_intercept");
         same_f64(r.cycle_slope, w->cycle_slope, "cycle_slope");
