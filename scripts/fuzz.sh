@@ -5,7 +5,7 @@
 # inputs executed, libFuzzer's coverage (cov: code edges reached, ft: features) and the
 # findings. docs/reliability.md has the figures of the last long run.
 #   scripts/fuzz.sh [-j JOBS] [SECONDS [TARGET...]]
-#   targets: bvh model manifest model_roundtrip (default: all); -j: targets run at once (1)
+#   targets: bvh model manifest model_roundtrip bind (default: all); -j: targets run at once (1)
 # The corpus grows in build-fuzz/corpus/TARGET across runs. A finding (crash-*, leak-*,
 # timeout-*, oom-*) lands in build-fuzz/findings/TARGET/; once fixed it is copied into
 # tests/data/fuzz/TARGET/, which CTest replays under the sanitizers (the fuzz_TARGET tests).
@@ -19,7 +19,7 @@ fi
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest model_roundtrip)
+[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest model_roundtrip bind)
 command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 
 # Seeds of each target besides tests/fuzz/corpus/TARGET (files or directories).
@@ -27,6 +27,7 @@ seeds_bvh=(tests/data/bad)
 seeds_model=(tests/data/model_v1.swm)
 seeds_manifest=()
 seeds_model_roundtrip=()
+seeds_bind=()
 
 out=build-fuzz
 mkdir -p "$out/obj"

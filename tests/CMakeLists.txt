@@ -6,7 +6,7 @@ set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli faults limits)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli faults limits threads)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -47,7 +47,7 @@ endforeach()
 # The fuzz targets (tests/fuzz; scripts/fuzz.sh runs them long with libFuzzer) replayed once
 # over their seeds and over every input that once failed (tests/data/fuzz/TARGET): a finding,
 # once fixed, stays a regression test, under the sanitizers in the ASan build.
-set(SW_FUZZ_TARGETS bvh model manifest model_roundtrip)
+set(SW_FUZZ_TARGETS bvh model manifest model_roundtrip bind)
 set(SW_FUZZ_SEEDS_bvh ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 set(SW_FUZZ_SEEDS_model ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
 foreach(target ${SW_FUZZ_TARGETS})
@@ -99,6 +99,18 @@ target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DE
 add_test(NAME abi_exports
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_exports.sh $<TARGET_FILE:slopewalk> ${PROJECT_SOURCE_DIR}/include
           ${PROJECT_VERSION})
+
+# The runtime's soak (docs/reliability.md): a program to run by hand at full length (10,000
+# characters x 100,000 frames), and a short run in CTest. --wrap counts every malloc-family
+# call of the process, the runtime's included.
+add_executable(soak_runtime soak_runtime.c test_util.c)
+sw_target_defaults(soak_runtime)
+target_link_libraries(soak_runtime PRIVATE slopewalk_offline PkgConfig::CHECK)
+target_compile_definitions(soak_runtime PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
+target_link_options(soak_runtime PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+add_test(NAME soak_runtime_short COMMAND soak_runtime 700 3000)
+set_tests_properties(soak_runtime_short PROPERTIES TIMEOUT 600)
 
 # An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
 # under the sanitizers: the consumer is built without them.

@@ -28,6 +28,7 @@ Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
 Suite *sw_faults_suite(void);
 Suite *sw_limits_suite(void);
+Suite *sw_threads_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 static const struct {
@@ -42,6 +43,7 @@ static const struct {
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
     {"faults", sw_faults_suite},
     {"limits", sw_limits_suite},
+    {"threads", sw_threads_suite},
 };
 
 int main(int argc, char **argv) {
