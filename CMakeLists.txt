@@ -27,8 +27,10 @@ if(SW_WERROR)
   list(APPEND SW_WARNINGS -Werror)
 endif()
 if(SW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: a float beyond an int's range cast to int (GCC leaves it out of
+  # -fsanitize=undefined; clang has it there).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 option(SW_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/tsan.sh; not with SW_SANITIZE)" OFF)
 if(SW_SANITIZE_THREAD)

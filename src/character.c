@@ -289,11 +289,13 @@ sw_result sw_character_pose(const sw_character *ch, float *out_channels, size_t 
 /* sin and cos of n half-angles given in degrees, to about 1e-7: Cody-Waite reduction to
  * [-pi/4, pi/4] and the Cephes minimax polynomials, branch-free so the loop vectorises. libm's
  * sinf and cosf, two calls per rotation channel, were most of a quaternion pose. Beyond
- * |x| = 8192 rad the reduction loses digits; such angles go through libm. */
+ * |x| = 8192 rad the reduction loses digits; such angles are reduced modulo 720 degrees and
+ * go through libm. */
 static void half_angle_sincos(const float *deg, int n, float *out_s, float *out_c) {
     for (int i = 0; i < n; i++) {
         float x = deg[i] * 0.0087266462599716f; /* degrees to radians, halved */
         float q = x * 0.63661977236758134f;     /* x / (pi / 2), rounded by a cast */
+        q = fabsf(x) <= 8192.0f ? q : 0.0f;     /* a larger q overflows the cast; libm takes those below */
         int quadrant = (int)(q + (q >= 0.0f ? 0.5f : -0.5f));
         float j = (float)quadrant;
         float y = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
@@ -307,7 +309,9 @@ static void half_angle_sincos(const float *deg, int n, float *out_s, float *out_
     }
     for (int i = 0; i < n; i++)
         if (!(fabsf(deg[i]) <= 8192.0f / 0.0087266462599716f)) {
-            float x = deg[i] * 0.0087266462599716f;
+            /* reduced in degrees first (fmodf is exact): the product of a huge angle and pi/360
+             * would keep no digit of the angle's turn */
+            float x = fmodf(deg[i], 720.0f) * 0.0087266462599716f;
             out_s[i] = sinf(x);
             out_c[i] = cosf(x);
         }

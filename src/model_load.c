@@ -289,9 +289,12 @@ static sw_result check_array(parsed *m, const section *sec, const char *name, ui
 }
 
 /* The side's difference vector D = sum_k slope_k e_k, as the loader computes it for every
- * character: finite lines and components can still overflow a float. */
+ * character: finite lines and components can still overflow a float; and D times the largest
+ * slope a character may ask for must stay within SW_MODEL_MAX_DELTA. */
 static sw_result check_direction(parsed *m, int s, uint64_t mc) {
     const unsigned char *b = m->side[s].body, *comp = b + SW_SIDE_FIXED_SIZE + (size_t)m->component_count[s] * SW_SIDE_PER_COMPONENT;
+    double largest = 0.0;
+    uint64_t at = 0;
     for (uint64_t i = 0; i < mc; i++) {
         double sum = 0.0;
         for (uint32_t q = 0; q < m->component_count[s]; q++)
@@ -300,7 +303,16 @@ static sw_result check_direction(parsed *m, int s, uint64_t mc) {
         if (!isfinite((float)sum))
             return refuse(m, SW_ERROR_NON_FINITE, "SIDE %d, difference vector value %llu: the components times their slopes "
                           "overflow a float (%g)", s, (unsigned long long)i, sum);
+        if (fabs((double)(float)sum) > largest) {
+            largest = fabs((double)(float)sum);
+            at = i;
+        }
     }
+    double reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(m->parameter_min), fabs(m->parameter_max));
+    if (largest * reach > SW_MODEL_MAX_DELTA)
+        return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "SIDE %d, difference vector value %llu: %g per unit times the largest "
+                      "slope a character may ask for (%g) passes %g", s, (unsigned long long)at, largest, reach,
+                      SW_MODEL_MAX_DELTA);
     return SW_OK;
 }
 

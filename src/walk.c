@@ -88,7 +88,10 @@ sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw
     if (r != SW_OK) return r;
     if (out->frame_count < 3 || out->frame_count > SW_WALK_MAX_FRAMES) return SW_ERROR_INVALID_ARGUMENT;
     if (!(out->frame_rate > 0.0f && out->frame_rate <= 10000.0f)) return SW_ERROR_INVALID_ARGUMENT;
-    if (!isfinite(out->ground_speed) || out->ground_speed < 0.0f) return SW_ERROR_INVALID_ARGUMENT;
+    /* a tiny rate (a denormal passes the test above) would make T_own, and so the state's
+     * cycle duration, overflow a float */
+    if ((double)(out->frame_count - 1) / (double)out->frame_rate > (double)SW_WALK_MAX_DURATION) return SW_ERROR_INVALID_ARGUMENT;
+    if (!(out->ground_speed >= 0.0f && out->ground_speed <= SW_WALK_MAX_VALUE)) return SW_ERROR_INVALID_ARGUMENT;
     if (!out->allocator.alloc != !out->allocator.free) return SW_ERROR_INVALID_ARGUMENT;
     size_t scratch;
     if (!sw__walk_scratch_size(model, out->frame_count, &scratch)) return SW_ERROR_INVALID_ARGUMENT;
@@ -97,8 +100,10 @@ sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw
 
 sw_result sw__walk_check_values(const sw_walk_desc *desc) {
     size_t count = (size_t)desc->frame_count * desc->channel_count;
-    for (size_t i = 0; i < count; i++)
+    for (size_t i = 0; i < count; i++) {
         if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
+        if (fabsf(desc->cycle[i]) > SW_WALK_MAX_VALUE) return SW_ERROR_INVALID_ARGUMENT; /* FLT_MAX - -FLT_MAX overflows */
+    }
     return SW_OK;
 }
 

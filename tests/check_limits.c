@@ -4,6 +4,7 @@
  * cap. (The manifest's caps are tested in check_manifest.c, the model loader's in
  * check_model.c.)
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,8 @@
 
 Suite *sw_limits_suite(void);
 
-/* A one-joint BVH (3 rotation channels) of `frames` frames, frame f holding f % 7, 1, -2. */
+/* A one-joint BVH (3 rotation channels) of `frames` frames, frame f holding f % 7, 1, -2, as a
+ * NUL-terminated text of *size bytes. */
 static char *long_bvh(int frames, size_t *size) {
     const char *head = "HIERARCHY\nROOT hip\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
                        "\tEnd Site\n\t{\n\t\tOFFSET 0 1 0\n\t}\n}\nMOTION\n";
@@ -25,6 +27,7 @@ static char *long_bvh(int frames, size_t *size) {
         text[n] = (char)('0' + f % 7);
         n += 7;
     }
+    text[n] = '\0'; /* for the tests that edit it as a string; not part of the size */
     *size = n;
     return text;
 }
@@ -151,6 +154,124 @@ START_TEST(fit_too_big_for_the_pca_is_refused_before_reading_the_clips) {
 }
 END_TEST
 
+/* ---- the runtime at the edges of its inputs (what fuzz_bind found) ------------------------ */
+
+static struct {
+    sw_model *model;
+    sw_level_cycle cycle;
+} rt;
+
+static void runtime_setup(void) {
+    sw_gen_desc gen = sw_test_small_set(7);
+    sw_test_fit_model(&gen, NULL, &rt.model);
+    sw_test_level_cycle(&gen, 0, 0.0, &rt.cycle);
+}
+
+static void runtime_teardown(void) {
+    sw_model_destroy(rt.model);
+    sw_level_cycle_free(&rt.cycle);
+}
+
+/* The binding's caps: a rate so small that the cycle lasts longer than SW_WALK_MAX_DURATION (a
+ * denormal rate made the state's cycle duration infinite), a ground speed or a value beyond
+ * SW_WALK_MAX_VALUE (FLT_MAX - -FLT_MAX overflows the interpolation); just inside, it binds. */
+START_TEST(walk_caps) {
+    const size_t n = (size_t)rt.cycle.frame_count * (size_t)rt.cycle.channel_count;
+    float *values = malloc(n * sizeof *values);
+    ck_assert_ptr_nonnull(values);
+    memcpy(values, rt.cycle.values, n * sizeof *values);
+    const double seconds = (double)(rt.cycle.frame_count - 1);
+    const struct {
+        float rate, ground_speed, value;
+        sw_result expected;
+    } cases[] = {
+        {1e-40f, 0.0f, 1.0f, SW_ERROR_INVALID_ARGUMENT},
+        {(float)(seconds / 3601.0), 0.0f, 1.0f, SW_ERROR_INVALID_ARGUMENT},
+        {(float)(seconds / 3599.0), 0.0f, 1.0f, SW_OK},
+        {120.0f, 1e31f, 1.0f, SW_ERROR_INVALID_ARGUMENT},
+        {120.0f, 1e29f, 1.0f, SW_OK},
+        {120.0f, 0.0f, 3e30f, SW_ERROR_INVALID_ARGUMENT},
+        {120.0f, 0.0f, -1e30f, SW_OK},
+        {120.0f, 0.0f, NAN, SW_ERROR_NON_FINITE},
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        values[7] = cases[c].value;
+        sw_walk_desc wd = sw_level_cycle_walk_desc(&rt.cycle);
+        wd.cycle = values;
+        wd.frame_rate = cases[c].rate;
+        wd.ground_speed = cases[c].ground_speed;
+        sw_walk *walk = NULL;
+        sw_result r = sw_walk_create(rt.model, &wd, &walk);
+        ck_assert_msg(r == cases[c].expected, "case %zu: %s", c, sw_result_string(r));
+        if (walk) {
+            /* what binds plays: the state's numbers stay finite */
+            sw_character_desc cd = {0};
+            cd.walk = walk;
+            sw_character *ch;
+            ck_assert_int_eq(sw_character_create(rt.model, &cd, &ch), SW_OK);
+            sw_character_update(ch, 1.0f / 60.0f, 15.0f);
+            sw_character_state st;
+            sw_character_get_state(ch, &st);
+            ck_assert(isfinite(st.cycle_duration) && isfinite(st.root_speed) && isfinite(st.time_scale));
+            sw_character_destroy(ch);
+            sw_walk_destroy(walk);
+        }
+    }
+    free(values);
+}
+END_TEST
+
+/* Angles far beyond a turn (a cycle value of 1e12 degrees) go through the quaternion output
+ * without the fast sine's cast overflowing, and come out as the rotation by that many degrees. */
+START_TEST(huge_angles_give_the_right_quaternion) {
+    const size_t C = (size_t)rt.cycle.channel_count, n = (size_t)rt.cycle.frame_count * C;
+    float *values = malloc(n * sizeof *values);
+    memcpy(values, rt.cycle.values, n * sizeof *values);
+    /* the first joint with exactly one rotation channel about X, else the root's rotations */
+    sw_model_joint joint;
+    int j = -1, channel = -1;
+    sw_model_info info;
+    sw_model_get_info(rt.model, &info);
+    for (int k = 0; k < info.joint_count && j < 0; k++) {
+        ck_assert_int_eq(sw_model_get_joint(rt.model, k, &joint), SW_OK);
+        for (int c = 0; c < joint.channel_count; c++)
+            if (joint.channels[c] == 3 && joint.channel_count == 3) {
+                j = k;
+                channel = joint.first_channel + c;
+            }
+    }
+    ck_assert_int_ge(j, 0);
+    const float huge = 1e12f; /* 999999995904 in float, 144 modulo 720 */
+    for (int f = 0; f < rt.cycle.frame_count; f++) {
+        for (int c = 0; c < joint.channel_count; c++) values[(size_t)f * C + (size_t)joint.first_channel + (size_t)c] = 0.0f;
+        values[(size_t)f * C + (size_t)channel] = huge;
+    }
+    sw_walk_desc wd = sw_level_cycle_walk_desc(&rt.cycle);
+    wd.cycle = values;
+    sw_character_desc cd = {0};
+    cd.bind = &wd;
+    sw_character *ch;
+    ck_assert_int_eq(sw_character_create(rt.model, &cd, &ch), SW_OK);
+    float *q = malloc(4 * (size_t)info.joint_count * sizeof *q), root[3];
+    ck_assert_int_eq(sw_character_pose_quat(ch, q, 4 * (size_t)info.joint_count, root), SW_OK);
+    double half = 0.5 * fmod((double)huge, 720.0) * M_PI / 180.0;
+    double w = cos(half), x = sin(half);
+    if (w < 0.0) { /* either sign is the same rotation */
+        w = -w;
+        x = -x;
+    }
+    const float *got = q + 4 * j;
+    double sign = got[3] < 0.0f ? -1.0 : 1.0;
+    ck_assert_msg(fabs(sign * got[0] - x) < 1e-6 && fabs(got[1]) < 1e-6 && fabs(got[2]) < 1e-6 &&
+                      fabs(sign * got[3] - w) < 1e-6,
+                  "joint %d: (%g %g %g %g), want (%g 0 0 %g)", j, (double)got[0], (double)got[1], (double)got[2],
+                  (double)got[3], x, w);
+    sw_character_destroy(ch);
+    free(q);
+    free(values);
+}
+END_TEST
+
 Suite *sw_limits_suite(void) {
     Suite *s = suite_create("limits");
     TCase *tc = tcase_create("limits");
@@ -159,5 +280,10 @@ Suite *sw_limits_suite(void) {
     tcase_add_test(tc, forward_kinematics_cap);
     tcase_add_test(tc, fit_too_big_for_the_pca_is_refused_before_reading_the_clips);
     suite_add_tcase(s, tc);
+    TCase *runtime = tcase_create("runtime");
+    tcase_add_unchecked_fixture(runtime, runtime_setup, runtime_teardown);
+    tcase_add_test(runtime, walk_caps);
+    tcase_add_test(runtime, huge_angles_give_the_right_quaternion);
+    suite_add_tcase(s, runtime);
     return s;
 }

@@ -573,6 +573,36 @@ START_TEST(writer_refuses_the_fuzz_findings) {
 }
 END_TEST
 
+/* A side whose difference vector times the largest slope a character may ask for (100 x the
+ * largest fitted value) passes 1e30 could overflow a pose (what fuzz_model found): the writer
+ * refuses to write it, and the loader refuses it, saying where. */
+START_TEST(difference_vector_too_large_for_any_pose) {
+    test_model t;
+    unsigned char *bytes = NULL;
+    size_t size;
+    sw_error err;
+    make_test_model(&t, 0);
+    t.slope[0] = 1e28; /* with components of about 0.1 and slopes up to 100 x 20: about 1e30 */
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_msg(strstr(err.message, "times the largest slope a character may ask for (2000) passes 1e+30"), "%s",
+                  err.message);
+    make_test_model(&t, 0);
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_OK);
+    size_t side = find_section(bytes, size, SW_TAG_SIDE);
+    sw__wr_f64(bytes + side + SW_SIDE_FIXED_SIZE + 20, 1e28); /* component 0's slope */
+    fix_crc(bytes, size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_ERROR_LIMIT_EXCEEDED);
+    assert_explained(bytes, size, SW_ERROR_LIMIT_EXCEEDED, "times the largest slope a character may ask for (2000) passes 1e+30");
+    /* a slope a thousand times smaller is fine: the bound is not a tight one */
+    sw__wr_f64(bytes + side + SW_SIDE_FIXED_SIZE + 20, 1e25);
+    fix_crc(bytes, size);
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_OK);
+    sw_model_destroy(model);
+    free(bytes);
+}
+END_TEST
+
 START_TEST(crc32_known_value) {
     /* the standard check value of CRC-32/ISO-HDLC */
     ck_assert_uint_eq(sw__crc32(0, "123456789", 9), 0xCBF43926u);
@@ -599,6 +629,7 @@ Suite *sw_model_suite(void) {
     tcase_add_test(tc, one_allocation_through_the_allocator);
     tcase_add_test(tc, writer_refuses_what_the_loader_would);
     tcase_add_test(tc, writer_refuses_the_fuzz_findings);
+    tcase_add_test(tc, difference_vector_too_large_for_any_pose);
     tcase_add_test(tc, crc32_known_value);
     suite_add_tcase(s, tc);
     return s;

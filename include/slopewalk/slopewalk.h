@@ -345,6 +345,11 @@ SW_API sw_result sw_model_check_layout(const sw_model *model, size_t channel_cou
  * ------------------------------------------------------------------------------------- */
 
 #define SW_WALK_MAX_FRAMES 4096
+/* A cycle's duration, (frame_count - 1) / frame_rate, is at most this many seconds. */
+#define SW_WALK_MAX_DURATION 3600.0f
+/* Every value of a cycle, and its ground speed, is within +-SW_WALK_MAX_VALUE: far beyond any
+ * angle or length, and small enough that no sum or difference the runtime forms overflows. */
+#define SW_WALK_MAX_VALUE 1e30f
 
 typedef struct sw_walk sw_walk;
 
@@ -354,13 +359,14 @@ typedef struct sw_walk_desc {
      * from a right-foot contact to the next one INCLUSIVE (the last frame is the closing
      * contact), Euler degrees in each joint's own order, the root facing +Z with its
      * horizontal travel removed (treadmill-like; slopewalk_offline.h's sw_level_cycle_from_bvh
-     * does this for a BVH). */
+     * does this for a BVH). Finite, within +-SW_WALK_MAX_VALUE. */
     const float *cycle;
     size_t channel_count;  /* floats per frame: must be the model's C */
     int frame_count;       /* N, 3..SW_WALK_MAX_FRAMES */
-    float frame_rate;      /* frames per second of the cycle, (0, 10000]; T_own = (N - 1) / rate */
+    float frame_rate;      /* frames per second of the cycle, (0, 10000]; T_own = (N - 1) / rate,
+                              at most SW_WALK_MAX_DURATION */
     float ground_speed;    /* the character's level walking speed (units/s), for
-                              sw_character_state.root_speed; 0 if unknown */
+                              sw_character_state.root_speed, [0, SW_WALK_MAX_VALUE]; 0 if unknown */
     const sw_layout *layout; /* optional: the cycle's joints, checked against the model's */
     sw_allocator allocator;
 } sw_walk_desc;
@@ -370,9 +376,10 @@ typedef struct sw_walk_desc {
  * The layout is checked before any value of the cycle is read: only frame_count x
  * channel_count floats are ever read from desc->cycle.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a desc or layout size this library does not know,
- * counts out of range, a rate out of range, half an allocator, a DTW run limit that cannot
- * stretch the model's M frames onto N), SW_ERROR_LAYOUT_MISMATCH (channel_count or the layout
- * is not the model's), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle),
+ * counts out of range, a rate or ground speed out of range, a cycle longer than
+ * SW_WALK_MAX_DURATION, a value beyond +-SW_WALK_MAX_VALUE, half an allocator, a DTW run limit
+ * that cannot stretch the model's M frames onto N), SW_ERROR_LAYOUT_MISMATCH (channel_count or
+ * the layout is not the model's), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle),
  * SW_ERROR_OUT_OF_MEMORY.
  * Allocation: the walk's block and a scratch block freed before return, both through the
  * desc's allocator; sw_walk_memory_size gives their sizes. Time: one DTW of M x N cells

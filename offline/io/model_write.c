@@ -87,14 +87,17 @@ static int finite_all(const double *v, size_t n) {
     return 1;
 }
 
-/* The first value of the side's difference vector sum_k slope_k e_k that is not a finite
- * float, computed as the loader computes it (double sums of the stored floats); mc when none. */
-static size_t direction_overflow(const sw_model_side_data *side, size_t mc) {
+/* The side's difference vector sum_k slope_k e_k as the loader computes it (double sums of
+ * the stored floats): the first value that is not a finite float (mc when none), and the
+ * largest magnitude. */
+static size_t direction_overflow(const sw_model_side_data *side, size_t mc, double *largest) {
+    *largest = 0.0;
     for (size_t i = 0; i < mc; i++) {
         double sum = 0.0;
         for (int q = 0; q < side->component_count; q++)
             sum += side->slope[q] * (double)(float)side->components[(size_t)q * mc + i];
         if (!isfinite((float)sum)) return i;
+        *largest = fmax(*largest, fabs((double)(float)sum));
     }
     return mc;
 }
@@ -167,8 +170,12 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             BAD("side %d holds a non-finite value", i);
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
-        size_t at = direction_overflow(side, mc);
+        double largest, reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(d->parameter_min), fabs(d->parameter_max));
+        size_t at = direction_overflow(side, mc, &largest);
         if (at < mc) BAD("side %d: the difference vector overflows a float at value %zu", i, at);
+        if (largest * reach > SW_MODEL_MAX_DELTA)
+            BAD("side %d: the difference vector (up to %g per unit) times the largest slope a character may ask for "
+                "(%g) passes %g, so a pose could overflow", i, largest, reach, SW_MODEL_MAX_DELTA);
     }
     return SW_OK;
 }

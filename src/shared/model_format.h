@@ -10,6 +10,11 @@
 #define SW_MODEL_FLAG_DOWNHILL 1u
 #define SW_MODEL_NAME_MAX 63u
 #define SW_MODEL_MAX_SAMPLES 1000000u /* samples (and people) a fit may have had */
+/* A character asks for at most 100 (sw_character_desc.extrapolation's cap) x the largest fitted
+ * |parameter|; a side whose difference vector times that slope passes SW_MODEL_MAX_DELTA is
+ * refused, so that no pose can overflow a float. */
+#define SW_MODEL_MAX_EXTRAPOLATION 100.0
+#define SW_MODEL_MAX_DELTA 1e30
 
 static const unsigned char sw__model_magic[8] = {0x53, 0x57, 0x4D, 0x44, 0x0D, 0x0A, 0x1A, 0x0A};
 
