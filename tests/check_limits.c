@@ -272,6 +272,102 @@ START_TEST(huge_angles_give_the_right_quaternion) {
 }
 END_TEST
 
+/* The fixture's cycle resampled to n frames over the same duration (linear interpolation). */
+static float *resampled(int n, float *rate) {
+    const int N = rt.cycle.frame_count;
+    const size_t C = (size_t)rt.cycle.channel_count;
+    float *v = malloc((size_t)n * C * sizeof *v);
+    ck_assert_ptr_nonnull(v);
+    for (int f = 0; f < n; f++) {
+        double t = (double)f * (N - 1) / (n - 1);
+        int i = (int)t < N - 1 ? (int)t : N - 2;
+        double u = t - i;
+        for (size_t c = 0; c < C; c++)
+            v[(size_t)f * C + c] = (float)((1 - u) * rt.cycle.values[(size_t)i * C + c] + u * rt.cycle.values[(size_t)(i + 1) * C + c]);
+    }
+    *rate = (float)(rt.cycle.frame_rate * (n - 1) / (N - 1));
+    return v;
+}
+
+static size_t asked_total;
+static int asked_count;
+static void *asked_alloc(size_t size, void *user) {
+    (void)user;
+    asked_total += size;
+    asked_count++;
+    return malloc(size);
+}
+static void asked_free(void *p, void *user) {
+    (void)user;
+    free(p);
+}
+
+/* A cycle of SW_WALK_MAX_FRAMES frames binds, in the memory sw_walk_memory_size states (and
+ * the binding asks for exactly that); one frame more is refused. */
+START_TEST(longest_cycle_binds_in_stated_memory) {
+    float rate;
+    float *v = resampled(SW_WALK_MAX_FRAMES + 1, &rate);
+    size_t bytes = 0, scratch = 0;
+    ck_assert_int_eq(sw_walk_memory_size(rt.model, SW_WALK_MAX_FRAMES, &bytes, &scratch), SW_OK);
+    ck_assert_int_eq(sw_walk_memory_size(rt.model, SW_WALK_MAX_FRAMES + 1, &bytes, &scratch), SW_ERROR_INVALID_ARGUMENT);
+    sw_walk_desc wd = sw_level_cycle_walk_desc(&rt.cycle);
+    wd.cycle = v;
+    wd.frame_count = SW_WALK_MAX_FRAMES + 1;
+    wd.frame_rate = rate;
+    sw_walk *walk = NULL;
+    ck_assert_int_eq(sw_walk_create(rt.model, &wd, &walk), SW_ERROR_INVALID_ARGUMENT);
+    free(v);
+    v = resampled(SW_WALK_MAX_FRAMES, &rate);
+    wd.cycle = v;
+    wd.frame_count = SW_WALK_MAX_FRAMES;
+    wd.frame_rate = rate;
+    ck_assert_int_eq(sw_walk_memory_size(rt.model, SW_WALK_MAX_FRAMES, &bytes, &scratch), SW_OK);
+    fprintf(stderr, "limits: a %d-frame cycle of %d channels binds in a %zu-byte walk and a %zu-byte scratch block\n",
+            SW_WALK_MAX_FRAMES, rt.cycle.channel_count, bytes, scratch);
+    wd.allocator = (sw_allocator){asked_alloc, asked_free, NULL};
+    ck_assert_int_eq(sw_walk_create(rt.model, &wd, &walk), SW_OK);
+    ck_assert_int_eq(asked_count, 2);
+    ck_assert_uint_eq(asked_total, bytes + scratch);
+    sw_walk_info info;
+    sw_walk_get_info(walk, &info);
+    ck_assert_int_eq(info.frame_count, SW_WALK_MAX_FRAMES);
+    sw_walk_destroy(walk);
+    free(v);
+}
+END_TEST
+
+/* A clip captured so fast that one gait cycle has more frames than the runtime binds (a
+ * generated walk at 1000 fps, each frame interpolated into four: about 4,400 per cycle):
+ * synth says which cap and what to do. */
+START_TEST(synth_names_the_cycle_cap) {
+    sw_gen_desc g = sw_test_small_set(7);
+    g.duration_s = 3.0;
+    g.fps = 1000.0;
+    sw_bvh slow, fast;
+    ck_assert_int_eq(sw_gen_walk(&g, 0, 0.0, &slow, NULL), SW_OK);
+    const int C = slow.skeleton.channel_count, F = 4 * (slow.frame_count - 1) + 1;
+    ck_assert_int_eq(sw_bvh_create(&slow.skeleton, F, slow.frame_time / 4.0, &fast), SW_OK);
+    for (int f = 0; f < F; f++) {
+        int i = f / 4 < slow.frame_count - 1 ? f / 4 : slow.frame_count - 2;
+        double u = (f - 4.0 * i) / 4.0;
+        for (int c = 0; c < C; c++)
+            fast.values[(size_t)f * C + c] = (1 - u) * slow.values[(size_t)i * C + c] + u * slow.values[(size_t)(i + 1) * C + c];
+    }
+    sw_synth_options o = {0};
+    o.slope = 10.0;
+    o.name = "fast.bvh";
+    sw_bvh out;
+    sw_synth_result res;
+    sw_error err;
+    ck_assert_int_eq(sw_synth(rt.model, &fast, &o, &out, &res, &err), SW_ERROR_LIMIT_EXCEEDED);
+    ck_assert_msg(strstr(err.message, "more than the runtime binds (SW_WALK_MAX_FRAMES, 4096); resample the clip"), "%s",
+                  err.message);
+    ck_assert_str_eq(err.file, "fast.bvh");
+    sw_bvh_free(&slow);
+    sw_bvh_free(&fast);
+}
+END_TEST
+
 Suite *sw_limits_suite(void) {
     Suite *s = suite_create("limits");
     TCase *tc = tcase_create("limits");
@@ -284,6 +380,8 @@ Suite *sw_limits_suite(void) {
     tcase_add_unchecked_fixture(runtime, runtime_setup, runtime_teardown);
     tcase_add_test(runtime, walk_caps);
     tcase_add_test(runtime, huge_angles_give_the_right_quaternion);
+    tcase_add_test(runtime, longest_cycle_binds_in_stated_memory);
+    tcase_add_test(runtime, synth_names_the_cycle_cap);
     suite_add_tcase(s, runtime);
     return s;
 }

@@ -62,6 +62,12 @@ static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synt
 static sw_result bind(const sw_model *model, const sw_level_cycle *cycle, const sw_synth_options *o, const char *name,
                       sw_character **out, sw_error *err) {
     sw_walk_desc walk = sw_level_cycle_walk_desc(cycle);
+    if (cycle->frame_count > SW_WALK_MAX_FRAMES) {
+        sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, name, 0, 0,
+                      "the level cycle has %d frames, more than the runtime binds (SW_WALK_MAX_FRAMES, %d); "
+                      "resample the clip to a lower frame rate", cycle->frame_count, SW_WALK_MAX_FRAMES);
+        return SW_ERROR_LIMIT_EXCEEDED;
+    }
     sw_character_desc cd = {0};
     cd.bind = &walk;
     cd.extrapolation = (float)o->extrapolation;
