@@ -213,23 +213,28 @@ static void assert_says(const outcome *o, const char *file, const char *what) {
 static const struct {
     const char *spec;
     int no_tmpfile;
+    long fsize_limit;
     const char *says;
 } model_faults[] = {
-    {"write 1 ENOSPC", 0, "writing failed: No space left on device; the previous file is unchanged"},
-    {"write 1 EIO", 0, "writing failed: Input/output error; the previous file is unchanged"},
-    {"write 2 ENOSPC", 0, "writing failed: No space left on device"}, /* after a first whole write */
-    {"write 1 EDQUOT", 1, "writing failed: Disk quota exceeded"},
-    {"write 2 EIO", 1, "writing failed: Input/output error"},
-    {"fsync 1 EIO", 0, "flushing to disk (fsync) failed: Input/output error; the previous file is unchanged"},
-    {"fsync 1 ENOSPC", 1, "flushing to disk (fsync) failed: No space left on device"},
-    {"rename 1 EIO", 0, "replacing the file (rename) failed: Input/output error; the previous file is unchanged"},
-    {"rename 1 ENOSPC", 1, "replacing the file (rename) failed: No space left on device"},
+    {"write 1 ENOSPC", 0, 0, "writing failed: No space left on device; the previous file is unchanged"},
+    {"write 1 EIO", 0, 0, "writing failed: Input/output error; the previous file is unchanged"},
+    {"write 2 ENOSPC", 0, 0, "writing failed: No space left on device"}, /* after a first whole write */
+    {"write 1 EDQUOT", 1, 0, "writing failed: Disk quota exceeded"},
+    {"write 2 EIO", 1, 0, "writing failed: Input/output error"},
+    {"fsync 1 EIO", 0, 0, "flushing to disk (fsync) failed: Input/output error; the previous file is unchanged"},
+    {"fsync 1 ENOSPC", 1, 0, "flushing to disk (fsync) failed: No space left on device"},
+    {"rename 1 EIO", 0, 0, "replacing the file (rename) failed: Input/output error; the previous file is unchanged"},
+    {"rename 1 ENOSPC", 1, 0, "replacing the file (rename) failed: No space left on device"},
+    /* ulimit -f (SIGXFSZ ignored): the kernel cuts the write short, then refuses it with EFBIG;
+     * 16 KiB falls inside the model (checked below) */
+    {NULL, 0, 16384, "writing failed: File too large; the previous file is unchanged"},
 };
 
 START_TEST(model_survives_a_failing_call) {
     scene s;
     scene_open(&s);
-    fault fx = {model_faults[_i].spec, s.out, model_faults[_i].no_tmpfile, 0, NULL};
+    if (model_faults[_i].fsize_limit) ck_assert_uint_gt(s.model_size, (size_t)model_faults[_i].fsize_limit);
+    fault fx = {model_faults[_i].spec, s.out, model_faults[_i].no_tmpfile, model_faults[_i].fsize_limit, NULL};
     outcome o;
     refit(&s, &fx, &o);
     assert_says(&o, s.model, model_faults[_i].says);
@@ -256,22 +261,6 @@ START_TEST(model_directory_fsync_failure_is_reported) {
     sw_model_get_info(m, &info);
     ck_assert_int_eq(info.frame_count, 40);
     sw_model_destroy(m);
-    const char *only[] = {"old.swm", NULL};
-    assert_only(s.out, only);
-    scene_close(&s);
-}
-END_TEST
-
-/* ulimit -f: the kernel cuts the write short and then refuses it with EFBIG. */
-START_TEST(model_survives_a_file_size_limit) {
-    scene s;
-    scene_open(&s);
-    ck_assert_uint_gt(s.model_size, 16384); /* the limit falls inside the file */
-    fault fx = {NULL, NULL, 0, 16384, NULL};
-    outcome o;
-    refit(&s, &fx, &o);
-    assert_says(&o, s.model, "writing failed: File too large; the previous file is unchanged");
-    assert_model_unchanged(&s);
     const char *only[] = {"old.swm", NULL};
     assert_only(s.out, only);
     scene_close(&s);
@@ -310,7 +299,6 @@ START_TEST(named_temporary_of_a_killed_tool_is_removed_by_the_next_write) {
     ck_assert_int_eq(hidden_entries(s.out, stray, sizeof stray), 1);
     ck_assert_msg(strncmp(stray, ".old.swm.", 9) == 0 && strstr(stray, ".tmp"), "stray '%s'", stray);
     fault again = {NULL, NULL, 1, 0, NULL};
-    again.no_tmpfile = 1;
     refit(&s, &again, &o);
     ck_assert_msg(o.status == 0, "refit: %s", o.out);
     const char *only[] = {"old.swm", NULL};
@@ -525,7 +513,6 @@ Suite *sw_faults_suite(void) {
     TCase *tc = tcase_create("faults");
     tcase_add_loop_test(tc, model_survives_a_failing_call, 0, (int)(sizeof model_faults / sizeof model_faults[0]));
     tcase_add_test(tc, model_directory_fsync_failure_is_reported);
-    tcase_add_test(tc, model_survives_a_file_size_limit);
     tcase_add_test(tc, model_survives_sigkill_mid_write);
     tcase_add_test(tc, named_temporary_of_a_killed_tool_is_removed_by_the_next_write);
     tcase_add_test(tc, synth_output_survives_a_failing_write);

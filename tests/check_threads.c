@@ -28,12 +28,7 @@ static struct {
 } fx;
 
 static void fixture_setup(void) {
-    static const double slopes[] = {-10.0, 0.0, 10.0, 20.0};
-    sw_gen_desc gen = {0};
-    gen.people = 3;
-    gen.slope_count = 4;
-    gen.slopes_deg = slopes;
-    gen.duration_s = 5.0;
+    sw_gen_desc gen = sw_test_two_sided_set();
     sw_fit fit;
     sw_test_fit_model(&gen, &fit, &fx.model);
     sw_model_data data;

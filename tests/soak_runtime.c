@@ -160,13 +160,8 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: soak_runtime [CHARACTERS >= %d [FRAMES >= 1]]\n", KIND_COUNT);
         return 2;
     }
-    /* A model with both sides: 3 people at -10, 0, 10 and 20 degrees. */
-    static const double slopes[] = {-10.0, 0.0, 10.0, 20.0};
-    sw_gen_desc gen = {0};
-    gen.people = 3;
-    gen.slope_count = 4;
-    gen.slopes_deg = slopes;
-    gen.duration_s = 5.0;
+    /* A model with both sides. */
+    sw_gen_desc gen = sw_test_two_sided_set();
     sw_model *model;
     sw_test_fit_model(&gen, NULL, &model);
     sw_level_cycle cycle;

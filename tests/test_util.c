@@ -109,6 +109,16 @@ sw_gen_desc sw_test_small_set(uint64_t seed) {
     return gen;
 }
 
+sw_gen_desc sw_test_two_sided_set(void) {
+    static const double slopes[] = {-10.0, 0.0, 10.0, 20.0};
+    sw_gen_desc gen = {0};
+    gen.people = 3;
+    gen.slope_count = 4;
+    gen.slopes_deg = slopes;
+    gen.duration_s = 5.0;
+    return gen;
+}
+
 void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_model) {
     char dir[256], manifest[512];
     if (!sw_test_temp_dir(dir, sizeof dir)) fixture_failed("mkdtemp", SW_ERROR_IO, NULL);

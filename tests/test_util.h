@@ -50,6 +50,9 @@ void *__real_malloc(size_t size);
  * 10 degrees, 5 s each (a fit of it takes well under a second). */
 sw_gen_desc sw_test_small_set(uint64_t seed);
 
+/* A set whose model has both sides: 3 people at -10, 0, 10 and 20 degrees, 5 s each. */
+sw_gen_desc sw_test_two_sided_set(void);
+
 /* Generates the set `gen` describes into a temporary directory, fits it, loads the model from
  * memory into *out_model and removes the directory. out_fit (optional) keeps the fit (free
  * with sw_fit_free). Aborts the process on failure (for fixtures). */

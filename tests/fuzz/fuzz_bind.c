@@ -20,6 +20,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fuzz_input.h"
 #include "slopewalk/slopewalk_offline.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -72,18 +73,6 @@ static void setup(void) {
     sw_model_get_info(fx.model, &info);
     fx.C = (size_t)info.channel_count;
     fx.J = (size_t)info.joint_count;
-}
-
-/* The input as choices; once it runs out every choice takes its default. */
-typedef struct bytes_in {
-    const uint8_t *p;
-    size_t n;
-} bytes_in;
-
-static int take(bytes_in *in, int dflt) {
-    if (!in->n) return dflt;
-    in->n--;
-    return *in->p++;
 }
 
 static float odd_float(bytes_in *in, float ordinary) {

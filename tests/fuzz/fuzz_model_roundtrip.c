@@ -14,21 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_input.h"
 #include "slopewalk/slopewalk_offline.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-/* The input as a stream of choices; once it runs out every choice takes its default. */
-typedef struct bytes_in {
-    const uint8_t *p;
-    size_t n;
-} bytes_in;
-
-static int take(bytes_in *in, int dflt) {
-    if (!in->n) return dflt;
-    in->n--;
-    return *in->p++;
-}
 
 /* A value: usually an ordinary number, sometimes one of the values that break things. */
 static double value(bytes_in *in, double dflt) {
