@@ -31,7 +31,7 @@ seeds_bind=()
 
 out=build-fuzz
 mkdir -p "$out/obj"
-flags=(-std=c11 -g -O1 -fno-sanitize-recover=all -Iinclude -Isrc -Isrc/shared -Ioffline $(pkg-config --cflags cglm))
+flags=(-std=c11 -D_DEFAULT_SOURCE -g -O1 -fno-sanitize-recover=all -Iinclude -Isrc -Isrc/shared -Ioffline $(pkg-config --cflags cglm))
 lib_flags=(-fsanitize=fuzzer-no-link,address,undefined)
 echo "== building the libraries with clang (ASan, UBSan, fuzzer coverage)"
 objects=()

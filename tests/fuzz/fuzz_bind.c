@@ -12,7 +12,6 @@
  *   and the state is finite, whatever the slopes and time steps.
  * The model is fitted once, in process, from a small generated set with both sides.
  */
-#define _DEFAULT_SOURCE /* mkdtemp */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
