@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # On-demand fuzzing (not part of CI): builds the libFuzzer targets in tests/fuzz with clang,
 # ASan and UBSan, runs each for SECONDS (default 600) from its seeds in the repository
-# (tests/fuzz/corpus/TARGET and the fixtures under tests/data), and prints per target the
+# (tests/fuzz/corpus/TARGET and fixtures under tests/data), and prints per target the
 # inputs executed, libFuzzer's coverage (cov: code edges reached, ft: features) and the
 # findings. docs/reliability.md has the figures of the last long run.
 #   scripts/fuzz.sh [-j JOBS] [SECONDS [TARGET...]]
-#   targets: bvh model manifest model_roundtrip bind (default: all); -j: targets run at once (1)
+#   targets: bvh model manifest curves reference_curves model_roundtrip bind (default: all);
+#   -j: targets run at once (1)
 # The corpus grows in build-fuzz/corpus/TARGET across runs. A finding (crash-*, leak-*,
 # timeout-*, oom-*) lands in build-fuzz/findings/TARGET/; once fixed it is copied into
 # tests/data/fuzz/TARGET/, which CTest replays under the sanitizers (the fuzz_TARGET tests).
@@ -19,13 +20,15 @@ fi
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest model_roundtrip bind)
+[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest curves reference_curves model_roundtrip bind)
 command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 
 # Seeds of each target besides tests/fuzz/corpus/TARGET (files or directories).
 seeds_bvh=(tests/data/bad)
 seeds_model=(tests/data/model_v1.swm)
 seeds_manifest=()
+seeds_curves=(tests/data/curves)
+seeds_reference_curves=()
 seeds_model_roundtrip=()
 seeds_bind=()
 
@@ -54,6 +57,7 @@ run_one() {
   local seeds_var="seeds_$t[@]" before seed dirs=()
   # libFuzzer takes directories: seed files join the (writable) corpus, seed directories
   # are read as they are.
+  [ -d "tests/fuzz/corpus/$t" ] && dirs+=("tests/fuzz/corpus/$t")
   for seed in "${!seeds_var}"; do
     if [ -d "$seed" ]; then dirs+=("$seed"); else cp "$seed" "$corpus/"; fi
   done
@@ -61,7 +65,7 @@ run_one() {
   local status=0
   "$out/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" \
-    "$corpus" "tests/fuzz/corpus/$t" "${dirs[@]}" >"$log" 2>&1 || status=$?
+    "$corpus" "${dirs[@]}" >"$log" 2>&1 || status=$?
   local runs cov ft found
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2 || true)

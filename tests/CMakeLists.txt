@@ -1,18 +1,28 @@
-pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+# Check, through its pkg-config file (Debian: check), named when it is missing.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(CHECK QUIET IMPORTED_TARGET check)
+endif()
+if(NOT CHECK_FOUND)
+  message(FATAL_ERROR "slopewalk tests: the Check unit-test library was not found through pkg-config "
+                      "(Debian: apt-get install check pkg-config), or configure with -DSW_BUILD_TESTS=OFF")
+endif()
 
 # Where the tests find the real captures beside the project (read-only, never copied in).
 # SW_CMU_DIR in the environment overrides it at run time.
 set(SW_CMU_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/cmu")
+# The real ramp-walking curves (Camargo et al. 2021) beside the project; SW_REALDATA_DIR overrides.
+set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli faults limits threads)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata faults limits threads)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
 endforeach()
 
-add_executable(sw_tests check_main.c test_util.c ${SW_SUITE_SOURCES})
+add_executable(sw_tests check_main.c test_util.c individual_study.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
 target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
@@ -21,6 +31,7 @@ target_compile_options(sw_tests PRIVATE -Wno-double-promotion)
 target_compile_definitions(sw_tests PRIVATE _DEFAULT_SOURCE)
 target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>"
   SW_FAULT_SHIM_PATH="$<TARGET_FILE:sw_fault_shim>")
@@ -43,22 +54,32 @@ foreach(suite ${SW_SUITES})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
+# The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
+set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
+
+# The individual-differences study on a curves file prints its table (docs/evaluation.md).
+add_executable(study_individual study_individual.c individual_study.c)
+sw_target_defaults(study_individual)
+target_link_libraries(study_individual PRIVATE slopewalk_offline)
 
 # The fuzz targets (tests/fuzz; scripts/fuzz.sh runs them long with libFuzzer) replayed once
 # over their seeds and over every input that once failed (tests/data/fuzz/TARGET): a finding,
 # once fixed, stays a regression test, under the sanitizers in the ASan build.
-set(SW_FUZZ_TARGETS bvh model manifest model_roundtrip bind)
+set(SW_FUZZ_TARGETS bvh model manifest curves reference_curves model_roundtrip bind)
 set(SW_FUZZ_SEEDS_bvh ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 set(SW_FUZZ_SEEDS_model ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+set(SW_FUZZ_SEEDS_curves ${CMAKE_CURRENT_SOURCE_DIR}/data/curves)
 foreach(target ${SW_FUZZ_TARGETS})
   add_executable(fuzz_replay_${target} fuzz/replay.c fuzz/fuzz_${target}.c)
   sw_target_defaults(fuzz_replay_${target})
   target_link_libraries(fuzz_replay_${target} PRIVATE slopewalk_offline slopewalk_offline_internal)
   target_compile_definitions(fuzz_replay_${target} PRIVATE _DEFAULT_SOURCE)
-  set(paths ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target} ${SW_FUZZ_SEEDS_${target}})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${target})
-    list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${target})
-  endif()
+  set(paths ${SW_FUZZ_SEEDS_${target}})
+  foreach(dir fuzz/corpus/${target} data/fuzz/${target})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+      list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    endif()
+  endforeach()
   add_test(NAME fuzz_${target} COMMAND fuzz_replay_${target} ${paths})
 endforeach()
 
@@ -107,15 +128,24 @@ add_executable(soak_runtime soak_runtime.c test_util.c)
 sw_target_defaults(soak_runtime)
 target_link_libraries(soak_runtime PRIVATE slopewalk_offline PkgConfig::CHECK)
 target_compile_definitions(soak_runtime PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
 target_link_options(soak_runtime PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
 add_test(NAME soak_runtime_short COMMAND soak_runtime 700 3000)
 set_tests_properties(soak_runtime_short PROPERTIES TIMEOUT 600)
 
-# An engine's view: install, then build and run a consumer through CMake and pkg-config. Not
-# under the sanitizers: the consumer is built without them.
+# An engine's view, each way an engine links slopewalk (tests/consumer/run.sh): the installed
+# CMake package, the build tree's package, add_subdirectory, pkg-config shared and static; and
+# the configure error when cglm is missing. Then the README's engine snippet, compiled from the
+# README as C and C++ and run. Not under the sanitizers: the consumers are built without them.
 if(NOT SW_SANITIZE)
-  add_test(NAME install_consumer
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
-  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+  foreach(mode install-cmake build-tree subdirectory pkgconfig-shared pkgconfig-static missing-cglm)
+    add_test(NAME consumer_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${mode} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+              ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+    set_tests_properties(consumer_${mode} PROPERTIES TIMEOUT 120)
+  endforeach()
+  add_test(NAME readme_snippet
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.sh ${PROJECT_SOURCE_DIR}/README.md
+            ${PROJECT_SOURCE_DIR}/include $<TARGET_FILE:slopewalk_static> ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
 endif()

@@ -109,7 +109,7 @@ START_TEST(forward_kinematics_cap) {
     sw_bvh_free(&bvh);
     wide_skeleton(&bvh, 64, 1000);
     ck_assert_int_eq(sw_fk_bvh(&bvh, &w), SW_OK);
-    ck_assert(w[999 * 64 + 63].position[1] == 64.0f); /* 64 unit offsets up, the root's included */
+    ck_assert(w[999 * 64 + 63].position[1] == 63.0f); /* 63 unit offsets up from the root at 0 */
     free(w);
     sw_bvh_free(&bvh);
 }
@@ -337,28 +337,32 @@ START_TEST(longest_cycle_binds_in_stated_memory) {
 END_TEST
 
 /* A clip captured so fast that one gait cycle has more frames than the runtime binds (a
- * generated walk at 1000 fps, each frame interpolated into four: about 4,400 per cycle):
+ * generated walk at 1000 fps, each frame interpolated into eight: about 8,000 per cycle):
  * synth says which cap and what to do. */
 START_TEST(synth_names_the_cycle_cap) {
     sw_gen_desc g = sw_test_small_set(7);
     g.duration_s = 3.0;
     g.fps = 1000.0;
     sw_bvh slow, fast;
+    sw_error err;
     ck_assert_int_eq(sw_gen_walk(&g, 0, 0.0, &slow, NULL), SW_OK);
-    const int C = slow.skeleton.channel_count, F = 4 * (slow.frame_count - 1) + 1;
-    ck_assert_int_eq(sw_bvh_create(&slow.skeleton, F, slow.frame_time / 4.0, &fast), SW_OK);
+    const int C = slow.skeleton.channel_count, F = 8 * (slow.frame_count - 1) + 1;
+    ck_assert_int_eq(sw_bvh_create(&slow.skeleton, F, slow.frame_time / 8.0, &fast), SW_OK);
     for (int f = 0; f < F; f++) {
-        int i = f / 4 < slow.frame_count - 1 ? f / 4 : slow.frame_count - 2;
-        double u = (f - 4.0 * i) / 4.0;
+        int i = f / 8 < slow.frame_count - 1 ? f / 8 : slow.frame_count - 2;
+        double u = (f - 8.0 * i) / 8.0;
         for (int c = 0; c < C; c++)
             fast.values[(size_t)f * C + c] = (1 - u) * slow.values[(size_t)i * C + c] + u * slow.values[(size_t)(i + 1) * C + c];
     }
+    sw_level_cycle cycle;
+    ck_assert_int_eq(sw_level_cycle_from_bvh(&fast, NULL, 1.0, &cycle, &err), SW_OK);
+    ck_assert_int_gt(cycle.frame_count, SW_WALK_MAX_FRAMES);
+    sw_level_cycle_free(&cycle);
     sw_synth_options o = {0};
     o.slope = 10.0;
     o.name = "fast.bvh";
     sw_bvh out;
     sw_synth_result res;
-    sw_error err;
     ck_assert_int_eq(sw_synth(rt.model, &fast, &o, &out, &res, &err), SW_ERROR_LIMIT_EXCEEDED);
     ck_assert_msg(strstr(err.message, "more than the runtime binds (SW_WALK_MAX_FRAMES, 4096); resample the clip"), "%s",
                   err.message);

@@ -5,6 +5,7 @@
 #define SW_OFFLINE_GEN_H
 
 #include "slopewalk/offline/gen.h"
+#include "io/atomic_file.h"
 
 /* Joint indices of the standard character, in file order (parents first). */
 enum {
@@ -71,5 +72,33 @@ typedef struct sw__gen_resolved {
  * [-30, 30] and distinct, fps in [10, 1000], duration in [1, 600] s). On failure returns
  * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
+
+/* Makes one walk of `person` at `slope_deg` (the generator, or walks from measured curves). */
+typedef sw_result (*sw__gen_walk_fn)(const void *context, int person, double slope_deg, sw_bvh *out,
+                                     sw_gen_contacts *contacts);
+
+/* (gen_set.c) Makes one walk through `make`, writes it as <subject>_<slope>.bvh into out_dir
+ * (slope as an integer when integral, else its shortest exact form: p3_-5.bvh, AB06_10.6.bvh)
+ * with, when with_contacts, <file>.contacts (a # line, then one frame index per line), and adds
+ * its row to the manifest. progress (optional) gets a `wrote <path>` line. Errors: those of make (named
+ * with the path), SW_ERROR_INVALID_ARGUMENT (a path too long), SW_ERROR_IO. */
+sw_result sw__gen_write_walk(sw__gen_walk_fn make, const void *context, int person, const char *subject, double slope,
+                             double fps, int with_contacts, const char *out_dir, FILE *manifest, FILE *progress,
+                             sw_error *err);
+
+/* A manifest being written (docs/reliability.md): its rows gather in memory (text.f) while the
+ * walks are written, and the file is written, atomically, after them; the old file is removed
+ * when it starts. So a directory with a manifest holds a whole set. */
+typedef struct sw__gen_manifest {
+    sw__text_file text;
+    char path[4096];
+} sw__gen_manifest;
+
+/* Removes out_dir/file and starts the manifest with its comment line (`# comment`) and
+ * header. Returns 1, or 0 with *err filled (and nothing to close). */
+int sw__gen_manifest_open(sw__gen_manifest *m, const char *out_dir, const char *file, const char *comment,
+                          sw_error *err);
+/* Writes the manifest when r is SW_OK, else drops it; returns r, or the write's failure. */
+sw_result sw__gen_manifest_close(sw__gen_manifest *m, sw_result r, sw_error *err);
 
 #endif

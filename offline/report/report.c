@@ -276,8 +276,18 @@ static sw_result fig14_duration(report *rp) {
                        "runtime stretches the cycle by.");
 }
 
-/* sw__write_file's writer of index.html: the fit in numbers (one table per side) and every
- * figure with its caption. */
+/* A link to realism.html when it lies beside the report (slopewalk fit --reference writes it). */
+static void realism_link(FILE *f, const char *dir) {
+    char realism[4096];
+    FILE *rf = sw__path_join(realism, sizeof realism, dir, "realism.html") ? fopen(realism, "r") : NULL;
+    if (!rf) return;
+    fclose(rf);
+    fprintf(f, "<h2>Against real ramp walking</h2>\n<p>The model's walks against real curves, per condition and "
+               "joint: <a href=\"realism.html\">realism.html</a>.</p>\n");
+}
+
+/* sw__write_file's writer of index.html: the fit in numbers (one table per side), every figure
+ * with its caption and, when present, the link to the realism table. */
 static sw_result write_index_page(FILE *f, const void *context, sw_error *err) {
     (void)err;
     const report *rp = context;
@@ -305,6 +315,7 @@ static sw_result write_index_page(FILE *f, const void *context, sw_error *err) {
     for (int i = 0; i < rp->figure_count; i++)
         fprintf(f, "<figure><img src=\"%s\" alt=\"%s\" width=\"760\"><figcaption>%s</figcaption></figure>\n",
                 rp->figures[i].file, rp->figures[i].file, rp->figures[i].caption);
+    realism_link(f, rp->dir);
     fprintf(f, "</body></html>\n");
     return SW_OK;
 }

@@ -40,6 +40,8 @@ typedef struct sw_eval_errors {
     double rms_all_deg;   /* RMS over the M reference frames and every rotation channel */
     double rms_legs_deg;  /* the same over the leg channels (sw_leg_weights > 0) */
     double cycle_err_pct; /* |T_predicted - T_captured| / T_captured x 100 */
+    double rms_sagittal_deg; /* true phase only: over the X rotations of both hips, knees and
+                                ankles (the sagittal axis of the built-in and CMU characters) */
 } sw_eval_errors;
 
 /* One left-out person at one value, or (summary) the mean over the people at one value. */
@@ -48,6 +50,17 @@ typedef struct sw_eval_row {
     double value;
     int count;                /* rows averaged: 1 for a person's row */
     sw_eval_errors errors[SW_EVAL_KIND_COUNT];
+    /* In true phase, when the person's walks have known contacts (FILE.contacts): each cycle,
+     * heel strike to heel strike, resampled linearly to the fit's M frames, with no DTW.
+     * phase[k] for the four predictors, then oracle (when the training walks at the value
+     * have known contacts too): the training people's mean (slope - level) difference in
+     * true phase added to the person's level cycle, their mean ratio of cycle durations
+     * applied to its duration: the floor of any predictor that learns a person from the
+     * others by a mean, with perfect alignment. */
+    int has_phase;            /* the level and captured walks have known contacts */
+    sw_eval_errors phase[SW_EVAL_KIND_COUNT];
+    int has_oracle;           /* also every training walk at this value: not in extrapolation */
+    sw_eval_errors oracle;
 } sw_eval_row;
 
 typedef struct sw_eval_table {
@@ -86,7 +99,8 @@ typedef struct sw_eval_report {
     char parameter[SW_NAME_MAX];
     int fold_count;                 /* people left out */
     int selected_min, selected_max; /* selected components over the interpolation folds */
-    int component_count;            /* PCA components of the fits (all_components uses them) */
+    int component_count;            /* PCA components of the fits times their sides (uphill and
+                                       downhill each select from every component) */
     sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
     int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
     double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
