@@ -81,6 +81,29 @@ sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size
     return SW_OK;
 }
 
+sw_result sw__copy_text(const void *data, size_t size, size_t max_size, const char *name, char **out_data,
+                        sw_error *err) {
+    *out_data = NULL;
+    if (!data && size) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "no data for %zu bytes", size);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    if (size > max_size) {
+        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0, "the file has %zu bytes, more than the cap of %zu bytes",
+                      size, max_size);
+        return SW_ERROR_FILE_TOO_LARGE;
+    }
+    char *copy = malloc(size + 1);
+    if (!copy) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    if (size) memcpy(copy, data, size);
+    copy[size] = '\0';
+    *out_data = copy;
+    return SW_OK;
+}
+
 int sw__path_join(char *buf, size_t size, const char *dir, const char *name) {
     size_t dn = strlen(dir);
     while (dn > 1 && dir[dn - 1] == '/') dn--;

@@ -249,18 +249,8 @@ sw_result sw_manifest_read_memory(const void *data, size_t size, const char *nam
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     memset(out, 0, sizeof *out);
     if (!name) name = "<memory>";
-    if (!data && size) return SW_ERROR_INVALID_ARGUMENT;
-    if (size > SW_MANIFEST_MAX_SIZE) {
-        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0, "the manifest has %zu bytes, more than the cap of %zu bytes",
-                      size, (size_t)SW_MANIFEST_MAX_SIZE);
-        return SW_ERROR_FILE_TOO_LARGE;
-    }
-    char *copy = malloc(size + 1);
-    if (!copy) {
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    if (size) memcpy(copy, data, size);
-    copy[size] = '\0';
+    char *copy;
+    sw_result r = sw__copy_text(data, size, SW_MANIFEST_MAX_SIZE, name, &copy, err);
+    if (r != SW_OK) return r;
     return parse(copy, size, name, out, err);
 }

@@ -253,13 +253,8 @@ sw_result sw_reference_curves_read_memory(const void *data, size_t size, const c
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     memset(out, 0, sizeof *out);
     if (!name) name = "<memory>";
-    if (!data && size) return SW_ERROR_INVALID_ARGUMENT;
-    if (size > MAX_SIZE)
-        return fail(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0, "the file has %zu bytes, more than the cap of %zu bytes", size,
-                    (size_t)MAX_SIZE);
-    char *copy = malloc(size + 1);
-    if (!copy) return fail(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
-    if (size) memcpy(copy, data, size);
-    copy[size] = '\0';
+    char *copy;
+    sw_result r = sw__copy_text(data, size, MAX_SIZE, name, &copy, err);
+    if (r != SW_OK) return r;
     return parse(copy, size, name, out, err);
 }
