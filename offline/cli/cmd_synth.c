@@ -107,13 +107,12 @@ int sw_cmd_synth(int argc, char **argv) {
     int status = parse_args(argc, argv, &a);
     if (status >= 0) return status;
     sw_model *model;
-    sw_result r = sw_model_load_file(a.model_path, NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", a.model_path, sw_result_string(r));
+    sw_error err;
+    if (sw_model_read_file(a.model_path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     sw_bvh level, out;
-    sw_error err;
     sw_up_detection up;
     if (!sw_cli_read_clip("synth", a.input, NULL, a.up, &level, &up)) {
         sw_model_destroy(model);
@@ -129,7 +128,7 @@ int sw_cmd_synth(int argc, char **argv) {
     }
     a.o.right_contacts = known;
     sw_synth_result res;
-    r = sw_synth(model, &level, &a.o, &out, &res, &err);
+    sw_result r = sw_synth(model, &level, &a.o, &out, &res, &err);
     free(known);
     if (r != SW_OK) {
         sw_error_print(&err, stderr);

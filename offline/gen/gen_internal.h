@@ -5,6 +5,7 @@
 #define SW_OFFLINE_GEN_H
 
 #include "slopewalk/offline/gen.h"
+#include "io/atomic_file.h"
 
 /* Joint indices of the standard character, in file order (parents first). */
 enum {
@@ -85,11 +86,19 @@ sw_result sw__gen_write_walk(sw__gen_walk_fn make, const void *context, int pers
                              double fps, int with_contacts, const char *out_dir, FILE *manifest, FILE *progress,
                              sw_error *err);
 
-/* Creates out_dir/file and writes a manifest's comment line (`# comment`) and header; NULL
- * with *err on failure. path (size bytes) receives the file's path. */
-FILE *sw__gen_manifest_open(const char *out_dir, const char *file, const char *comment, char *path, size_t size,
-                            sw_error *err);
-/* Closes a manifest; an earlier failure r is returned as it is, else a write error as SW_ERROR_IO. */
-sw_result sw__gen_manifest_close(FILE *f, const char *path, sw_result r, sw_error *err);
+/* A manifest being written (docs/reliability.md): its rows gather in memory (text.f) while the
+ * walks are written, and the file is written, atomically, after them; the old file is removed
+ * when it starts. So a directory with a manifest holds a whole set. */
+typedef struct sw__gen_manifest {
+    sw__text_file text;
+    char path[4096];
+} sw__gen_manifest;
+
+/* Removes out_dir/file and starts the manifest with its comment line (`# comment`) and
+ * header. Returns 1, or 0 with *err filled (and nothing to close). */
+int sw__gen_manifest_open(sw__gen_manifest *m, const char *out_dir, const char *file, const char *comment,
+                          sw_error *err);
+/* Writes the manifest when r is SW_OK, else drops it; returns r, or the write's failure. */
+sw_result sw__gen_manifest_close(sw__gen_manifest *m, sw_result r, sw_error *err);
 
 #endif

@@ -1,4 +1,4 @@
-/* Small file-system helpers: mkdir -p, whole-file reads, path joins. */
+/* Small file-system helpers: mkdir -p, whole-file reads, path joins (writes: atomic_file.c). */
 #define _POSIX_C_SOURCE 200809L
 #include "slopewalk/offline/error.h"
 #include "io/fs.h"
@@ -81,28 +81,27 @@ sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size
     return SW_OK;
 }
 
-void sw__remove_partial_output(const char *path) {
-    struct stat st;
-    if (path && stat(path, &st) == 0 && S_ISREG(st.st_mode)) remove(path);
-}
-
-sw_result sw__write_file(const char *path, sw__stream_writer write, const void *context, sw_error *err) {
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
+sw_result sw__copy_text(const void *data, size_t size, size_t max_size, const char *name, char **out_data,
+                        sw_error *err) {
+    *out_data = NULL;
+    if (!data && size) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "no data for %zu bytes", size);
+        return SW_ERROR_INVALID_ARGUMENT;
     }
-    sw_result res = write(f, context, err);
-    int closed = fclose(f) == 0;
-    if (res == SW_OK && !closed) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "closing the file failed: %s", strerror(errno));
-        res = SW_ERROR_IO;
+    if (size > max_size) {
+        sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, name, 0, 0, "the file has %zu bytes, more than the cap of %zu bytes",
+                      size, max_size);
+        return SW_ERROR_FILE_TOO_LARGE;
     }
-    if (res != SW_OK) {
-        if (err) snprintf(err->file, sizeof err->file, "%s", path);
-        sw__remove_partial_output(path);
+    char *copy = malloc(size + 1);
+    if (!copy) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
+        return SW_ERROR_OUT_OF_MEMORY;
     }
-    return res;
+    if (size) memcpy(copy, data, size);
+    copy[size] = '\0';
+    *out_data = copy;
+    return SW_OK;
 }
 
 int sw__path_join(char *buf, size_t size, const char *dir, const char *name) {

@@ -1,6 +1,7 @@
 /* Manifests: the TSV that says which file is which person at which parameter value. */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,6 +57,59 @@ static sw_result fail(sw_manifest *out, sw_error *err, sw_result r, const char *
     return r;
 }
 
+/* The rows by subject and value, so that a repeated row is found at once, also in a manifest
+ * of SW_MANIFEST_MAX_ROWS rows: open addressing, slots hold a row's index + 1 (0: empty),
+ * never more than half full. */
+typedef struct row_index {
+    int *slots;
+    size_t mask;
+} row_index;
+
+static size_t row_hash(const char *subject, double value) {
+    uint64_t h = 1469598103934665603ull; /* FNV-1a over the subject and the value's bytes */
+    for (const unsigned char *p = (const unsigned char *)subject; *p; p++) h = (h ^ *p) * 1099511628211ull;
+    if (value == 0.0) value = 0.0; /* -0 == 0: one hash for both */
+    uint64_t bits;
+    memcpy(&bits, &value, sizeof bits);
+    for (int i = 0; i < 8; i++) h = (h ^ ((bits >> (8 * i)) & 0xffu)) * 1099511628211ull;
+    return (size_t)h;
+}
+
+/* The earlier row with this subject and value, or -1. */
+static int index_find(const row_index *ix, const sw_manifest *m, const char *subject, double value) {
+    if (!ix->slots) return -1;
+    for (size_t i = row_hash(subject, value) & ix->mask;; i = (i + 1) & ix->mask) {
+        int slot = ix->slots[i];
+        if (!slot) return -1;
+        const sw_manifest_row *row = &m->rows[slot - 1];
+        if (row->value == value && strcmp(row->subject, subject) == 0) return slot - 1;
+    }
+}
+
+static void index_insert(row_index *ix, const sw_manifest *m, int r) {
+    for (size_t i = row_hash(m->rows[r].subject, m->rows[r].value) & ix->mask;; i = (i + 1) & ix->mask) {
+        if (!ix->slots[i]) {
+            ix->slots[i] = r + 1;
+            return;
+        }
+    }
+}
+
+/* Adds row r, the last of m; 0 when out of memory. */
+static int index_add(row_index *ix, const sw_manifest *m, int r) {
+    if (!ix->slots || 2 * ((size_t)r + 1) > ix->mask + 1) {
+        size_t capacity = ix->slots ? 2 * (ix->mask + 1) : 64;
+        int *slots = calloc(capacity, sizeof *slots);
+        if (!slots) return 0;
+        free(ix->slots);
+        ix->slots = slots;
+        ix->mask = capacity - 1;
+        for (int earlier = 0; earlier < r; earlier++) index_insert(ix, m, earlier);
+    }
+    index_insert(ix, m, r);
+    return 1;
+}
+
 /* What went wrong on a line: the sentence and a detail copied out of the line. */
 typedef struct line_error {
     const char *what;
@@ -75,7 +129,8 @@ static sw_result read_header(sw_manifest *out, char **f, line_error *e) {
 
 /* A data row's three fields checked (text, a finite value, no repeat of a subject and value,
  * the row cap) and appended, its path resolved against the manifest's directory. */
-static sw_result add_row(sw_manifest *out, const char *path, int line_no, char **f, int *capacity, line_error *e) {
+static sw_result add_row(sw_manifest *out, const char *path, int line_no, char **f, int *capacity, row_index *index,
+                         line_error *e) {
     if (!f[0][0] || strlen(f[0]) >= SW_NAME_MAX || !text_ok(f[0]) || !f[2][0] || !text_ok(f[2])) {
         e->what = "the subject (1 to 63 characters) and the path must be non-empty text";
         return SW_ERROR_SYNTAX;
@@ -88,12 +143,11 @@ static sw_result add_row(sw_manifest *out, const char *path, int line_no, char *
         snprintf(e->detail, sizeof e->detail, "%s", f[1]);
         return SW_ERROR_BAD_NUMBER;
     }
-    for (int i = 0; i < out->row_count; i++) {
-        if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
-            e->what = "a second row for ";
-            snprintf(e->detail, sizeof e->detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
-            return SW_ERROR_DUPLICATE_NAME;
-        }
+    int earlier = index_find(index, out, f[0], v);
+    if (earlier >= 0) {
+        e->what = "a second row for ";
+        snprintf(e->detail, sizeof e->detail, "%s at %g (first on line %d)", f[0], v, out->rows[earlier].line);
+        return SW_ERROR_DUPLICATE_NAME;
     }
     if (out->row_count == SW_MANIFEST_MAX_ROWS) {
         e->what = "more than 100000 rows";
@@ -119,18 +173,18 @@ static sw_result add_row(sw_manifest *out, const char *path, int line_no, char *
         return SW_ERROR_OUT_OF_MEMORY;
     }
     out->row_count++;
+    if (!index_add(index, out, out->row_count - 1)) {
+        e->what = "out of memory";
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
     return SW_OK;
 }
 
-sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
-    sw__error_clear(err);
-    if (!out) return SW_ERROR_INVALID_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    if (!path) return SW_ERROR_INVALID_ARGUMENT;
-    char *data;
-    size_t size;
-    sw_result r = sw__read_file(path, (size_t)SW_MANIFEST_MAX_ROWS * SW_MANIFEST_MAX_LINE, &data, &size, err);
-    if (r != SW_OK) return r;
+/* Parses the text in data (size bytes and a NUL after them; modified in place, freed here).
+ * path names the manifest in messages and is where relative paths start from. */
+static sw_result parse_lines(char *data, size_t size, const char *path, sw_manifest *out, row_index *index,
+                             sw_error *err) {
+    sw_result r = SW_OK;
     if (memchr(data, '\0', size)) {
         return fail(out, err, SW_ERROR_BINARY_DATA, path, 0, "the manifest holds a NUL byte; it must be text", NULL, data);
     }
@@ -160,7 +214,7 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
             r = read_header(out, f, &e);
             have_header = 1;
         } else {
-            r = add_row(out, path, line_no, f, &capacity, &e);
+            r = add_row(out, path, line_no, f, &capacity, index, &e);
         }
         if (r != SW_OK) return fail(out, err, r, path, line_no, e.what, e.detail, data);
     }
@@ -168,4 +222,35 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
     if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);
     if (out->row_count == 0) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest lists no files", NULL, NULL);
     return SW_OK;
+}
+
+static sw_result parse(char *data, size_t size, const char *path, sw_manifest *out, sw_error *err) {
+    row_index index = {NULL, 0};
+    sw_result r = parse_lines(data, size, path, out, &index, err);
+    free(index.slots);
+    return r;
+}
+
+sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!path) return SW_ERROR_INVALID_ARGUMENT;
+    char *data;
+    size_t size;
+    sw_result r = sw__read_file(path, SW_MANIFEST_MAX_SIZE, &data, &size, err);
+    if (r != SW_OK) return r;
+    return parse(data, size, path, out, err);
+}
+
+sw_result sw_manifest_read_memory(const void *data, size_t size, const char *name, sw_manifest *out,
+                                  sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!name) name = "<memory>";
+    char *copy;
+    sw_result r = sw__copy_text(data, size, SW_MANIFEST_MAX_SIZE, name, &copy, err);
+    if (r != SW_OK) return r;
+    return parse(copy, size, name, out, err);
 }

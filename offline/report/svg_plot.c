@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "io/error_internal.h"
-#include "io/fs.h"
+#include "io/atomic_file.h"
 
 #define DEFAULT_WIDTH 640
 #define DEFAULT_HEIGHT 420
