@@ -26,6 +26,7 @@
  *             slopewalk/offline/bvh.h                    skeletons, BVH data, reader, writer
  *             slopewalk/offline/manifest.h               which file is which person and value
  *             slopewalk/offline/model_write.h            the model file writer
+ *             slopewalk/offline/model_check.h            why the runtime refuses a model file
  *             slopewalk/offline/json.h                   JSON string literals
  *             slopewalk/offline/curves.h                 measured gait curves: per-person
  *                                                        (JSON) and pooled (CSV) readers
@@ -66,6 +67,7 @@
 #include "offline/bvh.h"
 #include "offline/manifest.h"
 #include "offline/model_write.h"
+#include "offline/model_check.h"
 #include "offline/json.h"
 #include "offline/curves.h"
 #include "offline/motion.h"

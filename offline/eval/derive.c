@@ -11,6 +11,7 @@
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
 #include "io/error_internal.h"
+#include "io/atomic_file.h"
 #include "io/fs.h"
 
 const sw_derive_source sw_derive_cmu_sources[] = {
@@ -249,20 +250,6 @@ static sw_result write_set(const sw_derive_desc *d, const double *slopes, int sl
     return SW_OK;
 }
 
-/* Opens OUT_DIR/<name> for writing. */
-static sw_result open_in(const char *out_dir, const char *name, FILE **out, sw_error *err) {
-    char path[4096];
-    if (!sw__path_join(path, sizeof path, out_dir, name)) {
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-    if (!(*out = fopen(path, "w"))) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
-        return SW_ERROR_IO;
-    }
-    return SW_OK;
-}
-
 sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, FILE *progress, sw_error *err) {
     sw__error_clear(err);
     if (!desc || !desc->cmu_dir || !out_dir) {
@@ -288,25 +275,29 @@ sw_result sw_derive_write_set(const sw_derive_desc *desc, const char *out_dir, F
     }
     sw_result r = sw__mkdir_p(out_dir, err);
     if (r != SW_OK) return r;
-    FILE *manifest = NULL, *truth = NULL;
-    if ((r = open_in(out_dir, "manifest.tsv", &manifest, err)) != SW_OK) return r;
-    if (desc->write_truth && (r = open_in(out_dir, "truth.tsv", &truth, err)) != SW_OK) {
-        fclose(manifest);
-        return r;
+    char path[4096], truth_path[4096];
+    if (!sw__path_join(path, sizeof path, out_dir, "manifest.tsv") ||
+        !sw__path_join(truth_path, sizeof truth_path, out_dir, "truth.tsv")) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
     }
-    fprintf(manifest, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
-                      "subject\tslope_deg\tpath\n");
-    if (truth)
-        fprintf(truth, "# What a perfect method predicts from each person's level walk (docs/evaluation.md).\n"
-                       "subject\tslope_deg\tpath\n");
-    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest, truth, err);
-    if (fclose(manifest) != 0 && r == SW_OK) {
-        sw__error_set(err, SW_ERROR_IO, out_dir, 0, 0, "cannot write manifest.tsv");
-        r = SW_ERROR_IO;
+    /* The manifest goes first and comes back last: a directory with one holds a whole set
+     * (and its truth walks, when asked for). */
+    r = sw__remove_if_present(path, err);
+    if (r == SW_OK && desc->write_truth) r = sw__remove_if_present(truth_path, err);
+    if (r != SW_OK) return r;
+    sw__text_file manifest, truth = {0};
+    if (!sw__text_open(&manifest, err)) return SW_ERROR_OUT_OF_MEMORY;
+    if (desc->write_truth && !sw__text_open(&truth, err)) {
+        sw__text_discard(&manifest);
+        return SW_ERROR_OUT_OF_MEMORY;
     }
-    if (truth && fclose(truth) != 0 && r == SW_OK) {
-        sw__error_set(err, SW_ERROR_IO, out_dir, 0, 0, "cannot write truth.tsv");
-        r = SW_ERROR_IO;
-    }
-    return r;
+    fprintf(manifest.f, "# Slope walks DERIVED from real CMU level walks (docs/evaluation.md), not captured.\n"
+                        "subject\tslope_deg\tpath\n");
+    if (truth.f)
+        fprintf(truth.f, "# What a perfect method predicts from each person's level walk (docs/evaluation.md).\n"
+                         "subject\tslope_deg\tpath\n");
+    r = write_set(desc, slopes, slope_count, sources, source_count, out_dir, progress, manifest.f, truth.f, err);
+    if (desc->write_truth) r = sw__text_commit(&truth, truth_path, r, err);
+    return sw__text_commit(&manifest, path, r, err);
 }

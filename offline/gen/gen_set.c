@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "slopewalk/offline/gen.h"
+#include "io/atomic_file.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 #include "gen/gen_internal.h"
@@ -24,28 +25,28 @@ static void slope_text(double s, char *buf, size_t size) {
     }
 }
 
-/* Writes <path>.contacts: a comment line, then one frame index per line. */
-static sw_result write_contacts(const char *bvh_path, const sw_gen_contacts *c, double fps,
-                                sw_error *err) {
+typedef struct contacts_file {
+    const sw_gen_contacts *contacts;
+    double fps;
+} contacts_file;
+
+/* sw__write_file's writer of <path>.contacts: a comment line, then one frame index per line. */
+static sw_result write_contacts_lines(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const contacts_file *c = context;
+    fprintf(f, "# true right-foot contact (heel strike) frames, 0-based, at %g fps (synthetic walk)\n", c->fps);
+    for (int i = 0; i < c->contacts->count; i++) fprintf(f, "%d\n", c->contacts->frames[i]);
+    return SW_OK;
+}
+
+static sw_result write_contacts(const char *bvh_path, const sw_gen_contacts *contacts, double fps, sw_error *err) {
     char path[4096];
     if (snprintf(path, sizeof path, "%s.contacts", bvh_path) >= (int)sizeof path) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, bvh_path, 0, 0, "the path is too long");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
-        return SW_ERROR_IO;
-    }
-    fprintf(f, "# true right-foot contact (heel strike) frames, 0-based, at %g fps (synthetic walk)\n", fps);
-    for (int i = 0; i < c->count; i++) fprintf(f, "%d\n", c->frames[i]);
-    int bad = ferror(f);
-    if (fclose(f) != 0) bad = 1;
-    if (bad) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
-    return SW_OK;
+    contacts_file c = {contacts, fps};
+    return sw__write_file(path, write_contacts_lines, &c, err);
 }
 
 /* The built-in generator as a walk maker for sw__gen_write_walk. */
@@ -90,41 +91,33 @@ static sw_result write_one(const sw_gen_desc *desc, const sw__gen_resolved *rd, 
                               progress, err);
 }
 
-FILE *sw__gen_manifest_open(const char *out_dir, const char *file, const char *comment, char *path, size_t size,
-                            sw_error *err) {
-    if (!sw__path_join(path, size, out_dir, file)) {
+int sw__gen_manifest_open(sw__gen_manifest *m, const char *out_dir, const char *file, const char *comment,
+                          sw_error *err) {
+    memset(m, 0, sizeof *m);
+    if (!sw__path_join(m->path, sizeof m->path, out_dir, file)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the output path is too long");
-        return NULL;
+        return 0;
     }
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file");
-        return NULL;
-    }
-    fprintf(f, "# %s\n", comment);
-    fprintf(f, "subject\tslope_deg\tpath\n");
-    return f;
+    if (sw__remove_if_present(m->path, err) != SW_OK || !sw__text_open(&m->text, err)) return 0;
+    fprintf(m->text.f, "# %s\n", comment);
+    fprintf(m->text.f, "subject\tslope_deg\tpath\n");
+    return 1;
 }
 
-/* Opens a manifest of generated walks and writes its two header lines. */
-static FILE *manifest_open(const char *out_dir, const char *file, const sw__gen_resolved *rd, const char *what,
-                           char *path, size_t size, sw_error *err) {
+/* Starts a manifest of generated walks with its two header lines. */
+static int manifest_open(sw__gen_manifest *m, const char *out_dir, const char *file, const sw__gen_resolved *rd,
+                         const char *what, sw_error *err) {
     char comment[512];
     snprintf(comment, sizeof comment,
              "%s: synthetic treadmill walks made by slopewalk %s's built-in generator, seed %llu "
              "(not captured data; see docs/generator.md)",
              what, sw_version_string(), (unsigned long long)rd->seed);
-    return sw__gen_manifest_open(out_dir, file, comment, path, size, err);
+    return sw__gen_manifest_open(m, out_dir, file, comment, err);
 }
 
-sw_result sw__gen_manifest_close(FILE *f, const char *path, sw_result r, sw_error *err) {
-    int bad = ferror(f);
-    if (fclose(f) != 0) bad = 1;
-    if (r == SW_OK && bad) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
-    return r;
+sw_result sw__gen_manifest_close(sw__gen_manifest *m, sw_result r, sw_error *err) {
+    if (!m->text.f) return r;
+    return sw__text_commit(&m->text, m->path, r, err);
 }
 
 sw_result sw_gen_write_set(const sw_gen_desc *desc, const char *out_dir, FILE *progress, sw_error *err) {
@@ -139,19 +132,29 @@ sw_result sw_gen_write_set(const sw_gen_desc *desc, const char *out_dir, FILE *p
     r = sw__mkdir_p(out_dir, err);
     if (r != SW_OK) return r;
 
-    char path[4096];
-    FILE *m = manifest_open(out_dir, "manifest.tsv", &rd, "the set", path, sizeof path, err);
-    if (!m) return err ? err->result : SW_ERROR_IO;
+    /* Order: the old manifests go first, every walk is written (each file atomically), then
+     * extra.tsv and manifest.tsv last, so a directory with a manifest.tsv holds a whole set. */
+    char extra_path[4096];
+    if (!sw__path_join(extra_path, sizeof extra_path, out_dir, "extra.tsv")) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, out_dir, 0, 0, "the output path is too long");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    r = sw__remove_if_present(extra_path, err);
+    if (r != SW_OK) return r;
+    sw__gen_manifest set, extra;
+    if (!manifest_open(&set, out_dir, "manifest.tsv", &rd, "the set", err)) return err ? err->result : SW_ERROR_IO;
     for (int p = 0; r == SW_OK && p < rd.people; p++)
         for (int s = 0; r == SW_OK && s < rd.slope_count; s++)
-            r = write_one(desc, &rd, p, "p", p + 1, rd.slopes[s], out_dir, m, progress, err);
-    r = sw__gen_manifest_close(m, path, r, err);
-    if (r != SW_OK || rd.extra_people == 0) return r;
-
+            r = write_one(desc, &rd, p, "p", p + 1, rd.slopes[s], out_dir, set.text.f, progress, err);
     /* extra people: person indices past the set, so nobody in the set is among them */
-    m = manifest_open(out_dir, "extra.tsv", &rd, "people outside the set", path, sizeof path, err);
-    if (!m) return err ? err->result : SW_ERROR_IO;
-    for (int x = 0; r == SW_OK && x < rd.extra_people; x++)
-        r = write_one(desc, &rd, rd.people + x, "x", x + 1, 0.0, out_dir, m, progress, err);
-    return sw__gen_manifest_close(m, path, r, err);
+    if (r == SW_OK && rd.extra_people > 0) {
+        if (!manifest_open(&extra, out_dir, "extra.tsv", &rd, "people outside the set", err)) {
+            r = err ? err->result : SW_ERROR_IO;
+        } else {
+            for (int x = 0; r == SW_OK && x < rd.extra_people; x++)
+                r = write_one(desc, &rd, rd.people + x, "x", x + 1, 0.0, out_dir, extra.text.f, progress, err);
+            r = sw__gen_manifest_close(&extra, r, err);
+        }
+    }
+    return sw__gen_manifest_close(&set, r, err);
 }

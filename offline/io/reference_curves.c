@@ -14,6 +14,7 @@
 #define MAX_COLUMNS 64
 #define MAX_ROWS (SW_RAMP_CONDITION_COUNT * SW_CURVES_MAX_SAMPLES)
 #define VALUES_PER_ROW (2 * SW_SAGITTAL_COUNT)
+#define MAX_SIZE ((size_t)MAX_ROWS * 1024) /* bytes of text */
 
 void sw_reference_curves_free(sw_reference_curves *c) {
     if (!c) return;
@@ -218,6 +219,22 @@ static sw_result gather(const char *path, const row *rows, int count, sw_referen
     return SW_OK;
 }
 
+/* Parses the text in data (size bytes and a NUL after them; freed here). */
+static sw_result parse(char *data, size_t size, const char *path, sw_reference_curves *out, sw_error *err) {
+    if (memchr(data, '\0', size)) {
+        free(data);
+        return fail(err, SW_ERROR_BINARY_DATA, path, 0, 0, "the file holds a NUL byte; it must be text");
+    }
+    row *rows = NULL;
+    int count = 0;
+    sw_result r = parse_rows(path, data, &rows, &count, err);
+    free(data);
+    if (r == SW_OK) r = gather(path, rows, count, out, err);
+    free(rows);
+    if (r != SW_OK) sw_reference_curves_free(out);
+    return r;
+}
+
 sw_result sw_reference_curves_read_file(const char *path, sw_reference_curves *out, sw_error *err) {
     sw__error_clear(err);
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
@@ -225,18 +242,19 @@ sw_result sw_reference_curves_read_file(const char *path, sw_reference_curves *o
     if (!path) return SW_ERROR_INVALID_ARGUMENT;
     char *data;
     size_t size;
-    sw_result r = sw__read_file(path, (size_t)MAX_ROWS * 1024, &data, &size, err);
+    sw_result r = sw__read_file(path, MAX_SIZE, &data, &size, err);
     if (r != SW_OK) return r;
-    if (memchr(data, '\0', size)) {
-        free(data);
-        return fail(err, SW_ERROR_BINARY_DATA, path, 0, 0, "the file holds a NUL byte; it must be text");
-    }
-    row *rows = NULL;
-    int count = 0;
-    r = parse_rows(path, data, &rows, &count, err);
-    free(data);
-    if (r == SW_OK) r = gather(path, rows, count, out, err);
-    free(rows);
-    if (r != SW_OK) sw_reference_curves_free(out);
-    return r;
+    return parse(data, size, path, out, err);
+}
+
+sw_result sw_reference_curves_read_memory(const void *data, size_t size, const char *name, sw_reference_curves *out,
+                                          sw_error *err) {
+    sw__error_clear(err);
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!name) name = "<memory>";
+    char *copy;
+    sw_result r = sw__copy_text(data, size, MAX_SIZE, name, &copy, err);
+    if (r != SW_OK) return r;
+    return parse(copy, size, name, out, err);
 }

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "slopewalk/offline/report.h"
+#include "io/atomic_file.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 #include "report/svg_plot.h"

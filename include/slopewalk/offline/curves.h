@@ -122,6 +122,10 @@ typedef struct sw_reference_curves {
  * points), SW_ERROR_LIMIT_EXCEEDED, SW_ERROR_OUT_OF_MEMORY. Allocates; sw_reference_curves_free.
  */
 sw_result sw_reference_curves_read_file(const char *path, sw_reference_curves *out, sw_error *err);
+/* The same from memory (data need not be NUL-terminated); name is used in messages (NULL:
+ * "<memory>"). */
+sw_result sw_reference_curves_read_memory(const void *data, size_t size, const char *name, sw_reference_curves *out,
+                                          sw_error *err);
 void sw_reference_curves_free(sw_reference_curves *curves);
 
 #ifdef __cplusplus
