@@ -89,7 +89,7 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion gen dtw pca fit synth derive eval report)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json motion gen dtw pca fit synth derive eval report retarget)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -109,6 +109,12 @@ add_library(slopewalk_offline
   offline/motion/cycle.c
   offline/motion/prepare.c
   offline/motion/level_cycle.c
+  offline/retarget/role_names.c
+  offline/retarget/role_map.c
+  offline/retarget/roles.c
+  offline/retarget/anatomy.c
+  offline/retarget/transfer.c
+  offline/retarget/retarget.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
@@ -143,7 +149,8 @@ add_executable(slopewalk_cli
   offline/cli/cmd_fit.c
   offline/cli/cmd_inspect.c
   offline/cli/cmd_synth.c
-  offline/cli/cmd_eval.c)
+  offline/cli/cmd_eval.c
+  offline/cli/cmd_retarget.c)
 set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
 sw_target_defaults(slopewalk_cli)
 target_include_directories(slopewalk_cli PRIVATE offline/cli)

@@ -1,7 +1,8 @@
 /* Synthesis (sw_synth and `slopewalk synth`): at slope 0 the output is the input cycle's own
  * frames (treadmill and overground), the frame count follows T(slope), the root travels
  * without jumps, slopes beyond the extrapolation limit are clamped, a walk on another
- * skeleton is refused, and the tool's exit statuses and messages. */
+ * skeleton is refused when the layout is strict (tests/check_retarget.c has the retargeted
+ * case), and the tool's exit statuses and messages. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,8 +191,8 @@ START_TEST(slope_0_reproduces_an_overground_walk) {
 }
 END_TEST
 
-/* A CMU capture has another skeleton (43 joints, root "hip" with Z Y X rotations): refused,
- * and the message names the first joint that differs. */
+/* With strict_layout, a CMU capture's other skeleton (43 joints, root "hip" with Z Y X
+ * rotations) is refused, and the message names the first joint that differs. */
 START_TEST(another_skeleton_is_refused) {
     need_model();
     char path[1024];
@@ -205,6 +206,7 @@ START_TEST(another_skeleton_is_refused) {
     sw_synth_options o = {0};
     o.slope = 10;
     o.name = path;
+    o.strict_layout = 1;
     sw_synth_result res;
     ck_assert_int_eq(sw_synth(g_model, &cmu, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
     ck_assert_int_eq(err.result, SW_ERROR_LAYOUT_MISMATCH);

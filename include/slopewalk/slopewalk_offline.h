@@ -29,6 +29,8 @@
  *             slopewalk/offline/json.h                   JSON string literals
  *     motion  slopewalk/offline/motion.h   offline/motion  forward kinematics, gait cycles,
  *                                                        cycle preparation, level cycles
+ *     retarget slopewalk/offline/retarget.h offline/retarget  joint roles, a model moved onto
+ *                                                        another skeleton
  *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator
  *     fit     slopewalk/offline/dtw.h      offline/fit   time alignment of cycles
  *             slopewalk/offline/pca.h                    eigenproblems and PCA
@@ -38,7 +40,8 @@
  *             slopewalk/offline/eval.h                   leave-one-person-out evaluation
  *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers
  *
- * The areas depend one way: io <- motion <- fit <- eval, and gen and report on those below.
+ * The areas depend one way: io <- motion <- retarget <- eval, motion <- fit <- eval, and gen
+ * and report on those below.
  *
  * Conventions (besides those of slopewalk.h)
  * - Fallible calls return sw_result and, when the caller passes a non-NULL sw_error, fill it
@@ -60,6 +63,7 @@
 #include "offline/model_write.h"
 #include "offline/json.h"
 #include "offline/motion.h"
+#include "offline/retarget.h"
 #include "offline/gen.h"
 #include "offline/dtw.h"
 #include "offline/pca.h"

@@ -15,6 +15,7 @@ int sw_cmd_fit(int argc, char **argv);
 int sw_cmd_inspect(int argc, char **argv);
 int sw_cmd_synth(int argc, char **argv);
 int sw_cmd_eval(int argc, char **argv);
+int sw_cmd_retarget(int argc, char **argv);
 
 /* Argument helpers: they print "slopewalk CMD: ..." on stderr and return 0 on a bad value. */
 int sw_arg_int(const char *cmd, const char *option, const char *text, long min, long max, int *out);

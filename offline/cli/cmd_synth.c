@@ -18,19 +18,27 @@ static void help(FILE *out) {
                  "  --cycles N           cycles to write, 1..1000                         default 4\n"
                  "  --extrapolation F    limit as a factor of the largest fitted slope    default 1.5\n"
                  "  --limits             clamp channels to the fitted ranges (+10 deg margin)\n"
-                 "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n");
+                 "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n\n"
+                 "A walk on another skeleton than the model's is played by the model retargeted onto it\n"
+                 "(slopewalk retarget, docs/retarget.md):\n"
+                 "  --map FILE           the walk's joint roles from a map file\n"
+                 "  --model-map FILE     the model skeleton's roles from a map file\n"
+                 "  --rest-frame N       the walk's rest pose is its frame N      default: every channel 0\n"
+                 "  --strict             refuse a skeleton other than the model's instead\n");
 }
 
 /* The command line: the options, the model, the level walk, the output. */
 typedef struct synth_args {
     sw_synth_options o;
-    const char *model_path, *input, *output;
+    const char *model_path, *input, *output, *map_path, *model_map_path;
+    int rest_frame; /* -1: the zero pose */
 } synth_args;
 
 /* Reads the arguments into *a; returns -1 to go on, else the exit status (help shown, or a
  * usage error already reported). */
 static int parse_args(int argc, char **argv, synth_args *a) {
     memset(a, 0, sizeof *a);
+    a->rest_frame = -1;
     sw_synth_options *o = &a->o;
     int have_slope = 0;
     for (int i = 1; i < argc; i++) {
@@ -57,6 +65,16 @@ static int parse_args(int argc, char **argv, synth_args *a) {
             if (!(o->right_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--left-foot") == 0) {
             if (!(o->left_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--map") == 0) {
+            if (!(a->map_path = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--model-map") == 0) {
+            if (!(a->model_map_path = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--rest-frame") == 0) {
+            if (!(v = sw_arg_value("synth", argc, argv, &i)) ||
+                !sw_arg_int("synth", arg, v, 0, SW_BVH_MAX_FRAMES - 1, &a->rest_frame))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--strict") == 0) {
+            o->strict_layout = 1;
         } else if (arg[0] == '-' && arg[1] != '\0' && !(arg[1] >= '0' && arg[1] <= '9')) {
             fprintf(stderr, "slopewalk synth: unknown option '%s' (see slopewalk synth --help)\n", arg);
             return SW_EXIT_USAGE;
@@ -90,6 +108,9 @@ static int write_result(const sw_model *model, const synth_args *a, const sw_bvh
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
+    if (res->retargeted)
+        fprintf(stderr, "slopewalk synth: %s is not on the model's skeleton: the model was retargeted onto it (%d joints "
+                        "with a role; slopewalk retarget --dry-run lists them)\n", a->input, res->roles);
     fprintf(stderr, "wrote %s: %d frames, %d cycles of %.3f s (level %.3f s) at %g\n", a->output, res->frames,
             a->o.cycles ? a->o.cycles : 4, res->cycle_duration, res->own_duration, res->slope_used);
     return SW_EXIT_OK;
@@ -106,13 +127,30 @@ int sw_cmd_synth(int argc, char **argv) {
         return SW_EXIT_FAILURE;
     }
     sw_bvh level, out;
+    sw_role_map map = {0}, model_map = {0};
     sw_error err;
-    if (sw_bvh_read_file(a.input, NULL, &level, &err) != SW_OK) {
+    if (sw_bvh_read_file(a.input, NULL, &level, &err) != SW_OK ||
+        (a.map_path && sw_role_map_read_file(a.map_path, &map, &err) != SW_OK) ||
+        (a.model_map_path && sw_role_map_read_file(a.model_map_path, &model_map, &err) != SW_OK)) {
         sw_error_print(&err, stderr);
+        sw_role_map_free(&model_map);
+        sw_role_map_free(&map);
+        sw_bvh_free(&level);
+        sw_model_destroy(model);
+        return SW_EXIT_FAILURE;
+    }
+    if (a.rest_frame >= level.frame_count) {
+        fprintf(stderr, "%s: --rest-frame %d, but the file has %d frames\n", a.input, a.rest_frame, level.frame_count);
+        sw_role_map_free(&model_map);
+        sw_role_map_free(&map);
+        sw_bvh_free(&level);
         sw_model_destroy(model);
         return SW_EXIT_FAILURE;
     }
     a.o.name = a.input;
+    a.o.map = a.map_path ? &map : NULL;
+    a.o.model_map = a.model_map_path ? &model_map : NULL;
+    if (a.rest_frame >= 0) a.o.rest_pose = level.values + (size_t)a.rest_frame * (size_t)level.skeleton.channel_count;
     sw_synth_result res;
     if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
         sw_error_print(&err, stderr);
@@ -121,6 +159,8 @@ int sw_cmd_synth(int argc, char **argv) {
         status = write_result(model, &a, &out, &res);
         sw_bvh_free(&out);
     }
+    sw_role_map_free(&model_map);
+    sw_role_map_free(&map);
     sw_bvh_free(&level);
     sw_model_destroy(model);
     return status;

@@ -16,6 +16,7 @@ static const struct {
     {"fit", sw_cmd_fit, "fit a slope model from a manifest of walks and write the model file"},
     {"inspect", sw_cmd_inspect, "print what a model file holds (--json for JSON)"},
     {"synth", sw_cmd_synth, "play a level walk at a slope through the runtime and write a BVH"},
+    {"retarget", sw_cmd_retarget, "move a model onto another character's skeleton (--dry-run: the roles)"},
     {"eval", sw_cmd_eval, "leave one person out: the method against baselines, per slope"},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])

@@ -26,12 +26,27 @@ static sw_result check_layout(const sw_model *model, const sw_skeleton *s, char 
     return r;
 }
 
+/* The model retargeted onto the walk's skeleton, loaded as an engine would load its file. */
+static sw_result retarget(const sw_model *model, const sw_bvh *level, const sw_synth_options *o, const char *name,
+                          sw_model **out, int *out_roles, sw_error *err) {
+    sw_retarget_options ro = {0};
+    ro.character_map = o->map;
+    ro.model_map = o->model_map;
+    ro.character_rest = o->rest_pose;
+    ro.character_name = name;
+    sw_retarget rt;
+    sw_result r = sw_retarget_model(model, &level->skeleton, &ro, &rt, err);
+    if (r != SW_OK) return r;
+    r = sw_model_from_data(&rt.data, NULL, out, err);
+    *out_roles = rt.transferred_joints;
+    sw_retarget_free(&rt);
+    return r;
+}
 
-
-/* The options with defaults, the skeleton against the model's, the root's layout and the
- * right foot. */
+/* The options with defaults, the skeleton against the model's (the model retargeted onto it
+ * into *own_model when they differ), the root's layout and the right foot. */
 static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synth_options *o, const char *name,
-                             sw__root_layout *root, int *out_foot, sw_error *err) {
+                             sw__root_layout *root, int *out_foot, sw_model **own_model, int *roles, sw_error *err) {
     if (o->cycles == 0) o->cycles = 4;
     if (!isfinite(o->slope) || o->cycles < 1 || o->cycles > 1000 || !(o->extrapolation == 0 || o->extrapolation >= 1)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
@@ -40,10 +55,9 @@ static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synt
     }
     char why[SW_LAYOUT_MESSAGE_MAX];
     sw_result r = check_layout(model, &level->skeleton, why, sizeof why);
-    if (r != SW_OK) {
-        sw__error_set(err, r, name, 0, 0, "the skeleton is not the model's: %s", why);
-        return r;
-    }
+    if (r == SW_ERROR_LAYOUT_MISMATCH && !o->strict_layout) r = retarget(model, level, o, name, own_model, roles, err);
+    else if (r != SW_OK) sw__error_set(err, r, name, 0, 0, "the skeleton is not the model's: %s", why);
+    if (r != SW_OK) return r;
     const sw_skeleton *s = &level->skeleton;
     if (!sw__root_layout_of(&s->joints[0], root)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
@@ -114,9 +128,14 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     const char *name = o.name ? o.name : "<bvh>";
     if (!model || !level) return SW_ERROR_INVALID_ARGUMENT;
     travel_back tb = {0};
-    int foot;
-    sw_result r = check_input(model, level, &o, name, &tb.root, &foot, err);
-    if (r != SW_OK) return r;
+    int foot, roles = 0;
+    sw_model *own_model = NULL;
+    sw_result r = check_input(model, level, &o, name, &tb.root, &foot, &own_model, &roles, err);
+    if (r != SW_OK) {
+        sw_model_destroy(own_model);
+        return r;
+    }
+    if (own_model) model = own_model;
     const sw_skeleton *s = &level->skeleton;
     /* The model's numbers are on its common character: scale this character's root travel
      * onto it, and back on the way out. */
@@ -124,11 +143,11 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name};
     sw_level_cycle cycle;
     r = sw_level_cycle_from_bvh(level, &co, tb.scale, &cycle, err);
-    if (r != SW_OK) return r;
-    sw_character *ch;
-    r = bind(model, &cycle, &o, name, &ch, err);
+    sw_character *ch = NULL;
+    if (r == SW_OK) r = bind(model, &cycle, &o, name, &ch, err);
     if (r != SW_OK) {
         sw_level_cycle_free(&cycle);
+        sw_model_destroy(own_model);
         return r;
     }
     sw_character_state state;
@@ -146,6 +165,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         sw_bvh_free(out);
         sw_character_destroy(ch);
         sw_level_cycle_free(&cycle);
+        sw_model_destroy(own_model);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %d frames", frames);
         return SW_ERROR_OUT_OF_MEMORY;
     }
@@ -171,9 +191,12 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         result->own_duration = own;
         result->cycle_duration = state.cycle_duration;
         result->frames = frames;
+        result->retargeted = own_model != NULL;
+        result->roles = roles;
     }
     free(pose);
     sw_character_destroy(ch);
     sw_level_cycle_free(&cycle);
+    sw_model_destroy(own_model);
     return SW_OK;
 }

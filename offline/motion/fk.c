@@ -65,39 +65,12 @@ void sw__fk_joint(const sw_skeleton *skeleton, const double *frame, int joint, s
     }
 }
 
-/* A rotation matrix (row-major, for column vectors) as a unit quaternion x, y, z, w with
- * w >= 0 (Shepperd's method: the largest of the four squares first, for accuracy). */
+/* A rotation matrix as plain float quaternion, w >= 0 (unit to about 1e-15 already, far
+ * below float's precision). */
 static void matrix_to_quat(const m3 *m, float out[4]) {
-    const double(*a)[3] = m->a;
-    double tr = a[0][0] + a[1][1] + a[2][2], q[4];
-    if (tr > 0.0) {
-        double s = 2.0 * sqrt(tr + 1.0);
-        q[3] = 0.25 * s;
-        q[0] = (a[2][1] - a[1][2]) / s;
-        q[1] = (a[0][2] - a[2][0]) / s;
-        q[2] = (a[1][0] - a[0][1]) / s;
-    } else if (a[0][0] > a[1][1] && a[0][0] > a[2][2]) {
-        double s = 2.0 * sqrt(1.0 + a[0][0] - a[1][1] - a[2][2]);
-        q[3] = (a[2][1] - a[1][2]) / s;
-        q[0] = 0.25 * s;
-        q[1] = (a[0][1] + a[1][0]) / s;
-        q[2] = (a[0][2] + a[2][0]) / s;
-    } else if (a[1][1] > a[2][2]) {
-        double s = 2.0 * sqrt(1.0 + a[1][1] - a[0][0] - a[2][2]);
-        q[3] = (a[0][2] - a[2][0]) / s;
-        q[0] = (a[0][1] + a[1][0]) / s;
-        q[1] = 0.25 * s;
-        q[2] = (a[1][2] + a[2][1]) / s;
-    } else {
-        double s = 2.0 * sqrt(1.0 + a[2][2] - a[0][0] - a[1][1]);
-        q[3] = (a[1][0] - a[0][1]) / s;
-        q[0] = (a[0][2] + a[2][0]) / s;
-        q[1] = (a[1][2] + a[2][1]) / s;
-        q[2] = 0.25 * s;
-    }
-    /* unit to about 1e-15 already, far below float's precision: only the sign is chosen */
-    double sign = q[3] < 0.0 ? -1.0 : 1.0;
-    for (int k = 0; k < 4; k++) out[k] = (float)(sign * q[k]);
+    double q[4];
+    m3_to_quat(m, q);
+    for (int k = 0; k < 4; k++) out[k] = (float)q[k];
 }
 
 /* The joints whose double placement one sw_fk_frame call keeps on the stack (12 KB): more than

@@ -51,5 +51,55 @@ static inline m3 m3_axis(int axis, double angle) {
     return r;
 }
 
-/* R = Rz(z) * Rx(x) * Ry(y): the ZXY channel order (Y turns a vector first). Radians. */
+/* A rotation matrix as a unit quaternion (x, y, z, w) with w >= 0 (Shepperd's method: the
+ * largest of the four squares first, for accuracy). */
+static inline void m3_to_quat(const m3 *m, double out[4]) {
+    const double(*a)[3] = m->a;
+    double tr = a[0][0] + a[1][1] + a[2][2], q[4];
+    if (tr > 0.0) {
+        double s = 2.0 * sqrt(tr + 1.0);
+        q[3] = 0.25 * s;
+        q[0] = (a[2][1] - a[1][2]) / s;
+        q[1] = (a[0][2] - a[2][0]) / s;
+        q[2] = (a[1][0] - a[0][1]) / s;
+    } else if (a[0][0] > a[1][1] && a[0][0] > a[2][2]) {
+        double s = 2.0 * sqrt(1.0 + a[0][0] - a[1][1] - a[2][2]);
+        q[3] = (a[2][1] - a[1][2]) / s;
+        q[0] = 0.25 * s;
+        q[1] = (a[0][1] + a[1][0]) / s;
+        q[2] = (a[0][2] + a[2][0]) / s;
+    } else if (a[1][1] > a[2][2]) {
+        double s = 2.0 * sqrt(1.0 + a[1][1] - a[0][0] - a[2][2]);
+        q[3] = (a[0][2] - a[2][0]) / s;
+        q[0] = (a[0][1] + a[1][0]) / s;
+        q[1] = 0.25 * s;
+        q[2] = (a[1][2] + a[2][1]) / s;
+    } else {
+        double s = 2.0 * sqrt(1.0 + a[2][2] - a[0][0] - a[1][1]);
+        q[3] = (a[1][0] - a[0][1]) / s;
+        q[0] = (a[0][2] + a[2][0]) / s;
+        q[1] = (a[1][2] + a[2][1]) / s;
+        q[2] = 0.25 * s;
+    }
+    double sign = q[3] < 0.0 ? -1.0 : 1.0;
+    for (int k = 0; k < 4; k++) out[k] = sign * q[k];
+}
+
+/* The rotation matrix of a quaternion (x, y, z, w), normalised first. */
+static inline m3 m3_from_quat(const double q_in[4]) {
+    double n = sqrt(q_in[0] * q_in[0] + q_in[1] * q_in[1] + q_in[2] * q_in[2] + q_in[3] * q_in[3]);
+    double x = q_in[0] / n, y = q_in[1] / n, z = q_in[2] / n, w = q_in[3] / n;
+    m3 r;
+    r.a[0][0] = 1 - 2 * (y * y + z * z);
+    r.a[0][1] = 2 * (x * y - z * w);
+    r.a[0][2] = 2 * (x * z + y * w);
+    r.a[1][0] = 2 * (x * y + z * w);
+    r.a[1][1] = 1 - 2 * (x * x + z * z);
+    r.a[1][2] = 2 * (y * z - x * w);
+    r.a[2][0] = 2 * (x * z - y * w);
+    r.a[2][1] = 2 * (y * z + x * w);
+    r.a[2][2] = 1 - 2 * (x * x + y * y);
+    return r;
+}
+
 #endif

@@ -11,6 +11,7 @@
 #include "../slopewalk.h"
 #include "bvh.h"
 #include "error.h"
+#include "retarget.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -23,6 +24,13 @@ typedef struct sw_synth_options {
     int limits;             /* as sw_character_desc.limits */
     const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
     const char *name;       /* the input's name for messages */
+    /* A walk on another skeleton than the model's: 0 (the default) retargets the model onto
+     * it in process (sw_retarget_model, with the maps and rest pose below); 1 refuses it with
+     * SW_ERROR_LAYOUT_MISMATCH. */
+    int strict_layout;
+    const sw_role_map *map;              /* the walk's roles (NULL: found) */
+    const sw_role_map *model_map;        /* the model's roles (NULL: found) */
+    const double *rest_pose;             /* the walk's rest pose, channel_count values (NULL: zero) */
 } sw_synth_options;
 
 typedef struct sw_synth_result {
@@ -31,19 +39,24 @@ typedef struct sw_synth_result {
     double own_duration;    /* the input's level cycle, seconds */
     double cycle_duration;  /* T(slope) */
     int frames;
+    int retargeted;         /* 1 when the model was retargeted onto the walk's skeleton */
+    int roles;              /* then: the walk's joints that took the model's change */
 } sw_synth_result;
 
 /*
- * Takes a person's level walk (in the model's layout: same joints, parents and channels; bone
- * lengths may differ, the root's translation is scaled by the ratio of leg lengths), finds and
- * prepares its cycle, binds it with the runtime (sw_character_create: DTW to the model's
- * reference), and plays `cycles` cycles at `slope` through sw_character_update/pose at the
- * input's frame rate, the root travelling continuously along the input's heading (the stride
- * kept, so the ground speed falls as the cycle lengthens). out: a BVH on the input's skeleton.
- * At slope 0 the frames are the input cycle's own frames.
- * Errors: SW_ERROR_LAYOUT_MISMATCH (a skeleton that differs from the model's: *err names the
- * first joint or channel that differs), SW_ERROR_INVALID_ARGUMENT (options out of range), those
- * of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
+ * Takes a person's level walk, finds and prepares its cycle, binds it with the runtime
+ * (sw_character_create: DTW to the model's reference), and plays `cycles` cycles at `slope`
+ * through sw_character_update/pose at the input's frame rate, the root travelling continuously
+ * along the input's heading (the stride kept, so the ground speed falls as the cycle
+ * lengthens). out: a BVH on the input's skeleton. At slope 0 the frames are the input cycle's
+ * own frames. A walk in the model's layout (same joints, parents and channels; bone lengths may
+ * differ, the root's translation is scaled by the ratio of leg lengths) binds to the model
+ * itself; a walk on any other humanoid skeleton binds to the model retargeted onto it
+ * (slopewalk/offline/retarget.h), unless options->strict_layout.
+ * Errors: SW_ERROR_LAYOUT_MISMATCH (strict_layout and a skeleton that differs from the model's:
+ * *err names the first joint or channel that differs), those of sw_retarget_model (*err names
+ * the joint), SW_ERROR_INVALID_ARGUMENT (options out of range), those of sw_level_cycle_from_bvh
+ * and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
  */
 sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_options *options, sw_bvh *out,
                    sw_synth_result *result, sw_error *err);
