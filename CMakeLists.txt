@@ -119,6 +119,7 @@ add_library(slopewalk_offline
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
   offline/gen/gen_set.c
+  offline/gen/gen_variant.c
   offline/fit/dtw.c
   offline/fit/pca.c
   offline/fit/fit.c

@@ -8,7 +8,7 @@ static void help(FILE *out) {
     fprintf(out,
             "usage: slopewalk gen [options] -o DIR\n\n"
             "Writes synthetic treadmill walks of several people at several slopes on the standard\n"
-            "21-joint character (66 channels), with manifest.tsv (subject, slope_deg, path) beside\n"
+            "21-joint character (66 channels) or another layout, with manifest.tsv (subject, slope_deg, path) beside\n"
             "them. The walks are made up from the incline-walking literature, not captured: see\n"
             "docs/generator.md. The output is a pure function of the options.\n\n"
             "  -o, --output DIR    directory to write (created if missing)      required\n"
@@ -19,8 +19,12 @@ static void help(FILE *out) {
             "  --fps N             frames per second, 10..1000                   default 120\n"
             "  --extra-people N    also write level walks of N people NOT in the set (extra.tsv)\n"
             "  --contacts          also write the true right-foot contact frames (FILE.contacts)\n"
-            "  --quiet             no progress lines\n",
+            "  --skeleton NAME     write the same walks on another skeleton layout  default builtin\n"
+            "  --quiet             no progress lines\n\n"
+            "Skeleton layouts (the same motion in the world; docs/generator.md, \"Other skeletons\"):\n",
             SW_GEN_MAX_PEOPLE);
+    for (int i = 0; sw_gen_skeleton_name(i); i++)
+        fprintf(out, "  %-8s %s\n", sw_gen_skeleton_name(i), sw_gen_skeleton_description(i));
 }
 
 int sw_cmd_gen(int argc, char **argv) {
@@ -37,6 +41,15 @@ int sw_cmd_gen(int argc, char **argv) {
             desc.write_contacts = 1;
         } else if (strcmp(a, "--quiet") == 0) {
             quiet = 1;
+        } else if (strcmp(a, "--skeleton") == 0) {
+            if (!(desc.skeleton = sw_arg_value("gen", argc, argv, &i))) return SW_EXIT_USAGE;
+            int known = 0;
+            for (int k = 0; sw_gen_skeleton_name(k); k++) known |= strcmp(desc.skeleton, sw_gen_skeleton_name(k)) == 0;
+            if (!known) {
+                fprintf(stderr, "slopewalk gen: --skeleton '%s' is not one of the layouts (see slopewalk gen --help)\n",
+                        desc.skeleton);
+                return SW_EXIT_USAGE;
+            }
         } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
             if (!(out_dir = sw_arg_value("gen", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--seed") == 0) {

@@ -51,6 +51,8 @@ sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_err
         BAD("extra_people: %d is outside 0..%d", desc->extra_people, SW__GEN_MAX_EXTRA_PEOPLE);
     out->extra_people = desc->extra_people;
     out->write_contacts = desc->write_contacts != 0;
+    out->variant = sw__gen_variant_index(desc->skeleton);
+    if (out->variant < 0) BAD("skeleton: '%.64s' is not a layout the generator knows (builtin, cmu, mixamo, max)", desc->skeleton);
     out->frame_count = (int)floor(out->duration_s * out->fps + 0.5); /* <= 600000 */
 #undef BAD
     return SW_OK;

@@ -63,6 +63,7 @@ typedef struct sw__gen_resolved {
     int extra_people;
     int write_contacts;
     int frame_count;
+    int variant; /* the layout: 0 the standard character, else sw__gen_variant_index's */
 } sw__gen_resolved;
 
 #define SW__GEN_MAX_EXTRA_PEOPLE 64
@@ -71,5 +72,14 @@ typedef struct sw__gen_resolved {
  * [-30, 30] and distinct, fps in [10, 1000], duration in [1, 600] s). On failure returns
  * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
+
+/* (gen_variant.c) The layout of this name: 0 for the standard character ("builtin", "" or
+ * NULL), 1.. for the others, -1 for an unknown name. Pure. */
+int sw__gen_variant_index(const char *name);
+
+/* (gen_variant.c) A walk of the standard character written on layout `index` (>= 1): out gets
+ * the variant's skeleton and frames (a rest frame first when the layout has one; *first_frame
+ * says 1 then, else 0). Errors: SW_ERROR_OUT_OF_MEMORY, SW_ERROR_INVALID_ARGUMENT. */
+sw_result sw__gen_on_variant(int index, const sw_bvh *standard, sw_bvh *out, int *first_frame);
 
 #endif

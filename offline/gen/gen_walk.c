@@ -646,6 +646,13 @@ sw_result sw_gen_walk(const sw_gen_desc *desc, int person_index, double slope_de
     free(wk.right);
     free(wk.left);
     free(wk.extra);
+    if (r == SW_OK && rd.variant > 0) { /* the same motion on another layout */
+        sw_bvh standard = *out;
+        int first = 0;
+        r = sw__gen_on_variant(rd.variant, &standard, out, &first);
+        sw_bvh_free(&standard);
+        for (int i = 0; r == SW_OK && contacts && i < contacts->count; i++) contacts->frames[i] += first;
+    }
     if (r != SW_OK) {
         sw_bvh_free(out);
         sw_gen_contacts_free(contacts);

@@ -36,7 +36,20 @@ typedef struct sw_gen_desc {
     double fps;               /* frames per second; 0 means 120 */
     int extra_people;         /* level walks of people NOT in the set, written as x<N>_0.bvh */
     int write_contacts;       /* also write the true right-foot contact frames beside each file */
+    const char *skeleton;     /* the layout to write the walks on (sw_gen_skeleton_name); NULL or
+                                 "" means "builtin", the standard character */
 } sw_gen_desc;
+
+/* The skeleton layouts the generator writes: index 0 is "builtin" (the standard character),
+ * then "cmu", "mixamo" and "max" (docs/generator.md, "Other skeletons"); NULL past the last.
+ * The description is one line for --help. Pure. */
+const char *sw_gen_skeleton_name(int index);
+const char *sw_gen_skeleton_description(int index);
+
+/* The skeleton of a layout by name (sw_skeleton_free). Its zero pose is the layout's rest pose,
+ * except "mixamo", whose rest pose is frame 0 of every walk. Errors: SW_ERROR_INVALID_ARGUMENT
+ * (an unknown name), SW_ERROR_OUT_OF_MEMORY. */
+sw_result sw_gen_skeleton(const char *name, sw_skeleton *out);
 
 /* The true right-foot contacts of a generated walk: frame indices, increasing. */
 typedef struct sw_gen_contacts {
@@ -47,8 +60,9 @@ void sw_gen_contacts_free(sw_gen_contacts *contacts);
 
 /*
  * Generates one treadmill walk of person `person` (0-based; people at or past desc->people
- * are the extra, out-of-set people) at `slope_deg`. out: the BVH (sw_bvh_free);
- * contacts (optional): the true right-foot contact frames.
+ * are the extra, out-of-set people) at `slope_deg`, on desc->skeleton's layout (the same
+ * motion in the world whatever the layout). out: the BVH (sw_bvh_free); contacts (optional):
+ * the true right-foot contact frames (after the rest frame, for a layout that has one).
  * Errors: SW_ERROR_INVALID_ARGUMENT (desc out of range), SW_ERROR_OUT_OF_MEMORY.
  */
 sw_result sw_gen_walk(const sw_gen_desc *desc, int person, double slope_deg, sw_bvh *out,
