@@ -127,6 +127,7 @@ add_library(slopewalk_offline
   offline/eval/synth.c
   offline/eval/derive.c
   offline/eval/eval.c
+  offline/eval/transfer_eval.c
   offline/report/report.c
   offline/report/svg_plot.c)
 sw_target_defaults(slopewalk_offline)

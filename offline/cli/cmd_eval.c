@@ -20,7 +20,12 @@ static void help(FILE *out) {
             "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
             "  --components N       PCA components kept, 1..64                         default %d\n"
             "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
-            "  --quiet              no progress on stderr\n",
+            "  --quiet              no progress on stderr\n\n"
+            "usage: slopewalk eval TRAIN.tsv --transfer MODEL.swm --test TEST.tsv [--rest-frame N] [--quiet]\n\n"
+            "Measured transfer (docs/retarget.md): fits TRAIN.tsv, then predicts every TEST.tsv person's\n"
+            "slope walks with that fit and with MODEL.swm (fitted on another skeleton, retargeted onto\n"
+            "this one), and prints a Markdown table of both errors and their ratio on the legs.\n"
+            "  --rest-frame N       each level walk's frame N is its rest pose (for the retarget)\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
 }
 
@@ -40,11 +45,41 @@ static int derive_cmu(int argc, char **argv, int i) {
     return SW_EXIT_OK;
 }
 
+/* eval TRAIN --transfer MODEL --test TEST: the native fit against the retargeted model. */
+static int transfer(const char *train, const char *model_path, const char *test, const sw_eval_options *eo, int rest_frame) {
+    sw_model *model;
+    sw_result r = sw_model_load_file(model_path, NULL, &model);
+    if (r != SW_OK) {
+        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(r));
+        return SW_EXIT_FAILURE;
+    }
+    sw_transfer_options o = {0};
+    o.fit = eo->fit;
+    o.progress = eo->progress;
+    o.has_rest_frame = rest_frame >= 0;
+    o.rest_frame = rest_frame;
+    sw_transfer_report report;
+    sw_error err;
+    int status = SW_EXIT_OK;
+    if (sw_transfer_eval_run(train, test, model, &o, &report, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        status = SW_EXIT_FAILURE;
+    } else {
+        if (!sw_transfer_print_markdown(&report, stdout) || fflush(stdout) != 0) {
+            fprintf(stderr, "slopewalk eval: cannot write the output\n");
+            status = SW_EXIT_FAILURE;
+        }
+        sw_transfer_report_free(&report);
+    }
+    sw_model_destroy(model);
+    return status;
+}
+
 int sw_cmd_eval(int argc, char **argv) {
     sw_eval_options o = {0};
     o.progress = stderr;
-    const char *manifest = NULL;
-    int json = 0, markdown = 0;
+    const char *manifest = NULL, *transfer_model = NULL, *test = NULL;
+    int json = 0, markdown = 0, rest_frame = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -60,6 +95,13 @@ int sw_cmd_eval(int argc, char **argv) {
             markdown = 1;
         } else if (strcmp(a, "--no-extrapolation") == 0) {
             o.no_extrapolation = 1;
+        } else if (strcmp(a, "--transfer") == 0) {
+            if (!(transfer_model = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--test") == 0) {
+            if (!(test = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--rest-frame") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_int("eval", a, v, 0, SW_BVH_MAX_FRAMES - 1, &rest_frame))
+                return SW_EXIT_USAGE;
         } else if (strcmp(a, "--holdout") == 0) {
             if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
@@ -87,6 +129,11 @@ int sw_cmd_eval(int argc, char **argv) {
         fprintf(stderr, "slopewalk eval: MANIFEST is required (see slopewalk eval --help)\n");
         return SW_EXIT_USAGE;
     }
+    if (!transfer_model != !test) {
+        fprintf(stderr, "slopewalk eval: --transfer and --test go together\n");
+        return SW_EXIT_USAGE;
+    }
+    if (transfer_model) return transfer(manifest, transfer_model, test, &o, rest_frame);
     if (json && markdown) {
         fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
         return SW_EXIT_USAGE;

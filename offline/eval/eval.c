@@ -228,10 +228,13 @@ static void compare(const fold_context *fc, const double *a, const double *b, do
     out->cycle_err_pct = 100.0 * fabs(t_predicted - t_captured) / t_captured;
 }
 
-/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
+/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned.
+ * rest_pose: the level walk's rest pose for a model on another skeleton (NULL: zero). */
 static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, double value,
-                         const char *name, double *out_aligned, double *out_duration, sw_error *err) {
+                         const char *name, const double *rest_pose, double *out_aligned, double *out_duration,
+                         sw_error *err) {
     sw_synth_options so = {0};
+    so.rest_pose = rest_pose;
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
@@ -349,14 +352,29 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
     sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, fc->predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, fc->predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, value, name, NULL, fc->predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, level, 0.0, name, NULL, fc->predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, level, value, name, NULL, fc->predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, value, name, fc->predicted, &t, err);
+            r = predict(fc, mean, level, value, name, NULL, fc->predicted, &t, err);
         sw_model_destroy(mean);
         if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
     }
+    return r;
+}
+
+sw_result sw_eval_fold_predict_model(sw_eval_fold *fc, const sw_model *model, const double *rest_pose, const sw_bvh *level,
+                                     const char *level_name, const char *captured_path, double value, sw_eval_errors *out,
+                                     sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !model || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a model, a level walk, a captured walk and a value other than 0");
+    memset(out, 0, sizeof *out);
+    double t_captured = 0, t = 0;
+    sw_result r = captured(fc, captured_path, fc->captured, &t_captured, err);
+    if (r == SW_OK)
+        r = predict(fc, model, level, value, level_name ? level_name : "<level walk>", rest_pose, fc->predicted, &t, err);
+    if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, out);
     return r;
 }
 

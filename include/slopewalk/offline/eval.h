@@ -75,6 +75,15 @@ void sw_eval_fold_free(sw_eval_fold *fold);
 sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
                                const char *captured_path, double value, sw_eval_row *out, sw_error *err);
 
+/* The same comparison for one given model: `model` predicts the person's walk at `value` from
+ * their level walk through sw_synth (retargeted onto the walk's skeleton when it is another,
+ * rest_pose its rest pose or NULL for zero), and the prediction is compared with the captured
+ * walk on the fold's alignment. out: the errors. Errors: those of sw_eval_fold_predict and
+ * sw_retarget_model. Allocates only scratch memory. */
+sw_result sw_eval_fold_predict_model(sw_eval_fold *fold, const sw_model *model, const double *rest_pose, const sw_bvh *level,
+                                     const char *level_name, const char *captured_path, double value, sw_eval_errors *out,
+                                     sw_error *err);
+
 typedef struct sw_eval_options {
     const char *holdout;      /* leave out only this person; NULL: every person in turn */
     int no_extrapolation;     /* 1: skip the extrapolation part */
@@ -116,6 +125,57 @@ void sw_eval_report_free(sw_eval_report *report);
 int sw_eval_print_text(const sw_eval_report *report, FILE *out);
 int sw_eval_print_markdown(const sw_eval_report *report, FILE *out);
 int sw_eval_print_json(const sw_eval_report *report, FILE *out);
+
+/* ---------------------------------------------------------------------------------------
+ * Transfer: a model made on another skeleton against one fitted on this skeleton
+ * (offline/eval/transfer_eval.c; docs/retarget.md, "Measured transfer")
+ * ------------------------------------------------------------------------------------- */
+
+/* One held-out person at one value (or, in a summary, the mean over the people at it). */
+typedef struct sw_transfer_row {
+    char person[SW_NAME_MAX];
+    double value;
+    int count;
+    sw_eval_errors native;     /* the model fitted on the training people on this skeleton */
+    sw_eval_errors retargeted; /* the given model, retargeted onto this skeleton */
+    sw_eval_errors unchanged;  /* the level walk itself */
+} sw_transfer_row;
+
+typedef struct sw_transfer_report {
+    char parameter[SW_NAME_MAX];
+    int person_count;          /* held-out people */
+    int row_count;
+    sw_transfer_row *rows;     /* person-major, values ascending */
+    int summary_count;
+    sw_transfer_row *summary;  /* per value, ascending */
+    sw_transfer_row overall;   /* the mean over every row */
+} sw_transfer_report;
+
+typedef struct sw_transfer_options {
+    sw_fit_options fit;        /* for the native fit (progress is ignored) */
+    int has_rest_frame;        /* 1: each level walk's frame rest_frame is its rest pose */
+    int rest_frame;
+    FILE *progress;            /* one line per prediction; NULL: silent */
+} sw_transfer_options;
+
+/*
+ * Fits train_manifest (walks on one skeleton), then for every person of test_manifest (walks on
+ * the same skeleton, people outside the training set) predicts their walk at each captured
+ * non-zero value from their level walk with that native fit, with `model` (fitted on another
+ * skeleton; sw_synth retargets it onto this one) and with the level walk unchanged, and compares
+ * each with the captured walk, all aligned onto the native fit's reference with its weights.
+ * Errors: those of sw_fit_run, sw_manifest_read, sw_eval_fold_create, sw_bvh_read_file and
+ * sw_eval_fold_predict_model, each with the file in *err; SW_ERROR_INVALID_ARGUMENT for a test
+ * person without a level walk or a rest frame past a walk's end. Allocates *out
+ * (sw_transfer_report_free, which accepts a zeroed or freed report).
+ */
+sw_result sw_transfer_eval_run(const char *train_manifest, const char *test_manifest, const sw_model *model,
+                               const sw_transfer_options *options, sw_transfer_report *out, sw_error *err);
+void sw_transfer_report_free(sw_transfer_report *report);
+
+/* The per-value means and the overall mean as a Markdown table (native, retargeted, the ratio
+ * of their leg errors, unchanged), written to out. Returns 1, or 0 on a stream error. */
+int sw_transfer_print_markdown(const sw_transfer_report *report, FILE *out);
 
 #ifdef __cplusplus
 }
