@@ -88,9 +88,12 @@ typedef struct demo_person {
     sw_level_cycle cycle;
     double root_scale;  /* the model's leg length over this person's (root travel is scaled) */
     int root_pos[3];    /* the root's position channels */
+    sw_model *own_model; /* the model retargeted onto this person's skeleton when it is not the
+                            model's (NULL otherwise); the walkers play it instead */
 } demo_person;
 
-/* Prints a message naming the file on failure. */
+/* Prints a message naming the file on failure. A walk on another humanoid skeleton than the
+ * model's gets the model retargeted onto it (slopewalk/offline/retarget.h). */
 sw_result demo_person_load(const sw_model *model, const char *path, demo_person *out);
 void demo_person_free(demo_person *p);
 

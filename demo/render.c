@@ -33,6 +33,9 @@ static void usage(FILE *out) {
                  "  --model FILE    the fitted model               default build/default.swm\n"
                  "  --walk FILE     an in-set person's level walk  default build/default-set/p1_0.bvh\n"
                  "  --other FILE    an out-of-set person's walk    default build/default-set/x1_0.bvh\n"
+                 "  --any FILE      also a level walk on another skeleton (CMU, Mixamo, ...) at 0, 10, 20\n"
+                 "                  and 30 deg through the model retargeted onto it, at the right-foot\n"
+                 "                  contact: slopes-other-skeleton.png\n"
                  "  -o DIR          where the PNGs go              default .\n"
                  "  --phase P       the phase of the figures, [0, 1) default 0.75\n"
                  "  --video N       also write N numbered frames (30 fps) into DIR/frames\n"
@@ -68,13 +71,18 @@ static int finish(renderer *r, int width, int height, const char *path) {
     return 1;
 }
 
-/* Fig. 12 / 13: seven figures at one phase, side view (camera on -X, walking to the right). */
-static int slopes_figure(renderer *r, const sw_model *model, const demo_person *person, float phase,
-                         const char *title, const char *path) {
-    const int w = DEMO_FIG_WIDTH, h = DEMO_FIG_HEIGHT;
-    const float spacing = 125, slopes[DEMO_FIG_COUNT] = {0, 5, 10, 15, 20, 25, 30};
+static const float fig_slopes[DEMO_FIG_COUNT] = {0, 5, 10, 15, 20, 25, 30};
+static const float fig_slopes_other[4] = {0, 10, 20, 30};
+
+/* Fig. 12 / 13: `count` figures at one phase, side view (camera on -X, walking to the right),
+ * the first at slopes[0] (level) in yellow. The image is as wide as the figures need, at the
+ * scale of the seven-figure one. */
+static int slopes_figure(renderer *r, const sw_model *model, const demo_person *person, float phase, const float *slopes,
+                         int count, const char *title, const char *path) {
+    const int w = DEMO_FIG_WIDTH * count / DEMO_FIG_COUNT, h = DEMO_FIG_HEIGHT;
+    const float spacing = 125;
     if (!begin(r, w, h)) return 0;
-    float z0 = -0.68f * spacing, z1 = (DEMO_FIG_COUNT - 1 + 0.68f) * spacing;
+    float z0 = -0.68f * spacing, z1 = ((float)count - 1 + 0.68f) * spacing;
     float yr = (z1 - z0) * (float)h / (float)w, y0 = -0.27f * yr;
     mat4 view, proj, vp;
     glm_lookat((vec3){-1000, 0, 0}, (vec3){0, 0, 0}, (vec3){0, 1, 0}, view);
@@ -82,7 +90,7 @@ static int slopes_figure(renderer *r, const sw_model *model, const demo_person *
     glm_mat4_mul(proj, view, vp);
     demo_shader_use(&r->shader, vp);
     char label[DEMO_FIG_COUNT][64];
-    for (int i = 0; i < DEMO_FIG_COUNT; i++) {
+    for (int i = 0; i < count; i++) {
         demo_walker wk;
         demo_walker_options o = {0, 1, phase, slopes[i]};
         if (demo_walker_create(model, person, &o, &wk) != SW_OK) return 0;
@@ -105,7 +113,7 @@ static int slopes_figure(renderer *r, const sw_model *model, const demo_person *
         demo_walker_destroy(&wk);
     }
     const float white[3] = {0.92f, 0.93f, 0.95f};
-    for (int i = 0; i < DEMO_FIG_COUNT; i++) {
+    for (int i = 0; i < count; i++) {
         float px = ((float)i * spacing - z0) / (z1 - z0) * (float)(w * SS);
         demo_text_draw(&r->text, &r->shader, w * SS, h * SS, px - 34 * SS, (float)(h * SS) - 44 * SS, 2.0f * SS,
                        i ? demo_cyan : demo_yellow, 0, label[i]);
@@ -200,14 +208,14 @@ static OSMesaContext create_context(int want_core, int *core) {
 
 /* The command line; defaults are the main job's outputs. */
 typedef struct render_args {
-    const char *model_path, *walk_path, *other_path, *dir;
+    const char *model_path, *walk_path, *other_path, *dir, *any_path;
     float phase;
     int frames, want_core;
 } render_args;
 
 /* Returns -1 to go on, else the exit status (help shown, or a bad option reported). */
 static int parse_args(int argc, char **argv, render_args *out) {
-    *out = (render_args){"build/default.swm", "build/default-set/p1_0.bvh", "build/default-set/x1_0.bvh", ".",
+    *out = (render_args){"build/default.swm", "build/default-set/p1_0.bvh", "build/default-set/x1_0.bvh", ".", NULL,
                          0.75f, 0, 1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -217,6 +225,7 @@ static int parse_args(int argc, char **argv, render_args *out) {
         } else if (v && strcmp(a, "--model") == 0) out->model_path = argv[++i];
         else if (v && strcmp(a, "--walk") == 0) out->walk_path = argv[++i];
         else if (v && strcmp(a, "--other") == 0) out->other_path = argv[++i];
+        else if (v && strcmp(a, "--any") == 0) out->any_path = argv[++i];
         else if (v && strcmp(a, "-o") == 0) out->dir = argv[++i];
         else if (v && strcmp(a, "--phase") == 0) out->phase = strtof(argv[++i], NULL);
         else if (v && strcmp(a, "--video") == 0) out->frames = atoi(argv[++i]);
@@ -263,6 +272,19 @@ static void renderer_destroy(renderer *r) {
     free(r->small);
 }
 
+/* The figure of a walk on another skeleton, through the model retargeted onto it. */
+static int other_skeleton_figure(renderer *r, const sw_model *model, const render_args *args) {
+    demo_person any;
+    if (demo_person_load(model, args->any_path, &any) != SW_OK) return 0;
+    char path[1024], title[256];
+    snprintf(path, sizeof path, "%s/slopes-other-skeleton.png", args->dir);
+    snprintf(title, sizeof title, "%s (%d joints): level walk (yellow), at 10-30 deg (cyan), model retargeted", any.name,
+             any.bvh.skeleton.joint_count);
+    int ok = slopes_figure(r, model, &any, 0.0f, fig_slopes_other, 4, title, path); /* at the right-foot contact */
+    demo_person_free(&any);
+    return ok;
+}
+
 /* The images: both people's slope figures, the contact sheet over the hills and, when asked,
  * the video frames (starting from the beginning of the path again). */
 static int render_all(renderer *r, const sw_model *model, const demo_person *in_set, const demo_person *out_of_set,
@@ -271,17 +293,18 @@ static int render_all(renderer *r, const sw_model *model, const demo_person *in_
     snprintf(path, sizeof path, "%s/slopes-in-set.png", args->dir);
     snprintf(title, sizeof title, "%s (in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
              in_set->name);
-    int ok = slopes_figure(r, model, in_set, args->phase, title, path);
+    int ok = slopes_figure(r, model, in_set, args->phase, fig_slopes, DEMO_FIG_COUNT, title, path);
     snprintf(path, sizeof path, "%s/slopes-out-of-set.png", args->dir);
     snprintf(title, sizeof title, "%s (not in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
              out_of_set->name);
-    ok = ok && slopes_figure(r, model, out_of_set, args->phase, title, path);
+    ok = ok && slopes_figure(r, model, out_of_set, args->phase, fig_slopes, DEMO_FIG_COUNT, title, path);
     demo_scene sc;
     if (ok && demo_scene_create(model, &r->terrain, in_set, 1, 1, &sc) == SW_OK) {
         snprintf(path, sizeof path, "%s/hills-contact-sheet.png", args->dir);
         ok = contact_sheet(r, &sc, path);
         demo_scene_destroy(&sc);
     } else ok = 0;
+    if (ok && args->any_path) ok = other_skeleton_figure(r, model, args);
     if (ok && args->frames > 0) {
         ok = demo_scene_create(model, &r->terrain, in_set, 1, 1, &sc) == SW_OK;
         ok = ok && video(r, &sc, args->frames, args->dir);

@@ -32,11 +32,24 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
         r = sw_model_check_layout(model, (size_t)s->channel_count, &layout, &mismatch);
         free(memory);
     }
+    if (r == SW_ERROR_LAYOUT_MISMATCH) { /* another skeleton: the model moved onto it */
+        sw_retarget rt;
+        r = sw_retarget_model(model, s, &(sw_retarget_options){.character_name = path}, &rt, &err);
+        if (r == SW_OK) r = sw_model_from_data(&rt.data, NULL, &out->own_model, &err);
+        sw_retarget_free(&rt);
+        if (r != SW_OK) {
+            sw_error_print(&err, stderr);
+            sw_bvh_free(&out->bvh);
+            return r;
+        }
+        fprintf(stderr, "%s: not the model's skeleton; the model is retargeted onto it\n", path);
+        model = out->own_model;
+    }
     int foot = sw_skeleton_find_foot(s, 1);
     if (r != SW_OK || foot <= 0) {
         fprintf(stderr, "%s: not the model's skeleton: %s\n", path,
                 r != SW_OK ? mismatch.message : "no right foot joint found");
-        sw_bvh_free(&out->bvh);
+        demo_person_free(out);
         return r != SW_OK ? r : SW_ERROR_INVALID_ARGUMENT;
     }
     out->root_scale = sw_root_scale_to_model(model, s, foot);
@@ -47,7 +60,7 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
     r = sw_level_cycle_from_bvh(&out->bvh, &co, out->root_scale, &out->cycle, &err);
     if (r != SW_OK) {
         sw_error_print(&err, stderr);
-        sw_bvh_free(&out->bvh);
+        demo_person_free(out);
     }
     return r;
 }
@@ -55,12 +68,15 @@ sw_result demo_person_load(const sw_model *model, const char *path, demo_person 
 void demo_person_free(demo_person *p) {
     sw_level_cycle_free(&p->cycle);
     sw_bvh_free(&p->bvh);
+    sw_model_destroy(p->own_model);
+    p->own_model = NULL;
 }
 
 sw_result demo_walker_create(const sw_model *model, const demo_person *person, const demo_walker_options *o,
                              demo_walker *out) {
     memset(out, 0, sizeof *out);
     out->person = person;
+    if (person->own_model) model = person->own_model;
     sw_walk_desc bind = sw_level_cycle_walk_desc(&person->cycle);
     sw_character_desc cd = {0};
     cd.bind = &bind;

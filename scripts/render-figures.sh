@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the README's pictures, docs/images/*.png, from the default model with the
-# headless renderer (OSMesa: no display needed):
+# headless renderer (OSMesa: no display needed); the CMU walk's figure needs ../shared/data/cmu:
 #   scripts/render-figures.sh [BUILD_DIR]      (default: build)
 # Uses BUILD_DIR/default-set (the default set plus one person outside it, x1_0.bvh) and
 # BUILD_DIR/default.swm, and makes them first when they are missing.
@@ -26,4 +26,7 @@ if [ ! -f "$model" ] || [ "$set_dir/manifest.tsv" -nt "$model" ]; then
   "$tool" fit "$set_dir/manifest.tsv" -o "$model"
 fi
 echo "== rendering docs/images"
-"$render" --model "$model" --walk "$set_dir/p1_0.bvh" --other "$set_dir/x1_0.bvh" -o docs/images
+any=()
+cmu=../shared/data/cmu/35_01.bvh # a real CMU walk on its own skeleton, through the retargeted model
+if [ -f "$cmu" ]; then any=(--any "$cmu"); else echo "render-figures: $cmu is absent; slopes-other-skeleton.png is kept" >&2; fi
+"$render" --model "$model" --walk "$set_dir/p1_0.bvh" --other "$set_dir/x1_0.bvh" "${any[@]}" -o docs/images
