@@ -10,6 +10,7 @@
 #include <cglm/cglm.h>
 
 #include "test_util.h"
+#include "gen/gen_internal.h"
 
 Suite *sw_gen_suite(void);
 
@@ -748,6 +749,94 @@ START_TEST(test_bad_walk_args) {
 }
 END_TEST
 
+/* The other layouts (gen --skeleton): their counts and Euler orders as stated
+ * (docs/generator.md), and the same motion in the world as the standard character's: the
+ * thigh, shin, upper arm and forearm bones point where the standard's do in every frame, to
+ * the float rounding of the forward kinematics. */
+START_TEST(test_other_layouts) {
+    static const struct {
+        const char *name;
+        int joints, channels, rest_frame;
+        const char *bones[4][2]; /* the layout's joints at each end of: left thigh, shin, upper arm, forearm */
+    } layouts[] = {
+        {"cmu", 43, 132, 0, {{"lThigh", "lShin"}, {"lShin", "lFoot"}, {"lShldr", "lForeArm"}, {"lForeArm", "lHand"}}},
+        {"mixamo", 29, 90, 1,
+         {{"mixamorig:LeftUpLeg", "mixamorig:LeftLeg"}, {"mixamorig:LeftLeg", "mixamorig:LeftFoot"},
+          {"mixamorig:LeftArm", "mixamorig:LeftForeArm"}, {"mixamorig:LeftForeArm", "mixamorig:LeftHand"}}},
+        {"max", 31, 96, 0, {{"LeftHip", "LeftKnee"}, {"LeftKnee", "LeftAnkle"}, {"LeftShoulder", "LeftElbow"}, {"LeftElbow", "LeftWrist"}}},
+    };
+    static const int standard_bones[4][2] = {
+        {SW__J_LUPLEG, SW__J_LLEG}, {SW__J_LLEG, SW__J_LFOOT}, {SW__J_LARM, SW__J_LFOREARM},
+        {SW__J_LFOREARM, SW__J_LHAND}};
+    ck_assert_str_eq(sw_gen_skeleton_name(0), "builtin");
+    ck_assert_ptr_null(sw_gen_skeleton_name(4));
+    sw_gen_desc desc = {0};
+    desc.duration_s = 2;
+    sw_bvh standard;
+    sw_gen_contacts standard_contacts;
+    ck_assert_int_eq(sw_gen_walk(&desc, 0, 10.0, &standard, &standard_contacts), SW_OK);
+    sw_joint_world *ws;
+    ck_assert_int_eq(sw_fk_bvh(&standard, &ws), SW_OK);
+    for (size_t v = 0; v < sizeof layouts / sizeof layouts[0]; v++) {
+        desc.skeleton = layouts[v].name;
+        sw_bvh walk;
+        sw_gen_contacts contacts;
+        ck_assert_int_eq(sw_gen_walk(&desc, 0, 10.0, &walk, &contacts), SW_OK);
+        ck_assert_int_eq(walk.skeleton.joint_count, layouts[v].joints);
+        ck_assert_int_eq(walk.skeleton.channel_count, layouts[v].channels);
+        ck_assert_int_eq(walk.frame_count, standard.frame_count + layouts[v].rest_frame);
+        ck_assert_int_eq(contacts.count, standard_contacts.count);
+        for (int i = 0; i < contacts.count; i++) ck_assert_int_eq(contacts.frames[i], standard_contacts.frames[i] + layouts[v].rest_frame);
+        sw_skeleton named;
+        ck_assert_int_eq(sw_gen_skeleton(layouts[v].name, &named), SW_OK);
+        ck_assert_int_eq(named.channel_count, layouts[v].channels);
+        sw_skeleton_free(&named);
+        sw_joint_world *wv;
+        ck_assert_int_eq(sw_fk_bvh(&walk, &wv), SW_OK);
+        const int J = walk.skeleton.joint_count;
+        for (int b = 0; b < 4; b++) {
+            int a0 = sw_skeleton_find_joint(&walk.skeleton, layouts[v].bones[b][0]);
+            int a1 = sw_skeleton_find_joint(&walk.skeleton, layouts[v].bones[b][1]);
+            ck_assert(a0 >= 0 && a1 >= 0);
+            for (int f = 0; f < standard.frame_count; f++) {
+                const sw_joint_world *p = ws + (size_t)f * SW__J_COUNT, *q = wv + (size_t)(f + layouts[v].rest_frame) * (size_t)J;
+                double u[3], w[3], uu = 0, ww = 0, uw = 0;
+                for (int k = 0; k < 3; k++) {
+                    u[k] = p[standard_bones[b][1]].position[k] - p[standard_bones[b][0]].position[k];
+                    w[k] = q[a1].position[k] - q[a0].position[k];
+                    uu += u[k] * u[k];
+                    ww += w[k] * w[k];
+                    uw += u[k] * w[k];
+                }
+                /* float positions of bones 25-45 cm long: 1e-5 rad is a thousand times their rounding */
+                ck_assert_msg(1.0 - uw / sqrt(uu * ww) < 1e-10, "%s bone %d frame %d: cos %.12f", layouts[v].name, b, f,
+                              uw / sqrt(uu * ww));
+            }
+        }
+        free(wv);
+        sw_gen_contacts_free(&contacts);
+        sw_bvh_free(&walk);
+    }
+    /* the layout's own orders: CMU's root Z Y X, the rest Z X Y; 131's legs Z Y X, arms Z X Y */
+    sw_skeleton cmu, max;
+    ck_assert_int_eq(sw_gen_skeleton("cmu", &cmu), SW_OK);
+    ck_assert_int_eq(sw_gen_skeleton("max", &max), SW_OK);
+    sw_rotation_order o;
+    ck_assert(sw_joint_rotation_order(&cmu.joints[0], &o) && o == SW_ORDER_ZYX);
+    ck_assert(sw_joint_rotation_order(&cmu.joints[sw_skeleton_find_joint(&cmu, "lShin")], &o) && o == SW_ORDER_ZXY);
+    ck_assert(sw_joint_rotation_order(&max.joints[sw_skeleton_find_joint(&max, "LeftKnee")], &o) && o == SW_ORDER_ZYX);
+    ck_assert(sw_joint_rotation_order(&max.joints[sw_skeleton_find_joint(&max, "LeftElbow")], &o) && o == SW_ORDER_ZXY);
+    ck_assert_int_eq(sw_gen_skeleton("bogus", &cmu), SW_ERROR_INVALID_ARGUMENT);
+    desc.skeleton = "bogus";
+    sw_bvh none;
+    ck_assert_int_eq(sw_gen_walk(&desc, 0, 0.0, &none, NULL), SW_ERROR_INVALID_ARGUMENT);
+    sw_skeleton_free(&max);
+    free(ws);
+    sw_gen_contacts_free(&standard_contacts);
+    sw_bvh_free(&standard);
+}
+END_TEST
+
 Suite *sw_gen_suite(void) {
     Suite *s = suite_create("gen");
     TCase *tc = tcase_create("character");
@@ -761,6 +850,7 @@ Suite *sw_gen_suite(void) {
     tcase_add_test(tc, test_slope_trend);
     tcase_add_test(tc, test_downhill);
     tcase_add_test(tc, test_people_differ);
+    tcase_add_test(tc, test_other_layouts);
     suite_add_tcase(s, tc);
     tc = tcase_create("set");
     tcase_add_test(tc, test_write_set);

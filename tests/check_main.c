@@ -26,6 +26,7 @@ Suite *sw_layout_suite(void);
 Suite *sw_abi_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
+Suite *sw_retarget_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 static const struct {
@@ -38,6 +39,7 @@ static const struct {
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
+    {"retarget", sw_retarget_suite},
 };
 
 int main(int argc, char **argv) {
