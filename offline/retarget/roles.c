@@ -412,13 +412,6 @@ static sw_result check(const sw_skeleton *s, const sw_roles *roles, const char *
                           sw_role_name(required[i]));
             return SW_ERROR_INVALID_ARGUMENT;
         }
-    for (size_t i = 0; i < sizeof below / sizeof below[0]; i++) {
-        int child = roles->joint[below[i][0]], parent = roles->joint[below[i][1]];
-        if (child < 0 || parent < 0 || is_ancestor(s, parent, child)) continue;
-        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the %s '%s' does not hang below the %s '%s'",
-                      sw_role_name(below[i][0]), s->joints[child].name, sw_role_name(below[i][1]), s->joints[parent].name);
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
     /* one role per joint */
     int slots[SW__SLOT_COUNT], n = 0;
     const char *what[SW__SLOT_COUNT];
@@ -441,6 +434,13 @@ static sw_result check(const sw_skeleton *s, const sw_roles *roles, const char *
                               s->joints[slots[a]].name, what[a], what[b]);
                 return SW_ERROR_INVALID_ARGUMENT;
             }
+    for (size_t i = 0; i < sizeof below / sizeof below[0]; i++) {
+        int child = roles->joint[below[i][0]], parent = roles->joint[below[i][1]];
+        if (child < 0 || parent < 0 || is_ancestor(s, parent, child)) continue;
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the %s '%s' does not hang below the %s '%s'",
+                      sw_role_name(below[i][0]), s->joints[child].name, sw_role_name(below[i][1]), s->joints[parent].name);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     return SW_OK;
 }
 
