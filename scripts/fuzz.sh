@@ -8,16 +8,19 @@ cd "$(dirname "$0")/.."
 seconds=${1:-120}
 command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 out=build-fuzz
-mkdir -p "$out/corpus-bvh" "$out/corpus-model"
+mkdir -p "$out/corpus-bvh" "$out/corpus-model" "$out/corpus-roles"
 flags=(-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Iinclude $(pkg-config --cflags cglm))
 runtime=(src/*.c)
-offline=(offline/{io,motion,gen,fit,eval,report}/*.c) # the library's areas; offline/cli is the tool
+offline=(offline/{io,motion,retarget,gen,fit,eval,report}/*.c) # the library's areas; offline/cli is the tool
 clang "${flags[@]}" -Isrc -Isrc/shared -Ioffline tests/fuzz/fuzz_bvh.c "${offline[@]}" "${runtime[@]}" -lm -o "$out/fuzz_bvh"
 clang "${flags[@]}" -Isrc -Isrc/shared tests/fuzz/fuzz_model.c "${runtime[@]}" -lm -o "$out/fuzz_model"
+clang "${flags[@]}" -Isrc -Isrc/shared -Ioffline tests/fuzz/fuzz_role_map.c "${offline[@]}" "${runtime[@]}" -lm -o "$out/fuzz_role_map"
 cp tests/data/bad/*.bvh "$out/corpus-bvh/" 2>/dev/null || true
 cp tests/data/model_v1.swm "$out/corpus-model/"
+cp tests/data/roles/*.map "$out/corpus-roles/"
 if [ -d ../shared/data/cmu ]; then
   for f in ../shared/data/cmu/35_17.bvh ../shared/data/cmu/131_01_max.bvh; do head -c 20000 "$f" > "$out/corpus-bvh/$(basename "$f")"; done
 fi
 "$out/fuzz_bvh" -max_total_time="$seconds" -max_len=65536 -timeout=10 "$out/corpus-bvh"
 "$out/fuzz_model" -max_total_time="$seconds" -max_len=65536 -timeout=10 "$out/corpus-model"
+"$out/fuzz_role_map" -max_total_time="$seconds" -max_len=65536 -timeout=10 "$out/corpus-roles"

@@ -145,6 +145,18 @@ START_TEST(roles_by_topology) {
     ck_assert_msg(sw_roles_find(&s, NULL, NULL, "anonymous", &roles, &err) == SW_OK, "%s", err.message);
     expect_standard_roles(&roles, SW_ROLE_BY_TOPOLOGY);
     ck_assert_str_eq(roles.convention, "");
+    /* the same roles from the map file that names them (the fuzz target's seed too), but the
+     * right toe, which it says has none */
+    sw_role_map map;
+    ck_assert_int_eq(sw_role_map_read_file(SW_TEST_DATA_DIR "/roles/anonymous.map", &map, &err), SW_OK);
+    ck_assert_int_eq(map.entry_count, SW_ROLE_COUNT + 1);
+    ck_assert_int_eq(sw_roles_find(&s, NULL, &map, "anonymous", &roles, &err), SW_OK);
+    for (int r = 0; r < SW_ROLE_COUNT; r++) {
+        ck_assert_int_eq(roles.source[r], SW_ROLE_BY_MAP);
+        ck_assert_int_eq(roles.joint[r], r == SW_ROLE_RIGHT_TOE ? -1 : standard_joint_of_role[r]);
+    }
+    ck_assert_int_eq(roles.spine_source, SW_ROLE_BY_MAP);
+    sw_role_map_free(&map);
     sw_skeleton_free(&s);
 }
 END_TEST
