@@ -41,25 +41,26 @@ static void finish_row(sw_transfer_row *sum) {
     scale_errors(&sum->unchanged, k);
 }
 
-/* Per-value means, ascending, and the overall mean. */
+static int by_value(const void *a, const void *b) {
+    double x = ((const sw_transfer_row *)a)->value, y = ((const sw_transfer_row *)b)->value;
+    return (x > y) - (x < y);
+}
+
+/* Per-value means, ascending, and the overall mean: the distinct values sorted, then every row
+ * added to its value's sum. */
 static sw_result summarize(sw_transfer_report *r) {
     r->summary = calloc((size_t)(r->row_count ? r->row_count : 1), sizeof *r->summary);
     if (!r->summary) return SW_ERROR_OUT_OF_MEMORY;
+    for (int i = 0; i < r->row_count; i++) r->summary[i].value = r->rows[i].value;
+    qsort(r->summary, (size_t)r->row_count, sizeof *r->summary, by_value);
+    for (int i = 0; i < r->row_count; i++)
+        if (r->summary_count == 0 || r->summary[r->summary_count - 1].value != r->summary[i].value)
+            r->summary[r->summary_count++].value = r->summary[i].value;
     for (int i = 0; i < r->row_count; i++) {
-        const sw_transfer_row *row = &r->rows[i];
-        int s = 0;
-        while (s < r->summary_count && r->summary[s].value != row->value) s++;
-        if (s == r->summary_count) {
-            int at = 0;
-            while (at < r->summary_count && r->summary[at].value < row->value) at++;
-            memmove(r->summary + at + 1, r->summary + at, (size_t)(r->summary_count - at) * sizeof *r->summary);
-            memset(&r->summary[at], 0, sizeof r->summary[at]);
-            r->summary[at].value = row->value;
-            r->summary_count++;
-            s = at;
-        }
-        add_row(&r->summary[s], row);
-        add_row(&r->overall, row);
+        sw_transfer_row key = {.value = r->rows[i].value};
+        sw_transfer_row *sum = bsearch(&key, r->summary, (size_t)r->summary_count, sizeof *r->summary, by_value);
+        add_row(sum, &r->rows[i]);
+        add_row(&r->overall, &r->rows[i]);
     }
     for (int s = 0; s < r->summary_count; s++) finish_row(&r->summary[s]);
     finish_row(&r->overall);
