@@ -27,7 +27,7 @@ typedef struct app {
 static void usage(FILE *out) {
     fprintf(out, "usage: slopewalk-demo [options]\n\n"
                  "  --model FILE    the fitted model                 default build/default.swm\n"
-                 "  --walk FILE     a level walk (BVH, the model's skeleton)  default build/default-set/p1_0.bvh\n"
+                 "  --walk FILE     a level walk (BVH, any humanoid skeleton) default build/default-set/p1_0.bvh\n"
                  "  --other FILE    a second person (P switches)     default build/default-set/x1_0.bvh\n"
                  "  --frames N      run N frames, then exit (for tests)\n"
                  "  --help          this text\n\n"

@@ -826,7 +826,9 @@ START_TEST(test_other_layouts) {
     ck_assert(sw_joint_rotation_order(&cmu.joints[sw_skeleton_find_joint(&cmu, "lShin")], &o) && o == SW_ORDER_ZXY);
     ck_assert(sw_joint_rotation_order(&max.joints[sw_skeleton_find_joint(&max, "LeftKnee")], &o) && o == SW_ORDER_ZYX);
     ck_assert(sw_joint_rotation_order(&max.joints[sw_skeleton_find_joint(&max, "LeftElbow")], &o) && o == SW_ORDER_ZXY);
+    sw_skeleton_free(&cmu);
     ck_assert_int_eq(sw_gen_skeleton("bogus", &cmu), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_ptr_null(cmu.joints);
     desc.skeleton = "bogus";
     sw_bvh none;
     ck_assert_int_eq(sw_gen_walk(&desc, 0, 0.0, &none, NULL), SW_ERROR_INVALID_ARGUMENT);

@@ -170,7 +170,8 @@ typedef struct sw_retarget_options {
 } sw_retarget_options;
 
 /* A retargeted model: the model file's content for the character's skeleton (data, whose
- * arrays live here) and what was found on the way. */
+ * arrays and skeleton live here: data points into this struct, so use it in place, not a copy
+ * of the struct) and what was found on the way. */
 typedef struct sw_retarget {
     sw_model_data data;     /* points into this struct's arrays and skeleton */
     sw_skeleton skeleton;   /* the character's, copied */
