@@ -698,9 +698,11 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
 END_TEST
 
 /* A walk whose every joint carries position channels besides its rotations (issue 10 saw
- * "differs in name, parent or channels" when only the channels differed): it synthesizes, its
- * rotations equal the 66-channel walk's (to the float rounding of the two models) and its
- * joints' position channels stay as they were. */
+ * "differs in name, parent or channels" when only the channels differed), written as Blender
+ * exports it: each position channel holds its OFFSET component, which it replaces (docs/bvh.md).
+ * It synthesizes, its rotations equal the 66-channel walk's (to the float rounding of the two
+ * models) and its joints' position channels stay at their OFFSETs (the runtime's floats: bones
+ * under 50 cm round by less than 4e-6 cm). */
 START_TEST(joints_with_position_channels) {
     sw_gen_desc gen = sw_test_small_set(5);
     sw_bvh plain;
@@ -728,6 +730,7 @@ START_TEST(joints_with_position_channels) {
             for (int c = 0; c < a->channel_count; c++)
                 six.values[(size_t)f * 126 + (size_t)(b->first_channel + b->channel_count - a->channel_count + c)] =
                     plain.values[(size_t)f * 66 + (size_t)(a->first_channel + c)];
+            for (int k = 0; j > 0 && k < 3; k++) six.values[(size_t)f * 126 + (size_t)(b->first_channel + k)] = b->offset[k];
         }
     sw_synth_options o = {0};
     o.slope = 10;
@@ -745,7 +748,9 @@ START_TEST(joints_with_position_channels) {
                 double x = out_plain.values[(size_t)f * 66 + (size_t)(a->first_channel + c)];
                 double y = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + 3 + c)];
                 ck_assert_msg(fabs(remainder(x - y, 360.0)) < 2e-3, "frame %d joint %d: %g vs %g", f, j, x, y);
-                ck_assert_double_eq(out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + c)], 0.0);
+                double at = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + c)];
+                ck_assert_msg(fabs(at - b->offset[c]) < 4e-6, "frame %d joint %d: position %g, OFFSET %g", f, j, at,
+                              b->offset[c]);
             }
         }
     sw_bvh_free(&out_plain);

@@ -17,12 +17,16 @@ static void help(FILE *out) {
                  "  --dry-run             print the roles of both skeletons and how each was found; write nothing\n"
                  "  --map FILE            the character's roles from a map file (docs/retarget.md)\n"
                  "  --model-map FILE      the same for the model's skeleton\n"
-                 "  --rest-frame N        the character's rest pose is frame N of CHARACTER.bvh  default: all channels 0\n");
+                 "  --rest-frame N        the character's rest pose is frame N of CHARACTER.bvh  default: all channels 0\n"
+                 "  --up auto|y|z         CHARACTER.bvh's up axis                     default auto\n\n"
+                 "A character read as Z up is turned to Y up first, as every command reads a clip; the model\n"
+                 "written is then for its Y-up form (what slopewalk convert writes of it), and the tool says so.\n");
 }
 
 typedef struct retarget_args {
     const char *model_path, *character_path, *output, *map_path, *model_map_path;
     int dry_run, rest_frame; /* rest_frame -1: the zero pose */
+    sw_up_axis up;
 } retarget_args;
 
 /* Returns -1 to go on, else the exit status. */
@@ -45,6 +49,9 @@ static int parse_args(int argc, char **argv, retarget_args *a) {
         } else if (strcmp(arg, "--rest-frame") == 0) {
             if (!(v = sw_arg_value("retarget", argc, argv, &i)) ||
                 !sw_arg_int("retarget", arg, v, 0, SW_BVH_MAX_FRAMES - 1, &a->rest_frame))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--up") == 0) {
+            if (!(v = sw_arg_value("retarget", argc, argv, &i)) || !sw_arg_up("retarget", arg, v, &a->up))
                 return SW_EXIT_USAGE;
         } else if (arg[0] == '-' && arg[1] != '\0') {
             fprintf(stderr, "slopewalk retarget: unknown option '%s' (see slopewalk retarget --help)\n", arg);
@@ -70,6 +77,7 @@ typedef struct inputs {
     sw_model *model;
     sw_bvh character;
     sw_role_map map, model_map;
+    sw_up_detection up;
 } inputs;
 
 static void inputs_free(inputs *in) {
@@ -86,9 +94,9 @@ static int inputs_read(const retarget_args *a, inputs *in) {
         fprintf(stderr, "%s: cannot load the model: %s\n", a->model_path, sw_result_string(r));
         return 0;
     }
+    if (!sw_cli_read_clip("retarget", a->character_path, NULL, a->up, &in->character, &in->up)) return 0;
     sw_error err;
-    if (sw_bvh_read_file(a->character_path, NULL, &in->character, &err) != SW_OK ||
-        (a->map_path && sw_role_map_read_file(a->map_path, &in->map, &err) != SW_OK) ||
+    if ((a->map_path && sw_role_map_read_file(a->map_path, &in->map, &err) != SW_OK) ||
         (a->model_map_path && sw_role_map_read_file(a->model_map_path, &in->model_map, &err) != SW_OK)) {
         sw_error_print(&err, stderr);
         return 0;
@@ -139,6 +147,9 @@ int sw_cmd_retarget(int argc, char **argv) {
     } else {
         fprintf(stderr, "wrote %s: %d joints, %d channels, %d of them with a role; leg length ratio %.4f\n", a.output,
                 rt.skeleton.joint_count, rt.skeleton.channel_count, rt.transferred_joints, rt.leg_scale);
+        if (in.up.converted)
+            fprintf(stderr, "slopewalk retarget: the model is for %s turned to Y up: play it with the character's "
+                            "walks turned the same way (slopewalk convert)\n", a.character_path);
     }
     sw_retarget_free(&rt);
     inputs_free(&in);

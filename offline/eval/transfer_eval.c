@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/eval.h"
 #include "io/error_internal.h"
 
@@ -78,7 +79,7 @@ static sw_result run_person(sw_eval_fold *fold, const sw_manifest *m, const char
         return SW_ERROR_INVALID_ARGUMENT;
     }
     sw_bvh level;
-    sw_result r = sw_bvh_read_file(level_path, NULL, &level, err);
+    sw_result r = sw_bvh_read_file_oriented(level_path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
     if (r != SW_OK) return r;
     const double *rest = NULL;
     if (o->has_rest_frame) {

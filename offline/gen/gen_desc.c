@@ -7,7 +7,7 @@
 #include "gen/gen_internal.h"
 #include "io/error_internal.h"
 
-static const double default_slopes[] = {0.0, 5.0, 10.0, 15.0, 20.0};
+static const double default_slopes[] = {-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0};
 
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err) {
     memset(out, 0, sizeof *out);

@@ -282,7 +282,18 @@ static sw_result fig14_duration(report *rp) {
                        "runtime stretches the cycle by.");
 }
 
-/* index.html: the fit in numbers (one table per side) and every figure with its caption. */
+/* A link to realism.html when it lies beside the report (slopewalk fit --reference writes it). */
+static void realism_link(FILE *f, const char *dir) {
+    char realism[4096];
+    FILE *rf = sw__path_join(realism, sizeof realism, dir, "realism.html") ? fopen(realism, "r") : NULL;
+    if (!rf) return;
+    fclose(rf);
+    fprintf(f, "<h2>Against real ramp walking</h2>\n<p>The model's walks against real curves, per condition and "
+               "joint: <a href=\"realism.html\">realism.html</a>.</p>\n");
+}
+
+/* index.html: the fit in numbers (one table per side), every figure with its caption and,
+ * when present, the link to the realism table. */
 static sw_result write_index(const report *rp) {
     const sw_fit *fit = rp->fit;
     int k = fit->pca.component_count;
@@ -315,6 +326,7 @@ static sw_result write_index(const report *rp) {
     for (int i = 0; i < rp->figure_count; i++)
         fprintf(f, "<figure><img src=\"%s\" alt=\"%s\" width=\"760\"><figcaption>%s</figcaption></figure>\n",
                 rp->figures[i].file, rp->figures[i].file, rp->figures[i].caption);
+    realism_link(f, rp->dir);
     fprintf(f, "</body></html>\n");
     if (ferror(f) | (fclose(f) != 0)) {
         sw__error_set(rp->err, SW_ERROR_IO, path, 0, 0, "cannot write the file");

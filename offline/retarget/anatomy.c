@@ -31,19 +31,20 @@ sw_result sw__rest_pose_make(const sw_skeleton *s, const double *rest, sw__rest_
     memset(out, 0, sizeof *out);
     const size_t J = (size_t)s->joint_count;
     if (rest && sw__first_non_finite(rest, (size_t)s->channel_count) >= 0) return SW_ERROR_INVALID_ARGUMENT;
-    double *zeros = rest ? NULL : calloc((size_t)s->channel_count + 1, sizeof *zeros);
+    double *own = rest ? NULL : calloc((size_t)s->channel_count + 1, sizeof *own);
     sw__fk_state *state = malloc(J * sizeof *state);
     out->position = malloc(J * sizeof *out->position);
     out->end = malloc(J * sizeof *out->end);
     out->world = malloc(J * sizeof *out->world);
     out->local = malloc(J * sizeof *out->local);
-    if ((!rest && !zeros) || !state || !out->position || !out->end || !out->world || !out->local) {
-        free(zeros);
+    if ((!rest && !own) || !state || !out->position || !out->end || !out->world || !out->local) {
+        free(own);
         free(state);
         sw__rest_pose_free(out);
         return SW_ERROR_OUT_OF_MEMORY;
     }
-    const double *frame = rest ? rest : zeros;
+    if (!rest) sw__fk_rest_frame(s, own);
+    const double *frame = rest ? rest : own;
     for (size_t j = 0; j < J; j++) {
         const sw_joint *joint = &s->joints[j];
         const sw__fk_state *parent = joint->parent >= 0 ? &state[joint->parent] : NULL;
@@ -59,7 +60,7 @@ sw_result sw__rest_pose_make(const sw_skeleton *s, const double *rest, sw__rest_
             memcpy(out->end[j], state[j].position, sizeof out->end[j]);
         }
     }
-    free(zeros);
+    free(own);
     free(state);
     return SW_OK;
 }
@@ -319,6 +320,7 @@ sw_result sw__anatomy_make(const sw_skeleton *s, const double *rest, const sw_ro
         return SW_ERROR_OUT_OF_MEMORY;
     }
     if (rest) memcpy(out->rest_values, rest, (size_t)s->channel_count * sizeof *rest);
+    else sw__fk_rest_frame(s, out->rest_values);
     for (int j = 0; j < s->joint_count; j++) out->slot_of[j] = -1;
     for (int slot = 0; slot < SW__SLOT_COUNT; slot++) {
         int j = slot < SW_ROLE_COUNT ? out->roles.joint[slot]

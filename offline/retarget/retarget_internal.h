@@ -26,7 +26,8 @@ typedef struct sw__rest_pose {
     m3 *local;             /* local rotation per joint (its rotation channels at rest) */
 } sw__rest_pose;
 
-/* (anatomy.c) Places every joint at `rest` (channel_count values; NULL: all 0). Errors:
+/* (anatomy.c) Places every joint at `rest` (channel_count values; NULL: the skeleton's own
+ * rest, sw__fk_rest_frame: rotations 0, position channels at OFFSET). Errors:
  * SW_ERROR_INVALID_ARGUMENT (a non-finite rest value), SW_ERROR_OUT_OF_MEMORY. */
 sw_result sw__rest_pose_make(const sw_skeleton *s, const double *rest, sw__rest_pose *out);
 void sw__rest_pose_free(sw__rest_pose *p);

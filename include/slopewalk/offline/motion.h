@@ -34,10 +34,12 @@ typedef struct sw_joint_world {
 
 /*
  * World placement of every joint for one frame. frame: channel_count values in the
- * skeleton's layout. A joint's local transform is a translation by OFFSET plus its position
- * channels, then its rotation channels applied in the listed order (R = R1 * R2 * R3, so the
- * last listed axis turns a vector first), which is the BVH convention for every order and for
- * 6-channel joints wherever their position channels stand. out: joint_count entries.
+ * skeleton's layout. A joint's local transform is a translation, then its rotation channels
+ * applied in the listed order (R = R1 * R2 * R3, so the last listed axis turns a vector
+ * first), the BVH convention for every order. The translation is OFFSET with each component
+ * that has a position channel replaced by that channel's value, for the root and every other
+ * joint, wherever the position channels stand in the list: Blender's and assimp's reading
+ * (docs/bvh.md, "Position channels"). out: joint_count entries.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, malformed skeleton). Allocates nothing (it keeps
  * the double placements of up to 128 joints on the stack, about 12 KB; joints past them are
  * placed down their chains, to the same numbers, in time proportional to their depth).
@@ -49,7 +51,7 @@ sw_result sw_fk_frame(const sw_skeleton *skeleton, const double *frame, sw_joint
 sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out);
 
 /* ---------------------------------------------------------------------------------------
- * Gait cycles (offline/motion/cycle.c; see docs/cycles.md)
+ * Gait cycles (offline/motion/cycle.c, known contacts in gait_contacts.c; see docs/cycles.md)
  *
  * A sample of the method is one gait cycle: the inclusive frame range from a right-foot
  * contact to the next one. sw_gait_find finds the contacts of a whole clip by forward
@@ -58,7 +60,9 @@ sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out);
  * falling), for treadmill walks (root in place) and overground walks (root travels) alike;
  * sw_gait_representative picks the one cycle that stands for the clip (the medoid); and
  * sw_cycle_prepare turns that cycle's channels into continuous, heading-free numbers for
- * the statistics, returning what it removed.
+ * the statistics, returning what it removed. Where a capture comes with its gait events (a
+ * FILE.contacts beside the clip), sw_gait_contacts_read reads them and they replace the
+ * right foot's detection.
  * ------------------------------------------------------------------------------------- */
 
 /* The right (right != 0) or left foot joint of a skeleton, found by its name among common
@@ -77,7 +81,24 @@ typedef struct sw_cycle_options {
      * are skipped; -1: nothing is skipped. */
     int first_frame;
     const char *name; /* the clip's name (its file) for messages; NULL: "<bvh>" */
+    /* Known right-foot contacts (heel strikes), frame indices increasing, as a capture's gait
+     * events give them (sw_gait_contacts_read reads the file the generator writes beside a
+     * clip). When right_contact_count > 0 they are the right foot's contacts and nothing is
+     * detected for it (the left foot still is); first_frame still applies to the left foot. */
+    const int *right_contacts;
+    int right_contact_count;
 } sw_cycle_options;
+
+/*
+ * Reads the known right-foot contacts of a clip from `<clip_path>.contacts` when that file
+ * exists (the format sw_gen_write_set and sw_gen_write_curves_set write: lines starting with
+ * '#' are comments, every other line one 0-based frame index, increasing). A missing file is
+ * not an error: *out_count is 0 and *out_frames NULL. Errors: SW_ERROR_INVALID_ARGUMENT (NULL),
+ * SW_ERROR_IO, SW_ERROR_FILE_TOO_LARGE, SW_ERROR_BAD_NUMBER (a line that is not a frame index,
+ * frames not increasing), SW_ERROR_OUT_OF_MEMORY; *err names the file and line. Allocates
+ * *out_frames (free()).
+ */
+sw_result sw_gait_contacts_read(const char *clip_path, int **out_frames, int *out_count, sw_error *err);
 
 /* The gait events of one clip. */
 typedef struct sw_gait {
@@ -93,8 +114,8 @@ typedef struct sw_gait {
  * Finds the right- and left-foot contacts of a clip (see docs/cycles.md for the method).
  * Inputs: bvh (frame_count >= 2), options (optional). Output: *out (free with sw_gait_free).
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a malformed skeleton, no foot joint found or no
- * joint of the given name, first_frame out of range); SW_ERROR_FRAME_MISMATCH when the clip
- * holds no complete cycle ("p3_10.bvh: found 1 right-foot contact, a cycle needs 2");
+ * joint of the given name, first_frame out of range, known contacts that are not increasing
+ * frames of the clip); SW_ERROR_FRAME_MISMATCH when the clip holds no complete cycle ("p3_10.bvh: found 1 right-foot contact, a cycle needs 2");
  * SW_ERROR_OUT_OF_MEMORY. *err (optional) names the clip and says why.
  * Allocates out->contacts and out->left_contacts; thread-safe on distinct outputs.
  */

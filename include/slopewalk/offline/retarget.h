@@ -138,7 +138,8 @@ void sw_role_map_free(sw_role_map *map);
  * CMU Daz, 3ds Max as CMU's 131_01_max, 3ds Max biped, UE mannequin, Blender Rigify), then
  * topology for what is still missing (docs/retarget.md), then the chest (the joint the neck and
  * the arms share) and the spine chain between it and the pelvis.
- * rest: the rest pose the topology reads positions from (channel_count values; NULL: all zero);
+ * rest: the rest pose the topology reads positions from (channel_count values; NULL: the BVH's
+ * own rest, every rotation 0 and every position channel at its OFFSET component);
  * name: the skeleton's name (its file) for messages (NULL: "<skeleton>").
  * Errors, each naming the joint or role in *err: SW_ERROR_INVALID_ARGUMENT for a malformed
  * skeleton, a map entry naming a joint the skeleton lacks, a joint given two roles, two
@@ -162,7 +163,8 @@ typedef struct sw_retarget_options {
     const sw_role_map *model_map;     /* overrides for the model's skeleton; NULL: found */
     const sw_role_map *character_map; /* overrides for the character's skeleton; NULL: found */
     /* Rest poses, each channel_count values of its skeleton (a frame of a clip, as a T-pose
-     * frame 0 often is); NULL: every channel 0, the BVH's own rest. The rest pose must be a
+     * frame 0 often is); NULL: the BVH's own rest, every rotation 0 and every position channel
+     * at its OFFSET component (position channels replace OFFSET, docs/bvh.md). It must be a
      * standing pose (T-, A- or arms-down): its bone directions define the frames. */
     const double *model_rest;
     const double *character_rest;

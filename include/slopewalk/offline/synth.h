@@ -24,13 +24,16 @@ typedef struct sw_synth_options {
     int limits;             /* as sw_character_desc.limits */
     const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
     const char *name;       /* the input's name for messages */
+    const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
+    int right_contact_count;
     /* A walk on another skeleton than the model's: 0 (the default) retargets the model onto
      * it in process (sw_retarget_model, with the maps and rest pose below); 1 refuses it with
      * SW_ERROR_LAYOUT_MISMATCH. */
     int strict_layout;
     const sw_role_map *map;              /* the walk's roles (NULL: found) */
     const sw_role_map *model_map;        /* the model's roles (NULL: found) */
-    const double *rest_pose;             /* the walk's rest pose, channel_count values (NULL: zero) */
+    const double *rest_pose;             /* the walk's rest pose, channel_count values (NULL: its
+                                            BVH rest, sw_retarget_options.character_rest's) */
 } sw_synth_options;
 
 typedef struct sw_synth_result {
