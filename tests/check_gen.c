@@ -802,9 +802,10 @@ START_TEST(test_bad_walk_args) {
 END_TEST
 
 /* The other layouts (gen --skeleton): their counts and Euler orders as stated
- * (docs/generator.md), and the same motion in the world as the standard character's: the
- * thigh, shin, upper arm and forearm bones point where the standard's do in every frame, to
- * the float rounding of the forward kinematics. */
+ * (docs/generator.md), and the same motion in the world as the standard character's, uphill
+ * and downhill: the thigh, shin, upper arm and forearm bones point where the standard's do in
+ * every frame, to the float rounding of the forward kinematics; the known contacts are the
+ * standard walk's, one frame later past a rest frame. */
 START_TEST(test_other_layouts) {
     static const struct {
         const char *name;
@@ -826,14 +827,15 @@ START_TEST(test_other_layouts) {
     desc.duration_s = 2;
     sw_bvh standard;
     sw_gen_contacts standard_contacts;
-    ck_assert_int_eq(sw_gen_walk(&desc, 0, 10.0, &standard, &standard_contacts), SW_OK);
+    const double slope = _i ? -15.0 : 10.0; /* uphill, and downhill where the calibrated legs differ most */
+    ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &standard, &standard_contacts), SW_OK);
     sw_joint_world *ws;
     ck_assert_int_eq(sw_fk_bvh(&standard, &ws), SW_OK);
     for (size_t v = 0; v < sizeof layouts / sizeof layouts[0]; v++) {
         desc.skeleton = layouts[v].name;
         sw_bvh walk;
         sw_gen_contacts contacts;
-        ck_assert_int_eq(sw_gen_walk(&desc, 0, 10.0, &walk, &contacts), SW_OK);
+        ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &walk, &contacts), SW_OK);
         ck_assert_int_eq(walk.skeleton.joint_count, layouts[v].joints);
         ck_assert_int_eq(walk.skeleton.channel_count, layouts[v].channels);
         ck_assert_int_eq(walk.frame_count, standard.frame_count + layouts[v].rest_frame);
@@ -904,7 +906,7 @@ Suite *sw_gen_suite(void) {
     tcase_add_test(tc, test_slope_trend);
     tcase_add_test(tc, test_downhill);
     tcase_add_test(tc, test_people_differ);
-    tcase_add_test(tc, test_other_layouts);
+    tcase_add_loop_test(tc, test_other_layouts, 0, 2);
     suite_add_tcase(s, tc);
     tc = tcase_create("set");
     tcase_add_test(tc, test_write_set);
