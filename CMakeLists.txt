@@ -131,6 +131,7 @@ add_library(slopewalk_offline STATIC
   offline/retarget/anatomy.c
   offline/retarget/transfer.c
   offline/retarget/retarget.c
+  offline/retarget/clip.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c

@@ -543,20 +543,96 @@ END_TEST
 
 static const char *const gen_layouts[] = {"cmu", "mixamo", "max"};
 
+/* A walk on each of the generator's layouts moved back onto the standard skeleton
+ * (sw_retarget_clip) is the standard walk it was written from: the pelvis and every leg joint
+ * the layout has to rounding in every frame (the same two computations as above, the other way
+ * round; CMU's layout has no toes, whose standard joints then stay at rest), the root's
+ * translation scaled back by the ratio of leg lengths. */
+START_TEST(clip_onto_the_standard_skeleton) {
+    static const sw_role legs[] = {SW_ROLE_PELVIS,     SW_ROLE_LEFT_THIGH,  SW_ROLE_LEFT_SHIN,  SW_ROLE_LEFT_FOOT,
+                                   SW_ROLE_LEFT_TOE,   SW_ROLE_RIGHT_THIGH, SW_ROLE_RIGHT_SHIN, SW_ROLE_RIGHT_FOOT,
+                                   SW_ROLE_RIGHT_TOE};
+    sw_gen_desc desc = {0};
+    desc.duration_s = 2;
+    sw_bvh standard;
+    ck_assert_int_eq(sw_gen_walk(&desc, 1, -10.0, &standard, NULL), SW_OK);
+    const sw_skeleton *ss = &standard.skeleton;
+    const int C = ss->channel_count;
+    for (int v = 0; v < 3; v++) {
+        desc.skeleton = gen_layouts[v];
+        sw_bvh layout, back;
+        ck_assert_int_eq(sw_gen_walk(&desc, 1, -10.0, &layout, NULL), SW_OK);
+        const int first = layout.frame_count - standard.frame_count; /* mixamo's rest frame */
+        sw_retarget_clip_options o = {0};
+        o.clip_rest = first ? layout.values : NULL;
+        o.clip_name = gen_layouts[v];
+        sw_error err;
+        ck_assert_msg(sw_retarget_clip(&layout, ss, &o, &back, &err) == SW_OK, "%s", err.message);
+        ck_assert_int_eq(back.skeleton.joint_count, SW__J_COUNT);
+        ck_assert_int_eq(back.frame_count, layout.frame_count);
+        ck_assert_double_eq(back.frame_time, layout.frame_time);
+        sw_roles roles;
+        ck_assert_int_eq(sw_roles_find(&layout.skeleton, o.clip_rest, NULL, gen_layouts[v], &roles, &err), SW_OK);
+        double worst = 0, root = 0;
+        int compared = 0;
+        for (int f = 0; f < standard.frame_count; f++) {
+            const double *a = standard.values + (size_t)f * (size_t)C, *b = back.values + (size_t)(f + first) * (size_t)C;
+            for (size_t k = 0; k < sizeof legs / sizeof legs[0]; k++) {
+                if (roles.joint[legs[k]] < 0) continue;
+                const sw_joint *j = &ss->joints[standard_joint_of_role[legs[k]]];
+                double x[3], y[3];
+                joint_xyz(j, a, x);
+                joint_xyz(j, b, y);
+                worst = fmax(worst, rotation_angle(x, y, SW_ORDER_ZXY));
+                compared += f == 0;
+            }
+            for (int k = 0; k < 3; k++) root = fmax(root, fabs(a[k] - b[k]));
+        }
+        /* measured 1.7e-6 degree, the resolution of the angle's acos near 1; a frame written
+         * wrongly anywhere is off by degrees */
+        ck_assert_int_ge(compared, 7);
+        ck_assert_msg(worst < 1e-5, "%s: a leg joint differs by %g degrees", gen_layouts[v], worst);
+        /* scaled by the leg ratio there and back: double rounding (measured 1.4e-14 cm) */
+        ck_assert_msg(root < 1e-6, "%s: the root differs by %g cm", gen_layouts[v], root);
+        sw_bvh_free(&back);
+        sw_bvh_free(&layout);
+    }
+    /* bad input: a target without legs is refused with the reason, nothing kept */
+    sw_skeleton upper;
+    ck_assert_int_eq(sw_gen_standard_skeleton(&upper), SW_OK);
+    upper.joint_count = SW__J_LUPLEG;
+    upper.channel_count = upper.joints[SW__J_LUPLEG].first_channel;
+    sw_bvh none;
+    sw_error err;
+    ck_assert_int_eq(sw_retarget_clip(&standard, &upper, NULL, &none, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_str_eq(err.file, "the target skeleton");
+    ck_assert_msg(strstr(err.message, "no legs found"), "%s", err.message);
+    ck_assert_ptr_null(none.values);
+    upper.joint_count = SW__J_COUNT;
+    sw_skeleton_free(&upper);
+    ck_assert_int_eq(sw_retarget_clip(NULL, ss, NULL, &none, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_retarget_clip(&standard, NULL, NULL, &none, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_retarget_clip(&standard, ss, NULL, NULL, &err), SW_ERROR_INVALID_ARGUMENT);
+    sw_bvh_free(&standard);
+}
+END_TEST
+
 /* The measured transfer on every layout, at a small scale: people 1-4 fit on the standard
- * character (the source model) and natively on the layout; people 5 and 6 are held out. The
- * retargeted model's leg error must stay within 1.25 times the native fit's (the issue's bar;
- * the full-size tables in the README show 1.01-1.02), and far below the unchanged walk's. */
+ * character (the source model) and natively on the layout; people 5 and 6 are held out; slopes
+ * on both sides of level, every walk with its known heel strikes. The retargeted model's leg
+ * error must stay within 1.25 times the native fit's (the issue's bar; the full-size tables in
+ * the README show 0.90-1.04 over all slopes), and far below the unchanged walk's. */
 START_TEST(measured_transfer_on_every_layout) {
-    static const double slopes[] = {0, 10, 20};
+    static const double slopes[] = {-10, 0, 10, 20};
     char dir[256], path[512], train[512], test[512];
     ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
     sw_gen_desc gen = {0};
     gen.seed = 3;
     gen.people = 6;
-    gen.slope_count = 3;
+    gen.slope_count = 4;
     gen.slopes_deg = slopes;
     gen.duration_s = 6;
+    gen.write_contacts = 1;
     gen.skeleton = gen_layouts[_i];
     sw_error err;
     snprintf(path, sizeof path, "%s/layout", dir);
@@ -594,7 +670,7 @@ START_TEST(measured_transfer_on_every_layout) {
     sw_transfer_report report;
     ck_assert_msg(sw_transfer_eval_run(train, test, source, &o, &report, &err) == SW_OK, "%s: %s", err.file, err.message);
     ck_assert_int_eq(report.person_count, 2);
-    ck_assert_int_eq(report.row_count, 4);
+    ck_assert_int_eq(report.row_count, 6);
     const sw_transfer_row *all = &report.overall;
     double ratio = all->retargeted.rms_legs_deg / all->native.rms_legs_deg;
     fprintf(stderr, "transfer onto %s: legs native %.3f, retargeted %.3f (ratio %.3f), unchanged %.3f deg\n",
@@ -762,6 +838,177 @@ START_TEST(joints_with_position_channels) {
 END_TEST
 
 /* ------------------------------------------------------------------------------------------
+ * A two-sided model (uphill and downhill) through the retarget
+ * ---------------------------------------------------------------------------------------- */
+
+static sw_model *g_two_sided; /* the standard character: 2 people at -10, 0 and 10 degrees, known contacts */
+
+static sw_gen_desc two_sided_set(void) {
+    static const double slopes[] = {-10.0, 0.0, 10.0};
+    sw_gen_desc gen = sw_test_small_set(5);
+    gen.slope_count = 3;
+    gen.slopes_deg = slopes;
+    gen.write_contacts = 1;
+    return gen;
+}
+
+static void setup_two_sided(void) {
+    sw_gen_desc gen = two_sided_set();
+    sw_test_fit_model(&gen, NULL, &g_two_sided);
+}
+
+static void teardown_two_sided(void) { sw_model_destroy(g_two_sided); }
+
+/* The mean knee change from slope 0 to `slope` of a level walk synthesized with the two-sided
+ * model (rest: its rest pose, NULL for the BVH's own). */
+static double knee_change(const sw_bvh *level, const char *name, double slope, const char *const joints[3]) {
+    sw_synth_options o = {0};
+    o.name = name;
+    sw_synth_result res;
+    sw_error err;
+    sw_bvh at0, at;
+    ck_assert_msg(sw_synth(g_two_sided, level, &o, &at0, &res, &err) == SW_OK, "%s", err.message);
+    o.slope = slope;
+    ck_assert_msg(sw_synth(g_two_sided, level, &o, &at, &res, &err) == SW_OK, "%s", err.message);
+    const sw_skeleton *s = &level->skeleton;
+    int t = sw_skeleton_find_joint(s, joints[0]), k = sw_skeleton_find_joint(s, joints[1]),
+        f = sw_skeleton_find_joint(s, joints[2]);
+    ck_assert(t >= 0 && k >= 0 && f >= 0);
+    double change = mean_knee(&at, t, k, f) - mean_knee(&at0, t, k, f);
+    sw_bvh_free(&at);
+    sw_bvh_free(&at0);
+    return change;
+}
+
+/* 35_01 and 131_01_max with a model fitted on both sides of level: uphill and downhill the
+ * knee bends more on average, by about as much as on the standard character (within a factor
+ * of 2 either way; the CMU people walk their own way, the calibrated model's change at +-10
+ * degrees is 5-8 degrees of mean knee flexion, so a factor of 2 tells a transferred change
+ * from none or a reversed one). */
+START_TEST(cmu_files_uphill_and_downhill) {
+    static const char *const files[] = {"35_01", "131_01_max"};
+    static const char *const knees[][3] = {{"rThigh", "rShin", "rFoot"}, {"RightHip", "RightKnee", "RightAnkle"}};
+    static const char *const standard_knee[3] = {"RightUpLeg", "RightLeg", "RightFoot"};
+    sw_gen_desc gen = two_sided_set();
+    sw_bvh standard;
+    ck_assert_int_eq(sw_gen_walk(&gen, 0, 0.0, &standard, NULL), SW_OK);
+    double own[2] = {knee_change(&standard, "standard", 10.0, standard_knee),
+                     knee_change(&standard, "standard", -10.0, standard_knee)};
+    sw_bvh_free(&standard);
+    ck_assert_msg(own[0] > 1.0 && own[1] > 1.0, "the standard character's own change: %+.2f up, %+.2f down", own[0], own[1]);
+    for (int i = 0; i < 2; i++) {
+        char path[1024];
+        if (!sw_test_cmu_path(files[i], path, sizeof path)) {
+            sw_test_skip("synthesis of the CMU files uphill and downhill", "../shared/data/cmu is absent");
+            return;
+        }
+        sw_bvh level;
+        sw_error err;
+        ck_assert_int_eq(sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &level, NULL, &err), SW_OK);
+        for (int side = 0; side < 2; side++) {
+            double slope = side ? -10.0 : 10.0, change = knee_change(&level, path, slope, knees[i]);
+            fprintf(stderr, "%s at %+g: knee %+.2f deg, the standard character's %+.2f\n", files[i], slope, change, own[side]);
+            ck_assert_msg(change > 0.5 * own[side] && change < 2.0 * own[side], "%s at %+g: knee %+.2f deg, the standard "
+                          "character's %+.2f", files[i], slope, change, own[side]);
+        }
+        sw_bvh_free(&level);
+    }
+}
+END_TEST
+
+/* The realism table's model curves on every layout: the same people (the generator's, with
+ * their known contacts) written on the standard character and on the cmu, mixamo and max
+ * layouts, played by the two-sided model (retargeted onto each layout) at 0 and +-10.6 degrees
+ * and read on the model's skeleton, give the standard character's people-averaged hip, knee and
+ * ankle curves within 2 degrees RMS. Not to rounding: a layout may take another of a person's
+ * cycles as the medoid (its distances are summed over the layout's own Euler channels), and a
+ * generated person's cycles differ by offsets of 0.6-1.2 degrees SD per joint (two cycles by up
+ * to 1.7) and by 1-2 % in duration; and each layout binds by DTW on its own channels. Reading
+ * the layout's channels as they stand instead would add the layouts' rest offsets (the cmu
+ * knee's 6 degrees at every phase point) and fail. */
+START_TEST(realism_through_the_retarget) {
+    static const double level_only[] = {0.0};
+    static const char *const layouts[] = {NULL, "cmu", "mixamo", "max"};
+    char dir[256], set[512], manifest[600], ref[512];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    /* any reference serves: the model's curves do not depend on it */
+    snprintf(ref, sizeof ref, "%s/ref.csv", dir);
+    FILE *f = fopen(ref, "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "condition,phase_pct,hip_flexion_mean_deg,hip_flexion_sd_deg,knee_flexion_mean_deg,knee_flexion_sd_deg,"
+               "ankle_dorsiflexion_mean_deg,ankle_dorsiflexion_sd_deg\n");
+    for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++)
+        for (int k = 0; k <= 50; k++) fprintf(f, "%s,%d,0,5,0,5,0,5\n", sw_ramp_condition_name((sw_ramp_condition)c), 2 * k);
+    ck_assert_int_eq(fclose(f), 0);
+    sw_reference_curves reference;
+    sw_error err;
+    ck_assert_msg(sw_reference_curves_read_file(ref, &reference, &err) == SW_OK, "%s", err.message);
+    sw_realism tables[4];
+    for (int v = 0; v < 4; v++) {
+        sw_gen_desc gen = two_sided_set();
+        gen.slope_count = 1;
+        gen.slopes_deg = level_only;
+        gen.skeleton = layouts[v];
+        snprintf(set, sizeof set, "%s/%s", dir, layouts[v] ? layouts[v] : "builtin");
+        ck_assert_msg(sw_gen_write_set(&gen, set, NULL, &err) == SW_OK, "%s", err.message);
+        snprintf(manifest, sizeof manifest, "%s/manifest.tsv", set);
+        sw_realism_options o = {0};
+        o.has_rest_frame = layouts[v] && strcmp(layouts[v], "mixamo") == 0;
+        ck_assert_msg(sw_realism_run(g_two_sided, manifest, &reference, &o, &tables[v], &err) == SW_OK, "%s: %s",
+                      err.file, err.message);
+        ck_assert_int_eq(tables[v].people, 2);
+    }
+    for (int v = 1; v < 4; v++) {
+        double worst = 0;
+        for (int c = 0; c < SW_RAMP_CONDITION_COUNT; c++)
+            for (int j = 0; j < SW_SAGITTAL_COUNT; j++) {
+                double sum = 0;
+                for (int k = 0; k < tables[0].sample_count; k++) {
+                    double d = tables[v].model[c][j][k] - tables[0].model[c][j][k];
+                    sum += d * d;
+                }
+                worst = fmax(worst, sqrt(sum / tables[0].sample_count));
+            }
+        fprintf(stderr, "realism on %s: the model's curves within %.2f deg RMS of the standard character's\n", layouts[v],
+                worst);
+        ck_assert_msg(worst < 2.0, "%s: a curve differs by %.2f degrees RMS from the standard character's", layouts[v],
+                      worst);
+    }
+    /* a rest frame past the walk is refused with the file named */
+    sw_realism none;
+    sw_realism_options o = {0};
+    o.has_rest_frame = 1;
+    o.rest_frame = 1000000;
+    ck_assert_int_eq(sw_realism_run(g_two_sided, manifest, &reference, &o, &none, &err), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_msg(strstr(err.message, "the rest frame 1000000 is past the walk's"), "%s", err.message);
+    /* the tool: a Mixamo-like set needs its rest frame, and says so */
+    char model[600], args[2048], out[8192];
+    snprintf(model, sizeof model, "%s/two.swm", dir);
+    sw_gen_desc gen = two_sided_set();
+    sw_fit fit;
+    sw_model *unused;
+    sw_test_fit_model(&gen, &fit, &unused);
+    sw_model_destroy(unused);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    ck_assert_int_eq(sw_model_write_file(&data, model, &err), SW_OK);
+    sw_fit_free(&fit);
+    snprintf(args, sizeof args, "compare --quiet '%s' '%s/mixamo/manifest.tsv' '%s'", model, dir, ref);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
+    ck_assert_msg(strstr(out, "give a standing frame as the rest pose (--rest-frame)"), "%s", out);
+    snprintf(args, sizeof args, "compare --quiet --rest-frame 0 --markdown '%s' '%s/mixamo/manifest.tsv' '%s'", model, dir,
+             ref);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "| decline (-10.6 deg) | ankle |"), "%s", out);
+    snprintf(args, sizeof args, "compare --rest-frame -1 '%s' '%s/mixamo/manifest.tsv' '%s'", model, dir, ref);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
+    for (int v = 0; v < 4; v++) sw_realism_free(&tables[v]);
+    sw_reference_curves_free(&reference);
+    sw_test_remove_dir(dir);
+}
+END_TEST
+
+/* ------------------------------------------------------------------------------------------
  * The tool, and a reader the project did not write
  * ---------------------------------------------------------------------------------------- */
 
@@ -858,10 +1105,17 @@ Suite *sw_retarget_suite(void) {
     tcase_add_test(tc, root_needs_six_channels);
     tcase_add_test(tc, onto_its_own_skeleton_the_model_is_itself);
     tcase_add_test(tc, retarget_agrees_with_the_generators_layouts);
+    tcase_add_test(tc, clip_onto_the_standard_skeleton);
     tcase_add_loop_test(tc, measured_transfer_on_every_layout, 0, 3);
     tcase_add_test(tc, cmu_files_synthesize_with_the_standard_model);
     tcase_add_test(tc, joints_with_position_channels);
     tcase_add_test(tc, cli_retarget);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("two-sided");
+    tcase_add_unchecked_fixture(tc, setup_two_sided, teardown_two_sided);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, cmu_files_uphill_and_downhill);
+    tcase_add_test(tc, realism_through_the_retarget);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -16,6 +16,8 @@ static void help(FILE *out) {
             "docs/evaluation.md.\n\n"
             "  --incline DEG        the slope of the reference's incline    default 10.6\n"
             "  --decline DEG        the slope of its decline                default -incline\n"
+            "  --rest-frame N       each level walk's frame N is its rest pose (a walk on another\n"
+            "                       skeleton than the model's: the model is retargeted onto it)\n"
             "  --report DIR         also write realism.html and one SVG per condition and joint\n"
             "  --markdown           print a Markdown table\n"
             "  --json               print JSON\n"
@@ -48,6 +50,11 @@ int sw_cmd_compare(int argc, char **argv) {
             if (!(v = sw_arg_value("compare", argc, argv, &i)) ||
                 !sw_arg_double("compare", a, v, -60.0, -0.1, &o.decline_deg))
                 return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--rest-frame") == 0) {
+            if (!(v = sw_arg_value("compare", argc, argv, &i)) ||
+                !sw_arg_int("compare", a, v, 0, SW_BVH_MAX_FRAMES - 1, &o.rest_frame))
+                return SW_EXIT_USAGE;
+            o.has_rest_frame = 1;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "slopewalk compare: unknown option '%s' (see slopewalk compare --help)\n", a);
             return SW_EXIT_USAGE;

@@ -9,6 +9,7 @@
 #include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/manifest.h"
 #include "slopewalk/offline/motion.h"
+#include "slopewalk/offline/retarget.h"
 #include "slopewalk/offline/synth.h"
 #include "io/error_internal.h"
 
@@ -36,32 +37,67 @@ static int sagittal_channels(const sw_skeleton *s, int out[SW_SAGITTAL_COUNT]) {
     return 1;
 }
 
+/* One level walk as every synthesized cycle takes it: the model and its skeleton, the walk,
+ * its known contacts and its rest pose (NULL: the BVH's own). */
+typedef struct level_walk {
+    const sw_model *model;
+    const sw_skeleton *model_skeleton;
+    const sw_bvh *level;
+    const int *known;
+    int known_count;
+    const double *rest;
+    const char *name;
+} level_walk;
+
+/* The synthesized walk on the model's skeleton: itself, or when the model was retargeted onto
+ * the walk's skeleton, the walk moved back onto the model's (into *moved, which the caller
+ * frees). */
+static sw_result on_model_skeleton(const level_walk *w, const sw_synth_result *res, sw_bvh *walk, sw_bvh *moved,
+                                   const sw_bvh **out, sw_error *err) {
+    memset(moved, 0, sizeof *moved);
+    *out = walk;
+    if (!res->retargeted) return SW_OK;
+    sw_retarget_clip_options ro = {0};
+    ro.clip_rest = w->rest;
+    ro.clip_name = w->name;
+    sw_result r = sw_retarget_clip(walk, w->model_skeleton, &ro, moved, err);
+    if (r == SW_OK) *out = moved;
+    return r;
+}
+
 /* One synthesized cycle's sagittal curves, resampled to n points (phase k / (n - 1)), added
  * into acc[joint] (n each). */
-static sw_result add_cycle(const sw_model *model, const sw_bvh *level, const int *known, int known_count,
-                           double slope, const char *name, int n, double *acc[SW_SAGITTAL_COUNT], sw_error *err) {
+static sw_result add_cycle(const level_walk *w, double slope, int n, double *acc[SW_SAGITTAL_COUNT], sw_error *err) {
     static const double sign[SW_SAGITTAL_COUNT] = {-1.0, 1.0, -1.0};
     sw_synth_options so = {0};
     so.slope = slope;
     so.cycles = 1;
     so.extrapolation = 10.0; /* the reference's slopes are what is measured: never clamp */
-    so.name = name;
-    so.right_contacts = known;
-    so.right_contact_count = known_count;
-    sw_bvh walk;
+    so.name = w->name;
+    so.right_contacts = w->known;
+    so.right_contact_count = w->known_count;
+    so.rest_pose = w->rest;
+    sw_bvh walk, moved;
     sw_synth_result res;
-    sw_result r = sw_synth(model, level, &so, &walk, &res, err);
+    sw_result r = sw_synth(w->model, w->level, &so, &walk, &res, err);
     if (r != SW_OK) return r;
+    const sw_bvh *read = &walk;
+    r = on_model_skeleton(w, &res, &walk, &moved, &read, err);
     int ch[SW_SAGITTAL_COUNT];
     int last = (int)lround(res.cycle_duration / walk.frame_time);
     if (last > walk.frame_count - 1) last = walk.frame_count - 1;
-    double *x = malloc((size_t)(last + 1) * sizeof *x);
-    if (!x) r = SW_ERROR_OUT_OF_MEMORY;
-    else if (last < 2 || !sagittal_channels(&walk.skeleton, ch))
+    if (r == SW_OK && (last < 2 || !sagittal_channels(&read->skeleton, ch))) {
         r = SW_ERROR_INVALID_ARGUMENT;
+        sw__error_set(err, r, w->name, 0, 0, "no right foot with a knee and a hip above it, each with an X rotation");
+    }
+    double *x = r == SW_OK ? malloc((size_t)(last + 1) * sizeof *x) : NULL;
+    if (r == SW_OK && !x) {
+        r = SW_ERROR_OUT_OF_MEMORY;
+        sw__error_set(err, r, w->name, 0, 0, "out of memory");
+    }
     for (int j = 0; r == SW_OK && j < SW_SAGITTAL_COUNT; j++) {
-        const int C = walk.skeleton.channel_count;
-        for (int f = 0; f <= last; f++) x[f] = walk.values[(size_t)f * (size_t)C + (size_t)ch[j]];
+        const int C = read->skeleton.channel_count;
+        for (int f = 0; f <= last; f++) x[f] = read->values[(size_t)f * (size_t)C + (size_t)ch[j]];
         sw_angles_unwrap(x, last + 1, 1);
         for (int k = 0; k < n; k++) {
             double t = (double)k * last / (n - 1);
@@ -71,11 +107,8 @@ static sw_result add_cycle(const sw_model *model, const sw_bvh *level, const int
             acc[j][k] += sign[j] * ((1.0 - u) * x[f] + u * x[f + 1]);
         }
     }
-    if (r == SW_ERROR_INVALID_ARGUMENT)
-        sw__error_set(err, r, name, 0, 0, "no right foot with a knee and a hip above it, each with an X rotation");
-    else if (r == SW_ERROR_OUT_OF_MEMORY)
-        sw__error_set(err, r, name, 0, 0, "out of memory");
     free(x);
+    sw_bvh_free(&moved);
     sw_bvh_free(&walk);
     return r;
 }
@@ -158,19 +191,33 @@ static sw_result layout(sw_realism *out, const sw_reference_curves *ref, double 
     return SW_OK;
 }
 
-/* One level walk of the manifest (its known contacts read beside it) synthesized at every
- * condition the reference has, each cycle added into acc. */
-static sw_result add_walk(const sw_model *model, const char *path, const sw_realism *out, FILE *progress,
+/* One level walk of the manifest (its known contacts read beside it, its rest frame taken when
+ * the options give one) synthesized at every condition the reference has, each cycle added
+ * into acc. */
+static sw_result add_walk(const sw_model *model, const sw_skeleton *model_skeleton, const char *path,
+                          const sw_realism_options *o, const sw_realism *out,
                           double *acc[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT], sw_error *err) {
     sw_bvh level;
     int *known = NULL, known_count = 0;
     sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
     if (r != SW_OK) return r;
+    level_walk w = {model, model_skeleton, &level, NULL, 0, NULL, path};
+    if (o->has_rest_frame) {
+        if (o->rest_frame < 0 || o->rest_frame >= level.frame_count) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, path, 0, 0, "the rest frame %d is past the walk's %d frames",
+                          o->rest_frame, level.frame_count);
+            sw_bvh_free(&level);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
+        w.rest = level.values + (size_t)o->rest_frame * (size_t)level.skeleton.channel_count;
+    }
     r = sw_gait_contacts_read(path, &known, &known_count, err);
+    w.known = known;
+    w.known_count = known_count;
     for (int c = 0; r == SW_OK && c < SW_RAMP_CONDITION_COUNT; c++) {
         if (!out->present[c]) continue;
-        r = add_cycle(model, &level, known, known_count, out->slope_deg[c], path, out->sample_count, acc[c], err);
-        if (r == SW_OK && progress) fprintf(progress, "realism: %s at %g\n", path, out->slope_deg[c]);
+        r = add_cycle(&w, out->slope_deg[c], out->sample_count, acc[c], err);
+        if (r == SW_OK && o->progress) fprintf(o->progress, "realism: %s at %g\n", path, out->slope_deg[c]);
     }
     free(known);
     sw_bvh_free(&level);
@@ -199,11 +246,19 @@ sw_result sw_realism_run(const sw_model *model, const char *manifest_path, const
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
         return SW_ERROR_OUT_OF_MEMORY;
     }
+    sw_skeleton model_skeleton;
+    if (sw_model_skeleton(model, &model_skeleton) != SW_OK) {
+        sw_manifest_free(&man);
+        sw_realism_free(out);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
     for (int i = 0; r == SW_OK && i < man.row_count; i++) {
         if (man.rows[i].value != 0.0) continue;
-        r = add_walk(model, man.rows[i].path, out, o.progress, acc, err);
+        r = add_walk(model, &model_skeleton, man.rows[i].path, &o, out, acc, err);
         out->people++;
     }
+    sw_skeleton_free(&model_skeleton);
     sw_manifest_free(&man);
     if (r == SW_OK && out->people == 0) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0, "the manifest has no level walk (value 0)");

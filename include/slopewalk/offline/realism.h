@@ -25,6 +25,9 @@ typedef struct sw_realism_options {
     double incline_deg;   /* the slope the reference's incline stands for; 0: 10.6 */
     double decline_deg;   /* and its decline (< 0); 0: -incline_deg */
     FILE *progress;       /* one line per synthesized walk; NULL: silent */
+    int has_rest_frame;   /* 1: each level walk's frame rest_frame is its rest pose (a walk on
+                             another skeleton than the model's, for the retarget) */
+    int rest_frame;
 } sw_realism_options;
 
 /* How close the model's people-averaged curve of one joint comes to the reference in one
@@ -56,9 +59,13 @@ typedef struct sw_realism {
  * convention of the built-in character and the CMU skeletons (hip flexion = -X of the hip, the
  * foot's grandparent; knee flexion = +X of the knee, its parent; ankle dorsiflexion = -X of the
  * foot), resampled to the reference's phase points; averages them over the people; compares.
+ * A walk on another skeleton than the model's plays the model retargeted onto it (sw_synth),
+ * and its angles are read on the model's own skeleton: the synthesized cycle moved back onto it
+ * (sw_retarget_clip), so that every layout is measured in the joint frames the model has.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a skeleton without a right foot and its two
- * parents, options out of range, a manifest without level walks), those of sw_manifest_read,
- * sw_bvh_read_file, sw_synth; SW_ERROR_OUT_OF_MEMORY. Allocates *out (sw_realism_free).
+ * parents, options out of range, a manifest without level walks, a rest frame past a walk's
+ * frames), those of sw_manifest_read, sw_bvh_read_file_oriented, sw_synth and sw_retarget_clip;
+ * SW_ERROR_OUT_OF_MEMORY. Allocates *out (sw_realism_free).
  */
 sw_result sw_realism_run(const sw_model *model, const char *manifest_path, const sw_reference_curves *reference,
                          const sw_realism_options *options, sw_realism *out, sw_error *err);

@@ -205,6 +205,36 @@ sw_result sw_retarget_model(const sw_model *model, const sw_skeleton *character,
                             sw_retarget *out, sw_error *err);
 void sw_retarget_free(sw_retarget *retarget);
 
+/* ---------------------------------------------------------------------------------------
+ * Retargeting a clip
+ * ------------------------------------------------------------------------------------- */
+
+/* Options; NULL or a zeroed struct asks for the defaults. */
+typedef struct sw_retarget_clip_options {
+    const sw_role_map *clip_map;   /* overrides for the clip's skeleton; NULL: found */
+    const sw_role_map *target_map; /* overrides for the target skeleton; NULL: found */
+    const double *clip_rest;       /* rest poses as in sw_retarget_options; NULL: the BVH's own */
+    const double *target_rest;
+    const char *clip_name;         /* for messages; NULL: "<clip>" */
+} sw_retarget_clip_options;
+
+/*
+ * Moves a clip onto another skeleton, frame by frame, by the pose transfer sw_retarget_model
+ * runs on the model's cycles: each role's anatomical frame in the world is taken by the target's
+ * joint of the same role and written in the target's local frames and Euler orders, each
+ * frame's angles nearest the previous frame's; target joints without a role keep their rest
+ * values; the root's translation is scaled by the ratio of leg lengths. With roles on both
+ * sides, a clip moved onto a skeleton and back has its pelvis and leg rotations again (the
+ * tools read a walk on another skeleton in the model's own joint frames this way).
+ * out: a clip on a copy of target, with the clip's frame count and frame time.
+ * Errors, naming the skeleton and the joint in *err: those of sw_roles_find and the rest-pose
+ * and channel checks of sw_retarget_model, for either skeleton; SW_ERROR_INVALID_ARGUMENT (NULL,
+ * a malformed clip or skeleton); SW_ERROR_OUT_OF_MEMORY. Allocates *out (sw_bvh_free); on
+ * failure *out is zeroed.
+ */
+sw_result sw_retarget_clip(const sw_bvh *clip, const sw_skeleton *target, const sw_retarget_clip_options *options,
+                           sw_bvh *out, sw_error *err);
+
 /* The model's skeleton as an sw_skeleton (sw_skeleton_free). Errors: SW_ERROR_INVALID_ARGUMENT
  * (NULL), SW_ERROR_OUT_OF_MEMORY. */
 sw_result sw_model_skeleton(const sw_model *model, sw_skeleton *out);
