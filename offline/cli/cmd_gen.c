@@ -21,7 +21,7 @@ static void help(FILE *out) {
             "  -o, --output DIR    directory to write (created if missing)      required\n"
             "  --seed N            random seed                                   default 1\n"
             "  --people N          people in the set, 1..%d                      default 6\n"
-            "  --slopes LIST       slopes in degrees, e.g. -10,-5,0,5,10,15,20   default 0,5,10,15,20\n"
+            "  --slopes LIST       slopes in degrees, -30..30, e.g. -10,0,10     default -20,-15,..,15,20\n"
             "  --duration S        seconds per walk, 1..600                      default 20\n"
             "  --fps N             frames per second, 10..1000                   default 120\n"
             "  --extra-people N    also write level walks of N people NOT in the set (extra.tsv)\n"
