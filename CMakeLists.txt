@@ -149,6 +149,7 @@ add_library(slopewalk_offline STATIC
   offline/eval/derive.c
   offline/eval/eval.c
   offline/eval/transfer_eval.c
+  offline/eval/level_walk.c
   offline/eval/realism.c
   offline/report/report.c
   offline/report/svg_plot.c

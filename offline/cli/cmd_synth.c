@@ -123,6 +123,30 @@ static int write_result(const sw_model *model, const synth_args *a, const sw_bvh
     return SW_EXIT_OK;
 }
 
+/* The level walk, the map files and the known contacts; prints the reason and returns 0 when
+ * one cannot be read. */
+static int read_inputs(synth_args *a, sw_bvh *level, sw_up_detection *up, sw_role_map *map, sw_role_map *model_map,
+                       int **known) {
+    if (!sw_cli_read_clip("synth", a->input, NULL, a->up, level, up)) return 0;
+    sw_error err;
+    if ((a->map_path && sw_role_map_read_file(a->map_path, map, &err) != SW_OK) ||
+        (a->model_map_path && sw_role_map_read_file(a->model_map_path, model_map, &err) != SW_OK) ||
+        sw_gait_contacts_read(a->input, known, &a->o.right_contact_count, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return 0;
+    }
+    if (a->rest_frame >= level->frame_count) {
+        fprintf(stderr, "%s: --rest-frame %d, but the file has %d frames\n", a->input, a->rest_frame, level->frame_count);
+        return 0;
+    }
+    a->o.name = a->input;
+    a->o.map = a->map_path ? map : NULL;
+    a->o.model_map = a->model_map_path ? model_map : NULL;
+    if (a->rest_frame >= 0) a->o.rest_pose = level->values + (size_t)a->rest_frame * (size_t)level->skeleton.channel_count;
+    a->o.right_contacts = *known;
+    return 1;
+}
+
 int sw_cmd_synth(int argc, char **argv) {
     synth_args a;
     int status = parse_args(argc, argv, &a);
@@ -133,59 +157,25 @@ int sw_cmd_synth(int argc, char **argv) {
         fprintf(stderr, "%s: cannot load the model: %s\n", a.model_path, sw_result_string(r));
         return SW_EXIT_FAILURE;
     }
-    sw_bvh level, out;
+    sw_bvh level = {0}, out;
     sw_role_map map = {0}, model_map = {0};
-    sw_error err;
     sw_up_detection up;
-    if (!sw_cli_read_clip("synth", a.input, NULL, a.up, &level, &up)) {
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
-    }
-    if ((a.map_path && sw_role_map_read_file(a.map_path, &map, &err) != SW_OK) ||
-        (a.model_map_path && sw_role_map_read_file(a.model_map_path, &model_map, &err) != SW_OK)) {
-        sw_error_print(&err, stderr);
-        sw_role_map_free(&model_map);
-        sw_role_map_free(&map);
-        sw_bvh_free(&level);
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
-    }
-    if (a.rest_frame >= level.frame_count) {
-        fprintf(stderr, "%s: --rest-frame %d, but the file has %d frames\n", a.input, a.rest_frame, level.frame_count);
-        sw_role_map_free(&model_map);
-        sw_role_map_free(&map);
-        sw_bvh_free(&level);
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
-    }
-    a.o.name = a.input;
-    a.o.map = a.map_path ? &map : NULL;
-    a.o.model_map = a.model_map_path ? &model_map : NULL;
-    if (a.rest_frame >= 0) a.o.rest_pose = level.values + (size_t)a.rest_frame * (size_t)level.skeleton.channel_count;
     int *known = NULL;
-    if (sw_gait_contacts_read(a.input, &known, &a.o.right_contact_count, &err) != SW_OK) {
-        sw_error_print(&err, stderr);
-        sw_role_map_free(&model_map);
-        sw_role_map_free(&map);
-        sw_bvh_free(&level);
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
+    status = SW_EXIT_FAILURE;
+    if (read_inputs(&a, &level, &up, &map, &model_map, &known)) {
+        sw_synth_result res;
+        sw_error err;
+        if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+        } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
+            fprintf(stderr, "%s: %s\n", a.input, err.message);
+            sw_bvh_free(&out);
+        } else {
+            status = write_result(model, &a, &out, &res);
+            sw_bvh_free(&out);
+        }
     }
-    a.o.right_contacts = known;
-    sw_synth_result res;
-    r = sw_synth(model, &level, &a.o, &out, &res, &err);
     free(known);
-    if (r != SW_OK) {
-        sw_error_print(&err, stderr);
-        status = SW_EXIT_FAILURE;
-    } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
-        fprintf(stderr, "%s: %s\n", a.input, err.message);
-        status = SW_EXIT_FAILURE;
-        sw_bvh_free(&out);
-    } else {
-        status = write_result(model, &a, &out, &res);
-        sw_bvh_free(&out);
-    }
     sw_role_map_free(&model_map);
     sw_role_map_free(&map);
     sw_bvh_free(&level);

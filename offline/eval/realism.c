@@ -6,11 +6,11 @@
 #include <string.h>
 
 #include "slopewalk/offline/realism.h"
-#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/manifest.h"
 #include "slopewalk/offline/motion.h"
 #include "slopewalk/offline/retarget.h"
 #include "slopewalk/offline/synth.h"
+#include "eval/level_walk.h"
 #include "io/error_internal.h"
 
 #define STANCE_END 0.6 /* the stance part of a stride in the figures */
@@ -199,18 +199,9 @@ static sw_result add_walk(const sw_model *model, const sw_skeleton *model_skelet
                           double *acc[SW_RAMP_CONDITION_COUNT][SW_SAGITTAL_COUNT], sw_error *err) {
     sw_bvh level;
     int *known = NULL, known_count = 0;
-    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
-    if (r != SW_OK) return r;
     level_walk w = {model, model_skeleton, &level, NULL, 0, NULL, path};
-    if (o->has_rest_frame) {
-        if (o->rest_frame < 0 || o->rest_frame >= level.frame_count) {
-            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, path, 0, 0, "the rest frame %d is past the walk's %d frames",
-                          o->rest_frame, level.frame_count);
-            sw_bvh_free(&level);
-            return SW_ERROR_INVALID_ARGUMENT;
-        }
-        w.rest = level.values + (size_t)o->rest_frame * (size_t)level.skeleton.channel_count;
-    }
+    sw_result r = sw__level_walk_read(path, o->has_rest_frame, o->rest_frame, &level, &w.rest, err);
+    if (r != SW_OK) return r;
     r = sw_gait_contacts_read(path, &known, &known_count, err);
     w.known = known;
     w.known_count = known_count;

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/eval.h"
+#include "eval/level_walk.h"
 #include "io/error_internal.h"
 
 void sw_transfer_report_free(sw_transfer_report *report) {
@@ -79,18 +79,9 @@ static sw_result run_person(sw_eval_fold *fold, const sw_manifest *m, const char
         return SW_ERROR_INVALID_ARGUMENT;
     }
     sw_bvh level;
-    sw_result r = sw_bvh_read_file_oriented(level_path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
+    const double *rest;
+    sw_result r = sw__level_walk_read(level_path, o->has_rest_frame, o->rest_frame, &level, &rest, err);
     if (r != SW_OK) return r;
-    const double *rest = NULL;
-    if (o->has_rest_frame) {
-        if (o->rest_frame < 0 || o->rest_frame >= level.frame_count) {
-            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, level_path, 0, 0, "the rest frame %d is past the walk's %d frames",
-                          o->rest_frame, level.frame_count);
-            sw_bvh_free(&level);
-            return SW_ERROR_INVALID_ARGUMENT;
-        }
-        rest = level.values + (size_t)o->rest_frame * (size_t)level.skeleton.channel_count;
-    }
     for (int i = 0; r == SW_OK && i < m->row_count; i++) {
         const sw_manifest_row *row = &m->rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0) continue;
