@@ -61,6 +61,19 @@ static void joint_xyz(const sw_joint *j, const double *row, double out[3]) {
         if (j->channels[c] >= SW_CHANNEL_XROTATION) out[j->channels[c] - SW_CHANNEL_XROTATION] = row[j->first_channel + c];
 }
 
+/* Fits the set `gen` describes and writes its model file to path, for the tool. */
+static void write_model_file(const sw_gen_desc *gen, const char *path) {
+    sw_fit fit;
+    sw_model *unused;
+    sw_test_fit_model(gen, &fit, &unused);
+    sw_model_destroy(unused);
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    sw_error err;
+    ck_assert_msg(sw_model_write_file(&data, path, &err) == SW_OK, "%s", err.message);
+    sw_fit_free(&fit);
+}
+
 static sw_model *g_model; /* fitted on the standard character: 2 people, 0 and 10 degrees */
 
 static void setup_model(void) {
@@ -985,14 +998,7 @@ START_TEST(realism_through_the_retarget) {
     char model[600], args[2048], out[8192];
     snprintf(model, sizeof model, "%s/two.swm", dir);
     sw_gen_desc gen = two_sided_set();
-    sw_fit fit;
-    sw_model *unused;
-    sw_test_fit_model(&gen, &fit, &unused);
-    sw_model_destroy(unused);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
-    ck_assert_int_eq(sw_model_write_file(&data, model, &err), SW_OK);
-    sw_fit_free(&fit);
+    write_model_file(&gen, model);
     snprintf(args, sizeof args, "compare --quiet '%s' '%s/mixamo/manifest.tsv' '%s'", model, dir, ref);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
     ck_assert_msg(strstr(out, "give a standing frame as the rest pose (--rest-frame)"), "%s", out);
@@ -1017,15 +1023,28 @@ START_TEST(cli_retarget) {
     ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
     snprintf(model, sizeof model, "%s/model.swm", dir);
     sw_gen_desc gen = sw_test_small_set(5);
-    sw_fit fit;
-    sw_model *unused;
-    sw_test_fit_model(&gen, &fit, &unused);
-    sw_model_destroy(unused);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
+    write_model_file(&gen, model);
+    /* Blender's shapes (tests/data/blender): six channels on every joint, standing as their
+     * OFFSETs say; and Z up, turned to Y up as every command reads it, which the tool says, and
+     * synthesized downhill through the retargeted model, written back Z up */
+    snprintf(args, sizeof args, "retarget '%s' '%s/blender/positions.bvh' -o '%s/blender.swm'", model, SW_TEST_DATA_DIR, dir);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "21 joints, 126 channels, 21 of them with a role"), "%s", out);
+    snprintf(args, sizeof args, "retarget '%s' '%s/blender/zup.bvh' -o '%s/zup.swm'", model, SW_TEST_DATA_DIR, dir);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "the model is for") && strstr(out, "turned to Y up"), "%s", out);
+    snprintf(args, sizeof args, "synth '%s' '%s/blender/zup.bvh' --slope -10 -o '%s/zup_out.bvh'", model, SW_TEST_DATA_DIR,
+             dir);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "the model was retargeted onto it"), "%s", out);
+    snprintf(args, sizeof args, "%s/zup_out.bvh", dir);
+    sw_bvh written;
     sw_error err;
-    ck_assert_int_eq(sw_model_write_file(&data, model, &err), SW_OK);
-    sw_fit_free(&fit);
+    ck_assert_int_eq(sw_bvh_read_file(args, NULL, &written, &err), SW_OK);
+    sw_up_detection d;
+    ck_assert_int_eq(sw_bvh_detect_up(&written, &d), SW_OK);
+    ck_assert_int_eq(d.axis, SW_UP_Z);
+    sw_bvh_free(&written);
     char cmu[1024];
     if (!sw_test_cmu_path("35_01", cmu, sizeof cmu)) {
         sw_test_skip("slopewalk retarget on a CMU file", "../shared/data/cmu is absent");
