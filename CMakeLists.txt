@@ -36,8 +36,18 @@ if(SW_WERROR)
   list(APPEND SW_WARNINGS -Werror)
 endif()
 if(SW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: a float beyond an int's range cast to int (GCC leaves it out of
+  # -fsanitize=undefined; clang has it there).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+option(SW_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/tsan.sh; not with SW_SANITIZE)" OFF)
+if(SW_SANITIZE_THREAD)
+  if(SW_SANITIZE)
+    message(FATAL_ERROR "SW_SANITIZE_THREAD and SW_SANITIZE exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 function(sw_target_defaults target)
@@ -98,7 +108,7 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json curves motion convert retarget gen dtw pca fit synth
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit synth
   derive eval realism report)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
@@ -107,6 +117,7 @@ endforeach()
 add_library(slopewalk_offline STATIC
   offline/io/error.c
   offline/io/fs.c
+  offline/io/atomic_file.c
   offline/io/finite.c
   offline/io/skeleton.c
   offline/io/bvh_number.c
@@ -118,6 +129,7 @@ add_library(slopewalk_offline STATIC
   offline/io/gait_curves.c
   offline/io/reference_curves.c
   offline/io/model_write.c
+  offline/io/model_check.c
   offline/motion/fk.c
   offline/motion/cycle.c
   offline/motion/gait_contacts.c

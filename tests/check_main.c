@@ -32,6 +32,9 @@ Suite *sw_cmu_pipeline_suite(void);
 Suite *sw_retarget_suite(void);
 Suite *sw_curves_suite(void);
 Suite *sw_realdata_suite(void);
+Suite *sw_faults_suite(void);
+Suite *sw_limits_suite(void);
+Suite *sw_threads_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 /* A suite that needs data beside the project names a check; run alone without its data it
@@ -49,6 +52,9 @@ static const struct {
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
     {"retarget", sw_retarget_suite},
     {"curves", sw_curves_suite}, {"realdata", sw_realdata_suite, sw_test_realdata_dir},
+    {"faults", sw_faults_suite},
+    {"limits", sw_limits_suite},
+    {"threads", sw_threads_suite},
 };
 
 int main(int argc, char **argv) {

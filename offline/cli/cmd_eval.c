@@ -13,6 +13,7 @@ static void help(FILE *out) {
             "captured walk; the same for three baselines (the level walk unchanged, the people's mean\n"
             "slope-minus-level difference, the method with every component) and for the steepest\n"
             "slope left out of the fit too (extrapolation). See docs/evaluation.md.\n\n"
+            "  -o, --output FILE    write the table into FILE (atomically) instead of stdout\n"
             "  --holdout PERSON     leave out only this person\n"
             "  --json               print JSON instead of the table\n"
             "  --markdown           print the per-slope means as Markdown tables\n"
@@ -51,9 +52,9 @@ static int derive_cmu(int argc, char **argv, int i) {
 /* eval TRAIN --transfer MODEL --test TEST: the native fit against the retargeted model. */
 static int transfer(const char *train, const char *model_path, const char *test, const sw_eval_options *eo, int rest_frame) {
     sw_model *model;
-    sw_result r = sw_model_load_file(model_path, NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", model_path, sw_result_string(r));
+    sw_error err;
+    if (sw_model_read_file(model_path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     sw_transfer_options o = {0};
@@ -62,7 +63,6 @@ static int transfer(const char *train, const char *model_path, const char *test,
     o.has_rest_frame = rest_frame >= 0;
     o.rest_frame = rest_frame;
     sw_transfer_report report;
-    sw_error err;
     int status = SW_EXIT_OK;
     if (sw_transfer_eval_run(train, test, model, &o, &report, &err) != SW_OK) {
         sw_error_print(&err, stderr);
@@ -81,7 +81,7 @@ static int transfer(const char *train, const char *model_path, const char *test,
 int sw_cmd_eval(int argc, char **argv) {
     sw_eval_options o = {0};
     o.progress = stderr;
-    const char *manifest = NULL, *transfer_model = NULL, *test = NULL;
+    const char *manifest = NULL, *output = NULL, *transfer_model = NULL, *test = NULL;
     int json = 0, markdown = 0, rest_frame = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
@@ -105,6 +105,8 @@ int sw_cmd_eval(int argc, char **argv) {
         } else if (strcmp(a, "--rest-frame") == 0) {
             if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_int("eval", a, v, 0, SW_BVH_MAX_FRAMES - 1, &rest_frame))
                 return SW_EXIT_USAGE;
+        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            if (!(output = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--holdout") == 0) {
             if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
@@ -139,6 +141,10 @@ int sw_cmd_eval(int argc, char **argv) {
         fprintf(stderr, "slopewalk eval: --transfer and --test go together\n");
         return SW_EXIT_USAGE;
     }
+    if (transfer_model && output) {
+        fprintf(stderr, "slopewalk eval: --transfer prints its table on stdout; -o is for the leave-one-out table\n");
+        return SW_EXIT_USAGE;
+    }
     if (transfer_model) return transfer(manifest, transfer_model, test, &o, rest_frame);
     if (json && markdown) {
         fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
@@ -150,12 +156,21 @@ int sw_cmd_eval(int argc, char **argv) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
-    int ok = json ? sw_eval_print_json(&report, stdout)
-                  : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
-    sw_eval_report_free(&report);
-    if (!ok || fflush(stdout) != 0) {
-        fprintf(stderr, "slopewalk eval: cannot write the output\n");
-        return SW_EXIT_FAILURE;
+    sw_eval_format format = json ? SW_EVAL_JSON : markdown ? SW_EVAL_MARKDOWN : SW_EVAL_TEXT;
+    int status = SW_EXIT_OK;
+    if (output) {
+        if (sw_eval_write_file(&report, format, output, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+            status = SW_EXIT_FAILURE;
+        }
+    } else {
+        int ok = json ? sw_eval_print_json(&report, stdout)
+                      : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
+        if (!ok || fflush(stdout) != 0) {
+            fprintf(stderr, "slopewalk eval: cannot write the output\n");
+            status = SW_EXIT_FAILURE;
+        }
     }
-    return SW_EXIT_OK;
+    sw_eval_report_free(&report);
+    return status;
 }

@@ -152,9 +152,9 @@ int sw_cmd_synth(int argc, char **argv) {
     int status = parse_args(argc, argv, &a);
     if (status >= 0) return status;
     sw_model *model;
-    sw_result r = sw_model_load_file(a.model_path, NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", a.model_path, sw_result_string(r));
+    sw_error err;
+    if (sw_model_read_file(a.model_path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
     sw_bvh level = {0}, out;
@@ -164,7 +164,6 @@ int sw_cmd_synth(int argc, char **argv) {
     status = SW_EXIT_FAILURE;
     if (read_inputs(&a, &level, &up, &map, &model_map, &known)) {
         sw_synth_result res;
-        sw_error err;
         if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
             sw_error_print(&err, stderr);
         } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
