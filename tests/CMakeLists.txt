@@ -16,7 +16,7 @@ set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata faults limits threads)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli retarget curves realdata faults limits threads)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -65,10 +65,11 @@ target_link_libraries(study_individual PRIVATE slopewalk_offline)
 # The fuzz targets (tests/fuzz; scripts/fuzz.sh runs them long with libFuzzer) replayed once
 # over their seeds and over every input that once failed (tests/data/fuzz/TARGET): a finding,
 # once fixed, stays a regression test, under the sanitizers in the ASan build.
-set(SW_FUZZ_TARGETS bvh model manifest curves reference_curves model_roundtrip bind)
+set(SW_FUZZ_TARGETS bvh model manifest curves reference_curves model_roundtrip bind role_map)
 set(SW_FUZZ_SEEDS_bvh ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 set(SW_FUZZ_SEEDS_model ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
 set(SW_FUZZ_SEEDS_curves ${CMAKE_CURRENT_SOURCE_DIR}/data/curves)
+set(SW_FUZZ_SEEDS_role_map ${CMAKE_CURRENT_SOURCE_DIR}/data/roles)
 foreach(target ${SW_FUZZ_TARGETS})
   add_executable(fuzz_replay_${target} fuzz/replay.c fuzz/fuzz_${target}.c)
   sw_target_defaults(fuzz_replay_${target})
