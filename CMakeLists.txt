@@ -110,8 +110,8 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-  set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert gen dtw pca fit synth
-    derive eval stages realism report)
+  set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit
+    synth derive eval stages realism report)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -139,10 +139,18 @@ add_library(slopewalk_offline STATIC
   offline/motion/level_cycle.c
   offline/motion/up_axis.c
   offline/motion/bvh_edit.c
+  offline/retarget/role_names.c
+  offline/retarget/role_map.c
+  offline/retarget/roles.c
+  offline/retarget/anatomy.c
+  offline/retarget/transfer.c
+  offline/retarget/retarget.c
+  offline/retarget/clip.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
   offline/gen/gen_set.c
+  offline/gen/gen_variant.c
   offline/gen/curve_walk.c
   offline/gen/gen_curves.c
   offline/gen/gen_calibrate.c
@@ -159,6 +167,8 @@ add_library(slopewalk_offline STATIC
   offline/eval/eval_shape.c
   offline/eval/eval_variants.c
   offline/eval/eval_stages.c
+  offline/eval/transfer_eval.c
+  offline/eval/level_walk.c
   offline/eval/realism.c
   offline/report/report.c
   offline/report/svg_plot.c
@@ -191,6 +201,7 @@ if(SW_BUILD_CLI)
     offline/cli/cmd_eval.c
     offline/cli/cmd_compare.c
     offline/cli/cmd_convert.c
+    offline/cli/cmd_retarget.c
     offline/cli/read_clip.c)
   set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
   sw_target_defaults(slopewalk_cli)

@@ -5,7 +5,7 @@
 # inputs executed, libFuzzer's coverage (cov: code edges reached, ft: features) and the
 # findings. docs/reliability.md has the figures of the last long run.
 #   scripts/fuzz.sh [-j JOBS] [SECONDS [TARGET...]]
-#   targets: bvh model manifest curves reference_curves model_roundtrip bind (default: all);
+#   targets: bvh model manifest curves reference_curves model_roundtrip bind role_map (default: all);
 #   -j: targets run at once (1)
 # The corpus grows in build-fuzz/corpus/TARGET across runs. A finding (crash-*, leak-*,
 # timeout-*, oom-*) lands in build-fuzz/findings/TARGET/; once fixed it is copied into
@@ -20,7 +20,7 @@ fi
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest curves reference_curves model_roundtrip bind)
+[ ${#targets[@]} -gt 0 ] || targets=(bvh model manifest curves reference_curves model_roundtrip bind role_map)
 command -v clang >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 
 # Seeds of each target besides tests/fuzz/corpus/TARGET (files or directories).
@@ -31,6 +31,7 @@ seeds_curves=(tests/data/curves)
 seeds_reference_curves=()
 seeds_model_roundtrip=()
 seeds_bind=()
+seeds_role_map=(tests/data/roles)
 
 out=build-fuzz
 mkdir -p "$out/obj"

@@ -30,6 +30,7 @@ Suite *sw_layout_suite(void);
 Suite *sw_abi_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
+Suite *sw_retarget_suite(void);
 Suite *sw_curves_suite(void);
 Suite *sw_realdata_suite(void);
 Suite *sw_faults_suite(void);
@@ -51,6 +52,7 @@ static const struct {
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
     {"alignment", sw_alignment_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
+    {"retarget", sw_retarget_suite},
     {"curves", sw_curves_suite}, {"realdata", sw_realdata_suite, sw_test_realdata_dir},
     {"faults", sw_faults_suite},
     {"limits", sw_limits_suite},

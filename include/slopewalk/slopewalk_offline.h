@@ -34,6 +34,8 @@
  *                                                        cycle preparation, level cycles
  *             slopewalk/offline/convert.h                the up axis, rotation order, units
  *                                                        and frames of a clip changed
+ *     retarget slopewalk/offline/retarget.h offline/retarget  joint roles, a model moved onto
+ *                                                        another skeleton
  *     gen     slopewalk/offline/gen.h      offline/gen   the synthetic walk generator, walks
  *                                                        from measured curves, its calibration
  *     fit     slopewalk/offline/dtw.h      offline/fit   time alignment of cycles
@@ -47,7 +49,8 @@
  *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers, the
  *                                                        realism table's figures
  *
- * The areas depend one way: io <- motion <- fit <- eval, and gen and report on those below.
+ * The areas depend one way: io <- motion <- retarget <- eval, motion <- fit <- eval, and gen
+ * and report on those below.
  *
  * Conventions (besides those of slopewalk.h)
  * - Fallible calls return sw_result and, when the caller passes a non-NULL sw_error, fill it
@@ -72,6 +75,7 @@
 #include "offline/curves.h"
 #include "offline/motion.h"
 #include "offline/convert.h"
+#include "offline/retarget.h"
 #include "offline/gen.h"
 #include "offline/dtw.h"
 #include "offline/pca.h"

@@ -22,13 +22,20 @@ static void help(FILE *out) {
                  "  --extrapolation F    limit as a factor of the largest fitted slope    default 1.5\n"
                  "  --limits             clamp channels to the fitted ranges (+10 deg margin)\n"
                  "  --up auto|y|z        LEVEL.bvh's up axis; a Z-up walk is written back Z up  default auto\n"
-                 "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n");
+                 "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n\n"
+                 "A walk on another skeleton than the model's is played by the model retargeted onto it\n"
+                 "(slopewalk retarget, docs/retarget.md):\n"
+                 "  --map FILE           the walk's joint roles from a map file\n"
+                 "  --model-map FILE     the model skeleton's roles from a map file\n"
+                 "  --rest-frame N       the walk's rest pose is its frame N      default: every channel 0\n"
+                 "  --strict             refuse a skeleton other than the model's instead\n");
 }
 
 /* The command line: the options, the model, the level walk, the output. */
 typedef struct synth_args {
     sw_synth_options o;
-    const char *model_path, *input, *output;
+    const char *model_path, *input, *output, *map_path, *model_map_path;
+    int rest_frame; /* -1: the zero pose */
     sw_up_axis up;
 } synth_args;
 
@@ -36,6 +43,7 @@ typedef struct synth_args {
  * usage error already reported). */
 static int parse_args(int argc, char **argv, synth_args *a) {
     memset(a, 0, sizeof *a);
+    a->rest_frame = -1;
     sw_synth_options *o = &a->o;
     int have_slope = 0;
     for (int i = 1; i < argc; i++) {
@@ -64,6 +72,16 @@ static int parse_args(int argc, char **argv, synth_args *a) {
             if (!(o->right_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--left-foot") == 0) {
             if (!(o->left_foot = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--map") == 0) {
+            if (!(a->map_path = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--model-map") == 0) {
+            if (!(a->model_map_path = sw_arg_value("synth", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--rest-frame") == 0) {
+            if (!(v = sw_arg_value("synth", argc, argv, &i)) ||
+                !sw_arg_int("synth", arg, v, 0, SW_BVH_MAX_FRAMES - 1, &a->rest_frame))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--strict") == 0) {
+            o->strict_layout = 1;
         } else if (arg[0] == '-' && arg[1] != '\0' && !(arg[1] >= '0' && arg[1] <= '9')) {
             fprintf(stderr, "slopewalk synth: unknown option '%s' (see slopewalk synth --help)\n", arg);
             return SW_EXIT_USAGE;
@@ -97,9 +115,36 @@ static int write_result(const sw_model *model, const synth_args *a, const sw_bvh
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
+    if (res->retargeted)
+        fprintf(stderr, "slopewalk synth: %s is not on the model's skeleton: the model was retargeted onto it (%d joints "
+                        "with a role; slopewalk retarget --dry-run lists them)\n", a->input, res->roles);
     fprintf(stderr, "wrote %s: %d frames, %d cycles of %.3f s (level %.3f s) at %g\n", a->output, res->frames,
             a->o.cycles ? a->o.cycles : 4, res->cycle_duration, res->own_duration, res->slope_used);
     return SW_EXIT_OK;
+}
+
+/* The level walk, the map files and the known contacts; prints the reason and returns 0 when
+ * one cannot be read. */
+static int read_inputs(synth_args *a, sw_bvh *level, sw_up_detection *up, sw_role_map *map, sw_role_map *model_map,
+                       int **known) {
+    if (!sw_cli_read_clip("synth", a->input, NULL, a->up, level, up)) return 0;
+    sw_error err;
+    if ((a->map_path && sw_role_map_read_file(a->map_path, map, &err) != SW_OK) ||
+        (a->model_map_path && sw_role_map_read_file(a->model_map_path, model_map, &err) != SW_OK) ||
+        sw_gait_contacts_read(a->input, known, &a->o.right_contact_count, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return 0;
+    }
+    if (a->rest_frame >= level->frame_count) {
+        fprintf(stderr, "%s: --rest-frame %d, but the file has %d frames\n", a->input, a->rest_frame, level->frame_count);
+        return 0;
+    }
+    a->o.name = a->input;
+    a->o.map = a->map_path ? map : NULL;
+    a->o.model_map = a->model_map_path ? model_map : NULL;
+    if (a->rest_frame >= 0) a->o.rest_pose = level->values + (size_t)a->rest_frame * (size_t)level->skeleton.channel_count;
+    a->o.right_contacts = *known;
+    return 1;
 }
 
 int sw_cmd_synth(int argc, char **argv) {
@@ -112,35 +157,26 @@ int sw_cmd_synth(int argc, char **argv) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
-    sw_bvh level, out;
+    sw_bvh level = {0}, out;
+    sw_role_map map = {0}, model_map = {0};
     sw_up_detection up;
-    if (!sw_cli_read_clip("synth", a.input, NULL, a.up, &level, &up)) {
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
-    }
-    a.o.name = a.input;
     int *known = NULL;
-    if (sw_gait_contacts_read(a.input, &known, &a.o.right_contact_count, &err) != SW_OK) {
-        sw_error_print(&err, stderr);
-        sw_bvh_free(&level);
-        sw_model_destroy(model);
-        return SW_EXIT_FAILURE;
+    status = SW_EXIT_FAILURE;
+    if (read_inputs(&a, &level, &up, &map, &model_map, &known)) {
+        sw_synth_result res;
+        if (sw_synth(model, &level, &a.o, &out, &res, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+        } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
+            fprintf(stderr, "%s: %s\n", a.input, err.message);
+            sw_bvh_free(&out);
+        } else {
+            status = write_result(model, &a, &out, &res);
+            sw_bvh_free(&out);
+        }
     }
-    a.o.right_contacts = known;
-    sw_synth_result res;
-    sw_result r = sw_synth(model, &level, &a.o, &out, &res, &err);
     free(known);
-    if (r != SW_OK) {
-        sw_error_print(&err, stderr);
-        status = SW_EXIT_FAILURE;
-    } else if (up.converted && sw_bvh_change_up(&out, SW_UP_Y, SW_UP_Z, &err) != SW_OK) {
-        fprintf(stderr, "%s: %s\n", a.input, err.message);
-        status = SW_EXIT_FAILURE;
-        sw_bvh_free(&out);
-    } else {
-        status = write_result(model, &a, &out, &res);
-        sw_bvh_free(&out);
-    }
+    sw_role_map_free(&model_map);
+    sw_role_map_free(&map);
     sw_bvh_free(&level);
     sw_model_destroy(model);
     return status;

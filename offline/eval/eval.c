@@ -319,21 +319,40 @@ typedef struct sw_gait_known {
     int count;
 } sw_gait_known;
 
-/* A prediction through the runtime from the level walk set: the first synthesized cycle,
- * contact to contact, aligned; in true phase (out_phase, optional) and at SW_EVAL_PHASES phases
+/* The level walk a prediction starts from: the walk, its name for messages, its known
+ * right-foot contacts (none: detected), its cycle as found before (NULL: sw_synth finds it) and
+ * its rest pose for a model on another skeleton (NULL: its BVH rest). */
+typedef struct level_input {
+    const sw_bvh *walk;
+    const char *name;
+    const int *contacts;
+    int contact_count;
+    const sw_level_cycle *cycle;
+    const double *rest_pose;
+} level_input;
+
+/* The fold's own level walk (sw_eval_fold_set_level). */
+static level_input fold_level(const fold_context *fc) {
+    return (level_input){fc->level_walk, fc->level_name, fc->level_contacts, fc->level_contact_count, &fc->level_cycle,
+                         NULL};
+}
+
+/* A prediction through the runtime from a level walk: the first synthesized cycle, contact to
+ * contact, aligned; in true phase (out_phase, optional) and at SW_EVAL_PHASES phases
  * (out_phases, optional). */
-static sw_result predict(const fold_context *fc, const sw_model *model, double value, double *out_aligned,
-                         double *out_phase, double *out_phases, double *out_duration, sw_error *err) {
-    const sw_bvh *level = fc->level_walk;
-    const char *name = fc->level_name;
+static sw_result predict(const fold_context *fc, const sw_model *model, const level_input *in, double value,
+                         double *out_aligned, double *out_phase, double *out_phases, double *out_duration, sw_error *err) {
+    const sw_bvh *level = in->walk;
+    const char *name = in->name;
     sw_synth_options so = {0};
-    so.right_contacts = fc->level_contacts;
-    so.right_contact_count = fc->level_contact_count;
+    so.right_contacts = in->contacts;
+    so.right_contact_count = in->contact_count;
+    so.rest_pose = in->rest_pose;
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
     so.name = name;
-    so.cycle = &fc->level_cycle;
+    so.cycle = in->cycle;
     sw_bvh walk;
     sw_synth_result res;
     sw_result r = sw_synth(model, level, &so, &walk, &res, err);
@@ -623,13 +642,14 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
         out->has_oracle = r == SW_OK && ready;
     }
     double *phase = out->has_phase ? fc->predicted + (size_t)M * (size_t)C : NULL;
+    const level_input in = fold_level(fc);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, value, fc->predicted, phase, predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, 0.0, fc->predicted, phase, predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, value, fc->predicted, phase, predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, &in, value, fc->predicted, phase, predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, &in, 0.0, fc->predicted, phase, predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, &in, value, fc->predicted, phase, predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, value, fc->predicted, phase, predicted, &t, err);
+            r = predict(fc, mean, &in, value, fc->predicted, phase, predicted, &t, err);
         sw_model_destroy(mean);
         if (r != SW_OK) break;
         compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
@@ -648,6 +668,26 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
         for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];
         compare(fc, fc->predicted, fc->phase_captured, fc->level_duration * fc->phase_ratio, t_captured, &out->oracle);
     }
+    return r;
+}
+
+sw_result sw_eval_fold_predict_model(sw_eval_fold *fc, const sw_model *model, const double *rest_pose, const sw_bvh *level,
+                                     const char *level_name, const char *captured_path, double value, sw_eval_errors *out,
+                                     sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !model || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a model, a level walk, a captured walk and a value other than 0");
+    memset(out, 0, sizeof *out);
+    double t_captured = 0, t = 0;
+    sw_gait_known known = {NULL, 0};
+    int captured_known = 0;
+    sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
+    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
+    /* the cycle is found by sw_synth: the model may be another skeleton's, retargeted there */
+    const level_input in = {level, level_name ? level_name : "<level walk>", known.frames, known.count, NULL, rest_pose};
+    if (r == SW_OK) r = predict(fc, model, &in, value, fc->predicted, NULL, NULL, &t, err);
+    if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, out);
+    free(known.frames);
     return r;
 }
 
