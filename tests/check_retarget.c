@@ -546,6 +546,21 @@ START_TEST(retarget_agrees_with_the_generators_layouts) {
             compared++;
         }
         ck_assert_int_ge(compared, 7); /* CMU's layout has no toes */
+        /* the fit's alignment goes along, on the layout's feet: binding repeats the fit there */
+        sw_model_alignment own, moved;
+        ck_assert_int_eq(sw_model_get_alignment(g_model, &own), SW_OK);
+        ck_assert_int_gt(own.right_foot, 0);
+        sw_model *back;
+        ck_assert_msg(sw_model_from_data(&rt.data, NULL, &back, &err) == SW_OK, "%s", err.message);
+        ck_assert_int_eq(sw_model_get_alignment(back, &moved), SW_OK);
+        ck_assert_int_eq(moved.method, own.method);
+        ck_assert_int_eq(moved.has_gait_events, own.has_gait_events);
+        ck_assert_int_eq(moved.right_foot, rt.character_roles.joint[SW_ROLE_RIGHT_FOOT]);
+        ck_assert_int_eq(moved.left_foot, rt.character_roles.joint[SW_ROLE_LEFT_FOOT]);
+        ck_assert_float_eq(moved.reference_events.left_heel_strike, own.reference_events.left_heel_strike);
+        ck_assert_float_eq(moved.reference_events.right_toe_off, own.reference_events.right_toe_off);
+        ck_assert_double_eq(moved.events_band, own.events_band);
+        sw_model_destroy(back);
         sw_retarget_free(&rt);
         sw_bvh_free(&layout);
     }
