@@ -65,8 +65,13 @@ static void tridiagonalize(int n, double *z, double *d, double *e) {
     }
     d[0] = 0.0;
     e[0] = 0.0;
-    /* Accumulate the reflections into Q, in place. */
-    for (int i = 0; i < n; i++) {
+    /* Accumulate the reflections into Q, in place. Row 0 carries no reflection (d[0] = 0, no
+     * rows before it), so it is set before the loop, which starts at row 1: with row 0 in the
+     * loop, GCC -O3's loop splitting leaves a never-run copy of the k loops for i = 0 and
+     * warns (-Waggressive-loop-optimizations) that k++ overflows in it. */
+    d[0] = Z(0, 0);
+    Z(0, 0) = 1.0;
+    for (int i = 1; i < n; i++) {
         if (d[i] != 0.0) {
             for (int j = 0; j < i; j++) {
                 double g = 0.0;
