@@ -332,7 +332,7 @@ START_TEST(test_whole_turns_bind_alike) {
     int changed = 0;
     for (int j = 0; j < fx.J; j++) {
         sw_model_joint joint;
-        ck_assert(sw_model_get_joint(fx.up, j, &joint));
+        ck_assert_int_eq(sw_model_get_joint(fx.up, j, &joint), SW_OK);
         for (int k = 0; k < joint.channel_count; k++) {
             if (joint.channels[k] < 3) continue; /* positions */
             int c = joint.first_channel + k;
