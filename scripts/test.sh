@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: set up, build with warnings as errors, run every suite; then the same
-# suites under AddressSanitizer + UndefinedBehaviorSanitizer. Ends with ctest's summary.
+# suites under AddressSanitizer + UndefinedBehaviorSanitizer; then a Release (-O3) build with
+# warnings as errors, which sees what -O3's passes warn about and runs the suites on -O3 code.
+# Ends with ctest's summary.
 #   scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,7 +13,13 @@ scripts/setup.sh build-asan -DSW_WERROR=ON -DSW_SANITIZE=ON -DCMAKE_BUILD_TYPE=D
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs")
 
-echo "== release build, warnings as errors"
+echo "== Release build (-O3), warnings as errors"
+# The window test and the install test do not depend on the optimisation level and are run
+# by the build below; leaving them out here keeps this stage to about a minute on 2 cores.
+scripts/setup.sh build-release -DSW_WERROR=ON -DCMAKE_BUILD_TYPE=Release
+(cd build-release && ctest --output-on-failure -j "$jobs" -E '^(demo_window|install_consumer)$')
+
+echo "== release build with debug information (RelWithDebInfo, -O2 -g), warnings as errors"
 scripts/setup.sh build -DSW_WERROR=ON
 cd build
 ctest --output-on-failure -j "$jobs"
