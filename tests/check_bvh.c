@@ -536,6 +536,71 @@ START_TEST(test_numbers_random_exact) {
 }
 END_TEST
 
+/* Writes the decimal m x 10^scale into buf in one of three spellings picked by form: plain
+ * digits with a point placed so the scale is (partly) taken by it, an exponent, or both. */
+static void spell_decimal(uint64_t m, int scale, unsigned form, int negative, char *buf, size_t size) {
+    char digits[24];
+    int n = snprintf(digits, sizeof digits, "%llu", (unsigned long long)m);
+    const char *sign = negative ? "-" : "";
+    if (form % 3 == 0 || scale > 0) { /* exponent only */
+        snprintf(buf, size, "%s%se%d", sign, digits, scale);
+    } else if (form % 3 == 1 && -scale < n) { /* a point, no exponent */
+        snprintf(buf, size, "%s%.*s.%s", sign, n + scale, digits, digits + n + scale);
+    } else { /* "0.<digits>e<rest>": the point takes n digits, the exponent the rest */
+        snprintf(buf, size, "%s0.%se%d", sign, digits, scale + n);
+    }
+}
+
+/* The parser's exact paths against strtod, bit for bit, where they are hardest: mantissas of
+ * 1 to 19 digits with scales -27..27 (Clinger's fast path inside |scale| <= 22 and m <= 2^53,
+ * the 128-bit path around it), decimals exactly halfway between two doubles (m > 2^53,
+ * scale -3..0: the ties-to-even rule), and multiples of 5^s that divide exactly. Each token
+ * through sw__number_parse and sw__number_parse_inline. */
+START_TEST(test_numbers_wide_exact) {
+    uint64_t s = 0x2545f4914f6cdd1du;
+    char token[64];
+    int checked = 0;
+    for (int i = 0; i < 150000; i++) {
+        uint64_t m;
+        int scale;
+        unsigned kind = (unsigned)(rng_next(&s) % 4);
+        if (kind == 0) { /* a tie: (2a + 1) 2^-e with a a 53-bit mantissa, written as (2a + 1) 5^e x 10^-e */
+            uint64_t a = ((uint64_t)1 << 52) | (rng_next(&s) >> 12);
+            int e = (int)(rng_next(&s) % 4);
+            uint64_t odd = 2 * a + 1, p5 = 1;
+            for (int k = 0; k < e; k++) p5 *= 5;
+            int shift = (int)(rng_next(&s) % 2); /* also (2a + 1) 2, an exact double */
+            m = (odd << shift) * p5;             /* < 2^55 x 125 < 2^62 */
+            scale = -e;
+        } else if (kind == 1) { /* a multiple of 5^s over 10^s: exact in binary */
+            int e = 1 + (int)(rng_next(&s) % 27);
+            uint64_t p5 = 1;
+            for (int k = 0; k < e; k++) p5 *= 5;
+            uint64_t limit = UINT64_MAX / p5;
+            m = p5 * (1 + rng_next(&s) % (limit < 100000 ? limit : 100000));
+            scale = -e;
+        } else { /* any mantissa of 1 to 19 digits */
+            int digits = 1 + (int)(rng_next(&s) % 19);
+            m = 0;
+            for (int d = 0; d < digits; d++) m = m * 10 + rng_next(&s) % 10;
+            if (m == 0) m = 7;
+            scale = (int)(rng_next(&s) % 55) - 27;
+        }
+        spell_decimal(m, scale, (unsigned)rng_next(&s), (int)(rng_next(&s) & 1), token, sizeof token);
+        double want = strtod(token, NULL), got = 0.0, got_inline = 0.0;
+        const char *end = NULL, *end_inline = NULL;
+        ck_assert_int_eq(sw__number_parse(token, &end, &got), SW__NUMBER_OK);
+        ck_assert_int_eq(sw__number_parse_inline(token, &end_inline, &got_inline), SW__NUMBER_OK);
+        ck_assert_msg(memcmp(&want, &got, sizeof want) == 0, "%s: %.17g != strtod's %.17g", token, got, want);
+        ck_assert_msg(memcmp(&want, &got_inline, sizeof want) == 0, "%s (inline): %.17g != strtod's %.17g", token,
+                      got_inline, want);
+        ck_assert(end == token + strlen(token) && end_inline == end);
+        checked++;
+    }
+    ck_assert_int_eq(checked, 150000);
+}
+END_TEST
+
 START_TEST(test_keywords_any_case_and_names) {
     const char *text =
         "\xEF\xBB\xBFhierarchy\r\nroot mixamorig:Hips\r\n{\r\n  offset 0 0 0\r\n"
@@ -769,6 +834,7 @@ Suite *sw_bvh_suite(void) {
     tcase_add_test(good, test_mixed_line_endings);
     tcase_add_test(good, test_number_forms);
     tcase_add_test(good, test_numbers_random_exact);
+    tcase_add_test(good, test_numbers_wide_exact);
     tcase_add_test(good, test_keywords_any_case_and_names);
     tcase_add_test(good, test_no_channels_and_no_frames);
     suite_add_tcase(s, good);

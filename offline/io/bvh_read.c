@@ -1,11 +1,18 @@
 /*
  * The BVH reader: one pass over a NUL-terminated copy of the text.
  *
- * Layout: a byte check (binary data), a small tokenizer, the hierarchy grammar (iterative,
- * with an explicit stack, so nesting depth is bounded by the joint cap and never by the C
- * stack), then the motion section, parsed line by line with the exact number parser.
+ * Layout: a small tokenizer, the hierarchy grammar (iterative, with an explicit stack, so
+ * nesting depth is bounded by the joint cap and never by the C stack), then the motion
+ * section, parsed line by line with the exact number parser inlined (io/bvh_number.h).
  * Line and column are computed only when an error is reported, by counting line breaks
  * (LF, CRLF or a bare CR) up to the offending byte, so the hot path carries no counters.
+ *
+ * Binary data (a NUL or a control byte other than \t \n \v \f \r anywhere) outranks every
+ * other finding. The check costs no pass of its own over the frames: the frame scanner accepts
+ * only white space and number bytes, so a successful scan has seen no binary byte there; the
+ * bytes before the frames are checked when the frames start; and every failure first looks
+ * for a binary byte in the whole text (find_binary), so the result is the same as checking
+ * first.
  */
 #include <stdarg.h>
 #include <stdint.h>
@@ -18,9 +25,11 @@
 #include "io/error_internal.h"
 #include "io/fs.h"
 
+_Static_assert(SW__FILE_PADDING >= 1 + SW__NUMBER_PADDING, "the text buffers hold the number parser's padding");
+
 /* Everything one read needs; lives on the caller's stack. */
 typedef struct reader {
-    const char *text; /* NUL-terminated */
+    const char *text; /* NUL-terminated, SW__FILE_PADDING zero bytes in all */
     size_t size; /* bytes before the NUL */
     const char *name; /* for messages */
     const char *p; /* the cursor */
@@ -72,18 +81,52 @@ static void locate(const reader *r, const char *at, int *line, int *column) {
     *column = c > INT32_MAX ? INT32_MAX : (int)c;
 }
 
+/* The first byte that never occurs in a text file: NUL, or a control byte but \t\n\v\f\r. */
+static const char *find_binary(const char *text, size_t size) {
+    const unsigned char *s = (const unsigned char *)text;
+    for (size_t i = 0; i < size; i++) {
+        unsigned char c = s[i];
+        if (c < 0x20 ? !(c >= '\t' && c <= '\r') : c == 0x7f) return text + i;
+    }
+    return NULL;
+}
+
 /* Fills r->err at position `at` (NULL: no position) and returns `result`. */
-static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) SW_PRINTF(4, 5);
-static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) {
+static sw_result report(reader *r, sw_result result, const char *at, const char *format, va_list args) {
     if (!r->err) return result;
     int line = 0, column = 0;
     if (at) locate(r, at, &line, &column);
     char message[SW_ERROR_MESSAGE_MAX];
+    vsnprintf(message, sizeof message, format, args);
+    sw__error_set(r->err, result, r->name, line, column, "%s", message);
+    return result;
+}
+
+static sw_result report_at(reader *r, sw_result result, const char *at, const char *format, ...) SW_PRINTF(4, 5);
+static sw_result report_at(reader *r, sw_result result, const char *at, const char *format, ...) {
     va_list args;
     va_start(args, format);
-    vsnprintf(message, sizeof message, format, args);
+    result = report(r, result, at, format, args);
     va_end(args);
-    sw__error_set(r->err, result, r->name, line, column, "%s", message);
+    return result;
+}
+
+/* SW_ERROR_BINARY_DATA at byte `bad`. */
+static sw_result binary_data(reader *r, const char *bad) {
+    return report_at(r, SW_ERROR_BINARY_DATA, bad, "byte 0x%02x is not text; this looks like a binary file, not a BVH",
+                     (unsigned)(unsigned char)*bad);
+}
+
+/* A failure: SW_ERROR_BINARY_DATA when the text holds a binary byte anywhere (it outranks
+ * every other finding), else `result` at `at` with the message. */
+static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) SW_PRINTF(4, 5);
+static sw_result fail(reader *r, sw_result result, const char *at, const char *format, ...) {
+    const char *bad = find_binary(r->text, r->size);
+    if (bad) return binary_data(r, bad);
+    va_list args;
+    va_start(args, format);
+    result = report(r, result, at, format, args);
+    va_end(args);
     return result;
 }
 
@@ -487,7 +530,13 @@ static sw_result read_frame_line(reader *r, const sw_bvh_read_options *options, 
     const char *p = *p_io;
     for (int c = 0; c < C; c++) {
         while (is_blank((unsigned char)*p)) p++;
-        if (*p == '\0' || is_newline((unsigned char)*p)) {
+        const char *end;
+        sw__number_status s = sw__number_parse_inline(p, &end, v + c);
+        if (s == SW__NUMBER_OK) {
+            p = end;
+            continue;
+        }
+        if (end == p) { /* an empty token: the line or the text ended */
             if (*p == '\0' && options->allow_missing_frames) {
                 *cut = 1; /* a cut-off last line: drop it */
                 *p_io = p;
@@ -496,15 +545,11 @@ static sw_result read_frame_line(reader *r, const sw_bvh_read_options *options, 
             return fail(r, SW_ERROR_FRAME_MISMATCH, p, "frame %lld has %d numbers, the hierarchy declares %d", f + 1,
                         c, C);
         }
-        const char *end;
-        sw__number_status s = sw__number_parse(p, &end, v + c);
         if (s == SW__NUMBER_OUT_OF_MEMORY)
             return fail(r, SW_ERROR_OUT_OF_MEMORY, p, "frame %lld, channel %d: out of memory reading the "
                         "%zu-byte number %s", f + 1, c + 1, (size_t)(end - p), quote(p).s);
-        if (s != SW__NUMBER_OK)
-            return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1, quote(p).s,
-                        s == SW__NUMBER_NOT_FINITE ? "is too large for a double" : "is not a number");
-        p = end;
+        return fail(r, SW_ERROR_BAD_NUMBER, p, "frame %lld, channel %d: %s %s", f + 1, c + 1, quote(p).s,
+                    s == SW__NUMBER_NOT_FINITE ? "is too large for a double" : "is not a number");
     }
     while (is_blank((unsigned char)*p)) p++;
     if (*p != '\0' && !is_newline((unsigned char)*p))
@@ -520,6 +565,10 @@ static sw_result read_frames(reader *r, const sw_bvh_read_options *options, long
                              size_t alloc_frames, long long *out_count) {
     const int C = r->channel_count;
     const char *p = r->p;
+    /* The scan below sees only white space and number bytes; what came before it is checked
+     * here for binary bytes (a joint name may hold any byte but white space and braces). */
+    const char *bad = find_binary(r->text, (size_t)(p - r->text));
+    if (bad) return binary_data(r, bad);
     /* The rest of the Frame Time line must be blank. */
     while (is_blank((unsigned char)*p)) p++;
     if (*p != '\0' && !is_newline((unsigned char)*p))
@@ -553,6 +602,7 @@ static sw_result read_frames(reader *r, const sw_bvh_read_options *options, long
         if (*p != '\0')
             return fail(r, SW_ERROR_FRAME_MISMATCH, p, "more frame lines than the %lld that 'Frames:' declares", frames);
     }
+    if (p != r->text + r->size) return binary_data(r, p); /* the scan stopped at a NUL inside the text */
     *out_count = f;
     return SW_OK;
 }
@@ -577,16 +627,6 @@ static sw_result read_motion(reader *r, const sw_bvh_read_options *options, sw_b
 
 /* ---- entry points --------------------------------------------------------------------- */
 
-/* The first byte that never occurs in a text file: NUL, or a control byte but \t\n\v\f\r. */
-static const char *find_binary(const char *text, size_t size) {
-    const unsigned char *s = (const unsigned char *)text;
-    for (size_t i = 0; i < size; i++) {
-        unsigned char c = s[i];
-        if (c < 0x20 ? !(c >= '\t' && c <= '\r') : c == 0x7f) return text + i;
-    }
-    return NULL;
-}
-
 /* Parses text[0..size) (with text[size] == NUL) into *out. */
 static sw_result parse(const char *text, size_t size, const char *name, const sw_bvh_read_options *options,
                        sw_bvh *out, sw_error *err) {
@@ -597,11 +637,6 @@ static sw_result parse(const char *text, size_t size, const char *name, const sw
     r.p = text;
     r.err = err;
 
-    const char *bad = find_binary(text, size);
-    if (bad)
-        return fail(&r, SW_ERROR_BINARY_DATA, bad,
-                    "byte 0x%02x is not text; this looks like a binary file, not a BVH",
-                    (unsigned)(unsigned char)*bad);
     if (size >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) r.p += 3; /* a UTF-8 byte-order mark */
     const char *t = next_token(&r);
     if (*t == '\0') return fail(&r, SW_ERROR_EMPTY_INPUT, NULL, "the input is empty or only white space");
@@ -657,14 +692,15 @@ sw_result sw_bvh_read_memory(const void *data, size_t size, const char *name,
                       "the input has %zu bytes, more than the cap of %zu bytes", size, cap);
         return SW_ERROR_FILE_TOO_LARGE;
     }
-    /* A private NUL-terminated copy: the scanner relies on the terminator. */
-    char *text = malloc(size + 1);
+    /* A private copy with the zero bytes the scanner relies on: the NUL terminator and the
+     * number parser's padding (size <= cap <= SW_BVH_MAX_FILE_SIZE: no overflow). */
+    char *text = malloc(size + SW__FILE_PADDING);
     if (!text) {
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + 1);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %zu bytes", size + SW__FILE_PADDING);
         return SW_ERROR_OUT_OF_MEMORY;
     }
     if (size) memcpy(text, data, size);
-    text[size] = '\0';
+    memset(text + size, 0, SW__FILE_PADDING);
     sw_result res = parse(text, size, name, options, out, err);
     free(text);
     return res;

@@ -7,7 +7,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <stdint.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "io/error_internal.h"
 
@@ -42,40 +45,55 @@ sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size
                         sw_error *err) {
     *out_data = NULL;
     *out_size = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
         sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot open the file: %s", strerror(errno));
         return SW_ERROR_IO;
     }
     struct stat st;
-    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(f);
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
         sw__error_set(err, SW_ERROR_IO, path, 0, 0, "not a regular file");
         return SW_ERROR_IO;
     }
-    if ((unsigned long long)st.st_size > (unsigned long long)max_size) {
-        fclose(f);
+    if ((unsigned long long)st.st_size > (unsigned long long)max_size || (size_t)st.st_size > SIZE_MAX - SW__FILE_PADDING) {
+        close(fd);
         sw__error_set(err, SW_ERROR_FILE_TOO_LARGE, path, 0, 0,
                       "the file has %lld bytes, more than the cap of %zu bytes",
                       (long long)st.st_size, max_size);
         return SW_ERROR_FILE_TOO_LARGE;
     }
     size_t size = (size_t)st.st_size;
-    char *data = malloc(size + 1);
+    char *data = malloc(size + SW__FILE_PADDING);
     if (!data) {
-        fclose(f);
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, path, 0, 0, "out of memory for %zu bytes", size + 1);
+        close(fd);
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, path, 0, 0, "out of memory for %zu bytes", size + SW__FILE_PADDING);
         return SW_ERROR_OUT_OF_MEMORY;
     }
-    size_t got = fread(data, 1, size, f);
-    int failed = ferror(f) || got != size;
-    fclose(f);
-    if (failed) {
+    /* One read() normally returns the whole file; the loop covers short reads (signals,
+     * special file systems). A file that shrank meanwhile is an error, not a short text. */
+    size_t got = 0;
+    int error = 0;
+    while (got < size) {
+        ssize_t n = read(fd, data + got, size - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            error = n < 0 ? errno : 0;
+            break;
+        }
+        got += (size_t)n;
+    }
+    close(fd);
+    if (got != size) {
         free(data);
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "read %zu of %zu bytes", got, size);
+        if (error)
+            sw__error_set(err, SW_ERROR_IO, path, 0, 0, "read %zu of %zu bytes: %s", got, size, strerror(error));
+        else
+            sw__error_set(err, SW_ERROR_IO, path, 0, 0, "read %zu of %zu bytes: the file got shorter while it was read",
+                          got, size);
         return SW_ERROR_IO;
     }
-    data[size] = '\0';
+    memset(data + size, 0, SW__FILE_PADDING);
     *out_data = data;
     *out_size = size;
     return SW_OK;

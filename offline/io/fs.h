@@ -11,8 +11,13 @@
  * fine. Errors: SW_ERROR_IO with the path and the system's reason in *err. */
 sw_result sw__mkdir_p(const char *path, sw_error *err);
 
-/* Reads a whole file into a malloc'ed buffer with one NUL byte appended (not counted in
- * *out_size). Refuses files over max_size bytes before allocating.
+/* Zero bytes sw__read_file puts after the data: the NUL terminator, and room for scanners
+ * that load 8 bytes at a time. */
+#define SW__FILE_PADDING 16
+
+/* Reads a whole file into a malloc'ed buffer with SW__FILE_PADDING zero bytes appended (not
+ * counted in *out_size), with one read() in the common case. Refuses files over max_size
+ * bytes before allocating.
  * Errors: SW_ERROR_IO, SW_ERROR_FILE_TOO_LARGE, SW_ERROR_OUT_OF_MEMORY, with *err filled. */
 sw_result sw__read_file(const char *path, size_t max_size, char **out_data, size_t *out_size,
                         sw_error *err);
