@@ -10,6 +10,7 @@
 #include "slopewalk/offline/motion.h"
 #include "angle.h"
 #include "io/error_internal.h"
+#include "motion/fk_internal.h"
 
 /* ------------------------------------------------------------------------------------------
  * Finding the feet by name
@@ -98,33 +99,90 @@ static double chain_length(const sw_skeleton *s, int j) {
     return len;
 }
 
-/* The first frame of walking: after the last cut (a pose discontinuity: some joint moves
- * relative to the root by more than JUMP_LEGS leg lengths in one frame) within the first half
- * of the clip. The CMU files jump from the calibration T-pose at frame 0 to walking at 1. */
-static int detect_start(const sw_bvh *bvh, const sw_joint_world *w, double leg) {
-    int nj = bvh->skeleton.joint_count, start = 0;
-    for (int f = 1; f <= bvh->frame_count / 2; f++) {
-        const sw_joint_world *a = w + (size_t)(f - 1) * (size_t)nj, *b = w + (size_t)f * (size_t)nj;
-        double jump = 0.0;
-        for (int j = 1; j < nj; j++) {
-            double d2 = 0.0;
-            for (int k = 0; k < 3; k++) {
-                double d = ((double)b[j].position[k] - (double)b[0].position[k]) -
-                           ((double)a[j].position[k] - (double)a[0].position[k]);
-                d2 += d * d;
-            }
-            if (d2 > jump) jump = d2;
-        }
-        if (sqrt(jump) > JUMP_LEGS * leg) start = f;
+/* What contact finding reads of each frame: the positions of the root, the feet and the hips
+ * (the feet's grandparents), rounded to float as sw_fk_frame gives them. */
+typedef struct gait_points {
+    float root[3], foot[2][3], hip[2][3]; /* [0] right, [1] left */
+} gait_points;
+
+/* The joints the points need: the chains from the root to both feet (parents precede
+ * children, so placing the marked joints in index order places every parent first). */
+static void mark_chains(const sw_skeleton *s, int rf, int lf, unsigned char *needed) {
+    memset(needed, 0, (size_t)s->joint_count);
+    for (int j = rf; j >= 0; j = s->joints[j].parent) needed[j] = 1;
+    for (int j = lf; j >= 0; j = s->joints[j].parent) needed[j] = 1;
+}
+
+/* Places the joints of one frame (those marked in `needed`, or all when it is NULL) into
+ * states (joint_count entries) and their float positions into pos (all joints, or NULL): the
+ * computation of sw_fk_frame, so the same numbers. */
+static void place_frame(const sw_skeleton *s, const double *frame, const unsigned char *needed,
+                        sw__fk_state *states, float (*pos)[3]) {
+    for (int j = 0; j < s->joint_count; j++) {
+        if (needed && !needed[j]) continue;
+        const sw_joint *joint = &s->joints[j];
+        sw__fk_place(joint, frame, joint->parent < 0 ? NULL : &states[joint->parent], &states[j]);
+        if (pos)
+            for (int k = 0; k < 3; k++) pos[j][k] = (float)states[j].position[k];
     }
-    return start;
+}
+
+static void copy_point(const sw__fk_state *st, float out[3]) {
+    for (int k = 0; k < 3; k++) out[k] = (float)st->position[k];
+}
+
+/* The largest change of any joint's position relative to the root between two frames'
+ * positions a and b (nj x 3 floats each), squared. */
+static double largest_jump(const float *a, const float *b, int nj) {
+    double jump = 0.0;
+    for (int j = 1; j < nj; j++) {
+        double d2 = 0.0;
+        for (int k = 0; k < 3; k++) {
+            double d = ((double)b[3 * j + k] - (double)b[k]) - ((double)a[3 * j + k] - (double)a[k]);
+            d2 += d * d;
+        }
+        if (d2 > jump) jump = d2;
+    }
+    return jump;
+}
+
+/* The frames' points by forward kinematics, one frame at a time (no clip-sized array of
+ * every joint's placement). With `detect`, also the first frame of walking into *out_start:
+ * after the last cut (a pose discontinuity: some joint moves relative to the root by more than
+ * JUMP_LEGS leg lengths in one frame) within the first half of the clip; the CMU files jump
+ * from the calibration T-pose at frame 0 to walking at 1. Those frames place every joint; the
+ * others only the chains to the feet. work: joint_count states, 2 x joint_count positions and
+ * joint_count marks. */
+static void track_points(const sw_bvh *bvh, int rf, int lf, int detect, double leg, sw__fk_state *states,
+                         float (*pos)[3], unsigned char *needed, gait_points *out, int *out_start) {
+    const sw_skeleton *s = &bvh->skeleton;
+    const int nj = s->joint_count, n = bvh->frame_count, half = n / 2;
+    const sw_joint *j = s->joints;
+    const int hips[2] = {j[rf].parent > 0 ? j[j[rf].parent].parent : -1, j[lf].parent > 0 ? j[j[lf].parent].parent : -1};
+    mark_chains(s, rf, lf, needed);
+    int start = 0;
+    for (int f = 0; f < n; f++) {
+        const double *frame = bvh->values + (size_t)f * (size_t)s->channel_count;
+        int all = detect && f <= half;
+        float(*cur)[3] = pos + (size_t)(f & 1) * (size_t)nj, (*prev)[3] = pos + (size_t)((f + 1) & 1) * (size_t)nj;
+        place_frame(s, frame, all ? NULL : needed, states, all ? cur : NULL);
+        if (all && f >= 1 && sqrt(largest_jump(prev[0], cur[0], nj)) > JUMP_LEGS * leg) start = f;
+        gait_points *g = &out[f];
+        copy_point(&states[0], g->root);
+        copy_point(&states[rf], g->foot[0]);
+        copy_point(&states[lf], g->foot[1]);
+        for (int side = 0; side < 2; side++) {
+            if (hips[side] >= 0) copy_point(&states[hips[side]], g->hip[side]);
+            else memset(g->hip[side], 0, sizeof g->hip[side]);
+        }
+    }
+    *out_start = start;
 }
 
 /* The facing direction (horizontal unit vector) from the hips over frames [first, n): the
  * left-minus-right hip vector crossed with up. The hip joints are the feet's grandparents
  * (hip > knee > ankle); without them, +Z. */
-static void facing_direction(const sw_bvh *bvh, const sw_joint_world *w, int first, int rf, int lf,
-                             double out[2]) {
+static void facing_direction(const sw_bvh *bvh, const gait_points *pts, int first, int rf, int lf, double out[2]) {
     const sw_joint *j = bvh->skeleton.joints;
     int rh = j[rf].parent > 0 ? j[j[rf].parent].parent : -1;
     int lh = j[lf].parent > 0 ? j[j[lf].parent].parent : -1;
@@ -132,11 +190,9 @@ static void facing_direction(const sw_bvh *bvh, const sw_joint_world *w, int fir
     out[1] = 1.0;
     if (rh <= 0 || lh <= 0 || rh == lh) return;
     double sx = 0.0, sz = 0.0;
-    int nj = bvh->skeleton.joint_count;
     for (int f = first; f < bvh->frame_count; f++) {
-        const sw_joint_world *wf = w + (size_t)f * (size_t)nj;
         double lr[3];
-        for (int k = 0; k < 3; k++) lr[k] = (double)wf[lh].position[k] - (double)wf[rh].position[k];
+        for (int k = 0; k < 3; k++) lr[k] = (double)pts[f].hip[1][k] - (double)pts[f].hip[0][k];
         /* (lr) x (0, 1, 0) = (-lr_z, 0, lr_x) */
         sx += -lr[2];
         sz += lr[0];
@@ -278,29 +334,28 @@ static sw_result check_clip(const sw_bvh *bvh, const sw_cycle_options *o, const 
     return SW_OK;
 }
 
-/* One foot's signals from frame `first` on: sig, its position ahead of the root along the
- * walking direction; ground, its position along that direction; height. The walking
- * direction at f is the root's travel over about a cycle around f, or the facing direction
- * where the root stays in place (treadmill, standing). */
-static void foot_signals(const sw_bvh *bvh, const sw_joint_world *w, int first, int foot, double leg,
+/* One foot's signals from frame `first` on (side 0 right, 1 left): sig, its position ahead of
+ * the root along the walking direction; ground, its position along that direction; height.
+ * The walking direction at f is the root's travel over about a cycle around f, or the facing
+ * direction where the root stays in place (treadmill, standing). */
+static void foot_signals(const sw_bvh *bvh, const gait_points *pts, int first, int side, double leg,
                          const double facing[2], double *sig, double *ground, double *height) {
-    int n = bvh->frame_count, nj = bvh->skeleton.joint_count;
+    int n = bvh->frame_count;
     double fps = 1.0 / bvh->frame_time;
     int half = (int)lround(DIR_HALF_WINDOW_S * fps);
     if (half < 1) half = 1;
     for (int f = first; f < n; f++) {
         int a = f - half < first ? first : f - half, b = f + half >= n ? n - 1 : f + half;
-        const float *ra = w[(size_t)a * (size_t)nj].position, *rb = w[(size_t)b * (size_t)nj].position;
+        const float *ra = pts[a].root, *rb = pts[b].root;
         double dist = hdist(ra, rb), dir[2] = {facing[0], facing[1]};
         if (b > a && dist > TRAVEL_MIN_LEGS_S * leg * (b - a) / fps) {
             dir[0] = ((double)rb[0] - (double)ra[0]) / dist;
             dir[1] = ((double)rb[2] - (double)ra[2]) / dist;
         }
-        const sw_joint_world *wf = w + (size_t)f * (size_t)nj;
-        sig[f] = ((double)wf[foot].position[0] - (double)wf[0].position[0]) * dir[0] +
-                 ((double)wf[foot].position[2] - (double)wf[0].position[2]) * dir[1];
-        ground[f] = (double)wf[foot].position[0] * dir[0] + (double)wf[foot].position[2] * dir[1];
-        height[f] = wf[foot].position[1];
+        const float *foot = pts[f].foot[side], *root = pts[f].root;
+        sig[f] = ((double)foot[0] - (double)root[0]) * dir[0] + ((double)foot[2] - (double)root[2]) * dir[1];
+        ground[f] = (double)foot[0] * dir[0] + (double)foot[2] * dir[1];
+        height[f] = foot[1];
     }
 }
 
@@ -319,37 +374,45 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
     sw_result r = check_clip(bvh, o, clip, &rf, &lf, err);
     if (r != SW_OK) return r;
     const sw_skeleton *sk = &bvh->skeleton;
-    sw_joint_world *w = NULL;
-    r = sw_fk_bvh(bvh, &w);
-    if (r != SW_OK) {
-        sw__error_set(err, r, clip, 0, 0, "forward kinematics failed: %s", sw_result_string(r));
-        return r;
-    }
-    int n = bvh->frame_count;
+    const int n = bvh->frame_count, nj = sk->joint_count;
     double fps = 1.0 / bvh->frame_time;
     double leg = 0.5 * (chain_length(sk, rf) + chain_length(sk, lf));
     if (!(leg > 0.0)) leg = 1.0;
-    int first = o->first_frame > 0 ? o->first_frame : (o->first_frame == 0 ? detect_start(bvh, w, leg) : 0);
 
+    /* Every block at once: the points (n x 60 bytes), the signals (n x 4 doubles), the
+     * contacts, and the placement work (a few KB). Sizes are capped by the reader's caps. */
+    gait_points *pts = malloc((size_t)n * sizeof *pts);
+    sw__fk_state *states = malloc((size_t)nj * sizeof *states);
+    float(*pos)[3] = malloc(2 * (size_t)nj * sizeof *pos);
+    unsigned char *needed = malloc((size_t)nj);
     double *sig = malloc((size_t)n * 4 * sizeof *sig);
     int *rc = malloc((size_t)n * sizeof *rc), *lc = malloc((size_t)n * sizeof *lc);
-    if (!sig || !rc || !lc) {
-        free(w);
+    if (!pts || !states || !pos || !needed || !sig || !rc || !lc) {
+        free(pts);
+        free(states);
+        free(pos);
+        free(needed);
         free(sig);
         free(rc);
         free(lc);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, clip, 0, 0, "out of memory");
         return SW_ERROR_OUT_OF_MEMORY;
     }
+    int start = 0;
+    track_points(bvh, rf, lf, o->first_frame == 0, leg, states, pos, needed, pts, &start);
+    free(states);
+    free(pos);
+    free(needed);
+    int first = o->first_frame > 0 ? o->first_frame : (o->first_frame == 0 ? start : 0);
     double *height = sig + n, *ground = sig + 2 * (size_t)n, *tilts = sig + 3 * (size_t)n;
     double facing[2];
-    facing_direction(bvh, w, first, rf, lf, facing);
+    facing_direction(bvh, pts, first, rf, lf, facing);
     int counts[2];
     for (int side = 0; side < 2; side++) {
-        foot_signals(bvh, w, first, side ? lf : rf, leg, facing, sig, ground, height);
+        foot_signals(bvh, pts, first, side, leg, facing, sig, ground, height);
         counts[side] = find_contacts(sig, ground, height, first, n, fps, leg, side ? lc : rc, tilts);
     }
-    free(w);
+    free(pts);
     free(sig);
     if (counts[0] < 2) {
         free(rc);
