@@ -116,6 +116,7 @@ add_library(slopewalk_offline
   offline/fit/dtw.c
   offline/fit/pca.c
   offline/fit/fit.c
+  offline/fit/reference.c
   offline/fit/fit_stats.c
   offline/eval/synth.c
   offline/eval/derive.c

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "fit/reference.h"
 #include "test_util.h"
 
 Suite *sw_fit_suite(void);
@@ -803,6 +804,102 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
 }
 END_TEST
 
+/* ---------------------------------------------------------------------------------------
+ * The reference level walk
+ * ------------------------------------------------------------------------------------- */
+
+/* Five level cycles that are one shape plus constant offsets -2, 1, 0, -1, 2 (the mean is
+ * the shape itself: cost 0 for the cycle with offset 0, index 2) and two slope cycles with
+ * offsets 0.1 and 0, nearer the mean than most but not level: the choice is index 2. A copy
+ * of it at index 5, also level, ties and loses to the first. The offset-0 cycles have 30
+ * frames, the others 28-32, so the mean (resampled to 30 frames) still has the shape. */
+START_TEST(reference_is_the_level_cycle_nearest_the_mean) {
+    enum { N = 8, C = 2 };
+    const double offsets[N] = {-2, 1, 0, -1, 2, 0, 0.1, 0};
+    const unsigned char level[N] = {1, 1, 1, 1, 1, 1, 0, 0};
+    const int lengths[N] = {28, 32, 30, 29, 31, 30, 30, 30};
+    double *cycles[N];
+    int frames[N];
+    for (int i = 0; i < N; i++) {
+        frames[i] = lengths[i];
+        cycles[i] = malloc((size_t)frames[i] * C * sizeof(double));
+        for (int f = 0; f < frames[i]; f++) {
+            double t = (double)f / (frames[i] - 1);
+            cycles[i][f * C] = 20.0 * sin(2.0 * M_PI * t) + offsets[i];
+            cycles[i][f * C + 1] = 10.0 * cos(2.0 * M_PI * t) + offsets[i];
+        }
+    }
+    const double weights[C] = {1.0, 1.0};
+    sw_dtw_options dopt = {0.2, 2.0, 0, SW_DTW_MERGE_DEFAULT};
+    int chosen = -1;
+    sw_error err;
+    ck_assert_int_eq(sw__fit_choose_reference(cycles, frames, level, N, C, weights, &dopt, &chosen, &err), SW_OK);
+    ck_assert_int_eq(chosen, 2);
+    const unsigned char none[N] = {0};
+    ck_assert_int_eq(sw__fit_choose_reference(cycles, frames, none, N, C, weights, &dopt, &chosen, &err),
+                     SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(chosen, -1);
+    for (int i = 0; i < N; i++) free(cycles[i]);
+}
+END_TEST
+
+/* On the fixture set the level walk nearest the mean is also the medoid the fit chose before
+ * (the least summed DTW cost to every other level walk, computed here pair by pair from the
+ * same prepared cycles: the chosen cycle of each level clip, as the fit's samples record it). */
+START_TEST(reference_is_the_medoid_on_the_fixture_set) {
+    need_fit();
+    const int n = g_fit.sample_count, C = g_fit.channels;
+    double **cycles = calloc((size_t)n, sizeof *cycles);
+    int *frames = calloc((size_t)n, sizeof *frames);
+    unsigned char *level = calloc((size_t)n, 1);
+    for (int i = 0; i < n; i++) {
+        const sw_fit_sample *s = &g_fit.samples[i];
+        if (s->value != 0.0) continue;
+        level[i] = 1;
+        sw_bvh bvh;
+        sw_error err;
+        ck_assert_int_eq(sw_bvh_read_file(s->path, NULL, &bvh, &err), SW_OK);
+        frames[i] = s->last_frame - s->first_frame + 1;
+        cycles[i] = malloc((size_t)frames[i] * (size_t)C * sizeof(double));
+        memcpy(cycles[i], bvh.values + (size_t)s->first_frame * (size_t)C, (size_t)frames[i] * (size_t)C * sizeof(double));
+        sw_cycle_travel travel;
+        ck_assert_int_eq(sw_cycle_prepare(&bvh.skeleton, cycles[i], frames[i], bvh.frame_time, NULL, NULL, cycles[i],
+                                          &travel, &err),
+                         SW_OK);
+        sw_bvh_free(&bvh);
+    }
+    int medoid = -1;
+    double best = INFINITY;
+    for (int i = 0; i < n; i++) {
+        if (!level[i]) continue;
+        double sum = 0.0;
+        for (int k = 0; k < n; k++) {
+            if (k == i || !level[k]) continue;
+            sw_dtw_result d;
+            sw_error err;
+            ck_assert_int_eq(sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], C, g_fit.weights, &g_fit.dtw, &d, &err),
+                             SW_OK);
+            sum += d.cost;
+            sw_dtw_result_free(&d);
+        }
+        if (sum < best) {
+            best = sum;
+            medoid = i;
+        }
+    }
+    int chosen = -1;
+    sw_error err;
+    ck_assert_int_eq(sw__fit_choose_reference(cycles, frames, level, n, C, g_fit.weights, &g_fit.dtw, &chosen, &err),
+                     SW_OK);
+    ck_assert_int_eq(chosen, medoid);
+    ck_assert_int_eq(g_fit.reference_sample, medoid);
+    for (int i = 0; i < n; i++) free(cycles[i]);
+    free(cycles);
+    free(frames);
+    free(level);
+}
+END_TEST
+
 Suite *sw_fit_suite(void) {
     Suite *s = suite_create("fit");
     TCase *tc = tcase_create("fit");
@@ -825,6 +922,8 @@ Suite *sw_fit_suite(void) {
     tcase_add_test(tc, downhill_has_its_own_side);
     tcase_add_test(tc, bone_lengths_may_differ);
     tcase_add_test(tc, report_files);
+    tcase_add_test(tc, reference_is_the_level_cycle_nearest_the_mean);
+    tcase_add_test(tc, reference_is_the_medoid_on_the_fixture_set);
     tcase_add_loop_test(tc, a_person_left_out_gets_their_slope_walk, 0, 4);
     suite_add_tcase(s, tc);
     return s;

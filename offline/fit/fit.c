@@ -9,6 +9,7 @@
 #include "angle.h"
 #include "io/error_internal.h"
 #include "fit/fit_stats.h"
+#include "fit/reference.h"
 
 #define PROGRESS(fit_options, ...)                                            \
     do {                                                                      \
@@ -246,29 +247,16 @@ static void to_reference_branch(const sw_skeleton *s, double *cycle, int frames,
     }
 }
 
-/* The medoid of the level samples by DTW cost: the level walk most like the others. */
+/* The reference: the level walk nearest to the mean level walk (fit/reference.h). */
 static sw_result choose_reference(sw_fit *fit, double **cycles, const int *frames, const sw_dtw_options *dopt,
                                   sw_error *err) {
-    int best = -1;
-    double best_cost = INFINITY;
-    for (int i = 0; i < fit->sample_count; i++) {
-        if (fit->samples[i].value != 0.0) continue;
-        double cost = 0;
-        for (int k = 0; k < fit->sample_count; k++) {
-            if (k == i || fit->samples[k].value != 0.0) continue;
-            sw_dtw_result d;
-            sw_result r = sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], fit->channels, fit->weights, dopt, &d, err);
-            if (r != SW_OK) return r;
-            cost += d.cost;
-            sw_dtw_result_free(&d);
-        }
-        if (cost < best_cost) {
-            best_cost = cost;
-            best = i;
-        }
-    }
-    fit->reference_sample = best;
-    return SW_OK;
+    unsigned char *level = malloc((size_t)fit->sample_count);
+    if (!level) return SW_ERROR_OUT_OF_MEMORY;
+    for (int i = 0; i < fit->sample_count; i++) level[i] = fit->samples[i].value == 0.0;
+    sw_result r = sw__fit_choose_reference(cycles, frames, level, fit->sample_count, fit->channels, fit->weights, dopt,
+                                           &fit->reference_sample, err);
+    free(level);
+    return r;
 }
 
 static sw_result fit_sides(sw_fit *fit, const char *manifest_path, sw_error *err) {
