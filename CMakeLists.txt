@@ -78,6 +78,10 @@ endforeach()
 # The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.
 set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# The PCA's Krylov products (offline/fit/pca.c) vectorise at -O3: about 1.5x faster at 300
+# samples. -O3 keeps IEEE semantics (no reassociation, no contraction in ISO C mode), so the
+# dense path's results are bit-identical to -O2's.
+set_source_files_properties(offline/fit/pca.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 add_library(slopewalk::slopewalk ALIAS slopewalk)
 add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 

@@ -635,7 +635,8 @@ START_TEST(pca_bad_input) {
     case PB_INF: data[11] = INFINITY; break;
     case PB_OVERFLOW: data[0] = 1e200; data[3] = -1e200; break; /* finite, squares are not */
     /* The caps are checked before the data is read, so the small buffer is never overrun. */
-    case PB_OVER_EIGEN_CAP: rows = cols = SW_EIGEN_MAX_N + 1; expect = SW_ERROR_LIMIT_EXCEEDED; break;
+    /* So many components that the Krylov path does not apply: the dense one is over its cap. */
+    case PB_OVER_EIGEN_CAP: rows = cols = SW_EIGEN_MAX_N + 1; maxc = 2000; expect = SW_ERROR_LIMIT_EXCEEDED; break;
     case PB_OVER_VALUE_CAP: rows = 2; cols = (int)(SW_PCA_MAX_VALUES / 2) + 1; expect = SW_ERROR_LIMIT_EXCEEDED; break;
     case PB_FORCED_OVER_CAP: rows = 2; cols = SW_EIGEN_MAX_N + 1; path = SW__PCA_PATH_COVARIANCE;
         expect = SW_ERROR_LIMIT_EXCEEDED; break;
@@ -653,6 +654,105 @@ START_TEST(pca_bad_input) {
         ck_assert_ptr_null(pca.scores);
         sw_pca_free(&pca);
     }
+}
+END_TEST
+
+/* Rows of a planted structure: `rank` directions with spreads 100, 100 q, 100 q^2, ...
+ * (distinct, so every component is well determined), plus uniform noise of amplitude noise,
+ * on a common offset. */
+static double *planted_rows(int rows, int cols, int rank, double q, double noise, uint64_t seed) {
+    double *basis = alloc_doubles((size_t)rank * cols), *data = alloc_doubles((size_t)rows * cols);
+    for (int i = 0; i < rank * cols; i++) basis[i] = rnd(&seed);
+    for (int i = 0; i < rows; i++)
+        for (int j = 0; j < cols; j++) data[(size_t)i * cols + j] = 5.0 + noise * rnd(&seed);
+    double spread = 100.0;
+    for (int k = 0; k < rank; k++, spread *= q)
+        for (int i = 0; i < rows; i++) {
+            double c = spread * rnd(&seed);
+            for (int j = 0; j < cols; j++) data[(size_t)i * cols + j] += c * basis[(size_t)k * cols + j];
+        }
+    free(basis);
+    return data;
+}
+
+/* The Krylov path against the dense one on data past SW__PCA_DENSE_MAX (400 x 300: what
+ * sw_pca_fit takes for it), with a planted spectrum whose eight leading eigenvalues are at
+ * least 20 % apart. The Krylov path stops when every residual |A y - theta y| is below 1e-10
+ * of the largest eigenvalue, so eigenvalues agree to about residual^2 / gap, far below 1e-12
+ * relative, and component entries to residual / (relative gap) ~ 1e-9 (tolerance 1e-8); the
+ * scores (about 100 in size) to 1e-6. */
+START_TEST(pca_krylov_agrees_with_dense) {
+    enum { R = 400, D = 300 };
+    double *data = planted_rows(R, D, 12, 0.7, 1.0, 21);
+    sw_pca k, d, a;
+    sw_error err;
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_KRYLOV, &k, &err), SW_OK);
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_COVARIANCE, &d, &err), SW_OK);
+    ck_assert_int_eq(k.component_count, 8);
+    ck_assert_int_eq(d.component_count, 8);
+    ck_assert_double_eq(k.total_variance, d.total_variance); /* computed alike, from the data */
+    for (int c = 0; c < 8; c++) {
+        ck_assert_double_eq_tol(k.variances[c], d.variances[c], 1e-12 * d.variances[c]);
+        for (int j = 0; j < D; j++)
+            ck_assert_double_eq_tol(k.components[(size_t)c * D + j], d.components[(size_t)c * D + j], 1e-8);
+        for (int l = 0; l <= c; l++)
+            ck_assert_double_eq_tol(dot(k.components + (size_t)c * D, k.components + (size_t)l * D, D), l == c ? 1.0 : 0.0,
+                                    1e-12);
+    }
+    for (int i = 0; i < R * 8; i++) ck_assert_double_eq_tol(k.scores[i], d.scores[i], 1e-6);
+    /* sw_pca_fit takes the Krylov path here: the same output, bit for bit */
+    ck_assert_int_eq(sw_pca_fit(data, R, D, 8, &a, &err), SW_OK);
+    ck_assert_int_eq(memcmp(a.components, k.components, (size_t)8 * D * sizeof(double)), 0);
+    ck_assert_int_eq(memcmp(a.variances, k.variances, 8 * sizeof(double)), 0);
+    sw_pca_free(&k);
+    sw_pca_free(&d);
+    sw_pca_free(&a);
+    free(data);
+}
+END_TEST
+
+/* Below SW__PCA_DENSE_MAX rows (and with many components asked for) sw_pca_fit stays dense:
+ * its output is the Gram path's, bit for bit (the fit's default set is 30 rows). */
+START_TEST(pca_small_sets_stay_dense) {
+    enum { R = SW__PCA_DENSE_MAX, D = 400 };
+    double *data = planted_rows(R, D, 10, 0.7, 1.0, 22);
+    sw_pca a, g;
+    ck_assert_int_eq(sw_pca_fit(data, R, D, 8, &a, NULL), SW_OK);
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_GRAM, &g, NULL), SW_OK);
+    ck_assert_int_eq(a.component_count, g.component_count);
+    ck_assert_int_eq(memcmp(a.components, g.components, (size_t)g.component_count * D * sizeof(double)), 0);
+    ck_assert_int_eq(memcmp(a.scores, g.scores, (size_t)g.component_count * R * sizeof(double)), 0);
+    sw_pca_free(&a);
+    sw_pca_free(&g);
+    free(data);
+}
+END_TEST
+
+/* Data of rank 5 (no noise) on the Krylov path asking for 8: the start block already spans
+ * every direction the data have, so the pairs are exact; 5 components are kept, as on the
+ * dense path, and agree with it. Constant data: no component, SW_OK. */
+START_TEST(pca_krylov_low_rank_and_constant) {
+    enum { R = 300, D = 200 };
+    double *data = planted_rows(R, D, 5, 0.5, 0.0, 23);
+    sw_pca k, d;
+    sw_error err;
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_KRYLOV, &k, &err), SW_OK);
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_COVARIANCE, &d, &err), SW_OK);
+    ck_assert_int_eq(d.component_count, 5);
+    ck_assert_int_eq(k.component_count, 5);
+    for (int c = 0; c < 5; c++) {
+        ck_assert_double_eq_tol(k.variances[c], d.variances[c], 1e-10 * d.variances[c]);
+        for (int j = 0; j < D; j++)
+            ck_assert_double_eq_tol(k.components[(size_t)c * D + j], d.components[(size_t)c * D + j], 1e-8);
+    }
+    sw_pca_free(&k);
+    sw_pca_free(&d);
+    for (int i = 0; i < R * D; i++) data[i] = (double)(i % D);
+    ck_assert_int_eq(sw__pca_fit_path(data, R, D, 8, SW__PCA_PATH_KRYLOV, &k, &err), SW_OK);
+    ck_assert_int_eq(k.component_count, 0);
+    ck_assert_double_eq(k.total_variance, 0.0);
+    sw_pca_free(&k);
+    free(data);
 }
 END_TEST
 
@@ -692,6 +792,9 @@ Suite *sw_pca_suite(void) {
     tcase_add_test(pca, pca_rank_deficient_and_clamps);
     tcase_add_test(pca, pca_two_rows_and_constant_data);
     tcase_add_loop_test(pca, pca_bad_input, 0, PB_COUNT);
+    tcase_add_test(pca, pca_krylov_agrees_with_dense);
+    tcase_add_test(pca, pca_small_sets_stay_dense);
+    tcase_add_test(pca, pca_krylov_low_rank_and_constant);
     tcase_add_test(pca, pca_null_arguments_are_harmless);
     suite_add_tcase(s, pca);
     return s;

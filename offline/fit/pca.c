@@ -1,10 +1,12 @@
 /* PCA: a symmetric eigen-solver (Householder + implicit QL) and the fit over all samples,
- * through the Gram matrix when there are fewer samples than columns. See docs/pca.md. */
+ * through the Gram matrix when there are fewer samples than columns, or, for many samples, by
+ * block Krylov iteration for the leading components only. See docs/pca.md. */
 #include "slopewalk/offline/pca.h"
 #include "fit/pca_internal.h"
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -316,6 +318,247 @@ static sw_result fit_fail(sw_pca *out, sw_error *err, sw_result r, const char *m
     return r;
 }
 
+/* The components asked for: max_components (0: the default), at most rows - 1 and cols. */
+static int want_of(int rows, int cols, int max_components) {
+    int want = max_components == 0 ? SW_PCA_DEFAULT_COMPONENTS : max_components;
+    if (want > rows - 1) want = rows - 1;
+    if (want > cols) want = cols;
+    return want;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * The leading components by block Krylov iteration (many samples)
+ *
+ * A dense eigenproblem costs the cube of the smaller side of the data and its Gram or
+ * covariance matrix the square, so for many samples the time would grow with their square.
+ * Only the leading `want` eigenpairs of A = X^T X are needed: they are found with A applied
+ * to blocks of vectors, A V = X^T (X V), 2 x rows x cols multiply-adds per vector, linear in
+ * the samples. Each round builds an orthonormal basis Q of the block Krylov space
+ * [V, A V, ..., A^(s-1) V] (b = want + KRYLOV_EXTRA vectors per block, s = KRYLOV_BLOCKS
+ * blocks, every new vector orthogonalised twice against all earlier ones), solves the small
+ * projected problem Q^T A Q with the dense solver above (Rayleigh-Ritz), and restarts from the
+ * b leading Ritz vectors until each of the `want` leading ones has a residual
+ * |A y - theta y| <= KRYLOV_TOLERANCE x theta_0. Then a Ritz value is exact to about
+ * residual^2 / gap and a Ritz vector to residual / gap. The start block is X^T of a fixed
+ * pseudo-random +-1 matrix, so results are deterministic.
+ * ------------------------------------------------------------------------------------- */
+
+#define KRYLOV_EXTRA 4          /* vectors per block beyond the components asked for */
+#define KRYLOV_BLOCKS 6         /* blocks per round: the basis holds 6 b vectors */
+#define KRYLOV_TOLERANCE 1e-10  /* residual bound, relative to the largest eigenvalue */
+#define KRYLOV_ROUNDS 200       /* rounds before giving up (a few are typical) */
+
+/* Columns per tile in apply_gram: a tile of a block's vectors (b x 256 doubles, 2 KB each)
+ * stays in the first-level cache while every data row passes over it. */
+#define KRYLOV_TILE 256
+
+/* a . b with four partial sums, which the compiler can keep in vector registers. */
+static double dot_n(const double *a, const double *b, size_t n) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    size_t k = 0;
+    for (; k + 4 <= n; k += 4) {
+        s0 += a[k] * b[k];
+        s1 += a[k + 1] * b[k + 1];
+        s2 += a[k + 2] * b[k + 2];
+        s3 += a[k + 3] * b[k + 3];
+    }
+    for (; k < n; k++) s0 += a[k] * b[k];
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* w = A v = X^T (X v) for the b vectors of v (rows, C each) into w (b x C), through y = X v
+ * (R x b of workspace); x: R x C. Tiled over columns, so each data value is read once per
+ * product and the tile of the vectors stays cached. */
+static void apply_gram(const double *x, size_t R, size_t C, const double *v, size_t b, double *y, double *w) {
+    memset(y, 0, R * b * sizeof *y);
+    for (size_t c0 = 0; c0 < C; c0 += KRYLOV_TILE) {
+        size_t n = C - c0 < KRYLOV_TILE ? C - c0 : KRYLOV_TILE;
+        for (size_t i = 0; i < R; i++) {
+            const double *xi = x + i * C + c0;
+            for (size_t j = 0; j < b; j++) y[i * b + j] += dot_n(xi, v + j * C + c0, n);
+        }
+    }
+    memset(w, 0, b * C * sizeof *w);
+    for (size_t c0 = 0; c0 < C; c0 += KRYLOV_TILE) {
+        size_t n = C - c0 < KRYLOV_TILE ? C - c0 : KRYLOV_TILE;
+        for (size_t i = 0; i < R; i++) {
+            const double *xi = x + i * C + c0;
+            for (size_t j = 0; j < b; j++) {
+                const double f = y[i * b + j];
+                double *wj = w + j * C + c0;
+                for (size_t k = 0; k < n; k++) wj[k] += f * xi[k];
+            }
+        }
+    }
+}
+
+/* Makes v orthogonal to the `count` orthonormal rows of basis (C each), twice (classical
+ * Gram-Schmidt run twice keeps orthogonality to rounding), and normalises it. Returns 0 when
+ * little of v is left (its norm fell below 1e-10 of what it was): v is then in the span. */
+static int orthonormalise(const double *basis, size_t count, size_t C, double *v) {
+    double before = sqrt(dot_n(v, v, C));
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t q = 0; q < count; q++) {
+            const double *bq = basis + q * C;
+            double h = dot_n(bq, v, C);
+            for (size_t c = 0; c < C; c++) v[c] -= h * bq[c];
+        }
+    double after = sqrt(dot_n(v, v, C));
+    if (!(after > 1e-10 * before) || after == 0.0) return 0;
+    for (size_t c = 0; c < C; c++) v[c] /= after;
+    return 1;
+}
+
+/* The work of krylov_components, one allocation's worth of pointers. */
+typedef struct krylov_work {
+    size_t b, m;      /* vectors per block, basis capacity (KRYLOV_BLOCKS x b) */
+    double *basis;    /* m x C: the orthonormal basis Q, one vector per row */
+    double *applied;  /* m x C: A q for each basis vector */
+    double *result;   /* b x C: the start block */
+    double *y;        /* R x b */
+    double *t;        /* m x m: Q^T A Q, then its eigenvectors */
+    double *theta;    /* m */
+    double *e;        /* m */
+    double *ritz;     /* b x C: Ritz vectors */
+    double *vec;      /* C */
+} krylov_work;
+
+/* One round: the basis grown from the b orthonormal start vectors in w->ritz, the
+ * projected problem solved, the leading b Ritz vectors left in w->ritz and their values in
+ * w->theta. *out_residual: the largest residual of the first `want`, relative to theta_0.
+ * Returns the basis size (0 on a solver failure, with *err set). */
+static size_t krylov_round(const double *x, size_t R, size_t C, size_t want, krylov_work *w, double *out_residual,
+                           sw_error *err) {
+    const size_t b = w->b;
+    size_t count = 0;
+    for (size_t j = 0; j < b; j++) memcpy(w->basis + j * C, w->ritz + j * C, C * sizeof *w->basis);
+    count = b;
+    size_t first = 0; /* the first vector of the block being applied */
+    while (first < count) {
+        size_t n = count - first < b ? count - first : b;
+        apply_gram(x, R, C, w->basis + first * C, n, w->y, w->applied + first * C);
+        size_t next = count;
+        if (count + n <= w->m) /* the applied block, orthonormalised, is the next block */
+            for (size_t j = 0; j < n; j++) {
+                memcpy(w->vec, w->applied + (first + j) * C, C * sizeof *w->vec);
+                if (orthonormalise(w->basis, next, C, w->vec)) memcpy(w->basis + next++ * C, w->vec, C * sizeof *w->vec);
+            }
+        first += n;
+        count = next;
+    }
+    /* Rayleigh-Ritz: T = Q^T (A Q), symmetric up to rounding (averaged by the solver). */
+    const size_t m = count;
+    for (size_t i = 0; i < m; i++)
+        for (size_t j = 0; j < m; j++) w->t[i * m + j] = dot_n(w->basis + i * C, w->applied + j * C, C);
+    for (size_t i = 0; i < m; i++)
+        for (size_t j = i + 1; j < m; j++) w->t[i * m + j] = w->t[j * m + i] = 0.5 * (w->t[i * m + j] + w->t[j * m + i]);
+    if (eigen_in_place((int)m, w->t, w->theta, w->e, err) != SW_OK) return 0;
+    /* The leading b Ritz vectors y = Q s and their residuals |A Q s - theta y|. */
+    double worst = 0.0;
+    for (size_t k = 0; k < b && k < m; k++) {
+        const double *sk = w->t + k * m;
+        double *yk = w->ritz + k * C;
+        memset(yk, 0, C * sizeof *yk);
+        memset(w->vec, 0, C * sizeof *w->vec);
+        for (size_t i = 0; i < m; i++) {
+            const double *qi = w->basis + i * C, *ai = w->applied + i * C;
+            for (size_t c = 0; c < C; c++) {
+                yk[c] += sk[i] * qi[c];
+                w->vec[c] += sk[i] * ai[c];
+            }
+        }
+        if (k < want) {
+            double r2 = 0.0;
+            for (size_t c = 0; c < C; c++) {
+                double d = w->vec[c] - w->theta[k] * yk[c];
+                r2 += d * d;
+            }
+            double relative = w->theta[0] > 0.0 ? sqrt(r2) / w->theta[0] : 0.0;
+            if (relative > worst) worst = relative;
+        }
+    }
+    *out_residual = worst;
+    return m;
+}
+
+/* The leading `want` eigenvalues of X^T X (descending, into d) and unit eigenvectors (rows
+ * of `components`, want x C, sign fixed as the dense paths fix it). x: the centred data. */
+static sw_result krylov_components(const double *x, size_t R, size_t C, size_t want, double *d, double *components,
+                                   sw_error *err) {
+    krylov_work w;
+    w.b = want + KRYLOV_EXTRA;
+    if (w.b > C) w.b = C;
+    w.m = KRYLOV_BLOCKS * w.b;
+    const size_t b = w.b, m = w.m;
+    double *all = malloc((2 * m * C + C * b + R * b + m * m + 2 * m + b * C + C) * sizeof *all);
+    if (!all) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, NULL, 0, 0, "out of memory for the PCA's Krylov basis");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    w.basis = all;
+    w.applied = w.basis + m * C;
+    w.result = w.applied + m * C;
+    w.y = w.result + C * b;
+    w.t = w.y + R * b;
+    w.theta = w.t + m * m;
+    w.e = w.theta + m;
+    w.ritz = w.e + m;
+    w.vec = w.ritz + b * C;
+    /* The start block: X^T times a fixed +-1 matrix (R x b), orthonormalised. */
+    uint64_t state = 0x9e3779b97f4a7c15u;
+    for (size_t i = 0; i < R * b; i++) {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        w.y[i] = (state >> 63) ? 1.0 : -1.0;
+    }
+    memset(w.result, 0, C * b * sizeof *w.result);
+    for (size_t i = 0; i < R; i++) {
+        const double *xi = x + i * C;
+        for (size_t j = 0; j < b; j++) {
+            const double f = w.y[i * b + j];
+            double *rj = w.result + j * C;
+            for (size_t c = 0; c < C; c++) rj[c] += f * xi[c];
+        }
+    }
+    size_t start = 0;
+    for (size_t j = 0; j < b; j++) {
+        memcpy(w.vec, w.result + j * C, C * sizeof *w.vec);
+        if (orthonormalise(w.ritz, start, C, w.vec)) memcpy(w.ritz + start++ * C, w.vec, C * sizeof *w.vec);
+    }
+    /* Data of rank < b: the start block already spans every direction the data have, the
+     * space does not grow, and the first round's Ritz pairs are exact. */
+    w.b = start;
+    sw_result r = SW_OK;
+    size_t found = 0; /* eigenpairs of the last round */
+    int exact = start == 0;
+    double residual = INFINITY;
+    for (int round = 0; !exact && round < KRYLOV_ROUNDS && !(residual <= KRYLOV_TOLERANCE); round++) {
+        size_t got = krylov_round(x, R, C, want, &w, &residual, err);
+        if (got == 0) {
+            r = SW_ERROR_INVALID_ARGUMENT;
+            break;
+        }
+        found = w.b;
+        exact = got == w.b; /* nothing grew: the space is invariant, the pairs exact */
+    }
+    if (r == SW_OK && !exact && !(residual <= KRYLOV_TOLERANCE)) {
+        r = SW_ERROR_INVALID_ARGUMENT;
+        sw__error_set(err, r, NULL, 0, 0,
+                      "the Krylov PCA did not converge within %d rounds (residual %.3g of the largest eigenvalue)",
+                      KRYLOV_ROUNDS, residual);
+    }
+    if (r == SW_OK)
+        for (size_t k = 0; k < want; k++) { /* past the pairs found: eigenvalue 0, dropped later */
+            d[k] = k < found ? w.theta[k] : 0.0;
+            if (k < found) memcpy(components + k * C, w.ritz + k * C, C * sizeof *components);
+            else memset(components + k * C, 0, C * sizeof *components);
+            fix_sign(components + k * C, C);
+        }
+    free(all);
+    return r;
+}
+
 /* The arguments checked (counts, caps, finite data) and the eigenproblem chosen (*path). */
 static sw_result check_input(const double *data, int rows, int cols, int max_components, sw__pca_path *path,
                              sw_error *err) {
@@ -331,9 +574,15 @@ static sw_result check_input(const double *data, int rows, int cols, int max_com
                       (size_t)SW_PCA_MAX_VALUES);
         return SW_ERROR_LIMIT_EXCEEDED;
     }
-    if (*path == SW__PCA_PATH_AUTO) *path = rows <= cols ? SW__PCA_PATH_GRAM : SW__PCA_PATH_COVARIANCE;
+    if (*path == SW__PCA_PATH_AUTO) {
+        int n = rows <= cols ? rows : cols;
+        if (n > SW__PCA_DENSE_MAX && want_of(rows, cols, max_components) + KRYLOV_EXTRA <= n / 4)
+            *path = SW__PCA_PATH_KRYLOV;
+        else
+            *path = rows <= cols ? SW__PCA_PATH_GRAM : SW__PCA_PATH_COVARIANCE;
+    }
     int n = *path == SW__PCA_PATH_GRAM ? rows : cols;
-    if (n > SW_EIGEN_MAX_N) {
+    if (*path != SW__PCA_PATH_KRYLOV && n > SW_EIGEN_MAX_N) {
         sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, NULL, 0, 0,
                       "a %d x %d PCA needs a %d x %d eigenproblem, over the cap of %d",
                       rows, cols, n, n, SW_EIGEN_MAX_N);
@@ -402,6 +651,7 @@ static void keep_components(sw_pca *out, const double *m, const double *d, const
     for (int k = 0; k < kept; k++) {
         double *comp = out->components + (size_t)k * C;
         out->variances[k] = d[k] / (double)(R - 1);
+        if (path == SW__PCA_PATH_KRYLOV) continue; /* written in place, unit, sign fixed */
         if (path != SW__PCA_PATH_GRAM) {
             memcpy(comp, m + (size_t)k * N, C * sizeof *comp); /* already unit, sign fixed */
             continue;
@@ -432,17 +682,17 @@ sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_compo
     memset(out, 0, sizeof *out);
     sw_result r = check_input(data, rows, cols, max_components, &path, err);
     if (r != SW_OK) return r;
-    int n = path == SW__PCA_PATH_GRAM ? rows : cols;
+    int krylov = path == SW__PCA_PATH_KRYLOV;
+    int n = krylov ? 1 : path == SW__PCA_PATH_GRAM ? rows : cols; /* the dense matrix's side */
     size_t R = (size_t)rows, C = (size_t)cols, N = (size_t)n;
-    int want = max_components == 0 ? SW_PCA_DEFAULT_COMPONENTS : max_components;
-    if (want > rows - 1) want = rows - 1;
-    if (want > cols) want = cols;
+    int want = want_of(rows, cols, max_components);
+    if (krylov) N = (size_t)want; /* d holds the eigenvalues found */
 
     out->rows = rows;
     out->cols = cols;
     out->mean = calloc(C, sizeof *out->mean);
     double *x = malloc(R * C * sizeof *x);   /* the centred data */
-    double *m = malloc(N * N * sizeof *m);   /* Gram or covariance, then its eigenvectors */
+    double *m = malloc(N * N * sizeof *m);   /* Gram or covariance, then its eigenvectors (unused by Krylov) */
     double *d = malloc(N * sizeof *d);
     double *e = malloc(N * sizeof *e);
     out->components = malloc((size_t)want * C * sizeof *out->components); /* want >= 1 */
@@ -459,8 +709,12 @@ sw_result sw__pca_fit_path(const double *data, int rows, int cols, int max_compo
         goto done;
     }
     out->total_variance = sum_squares / (double)(rows - 1);
-    scatter_matrix(x, R, C, path, m);
-    r = eigen_in_place(n, m, d, e, err);
+    if (krylov) {
+        r = krylov_components(x, R, C, (size_t)want, d, out->components, err);
+    } else {
+        scatter_matrix(x, R, C, path, m);
+        r = eigen_in_place(n, m, d, e, err);
+    }
     if (r != SW_OK) {
         sw_pca_free(out);
         goto done;

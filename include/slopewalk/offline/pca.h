@@ -60,17 +60,26 @@ typedef struct sw_pca {
 
 /*
  * Fits a PCA. data: rows x cols, row-major, finite (rows in 2.., cols in 1.., rows x cols at
- * most SW_PCA_MAX_VALUES, min(rows, cols) at most SW_EIGEN_MAX_N). max_components: 0 asks for
- * SW_PCA_DEFAULT_COMPONENTS; the count is clamped to rows - 1 (centring removes one degree of
- * freedom) and cols, then components whose eigenvalue is <= SW_PCA_RANK_TOLERANCE x the
- * largest are dropped, and component_count says how many remain.
- * Method: the eigenproblem of the smaller of the Gram matrix X X^T (rows <= cols: the usual
- * case, e.g. 30 x 4224, which never forms a cols x cols matrix) and X^T X, X the centred data.
+ * most SW_PCA_MAX_VALUES). max_components: 0 asks for SW_PCA_DEFAULT_COMPONENTS; the count is
+ * clamped to rows - 1 (centring removes one degree of freedom) and cols, then components whose
+ * eigenvalue is <= SW_PCA_RANK_TOLERANCE x the largest are dropped, and component_count says
+ * how many remain.
+ * Method, X the centred data, n = min(rows, cols):
+ * - n <= 128, or many components asked for (count + 4 > n / 4): the dense eigenproblem of the
+ *   smaller of the Gram matrix X X^T (rows <= cols: the usual case, e.g. 30 x 2640, which
+ *   never forms a cols x cols matrix) and X^T X; n must then be at most SW_EIGEN_MAX_N.
+ * - otherwise (many samples, few components: hundreds of samples and more): only the leading
+ *   components, by block Krylov iteration with X^T X applied implicitly, in time linear in
+ *   rows x cols; every kept component's residual |X^T X v - l v| is at most 1e-10 x the
+ *   largest eigenvalue, so eigenvalues match the dense path's to about 1e-15 relative and
+ *   components to about 1e-10 / (relative gap to the next eigenvalue).
  * Outputs: *out (free with sw_pca_free); zeroed on failure.
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a count out of range, a non-finite value or values
- * whose squares overflow), SW_ERROR_LIMIT_EXCEEDED (over the caps), SW_ERROR_OUT_OF_MEMORY.
- * Deterministic; thread-safe; allocates the result plus a rows x cols copy and a
- * min(rows, cols)^2 matrix of workspace (freed before returning).
+ * whose squares overflow, no convergence), SW_ERROR_LIMIT_EXCEEDED (over the caps),
+ * SW_ERROR_OUT_OF_MEMORY.
+ * Deterministic; thread-safe; allocates the result plus a rows x cols copy and, as workspace
+ * freed before returning, a min(rows, cols)^2 matrix (dense) or about 13 x (count + 4) x cols
+ * doubles (Krylov).
  */
 sw_result sw_pca_fit(const double *data, int rows, int cols, int max_components, sw_pca *out,
                      sw_error *err);
