@@ -65,6 +65,13 @@ static const struct {
     {"duplicate", "subject\tslope_deg\tpath\np1\t0\ta.bvh\np1\t0.0\tb.bvh\n", SW_ERROR_DUPLICATE_NAME, 3,
      "p1 at 0 (first on line 2)"},
     {"control byte", "subject\tslope_deg\tpath\np\0011\t0\ta.bvh\n", SW_ERROR_SYNTAX, 2, "text"},
+    /* the first problem in file order is the one reported, whichever kind it is */
+    {"duplicate before a bad line", "subject\tslope_deg\tpath\np1\t0\ta\np2\t5\tb\np1\t-0\tc\np3\tx\td\n",
+     SW_ERROR_DUPLICATE_NAME, 4, "p1 at -0 (first on line 2)"},
+    {"bad line before a duplicate", "subject\tslope_deg\tpath\np1\t0\ta\np3\tx\td\np1\t0\tc\n", SW_ERROR_BAD_NUMBER, 3,
+     "x"},
+    {"the earliest of two duplicates", "subject\tslope_deg\tpath\nb\t1\ta\na\t2\ta\na\t2\tb\nb\t1\tc\na\t2\td\n",
+     SW_ERROR_DUPLICATE_NAME, 4, "a at 2 (first on line 3)"},
 };
 
 START_TEST(bad_manifests) {

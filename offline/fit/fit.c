@@ -118,49 +118,107 @@ static sw_result parse_weights(const sw_skeleton *s, const char *spec, double *o
     return SW_OK;
 }
 
-static int person_index(sw_fit *fit, const char *subject) {
-    for (int p = 0; p < fit->person_count; p++)
-        if (strcmp(fit->people[p], subject) == 0) return p;
-    return -1;
+/* A manifest row as a (subject, index) pair, so that qsort needs no context. */
+typedef struct subject_row {
+    const char *subject;
+    int row;
+} subject_row;
+
+static int by_subject_then_row(const void *a, const void *b) {
+    const subject_row *x = a, *y = b;
+    int c = strcmp(x->subject, y->subject);
+    return c ? c : (x->row > y->row) - (x->row < y->row);
+}
+
+static int by_row(const void *a, const void *b) {
+    const subject_row *x = a, *y = b;
+    return (x->row > y->row) - (x->row < y->row);
+}
+
+static int by_value(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The people in order of first appearance into fit->people, each row's person into
+ * fit->samples[i].person, and whether each person has a level walk (level[p]); O(rows log
+ * rows) by sorting. */
+static sw_result find_people(sw_fit *fit, unsigned char *level) {
+    const sw_manifest *m = &fit->manifest;
+    subject_row *rows = malloc((size_t)m->row_count * sizeof *rows);
+    subject_row *firsts = malloc((size_t)m->row_count * sizeof *firsts); /* one per person */
+    if (!rows || !firsts) {
+        free(rows);
+        free(firsts);
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    for (int i = 0; i < m->row_count; i++) rows[i] = (subject_row){m->rows[i].subject, i};
+    qsort(rows, (size_t)m->row_count, sizeof *rows, by_subject_then_row);
+    int people = 0;
+    for (int i = 0; i < m->row_count; i++)
+        if (i == 0 || strcmp(rows[i].subject, rows[i - 1].subject) != 0) firsts[people++] = rows[i];
+    qsort(firsts, (size_t)people, sizeof *firsts, by_row); /* person p: the p-th to appear */
+    for (int p = 0; p < people; p++) {
+        snprintf(fit->people[p], SW_NAME_MAX, "%s", firsts[p].subject);
+        firsts[p].row = p; /* from here on: the person's index */
+    }
+    qsort(firsts, (size_t)people, sizeof *firsts, by_subject_then_row); /* by subject again */
+    memset(level, 0, (size_t)people);
+    for (int i = 0, g = -1; i < m->row_count; i++) {
+        if (i == 0 || strcmp(rows[i].subject, rows[i - 1].subject) != 0) g++;
+        int p = firsts[g].row;
+        fit->samples[rows[i].row].person = p;
+        level[p] |= m->rows[rows[i].row].value == 0.0;
+    }
+    fit->person_count = people;
+    free(rows);
+    free(firsts);
+    return SW_OK;
+}
+
+/* How many distinct values the manifest has (== on doubles: -0 and 0 are one). */
+static int distinct_values(const sw_manifest *m, double *scratch) {
+    for (int i = 0; i < m->row_count; i++) scratch[i] = m->rows[i].value;
+    qsort(scratch, (size_t)m->row_count, sizeof *scratch, by_value);
+    int values = 0;
+    for (int i = 0; i < m->row_count; i++) values += i == 0 || scratch[i] != scratch[i - 1];
+    return values;
 }
 
 /* Checks the manifest's design: >= 2 people, >= 2 values, a level walk for each person. */
 static sw_result check_design(sw_fit *fit, const char *manifest_path, sw_error *err) {
     const sw_manifest *m = &fit->manifest;
     fit->people = calloc((size_t)m->row_count, sizeof *fit->people);
-    if (!fit->people) return SW_ERROR_OUT_OF_MEMORY;
-    int values = 0;
-    for (int i = 0; i < m->row_count; i++) {
-        if (person_index(fit, m->rows[i].subject) < 0)
-            snprintf(fit->people[fit->person_count++], SW_NAME_MAX, "%s", m->rows[i].subject);
-        int seen = 0;
-        for (int k = 0; k < i; k++) seen |= m->rows[k].value == m->rows[i].value;
-        values += !seen;
-    }
+    unsigned char *level = malloc((size_t)m->row_count);
+    double *scratch = malloc((size_t)m->row_count * sizeof *scratch);
+    sw_result r = fit->people && level && scratch ? find_people(fit, level) : SW_ERROR_OUT_OF_MEMORY;
+    int values = r == SW_OK ? distinct_values(m, scratch) : 0;
+    free(scratch);
     char count[32];
-    if (fit->person_count < 2) {
+    if (r != SW_OK) {
+        /* out of memory: said by the caller */
+    } else if (fit->person_count < 2) {
         snprintf(count, sizeof count, "%d", fit->person_count);
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
                       "the manifest lists %s person; the fit needs at least 2 to tell people from %s", count,
                       m->parameter);
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-    if (values < 2) {
+        r = SW_ERROR_INVALID_ARGUMENT;
+    } else if (values < 2) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
                       "the manifest has only one value of %s; the fit needs at least 2", m->parameter);
-        return SW_ERROR_INVALID_ARGUMENT;
-    }
-    for (int p = 0; p < fit->person_count; p++) {
-        int level = 0;
-        for (int i = 0; i < m->row_count; i++) level |= strcmp(m->rows[i].subject, fit->people[p]) == 0 && m->rows[i].value == 0.0;
-        if (!level) {
+        r = SW_ERROR_INVALID_ARGUMENT;
+    } else {
+        for (int p = 0; p < fit->person_count; p++) {
+            if (level[p]) continue;
             sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, manifest_path, 0, 0,
                           "%s has no level walk (%s = 0); every person needs one, it is what the others are compared with",
                           fit->people[p], m->parameter);
-            return SW_ERROR_INVALID_ARGUMENT;
+            r = SW_ERROR_INVALID_ARGUMENT;
+            break;
         }
     }
-    return SW_OK;
+    free(level);
+    return r;
 }
 
 /* One clip to one prepared cycle (cycle_out: the cycle's frames, malloc'ed). */
@@ -202,7 +260,6 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
         sw_bvh_free(&bvh);
         return r;
     }
-    sample->person = person_index(fit, row->subject);
     sample->value = row->value;
     sample->path = row->path;
     sample->cycle_count = gait.contact_count - 1;
@@ -297,15 +354,11 @@ static sw_result read_design(sw_fit *fit, const sw_fit_options *o, const char *m
     sw_result r = sw_manifest_read(manifest_path, &fit->manifest, err);
     if (r != SW_OK) return r;
     snprintf(fit->parameter, sizeof fit->parameter, "%s", fit->manifest.parameter);
-    r = check_design(fit, manifest_path, err);
-    if (r != SW_OK) return r;
     fit->sample_count = fit->manifest.row_count;
     fit->samples = calloc((size_t)fit->sample_count, sizeof *fit->samples);
-    if (!fit->samples) {
-        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    return SW_OK;
+    r = fit->samples ? check_design(fit, manifest_path, err) : SW_ERROR_OUT_OF_MEMORY;
+    if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, manifest_path, 0, 0, "out of memory");
+    return r;
 }
 
 /* The common character (--skeleton, or the first file), its feet and the DTW weights. */

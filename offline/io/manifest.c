@@ -73,8 +73,61 @@ static sw_result read_header(sw_manifest *out, char **f, line_error *e) {
     return SW_OK;
 }
 
-/* A data row's three fields checked (text, a finite value, no repeat of a subject and value,
- * the row cap) and appended, its path resolved against the manifest's directory. */
+/* The repeat message for row `subject` at v against the earlier row `first`. */
+static void repeat_message(const char *subject, double v, int first_line, line_error *e) {
+    e->what = "a second row for ";
+    snprintf(e->detail, sizeof e->detail, "%s at %g (first on line %d)", subject, v, first_line);
+}
+
+/* Whether subject at v repeats a row already read (one pass; for a row that is not appended). */
+static int repeat_of(const sw_manifest *m, const char *subject, double v, line_error *e) {
+    for (int i = 0; i < m->row_count; i++)
+        if (strcmp(m->rows[i].subject, subject) == 0 && m->rows[i].value == v) {
+            repeat_message(subject, v, m->rows[i].line, e);
+            return 1;
+        }
+    return 0;
+}
+
+/* The rows ordered by subject, value (== on doubles) and position. */
+static int by_subject_value_row(const void *a, const void *b) {
+    const sw_manifest_row *x = *(const sw_manifest_row *const *)a, *y = *(const sw_manifest_row *const *)b;
+    int c = strcmp(x->subject, y->subject);
+    if (c) return c;
+    if (x->value != y->value) return x->value < y->value ? -1 : 1;
+    return (x->line > y->line) - (x->line < y->line);
+}
+
+/* The first row in file order that repeats an earlier row's subject and value, with the
+ * message naming that earlier row: 1 and *e filled, 0 when no row repeats (-1: out of
+ * memory). Sorting makes it O(rows log rows): repeats are neighbours, each group's first
+ * member is the earliest row, its second the earliest repeat. */
+static int find_repeat(const sw_manifest *m, line_error *e, int *out_line) {
+    if (m->row_count < 2) return 0;
+    const sw_manifest_row **order = malloc((size_t)m->row_count * sizeof *order);
+    if (!order) return -1;
+    for (int i = 0; i < m->row_count; i++) order[i] = &m->rows[i];
+    qsort(order, (size_t)m->row_count, sizeof *order, by_subject_value_row);
+    const sw_manifest_row *repeat = NULL, *first = NULL;
+    for (int i = 1; i < m->row_count; i++) {
+        const sw_manifest_row *a = order[i - 1], *b = order[i];
+        int same_group = strcmp(a->subject, b->subject) == 0 && a->value == b->value;
+        int starts_group = i == 1 || strcmp(order[i - 2]->subject, a->subject) != 0 || order[i - 2]->value != a->value;
+        if (same_group && starts_group && (!repeat || b->line < repeat->line)) {
+            repeat = b;
+            first = a;
+        }
+    }
+    free(order);
+    if (!repeat) return 0;
+    repeat_message(repeat->subject, repeat->value, first->line, e);
+    *out_line = repeat->line;
+    return 1;
+}
+
+/* A data row's three fields checked (text, a finite value, the row cap) and appended, its
+ * path resolved against the manifest's directory. Repeats of a subject and value are found
+ * once all rows are in (find_repeat). */
 static sw_result add_row(sw_manifest *out, const char *path, int line_no, char **f, int *capacity, line_error *e) {
     if (!f[0][0] || strlen(f[0]) >= SW_NAME_MAX || !text_ok(f[0]) || !f[2][0] || !text_ok(f[2])) {
         e->what = "the subject (1 to 63 characters) and the path must be non-empty text";
@@ -88,14 +141,10 @@ static sw_result add_row(sw_manifest *out, const char *path, int line_no, char *
         snprintf(e->detail, sizeof e->detail, "%s", f[1]);
         return SW_ERROR_BAD_NUMBER;
     }
-    for (int i = 0; i < out->row_count; i++) {
-        if (strcmp(out->rows[i].subject, f[0]) == 0 && out->rows[i].value == v) {
-            e->what = "a second row for ";
-            snprintf(e->detail, sizeof e->detail, "%s at %g (first on line %d)", f[0], v, out->rows[i].line);
-            return SW_ERROR_DUPLICATE_NAME;
-        }
-    }
+    /* Repeats are found for all rows at once (find_repeat); a row that is not appended must
+     * still be reported as a repeat first, as it would have been had it been appended. */
     if (out->row_count == SW_MANIFEST_MAX_ROWS) {
+        if (repeat_of(out, f[0], v, e)) return SW_ERROR_DUPLICATE_NAME;
         e->what = "more than 100000 rows";
         return SW_ERROR_LIMIT_EXCEEDED;
     }
@@ -103,6 +152,7 @@ static sw_result add_row(sw_manifest *out, const char *path, int line_no, char *
         int grown = *capacity ? *capacity * 2 : 32;
         sw_manifest_row *rows = realloc(out->rows, (size_t)grown * sizeof *rows);
         if (!rows) {
+            if (repeat_of(out, f[0], v, e)) return SW_ERROR_DUPLICATE_NAME;
             e->what = "out of memory";
             return SW_ERROR_OUT_OF_MEMORY;
         }
@@ -162,7 +212,19 @@ sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err) {
         } else {
             r = add_row(out, path, line_no, f, &capacity, &e);
         }
-        if (r != SW_OK) return fail(out, err, r, path, line_no, e.what, e.detail, data);
+        if (r != SW_OK) {
+            /* a repeat on an earlier line comes first, as when rows were checked one by one */
+            line_error repeat = {NULL, ""};
+            int repeat_line = 0, found = find_repeat(out, &repeat, &repeat_line);
+            if (found > 0) return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, repeat_line, repeat.what, repeat.detail, data);
+            return fail(out, err, r, path, line_no, e.what, e.detail, data);
+        }
+    }
+    line_error repeat = {NULL, ""};
+    int repeat_line = 0, found = find_repeat(out, &repeat, &repeat_line);
+    if (found != 0) {
+        if (found < 0) return fail(out, err, SW_ERROR_OUT_OF_MEMORY, path, 0, "out of memory", NULL, data);
+        return fail(out, err, SW_ERROR_DUPLICATE_NAME, path, repeat_line, repeat.what, repeat.detail, data);
     }
     free(data);
     if (!have_header) return fail(out, err, SW_ERROR_EMPTY_INPUT, path, 0, "the manifest has no header line", NULL, NULL);
