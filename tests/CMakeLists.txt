@@ -69,6 +69,11 @@ foreach(bench bench_fit bench_runtime)
   target_link_libraries(${bench} PRIVATE slopewalk_offline)
   target_compile_definitions(${bench} PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
 endforeach()
+# bench_fit times the fit's reference choice through its private entry point, and the tool in
+# fresh processes.
+target_link_libraries(bench_fit PRIVATE slopewalk_offline_internal)
+target_compile_definitions(bench_fit PRIVATE SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
+add_dependencies(bench_fit slopewalk_cli)
 target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}")
 
 # The shared library's exports, soname and header version, and the header alone as C and C++.

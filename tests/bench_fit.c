@@ -1,25 +1,46 @@
-/* bench_fit: how long the offline fit takes and where the time goes.
+/* bench_fit: how long the offline fit takes, where the time goes, and how it grows.
  *
- *   bench_fit [--quick]
+ *   bench_fit [--quick] [--help]
  *
- * Generates the default set (6 people x 0, 5, 10, 15, 20 degrees x 20 s at 120 fps) and a set
- * 10 times larger in people (60 people x 5 slopes x 20 s: ten times the files, the samples and
- * the level walks) into a temporary directory, times sw_fit_run on each (best of 3, one
- * thread), then times the fit's phases by running the same modules itself: reading the BVH
- * files, finding and preparing each clip's cycle, choosing the reference (DTW of every level
- * cycle against every other), aligning every sample (DTW) and the PCA. The goal: the default
- * set fits in under 0.5 s on one core. --quick skips the large set. Not a test: it prints. */
+ * Generates walk sets into a temporary directory and fits them:
+ *   1x    the default set: 6 people x 0, 5, 10, 15, 20 degrees x 20 s at 120 fps
+ *   10x   60 people, the same slopes and clip length (ten times the files and samples)
+ *   1x-4s and 100x-4s: 6 and 600 people with 4 s clips (600 people are ten generator runs of
+ *         60, seeds 1-10, in one manifest; at 20 s the 100x set would be 4 GB of BVH)
+ * For each set it times sw_fit_run in this process (best of 3; 2 for 100x), then the fit's
+ * phases one by one, run here through the same library calls the fit makes: reading the BVH
+ * files, the cycles (contacts, the representative cycle, preparation), the reference choice,
+ * the DTW of every sample onto it, the PCA. It prints the growth from 1x to 10x and from
+ * 1x-4s to 100x-4s, and `slopewalk fit` on the default set in fresh processes (wall time, CPU
+ * time and page faults, best of 3). In-process times are this thread's CPU time
+ * (CLOCK_THREAD_CPUTIME_ID; the fit is single-threaded), so that waiting for a core on a
+ * loaded machine is not counted; the fresh processes are timed by the wall clock too, as the
+ * goal asks. --quick runs the 1x set and the fresh processes only.
+ * Goals: 10x the people costs <= 10.5x; `slopewalk fit` on the default set <= 0.5 s wall in a
+ * fresh process. Not a test: it prints, and exits 1 only when something fails to run. */
+#define _POSIX_C_SOURCE 200809L /* mkdtemp, clock_gettime, getrusage */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <time.h>
 
+#include "fit/reference.h"
 #include "slopewalk/slopewalk_offline.h"
+
+/* Wall time, and this thread's CPU time (what the phases are measured in, so that a loaded
+ * machine's waiting for a core is not counted; the fit is single-threaded). */
+static double wall(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
 
 static double now(void) {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
@@ -51,12 +72,8 @@ static int time_clip(const sw_manifest *m, int i, clips *c, phases *out) {
     sw_bvh bvh;
     if (sw_bvh_read_file(m->rows[i].path, NULL, &bvh, &err) != SW_OK) return fail("read", &err);
     double t1 = now();
-    FILE *f = fopen(m->rows[i].path, "rb");
-    if (f) {
-        fseek(f, 0, SEEK_END);
-        out->bytes += ftell(f);
-        fclose(f);
-    }
+    struct stat st;
+    if (stat(m->rows[i].path, &st) == 0) out->bytes += (long long)st.st_size;
     c->channels = bvh.skeleton.channel_count;
     int right = sw_skeleton_find_foot(&bvh.skeleton, 1), left = sw_skeleton_find_foot(&bvh.skeleton, 0);
     if (!c->weights) {
@@ -86,31 +103,21 @@ static int time_clip(const sw_manifest *m, int i, clips *c, phases *out) {
     return ok;
 }
 
-/* Step 3a: the reference, the level cycle with the least summed DTW cost to the other level
- * cycles (timed into out->reference); -1 on failure. */
+/* Step 3a: the reference level walk, as the fit chooses it (timed into out->reference); -1
+ * on failure. */
 static int time_reference(const sw_manifest *m, const clips *c, const sw_dtw_options *dopt, phases *out) {
     sw_error err;
-    int best = -1, ok = 1;
-    double best_cost = INFINITY, t0 = now();
-    for (int i = 0; i < c->n && ok; i++) {
-        if (m->rows[i].value != 0.0) continue;
-        double cost = 0;
-        for (int k = 0; k < c->n && ok; k++) {
-            if (k == i || m->rows[k].value != 0.0) continue;
-            sw_dtw_result d;
-            if (sw_dtw_align(c->cycles[i], c->frames[i], c->cycles[k], c->frames[k], c->channels, c->weights, dopt,
-                             &d, &err) != SW_OK)
-                ok = fail("dtw", &err);
-            cost += d.cost;
-            sw_dtw_result_free(&d);
-        }
-        if (cost < best_cost) {
-            best_cost = cost;
-            best = i;
-        }
+    unsigned char *level = malloc((size_t)c->n);
+    for (int i = 0; i < c->n; i++) level[i] = m->rows[i].value == 0.0;
+    int best = -1;
+    double t0 = now();
+    if (sw__fit_choose_reference(c->cycles, c->frames, level, c->n, c->channels, c->weights, dopt, &best, &err) != SW_OK) {
+        fail("reference", &err);
+        best = -1;
     }
     out->reference = now() - t0;
-    return ok ? best : -1;
+    free(level);
+    return best;
 }
 
 /* Steps 3b-4: every sample aligned onto the resampled reference (out->dtw), then the PCA
@@ -164,75 +171,162 @@ static int time_phases(const char *manifest_path, phases *out) {
     return ok;
 }
 
-static int bench_set(const char *dir, int people, phases *p) {
-    sw_gen_desc desc = {0};
-    desc.people = people;
+/* sw_fit_run on a manifest, best of `runs`, then the phases. */
+static int time_set(const char *manifest, int runs, phases *p) {
     sw_error err;
-    double t0 = now();
-    if (sw_gen_write_set(&desc, dir, NULL, &err) != SW_OK) return fail("gen", &err);
-    printf("generated %d people x 5 slopes x 20 s into %s in %.2f s\n", people, dir, now() - t0);
-    char manifest[512];
-    snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     memset(p, 0, sizeof *p);
     p->total = INFINITY;
-    for (int run = 0; run < 3; run++) {
+    for (int run = 0; run < runs; run++) {
         sw_fit fit;
-        t0 = now();
+        double t0 = now();
         if (sw_fit_run(manifest, NULL, &fit, &err) != SW_OK) return fail("fit", &err);
         double t = now() - t0;
         if (t < p->total) p->total = t;
-        if (run == 0) {
-            sw_model_data data;
-            sw_fit_model_data(&fit, &data);
-            unsigned char *bytes;
-            size_t size;
-            if (sw_model_write_memory(&data, &bytes, &size, &err) == SW_OK) {
-                printf("  %d of %d components selected, model %zu bytes\n", fit.sides[0].selected_count,
-                       fit.pca.component_count, size);
-                free(bytes);
-            }
-        }
+        if (run == 0) printf("  %d of %d components selected\n", fit.sides[0].selected_count, fit.pca.component_count);
         sw_fit_free(&fit);
     }
     return time_phases(manifest, p);
 }
 
+/* Generates `people` people (at most SW_GEN_MAX_PEOPLE per generator run: more are several
+ * runs with seeds 1, 2, ..., each in its own folder) at the default slopes, clips of
+ * `duration` seconds, under dir, with one manifest for them all; returns its path in out. */
+static int generate(const char *dir, int people, double duration, char *out, size_t size) {
+    const int batch = 60;
+    char sub[512];
+    snprintf(out, size, "%s/manifest.tsv", dir);
+    sw_error err;
+    double t0 = wall();
+    if (people <= SW_GEN_MAX_PEOPLE) {
+        sw_gen_desc desc = {0};
+        desc.people = people;
+        desc.duration_s = duration;
+        if (sw_gen_write_set(&desc, dir, NULL, &err) != SW_OK) return fail("gen", &err);
+    } else {
+        if (mkdir(dir, 0777) != 0) return 0;
+        FILE *f = fopen(out, "w");
+        if (!f) return 0;
+        fprintf(f, "subject\tslope_deg\tpath\n");
+        for (int b = 0; b * batch < people; b++) {
+            sw_gen_desc desc = {0};
+            desc.seed = (uint64_t)b + 1;
+            desc.people = people - b * batch < batch ? people - b * batch : batch;
+            desc.duration_s = duration;
+            snprintf(sub, sizeof sub, "%s/seed%d", dir, b + 1);
+            sw_manifest m;
+            char part[600];
+            snprintf(part, sizeof part, "%s/manifest.tsv", sub);
+            if (sw_gen_write_set(&desc, sub, NULL, &err) != SW_OK) return fclose(f), fail("gen", &err);
+            if (sw_manifest_read(part, &m, &err) != SW_OK) return fclose(f), fail("manifest", &err);
+            for (int i = 0; i < m.row_count; i++)
+                fprintf(f, "s%d_%s\t%g\t%s\n", b + 1, m.rows[i].subject, m.rows[i].value, m.rows[i].path);
+            sw_manifest_free(&m);
+        }
+        if (fclose(f) != 0) return 0;
+    }
+    printf("generated %d people x 5 slopes x %g s into %s in %.1f s\n", people, duration, dir, wall() - t0);
+    return 1;
+}
+
 static void print_phases(const char *name, const phases *p) {
     double sum = p->read + p->cycles + p->reference + p->dtw + p->pca;
     printf("%s: %d samples, %.1f MB of BVH\n", name, p->samples, (double)p->bytes / 1e6);
-    printf("  sw_fit_run (best of 3)       %8.3f s\n", p->total);
+    printf("  sw_fit_run (best, CPU time)   %8.3f s\n", p->total);
     printf("  phases, timed by hand:\n");
-    printf("    reading the BVH files      %8.3f s  %5.1f %%\n", p->read, 100 * p->read / sum);
-    printf("    cycles (find, medoid, prep)%8.3f s  %5.1f %%\n", p->cycles, 100 * p->cycles / sum);
-    printf("    reference (level medoid)   %8.3f s  %5.1f %%\n", p->reference, 100 * p->reference / sum);
-    printf("    DTW of every sample        %8.3f s  %5.1f %%\n", p->dtw, 100 * p->dtw / sum);
-    printf("    PCA                        %8.3f s  %5.1f %%\n", p->pca, 100 * p->pca / sum);
-    printf("    sum                        %8.3f s\n", sum);
+    printf("    reading the BVH files       %8.3f s  %5.1f %%  %6.0f MB/s\n", p->read, 100 * p->read / sum,
+           (double)p->bytes / 1e6 / p->read);
+    printf("    cycles (find, medoid, prep) %8.3f s  %5.1f %%\n", p->cycles, 100 * p->cycles / sum);
+    printf("    reference (nearest mean)    %8.3f s  %5.1f %%\n", p->reference, 100 * p->reference / sum);
+    printf("    DTW of every sample         %8.3f s  %5.1f %%\n", p->dtw, 100 * p->dtw / sum);
+    printf("    PCA                         %8.3f s  %5.1f %%\n", p->pca, 100 * p->pca / sum);
+    printf("    sum                         %8.3f s\n", sum);
+}
+
+static void print_growth(const char *what, double factor, const phases *a, const phases *b) {
+    printf("growth %s (%gx the samples): sw_fit_run %.2fx; reading %.2fx, cycles %.2fx, reference %.2fx, DTW %.2fx, "
+           "PCA %.2fx\n",
+           what, factor, b->total / a->total, b->read / a->read, b->cycles / a->cycles, b->reference / a->reference,
+           b->dtw / a->dtw, b->pca / a->pca);
+}
+
+/* `slopewalk fit MANIFEST -o MODEL` in fresh processes, best of 3: wall, CPU and page faults
+ * of the child. */
+static int time_fresh_process(const char *manifest, const char *model) {
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "'%s' fit '%s' -o '%s' >/dev/null 2>&1", SW_CLI_PATH, manifest, model);
+    double best = INFINITY, best_cpu = 0.0;
+    long best_faults = 0;
+    for (int run = 0; run < 3; run++) {
+        struct rusage r0, r1;
+        getrusage(RUSAGE_CHILDREN, &r0);
+        double t0 = wall();
+        if (system(cmd) != 0) {
+            fprintf(stderr, "bench_fit: '%s' failed\n", cmd);
+            return 0;
+        }
+        double t = wall() - t0;
+        getrusage(RUSAGE_CHILDREN, &r1);
+        double cpu = (double)(r1.ru_utime.tv_sec - r0.ru_utime.tv_sec) + 1e-6 * (double)(r1.ru_utime.tv_usec - r0.ru_utime.tv_usec) +
+                     (double)(r1.ru_stime.tv_sec - r0.ru_stime.tv_sec) + 1e-6 * (double)(r1.ru_stime.tv_usec - r0.ru_stime.tv_usec);
+        if (t < best) {
+            best = t;
+            best_cpu = cpu;
+            best_faults = r1.ru_minflt - r0.ru_minflt;
+        }
+    }
+    printf("slopewalk fit, default set, fresh process (best of 3): %.3f s wall, %.3f s CPU, %ld page faults\n", best,
+           best_cpu, best_faults);
+    printf("goal: slopewalk fit on the default set <= 0.5 s wall in a fresh process: %s (%.3f s)\n",
+           best <= 0.5 ? "met" : "NOT met", best);
+    return 1;
 }
 
 int main(int argc, char **argv) {
-    int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+    int quick = 0;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--quick") == 0) {
+            quick = 1;
+        } else {
+            int help = strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0;
+            fprintf(help ? stdout : stderr,
+                    "usage: bench_fit [--quick]\n"
+                    "Generates walk sets in a temporary directory and times the fit on them: the default set\n"
+                    "(6 people x 5 slopes x 20 s), 10x the people, and 1x and 100x the people with 4 s clips;\n"
+                    "sw_fit_run in process and its phases by hand, their growth, and `slopewalk fit` on the\n"
+                    "default set in fresh processes. About two minutes; --quick: the default set only.\n"
+                    "Goals: 10x the people <= 10.5x the time; slopewalk fit <= 0.5 s wall. Not a test: it prints.\n");
+            return help ? 0 : 2;
+        }
+    }
     char dir[] = "/tmp/sw_bench_fit_XXXXXX";
     if (!mkdtemp(dir)) {
         perror("mkdtemp");
         return 1;
     }
-    char small_dir[64], large_dir[64];
-    snprintf(small_dir, sizeof small_dir, "%s/default", dir);
-    snprintf(large_dir, sizeof large_dir, "%s/large", dir);
-    phases small, large;
-    int ok = bench_set(small_dir, 6, &small);
-    if (ok) print_phases("default set (6 people x 5 slopes x 20 s)", &small);
-    if (ok) printf("goal: the default set in under 0.5 s on one core: %s (%.3f s)\n",
-                   small.total < 0.5 ? "met" : "NOT met", small.total);
+    char sub[64], manifest[600], model[600];
+    phases small, large, short_small, short_large;
+    snprintf(sub, sizeof sub, "%s/1x", dir);
+    int ok = generate(sub, 6, 20.0, manifest, sizeof manifest) && time_set(manifest, 3, &small);
+    if (ok) print_phases("1x: default set (6 people x 5 slopes x 20 s)", &small);
+    snprintf(model, sizeof model, "%s/default.swm", dir);
+    ok = ok && time_fresh_process(manifest, model);
     if (ok && !quick) {
-        ok = bench_set(large_dir, 60, &large);
+        snprintf(sub, sizeof sub, "%s/10x", dir);
+        ok = generate(sub, 60, 20.0, manifest, sizeof manifest) && time_set(manifest, 3, &large);
         if (ok) {
-            print_phases("10x set (60 people x 5 slopes x 20 s)", &large);
-            printf("growth for 10x the people: total %.1fx, reading %.1fx, cycles %.1fx, reference %.1fx (level walks "
-                   "pairwise: O(people^2)), DTW %.1fx, PCA %.1fx\n",
-                   large.total / small.total, large.read / small.read, large.cycles / small.cycles,
-                   large.reference / small.reference, large.dtw / small.dtw, large.pca / small.pca);
+            print_phases("10x: 60 people x 5 slopes x 20 s", &large);
+            print_growth("1x -> 10x", 10, &small, &large);
+            printf("goal: 10x the people costs <= 10.5x: %s (%.2fx)\n", large.total / small.total <= 10.5 ? "met" : "NOT met",
+                   large.total / small.total);
+        }
+        snprintf(sub, sizeof sub, "%s/1x-4s", dir);
+        ok = ok && generate(sub, 6, 4.0, manifest, sizeof manifest) && time_set(manifest, 3, &short_small);
+        if (ok) print_phases("1x-4s: 6 people x 5 slopes x 4 s", &short_small);
+        snprintf(sub, sizeof sub, "%s/100x-4s", dir);
+        ok = ok && generate(sub, 600, 4.0, manifest, sizeof manifest) && time_set(manifest, 2, &short_large);
+        if (ok) {
+            print_phases("100x-4s: 600 people x 5 slopes x 4 s", &short_large);
+            print_growth("1x-4s -> 100x-4s", 100, &short_small, &short_large);
         }
     }
     char cmd[128];
