@@ -16,8 +16,16 @@
 #include <math.h>
 #include <stddef.h>
 
-/* v shifted by whole turns into (near - 180, near + 180]. */
-static inline double sw__angle_near(double v, double near) { return v + 360.0 * floor((near - v + 180.0) / 360.0); }
+/* v shifted by whole turns into (near - 180, near + 180]. The common case, v already there,
+ * skips the division and floor(), which otherwise make every step of an unwrap wait for the
+ * one before: t in [0, 360) gives t / 360 < 1 (rounded: at most 1 - 2^-53), so the rule adds
+ * 360 x 0 = +0, and v + 0.0 is that result bit for bit (a -0 becomes +0, as the rule has it;
+ * t = near - v + 180 is never -0). */
+static inline double sw__angle_near(double v, double near) {
+    double t = near - v + 180.0;
+    if (t >= 0.0 && t < 360.0) return v + 0.0;
+    return v + 360.0 * floor(t / 360.0);
+}
 
 /* A difference d brought into (-180, 180]: sw__angle_near(d, 0). */
 static inline double sw__angle_wrap(double d) { return sw__angle_near(d, 0.0); }
