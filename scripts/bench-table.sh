@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the three benchmark programs and prints the README's benchmark table in Markdown, headed
 # by the machine (lscpu's model name, the cores) and the compiler and build type that made
-# them. About four minutes on 2 cores (bench_fit generates and fits sets of up to 3,000 clips).
+# them. About three minutes on 2 cores (bench_fit generates and fits sets of up to 3,000 clips).
 #   scripts/bench-table.sh [BUILD_DIR]        (default: build; build it first)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -293,7 +293,7 @@ int main(int argc, char **argv) {
                     "Generates walk sets in a temporary directory and times the fit on them: the default set\n"
                     "(6 people x 5 slopes x 20 s), 10x the people, and 1x and 100x the people with 4 s clips;\n"
                     "sw_fit_run in process and its phases by hand, their growth, and `slopewalk fit` on the\n"
-                    "default set in fresh processes. About two minutes; --quick: the default set only.\n"
+                    "default set in fresh processes. Two to three minutes; --quick: the default set only.\n"
                     "Goals: 10x the people <= 10.5x the time; slopewalk fit <= 0.5 s wall. Not a test: it prints.\n");
             return help ? 0 : 2;
         }
