@@ -3,7 +3,7 @@
  *   bench_fit [--quick] [--help]
  *
  * Generates walk sets into a temporary directory and fits them:
- *   1x    the default set: 6 people x 0, 5, 10, 15, 20 degrees x 20 s at 120 fps
+ *   1x    the default set: 6 people x the generator's default slopes x 20 s at 120 fps
  *   10x   60 people, the same slopes and clip length (ten times the files and samples)
  *   1x-4s and 100x-4s: 6 and 600 people with 4 s clips (600 people are ten generator runs of
  *         60, seeds 1-10, in one manifest; at 20 s the 100x set would be 4 GB of BVH)
@@ -189,7 +189,7 @@ static int time_set(const char *manifest, int runs, phases *p) {
 }
 
 /* Generates `people` people (at most SW_GEN_MAX_PEOPLE per generator run: more are several
- * runs with seeds 1, 2, ..., each in its own folder) at the default slopes, clips of
+ * runs with seeds 1, 2, ..., each in its own folder) at the generator's default slopes, clips of
  * `duration` seconds, under dir, with one manifest for them all; returns its path in out. */
 static int generate(const char *dir, int people, double duration, char *out, size_t size) {
     const int batch = 60;
@@ -224,7 +224,8 @@ static int generate(const char *dir, int people, double duration, char *out, siz
         }
         if (fclose(f) != 0) return 0;
     }
-    printf("generated %d people x 5 slopes x %g s into %s in %.1f s\n", people, duration, dir, wall() - t0);
+    printf("generated %d people at the default slopes, %g s clips, into %s in %.1f s\n", people, duration, dir,
+           wall() - t0);
     return 1;
 }
 
@@ -291,9 +292,9 @@ int main(int argc, char **argv) {
             fprintf(help ? stdout : stderr,
                     "usage: bench_fit [--quick]\n"
                     "Generates walk sets in a temporary directory and times the fit on them: the default set\n"
-                    "(6 people x 5 slopes x 20 s), 10x the people, and 1x and 100x the people with 4 s clips;\n"
-                    "sw_fit_run in process and its phases by hand, their growth, and `slopewalk fit` on the\n"
-                    "default set in fresh processes. Two to three minutes; --quick: the default set only.\n"
+                    "(6 people x the default slopes x 20 s), 10x the people, and 1x and 100x the people with\n"
+                    "4 s clips: sw_fit_run in process and its phases by hand, their growth, and `slopewalk fit`\n"
+                    "on the default set in fresh processes. A few minutes; --quick: the default set only.\n"
                     "Goals: 10x the people <= 10.5x the time; slopewalk fit <= 0.5 s wall. Not a test: it prints.\n");
             return help ? 0 : 2;
         }
@@ -307,25 +308,25 @@ int main(int argc, char **argv) {
     phases small, large, short_small, short_large;
     snprintf(sub, sizeof sub, "%s/1x", dir);
     int ok = generate(sub, 6, 20.0, manifest, sizeof manifest) && time_set(manifest, 3, &small);
-    if (ok) print_phases("1x: default set (6 people x 5 slopes x 20 s)", &small);
+    if (ok) print_phases("1x: the default set (6 people x 20 s)", &small);
     snprintf(model, sizeof model, "%s/default.swm", dir);
     ok = ok && time_fresh_process(manifest, model);
     if (ok && !quick) {
         snprintf(sub, sizeof sub, "%s/10x", dir);
         ok = generate(sub, 60, 20.0, manifest, sizeof manifest) && time_set(manifest, 3, &large);
         if (ok) {
-            print_phases("10x: 60 people x 5 slopes x 20 s", &large);
+            print_phases("10x: 60 people x 20 s", &large);
             print_growth("1x -> 10x", 10, &small, &large);
             printf("goal: 10x the people costs <= 10.5x: %s (%.2fx)\n", large.total / small.total <= 10.5 ? "met" : "NOT met",
                    large.total / small.total);
         }
         snprintf(sub, sizeof sub, "%s/1x-4s", dir);
         ok = ok && generate(sub, 6, 4.0, manifest, sizeof manifest) && time_set(manifest, 3, &short_small);
-        if (ok) print_phases("1x-4s: 6 people x 5 slopes x 4 s", &short_small);
+        if (ok) print_phases("1x-4s: 6 people x 4 s", &short_small);
         snprintf(sub, sizeof sub, "%s/100x-4s", dir);
         ok = ok && generate(sub, 600, 4.0, manifest, sizeof manifest) && time_set(manifest, 2, &short_large);
         if (ok) {
-            print_phases("100x-4s: 600 people x 5 slopes x 4 s", &short_large);
+            print_phases("100x-4s: 600 people x 4 s", &short_large);
             print_growth("1x-4s -> 100x-4s", 100, &short_small, &short_large);
         }
     }

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/fit.h"
 #include "angle.h"
 #include "io/error_internal.h"
@@ -227,7 +228,7 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     const sw_manifest_row *row = &fit->manifest.rows[index];
     sw_fit_sample *sample = &fit->samples[index];
     sw_bvh bvh;
-    sw_result r = sw_bvh_read_file(row->path, NULL, &bvh, err);
+    sw_result r = sw_bvh_read_file_oriented(row->path, NULL, SW_UP_UNKNOWN, &bvh, NULL, err);
     if (r != SW_OK) return r;
     char why[256];
     if (skeleton_differs(&fit->skeleton, &bvh.skeleton, why, sizeof why)) {
@@ -246,9 +247,17 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sw_skeleton_free(&bvh.skeleton);
     sw_skeleton_copy(&fit->skeleton, &bvh.skeleton);
 
-    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path};
+    /* the capture's own heel strikes, when the set gives them beside the file */
+    int *known = NULL, known_count = 0;
+    r = sw_gait_contacts_read(row->path, &known, &known_count, err);
+    if (r != SW_OK) {
+        sw_bvh_free(&bvh);
+        return r;
+    }
+    sw_cycle_options co = {o->right_foot, o->left_foot, 0, row->path, known, known_count};
     sw_gait gait;
     r = sw_gait_find(&bvh, &co, &gait, err);
+    free(known);
     if (r != SW_OK) {
         sw_bvh_free(&bvh);
         return r;
@@ -366,7 +375,7 @@ static sw_result read_common_character(sw_fit *fit, const sw_fit_options *o, con
                                        int *out_right, sw_error *err) {
     const char *path = o->skeleton_path ? o->skeleton_path : fit->manifest.rows[0].path;
     sw_bvh first;
-    sw_result r = sw_bvh_read_file(path, NULL, &first, err);
+    sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &first, NULL, err);
     if (r != SW_OK) return r;
     fit->skeleton = first.skeleton;
     first.skeleton = (sw_skeleton){0};

@@ -326,6 +326,19 @@ static sw_result check_clip(const sw_bvh *bvh, const sw_cycle_options *o, const 
     if (*out_rf < 0) return SW_ERROR_INVALID_ARGUMENT;
     *out_lf = resolve_foot(&bvh->skeleton, o->left_foot, 0, clip, err);
     if (*out_lf < 0) return SW_ERROR_INVALID_ARGUMENT;
+    if (o->right_contact_count < 0 || (o->right_contact_count > 0 && !o->right_contacts)) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0, "known contacts: %d given without frames",
+                      o->right_contact_count);
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    for (int i = 0; i < o->right_contact_count; i++)
+        if (o->right_contacts[i] < 0 || o->right_contacts[i] >= bvh->frame_count ||
+            (i > 0 && o->right_contacts[i] <= o->right_contacts[i - 1])) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
+                          "known contact %d (frame %d) is outside the clip's %d frames or out of order", i,
+                          o->right_contacts[i], bvh->frame_count);
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
     if (o->first_frame < -1 || o->first_frame >= bvh->frame_count - 1) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, clip, 0, 0,
                       "first frame %d is outside the clip's %d frames", o->first_frame, bvh->frame_count);
@@ -337,7 +350,9 @@ static sw_result check_clip(const sw_bvh *bvh, const sw_cycle_options *o, const 
 /* One foot's signals from frame `first` on (side 0 right, 1 left): sig, its position ahead of
  * the root along the walking direction; ground, its position along that direction; height.
  * The walking direction at f is the root's travel over about a cycle around f, or the facing
- * direction where the root stays in place (treadmill, standing). */
+ * direction where the root stays in place (treadmill, standing); near the clip's ends the
+ * window is shifted inside rather than cut, so that it still spans a cycle and a treadmill
+ * walker's surge within the stride averages out. */
 static void foot_signals(const sw_bvh *bvh, const gait_points *pts, int first, int side, double leg,
                          const double facing[2], double *sig, double *ground, double *height) {
     int n = bvh->frame_count;
@@ -345,7 +360,8 @@ static void foot_signals(const sw_bvh *bvh, const gait_points *pts, int first, i
     int half = (int)lround(DIR_HALF_WINDOW_S * fps);
     if (half < 1) half = 1;
     for (int f = first; f < n; f++) {
-        int a = f - half < first ? first : f - half, b = f + half >= n ? n - 1 : f + half;
+        int a = f - half < first ? first : f - half, b = a + 2 * half >= n ? n - 1 : a + 2 * half;
+        a = b - 2 * half < first ? first : b - 2 * half;
         const float *ra = pts[a].root, *rb = pts[b].root;
         double dist = hdist(ra, rb), dir[2] = {facing[0], facing[1]};
         if (b > a && dist > TRAVEL_MIN_LEGS_S * leg * (b - a) / fps) {
@@ -414,6 +430,10 @@ sw_result sw_gait_find(const sw_bvh *bvh, const sw_cycle_options *options, sw_ga
     }
     free(pts);
     free(sig);
+    if (o->right_contact_count > 0) {
+        memcpy(rc, o->right_contacts, (size_t)o->right_contact_count * sizeof *rc);
+        counts[0] = o->right_contact_count;
+    }
     if (counts[0] < 2) {
         free(rc);
         free(lc);

@@ -23,6 +23,8 @@ typedef struct sw_synth_options {
     int limits;             /* as sw_character_desc.limits */
     const char *right_foot, *left_foot; /* foot joint names; NULL: found by name */
     const char *name;       /* the input's name for messages */
+    const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
+    int right_contact_count;
 } sw_synth_options;
 
 typedef struct sw_synth_result {
