@@ -14,10 +14,11 @@ scripts/setup.sh build-asan -DSW_WERROR=ON -DSW_SANITIZE=ON -DCMAKE_BUILD_TYPE=D
   ctest --output-on-failure -j "$jobs")
 
 echo "== Release build (-O3), warnings as errors"
-# The window test and the install test do not depend on the optimisation level and are run
-# by the build below; leaving them out here keeps this stage to about a minute on 2 cores.
+# The window test and the packaging tests (consumers built against an install, the build tree,
+# a subdirectory and pkg-config; the README snippet) do not depend on the optimisation level
+# and run in the build below; leaving them out here keeps this stage to about a minute.
 scripts/setup.sh build-release -DSW_WERROR=ON -DCMAKE_BUILD_TYPE=Release
-(cd build-release && ctest --output-on-failure -j "$jobs" -E '^(demo_window|install_consumer)$')
+(cd build-release && ctest --output-on-failure -j "$jobs" -E '^(demo_window|consumer_.*|readme_snippet)$')
 
 echo "== release build with debug information (RelWithDebInfo, -O2 -g), warnings as errors"
 scripts/setup.sh build -DSW_WERROR=ON
