@@ -344,7 +344,7 @@ static int want_of(int rows, int cols, int max_components) {
  * ------------------------------------------------------------------------------------- */
 
 #define KRYLOV_EXTRA 4          /* vectors per block beyond the components asked for */
-#define KRYLOV_BLOCKS 6         /* blocks per round: the basis holds 6 b vectors */
+#define KRYLOV_BLOCKS 7         /* blocks per round: the basis holds 7 b vectors */
 #define KRYLOV_TOLERANCE 1e-10  /* residual bound, relative to the largest eigenvalue */
 #define KRYLOV_ROUNDS 200       /* rounds before giving up (a few are typical) */
 

@@ -78,8 +78,8 @@ typedef struct sw_pca {
  * whose squares overflow, no convergence), SW_ERROR_LIMIT_EXCEEDED (over the caps),
  * SW_ERROR_OUT_OF_MEMORY.
  * Deterministic; thread-safe; allocates the result plus a rows x cols copy and, as workspace
- * freed before returning, a min(rows, cols)^2 matrix (dense) or about 13 x (count + 4) x cols
- * doubles (Krylov).
+ * freed before returning, a min(rows, cols)^2 matrix (dense) or about 16 x (count + 4) x cols
+ * + (count + 4) x rows doubles (Krylov).
  */
 sw_result sw_pca_fit(const double *data, int rows, int cols, int max_components, sw_pca *out,
                      sw_error *err);
