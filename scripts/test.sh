@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: set up, build with warnings as errors, run every suite; then the same
-# suites under AddressSanitizer + UndefinedBehaviorSanitizer; then a Release (-O3) build with
-# warnings as errors, which sees what -O3's passes warn about and runs the suites on -O3 code.
-# Ends with ctest's summary.
+# The whole test suite: every suite under AddressSanitizer + UndefinedBehaviorSanitizer; the
+# suites that share the runtime across threads under ThreadSanitizer (when clang is there);
+# a Release (-O3) build with warnings as errors, which sees what -O3's passes warn about and
+# runs the suites on -O3 code; then every suite in a release build with debug information and
+# warnings as errors. Ends with ctest's summary.
 #   scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,13 @@ echo "== sanitizer build (ASan + UBSan)"
 scripts/setup.sh build-asan -DSW_WERROR=ON -DSW_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs")
+
+echo "== ThreadSanitizer build (clang): the runtime shared across threads"
+if command -v clang >/dev/null; then
+  scripts/tsan.sh build-tsan
+else
+  echo "SKIP ThreadSanitizer: clang is not installed (apt-get install clang)"
+fi
 
 echo "== Release build (-O3), warnings as errors"
 # The window test and the packaging tests (consumers built against an install, the build tree,

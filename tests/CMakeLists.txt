@@ -16,7 +16,7 @@ set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata faults limits threads)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
@@ -33,8 +33,14 @@ target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
   SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
-add_dependencies(sw_tests slopewalk_cli)
+  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>"
+  SW_FAULT_SHIM_PATH="$<TARGET_FILE:sw_fault_shim>")
+add_dependencies(sw_tests slopewalk_cli sw_fault_shim)
+
+# The faults suite's LD_PRELOAD shim: fails or stalls the file writer's system calls.
+add_library(sw_fault_shim MODULE fault_shim.c)
+target_compile_options(sw_fault_shim PRIVATE ${SW_WARNINGS})
+target_link_libraries(sw_fault_shim PRIVATE ${CMAKE_DL_LIBS})
 # Allocation failures on demand (sw_test_fail_malloc): with GNU-style linkers every call to
 # malloc linked into the runner, the libraries' included, goes through __wrap_malloc in
 # test_util.c. Where the linker cannot, the tests that need it are left out.
@@ -55,6 +61,27 @@ set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
 add_executable(study_individual study_individual.c individual_study.c)
 sw_target_defaults(study_individual)
 target_link_libraries(study_individual PRIVATE slopewalk_offline)
+
+# The fuzz targets (tests/fuzz; scripts/fuzz.sh runs them long with libFuzzer) replayed once
+# over their seeds and over every input that once failed (tests/data/fuzz/TARGET): a finding,
+# once fixed, stays a regression test, under the sanitizers in the ASan build.
+set(SW_FUZZ_TARGETS bvh model manifest curves reference_curves model_roundtrip bind)
+set(SW_FUZZ_SEEDS_bvh ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set(SW_FUZZ_SEEDS_model ${CMAKE_CURRENT_SOURCE_DIR}/data/model_v1.swm)
+set(SW_FUZZ_SEEDS_curves ${CMAKE_CURRENT_SOURCE_DIR}/data/curves)
+foreach(target ${SW_FUZZ_TARGETS})
+  add_executable(fuzz_replay_${target} fuzz/replay.c fuzz/fuzz_${target}.c)
+  sw_target_defaults(fuzz_replay_${target})
+  target_link_libraries(fuzz_replay_${target} PRIVATE slopewalk_offline slopewalk_offline_internal)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE _DEFAULT_SOURCE)
+  set(paths ${SW_FUZZ_SEEDS_${target}})
+  foreach(dir fuzz/corpus/${target} data/fuzz/${target})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+      list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    endif()
+  endforeach()
+  add_test(NAME fuzz_${target} COMMAND fuzz_replay_${target} ${paths})
+endforeach()
 
 # Every public header compiles on its own (it includes what it needs), twice in a row (its
 # guard works), with the project's warnings: a build-time check, one object per header.
@@ -98,6 +125,19 @@ target_compile_definitions(bench_bvh PRIVATE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DE
 add_test(NAME abi_exports
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_exports.sh $<TARGET_FILE:slopewalk> ${PROJECT_SOURCE_DIR}/include
           ${PROJECT_VERSION})
+
+# The runtime's soak (docs/reliability.md): a program to run by hand at full length (10,000
+# characters x 100,000 frames), and a short run in CTest. --wrap counts every malloc-family
+# call of the process, the runtime's included.
+add_executable(soak_runtime soak_runtime.c test_util.c)
+sw_target_defaults(soak_runtime)
+target_link_libraries(soak_runtime PRIVATE slopewalk_offline PkgConfig::CHECK)
+target_compile_definitions(soak_runtime PRIVATE _DEFAULT_SOURCE SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
+  SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
+  SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>")
+target_link_options(soak_runtime PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+add_test(NAME soak_runtime_short COMMAND soak_runtime 700 3000)
+set_tests_properties(soak_runtime_short PROPERTIES TIMEOUT 600)
 
 # An engine's view, each way an engine links slopewalk (tests/consumer/run.sh): the installed
 # CMake package, the build tree's package, add_subdirectory, pkg-config shared and static; and

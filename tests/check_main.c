@@ -31,6 +31,9 @@ Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
 Suite *sw_curves_suite(void);
 Suite *sw_realdata_suite(void);
+Suite *sw_faults_suite(void);
+Suite *sw_limits_suite(void);
+Suite *sw_threads_suite(void);
 int sw_test_write_model_fixture(const char *path);
 
 /* A suite that needs data beside the project names a check; run alone without its data it
@@ -47,6 +50,9 @@ static const struct {
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
     {"curves", sw_curves_suite}, {"realdata", sw_realdata_suite, sw_test_realdata_dir},
+    {"faults", sw_faults_suite},
+    {"limits", sw_limits_suite},
+    {"threads", sw_threads_suite},
 };
 
 int main(int argc, char **argv) {

@@ -1,6 +1,5 @@
 /* Writing a model file (docs/model-format.md). Validates first, against the same rules the
  * runtime's loader applies, so the tool never writes a file the runtime refuses. */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,6 +7,7 @@
 #include "slopewalk/offline/model_write.h"
 #include "crc32.h"
 #include "model_format.h"
+#include "io/atomic_file.h"
 #include "io/error_internal.h"
 
 /* A growing byte buffer; `failed` sticks after the first allocation failure. */
@@ -87,6 +87,21 @@ static int finite_all(const double *v, size_t n) {
     return 1;
 }
 
+/* The side's difference vector sum_k slope_k e_k as the loader computes it (double sums of
+ * the stored floats): the first value that is not a finite float (mc when none), and the
+ * largest magnitude. */
+static size_t direction_overflow(const sw_model_side_data *side, size_t mc, double *largest) {
+    *largest = 0.0;
+    for (size_t i = 0; i < mc; i++) {
+        double sum = 0.0;
+        for (int q = 0; q < side->component_count; q++)
+            sum += side->slope[q] * (double)(float)side->components[(size_t)q * mc + i];
+        if (!isfinite((float)sum)) return i;
+        *largest = fmax(*largest, fabs((double)(float)sum));
+    }
+    return mc;
+}
+
 #define BAD(...)                                                                   \
     do {                                                                           \
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "model", 0, 0, __VA_ARGS__); \
@@ -104,7 +119,8 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     for (int j = 0; j < s->joint_count; j++) {
         const sw_joint *joint = &s->joints[j];
         if (!name_ok(joint->name)) BAD("joint %d's name must be 1 to 63 printable characters without spaces", j);
-        if ((j == 0) != (joint->parent == -1) || joint->parent >= j) BAD("joint %s has a bad parent", joint->name);
+        if (j == 0 ? joint->parent != -1 : joint->parent < 0 || joint->parent >= j)
+            BAD("joint %s has a bad parent", joint->name);
         if (joint->channel_count < 0 || joint->channel_count > 6 || joint->first_channel != channels)
             BAD("joint %s has a bad channel layout", joint->name);
         if (!finite_all(joint->offset, 3) || (joint->has_end_site && !finite_all(joint->end_site, 3)))
@@ -115,8 +131,9 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     }
     if (channels != c) BAD("the joints have %d channels, the skeleton says %d", channels, c);
     if (!name_ok(d->parameter)) BAD("the parameter name must be 1 to 63 printable characters without spaces");
-    if (d->sample_count < 1 || d->people_count < 0 || d->people_count > d->sample_count)
-        BAD("%d people in %d samples", d->people_count, d->sample_count);
+    if (d->sample_count < 1 || (unsigned)d->sample_count > SW_MODEL_MAX_SAMPLES || d->people_count < 0 ||
+        d->people_count > d->sample_count)
+        BAD("%d people in %d samples (at most %u samples)", d->people_count, d->sample_count, SW_MODEL_MAX_SAMPLES);
     if (!isfinite(d->parameter_min) || !isfinite(d->parameter_max) || d->parameter_min > d->parameter_max)
         BAD("the parameter range [%g, %g] is not a finite range", d->parameter_min, d->parameter_max);
     if (!(d->reference_duration > 0.0) || !isfinite(d->reference_duration)) BAD("the reference duration must be > 0");
@@ -153,6 +170,12 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             BAD("side %d holds a non-finite value", i);
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
+        double largest, reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(d->parameter_min), fabs(d->parameter_max));
+        size_t at = direction_overflow(side, mc, &largest);
+        if (at < mc) BAD("side %d: the difference vector overflows a float at value %zu", i, at);
+        if (largest * reach > SW_MODEL_MAX_DELTA)
+            BAD("side %d: the difference vector (up to %g per unit) times the largest slope a character may ask for "
+                "(%g) passes %g, so a pose could overflow", i, largest, reach, SW_MODEL_MAX_DELTA);
     }
     return SW_OK;
 }
@@ -239,6 +262,13 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
     if (r != SW_OK) return r;
     const sw_skeleton *s = d->skeleton;
     size_t mc = (size_t)d->frame_count * (size_t)s->channel_count;
+    /* The loader refuses files over SW_MODEL_MAX_SIZE: the arrays (all but a few bytes per
+     * joint and component) are counted before gigabytes are allocated for them. */
+    size_t k_total = (size_t)d->sides[0].component_count + (d->side_count == 2 ? (size_t)d->sides[1].component_count : 0);
+    size_t arrays_size = 4 * (2 * mc + 3 * (size_t)s->channel_count + k_total * mc);
+    if (arrays_size > SW_MODEL_MAX_SIZE)
+        BAD("the model would be more than %zu MiB, over the loader's cap of %zu MiB (SW_MODEL_MAX_SIZE)",
+            arrays_size >> 20, SW_MODEL_MAX_SIZE >> 20);
 
     bytes b = {0};
     grow(&b, SW_MODEL_HEADER_SIZE);
@@ -263,6 +293,10 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");
         return SW_ERROR_OUT_OF_MEMORY;
     }
+    if (b.size > SW_MODEL_MAX_SIZE) {
+        free(b.data);
+        BAD("the model is %zu bytes, over the loader's cap of %zu (SW_MODEL_MAX_SIZE)", b.size, SW_MODEL_MAX_SIZE);
+    }
     put_header(&b, d);
     *out_bytes = b.data;
     *out_size = b.size;
@@ -270,24 +304,17 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
 }
 
 sw_result sw_model_write_file(const sw_model_data *d, const char *path, sw_error *err) {
+    if (!path) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, "", 0, 0, "the path is NULL");
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
     unsigned char *data;
     size_t size;
     sw_result r = sw_model_write_memory(d, &data, &size, err);
     if (r != SW_OK) return r;
-    FILE *f = path ? fopen(path, "wb") : NULL;
-    if (!f) {
-        free(data);
-        sw__error_set(err, SW_ERROR_IO, path ? path : "", 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    int ok = fwrite(data, 1, size, f) == size;
-    ok &= fclose(f) == 0;
+    r = sw__write_bytes(path, data, size, err);
     free(data);
-    if (!ok) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
-    return SW_OK;
+    return r;
 }
 
 sw_result sw_model_from_data(const sw_model_data *d, const sw_model_desc *desc, sw_model **out, sw_error *err) {

@@ -8,6 +8,8 @@
 #ifndef SLOPEWALK_OFFLINE_MANIFEST_H
 #define SLOPEWALK_OFFLINE_MANIFEST_H
 
+#include <stddef.h>
+
 #include "bvh.h"
 #include "error.h"
 
@@ -17,6 +19,10 @@ extern "C" {
 
 #define SW_MANIFEST_MAX_ROWS 100000
 #define SW_MANIFEST_MAX_LINE 8192
+#define SW_MANIFEST_MAX_SIZE ((size_t)64 << 20) /* bytes of text: 100000 rows of 670 bytes */
+
+/* Memory: the file's text while it is read, then per row this struct (88 bytes), the resolved
+ * path and 8 bytes of index; a row repeated is found by hashing, in constant time. */
 
 /* One data row. path is resolved against the manifest's directory (absolute paths kept). */
 typedef struct sw_manifest_row {
@@ -41,6 +47,11 @@ typedef struct sw_manifest {
  * the manifest and the line.
  */
 sw_result sw_manifest_read(const char *path, sw_manifest *out, sw_error *err);
+/* The same from memory (data need not be NUL-terminated). name (NULL: "<memory>") is used in
+ * messages and as the manifest's path: relative paths are resolved against its directory.
+ * Adds SW_ERROR_FILE_TOO_LARGE over SW_MANIFEST_MAX_SIZE bytes. */
+sw_result sw_manifest_read_memory(const void *data, size_t size, const char *name, sw_manifest *out,
+                                  sw_error *err);
 void sw_manifest_free(sw_manifest *manifest);
 
 #ifdef __cplusplus
