@@ -302,13 +302,16 @@ typedef struct sw_gait_known {
     int count;
 } sw_gait_known;
 
-/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned. */
+/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned,
+ * and in true phase into out_phase when it is not NULL. rest_pose: the level walk's rest pose
+ * for a model on another skeleton (NULL: zero). */
 static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, const sw_gait_known *known,
-                         double value, const char *name, double *out_aligned, double *out_phase, double *out_duration,
-                         sw_error *err) {
+                         const double *rest_pose, double value, const char *name, double *out_aligned, double *out_phase,
+                         double *out_duration, sw_error *err) {
     sw_synth_options so = {0};
     so.right_contacts = known->frames;
     so.right_contact_count = known->count;
+    so.rest_pose = rest_pose;
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
@@ -543,13 +546,13 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
     double *phase = out->has_phase ? fc->predicted + (size_t)fc->fit->frames * (size_t)fc->fit->channels : NULL;
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, value, name, fc->predicted, phase, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
         else if (k == SW_EVAL_UNCHANGED)
-            r = predict(fc, fc->method, level, &known, 0.0, name, fc->predicted, phase, &t, err);
+            r = predict(fc, fc->method, level, &known, NULL, 0.0, name, fc->predicted, phase, &t, err);
         else if (k == SW_EVAL_ALL_COMPONENTS)
-            r = predict(fc, fc->all, level, &known, value, name, fc->predicted, phase, &t, err);
+            r = predict(fc, fc->all, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, &known, value, name, fc->predicted, phase, &t, err);
+            r = predict(fc, mean, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
         sw_model_destroy(mean);
         if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
         if (r == SW_OK && phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
@@ -559,6 +562,26 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char
         for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];
         compare(fc, fc->predicted, fc->phase_captured, t_level * fc->phase_ratio, t_captured, &out->oracle);
     }
+    free(known.frames);
+    return r;
+}
+
+sw_result sw_eval_fold_predict_model(sw_eval_fold *fc, const sw_model *model, const double *rest_pose, const sw_bvh *level,
+                                     const char *level_name, const char *captured_path, double value, sw_eval_errors *out,
+                                     sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !model || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a model, a level walk, a captured walk and a value other than 0");
+    memset(out, 0, sizeof *out);
+    double t_captured = 0, t = 0;
+    sw_gait_known known = {NULL, 0};
+    int captured_known = 0;
+    sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
+    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
+    if (r == SW_OK)
+        r = predict(fc, model, level, &known, rest_pose, value, level_name ? level_name : "<level walk>", fc->predicted,
+                    NULL, &t, err);
+    if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, out);
     free(known.frames);
     return r;
 }

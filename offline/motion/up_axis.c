@@ -7,6 +7,7 @@
 #include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/motion.h"
 #include "io/error_internal.h"
+#include "motion/fk_internal.h"
 
 /* Frames the detection samples, spread evenly over the clip: enough for a stable mean over
  * several gait cycles, cheap for any length. */
@@ -23,17 +24,6 @@ const char *sw_up_axis_name(sw_up_axis axis) {
     }
 }
 
-/* The rest pose as a frame: position channels at their OFFSET components, rotations 0. */
-static void rest_frame(const sw_skeleton *s, double *frame) {
-    for (int i = 0; i < s->joint_count; i++) {
-        const sw_joint *j = &s->joints[i];
-        for (int c = 0; c < j->channel_count; c++) {
-            int t = (int)j->channels[c];
-            frame[j->first_channel + c] = t <= SW_CHANNEL_ZPOSITION ? j->offset[t] : 0.0;
-        }
-    }
-}
-
 /* Sums over the sampled frames: root-to-feet vectors, and the root's range per axis. */
 static void gather(const sw_bvh *bvh, int right, int left, double *rest, sw_joint_world *w, sw_up_detection *out,
                    double sum[3], int *samples) {
@@ -41,7 +31,7 @@ static void gather(const sw_bvh *bvh, int right, int left, double *rest, sw_join
     int n = bvh->frame_count < SAMPLED_FRAMES ? bvh->frame_count : SAMPLED_FRAMES;
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     if (n == 0) {
-        rest_frame(s, rest);
+        sw__fk_rest_frame(s, rest);
         n = 1;
     }
     for (int i = 0; i < n; i++) {
