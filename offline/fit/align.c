@@ -8,6 +8,7 @@
 
 #include "angle.h"
 #include "fit/align.h"
+#include "fit/reference.h"
 #include "io/error_internal.h"
 #include "registration.h"
 
@@ -146,29 +147,15 @@ sw_result sw__align_onto(const sw_fit *fit, int method, const double *ref, const
 
 /* ---- the reference ----------------------------------------------------------------------- */
 
-/* The medoid of the level samples by DTW cost: the level walk most like the others. */
-static sw_result choose_medoid(sw_fit *fit, double **cycles, const int *frames, sw_error *err) {
-    int best = -1;
-    double best_cost = INFINITY;
-    for (int i = 0; i < fit->sample_count; i++) {
-        if (fit->samples[i].value != 0.0) continue;
-        double cost = 0;
-        for (int k = 0; k < fit->sample_count; k++) {
-            if (k == i || fit->samples[k].value != 0.0) continue;
-            sw_dtw_result d;
-            sw_result r = sw_dtw_align(cycles[i], frames[i], cycles[k], frames[k], fit->channels, fit->weights,
-                                       &fit->dtw, &d, err);
-            if (r != SW_OK) return r;
-            cost += d.cost;
-            sw_dtw_result_free(&d);
-        }
-        if (cost < best_cost) {
-            best_cost = cost;
-            best = i;
-        }
-    }
-    fit->reference_sample = best;
-    return SW_OK;
+/* The reference: the medoid among the level walks nearest the mean level walk (fit/reference.h). */
+static sw_result choose_reference(sw_fit *fit, double **cycles, const int *frames, sw_error *err) {
+    unsigned char *level = malloc((size_t)fit->sample_count);
+    if (!level) return SW_ERROR_OUT_OF_MEMORY;
+    for (int i = 0; i < fit->sample_count; i++) level[i] = fit->samples[i].value == 0.0;
+    sw_result r = sw__fit_choose_reference(cycles, frames, level, fit->sample_count, fit->channels, fit->weights,
+                                           &fit->dtw, &fit->reference_sample, err);
+    free(level);
+    return r;
 }
 
 /* Puts every rotation channel of a prepared cycle on the reference's branch (sw_cycle_prepare
@@ -396,7 +383,7 @@ sw_result sw__fit_align(sw_fit *fit, double **cycles, const int *frames, sw_erro
     const int M = fit->frames, C = fit->channels, S = fit->sample_count;
     const size_t mc = (size_t)M * (size_t)C;
     const int on_events = fit->alignment == SW_ALIGN_EVENTS || fit->alignment == SW_ALIGN_EVENTS_DTW;
-    sw_result r = choose_medoid(fit, cycles, frames, err);
+    sw_result r = choose_reference(fit, cycles, frames, err);
     if (r != SW_OK) return r;
     fit->reference = malloc(mc * sizeof *fit->reference);
     fit->medoid_reference = malloc(mc * sizeof *fit->medoid_reference);
