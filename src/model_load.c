@@ -421,7 +421,8 @@ static void read_skel_joint(const void *index, int j, sw__skeleton_joint *out) {
     for (int k = 0; k < 3; k++) out->offset[k] = sw__rd_f64(b + 8 * k);
     b += 24;
     out->channel_count = *b++;
-    for (int c = 0; c < out->channel_count; c++) out->channels[c] = b[c];
+    /* validated: at most 6; the bound keeps the copy inside regardless */
+    for (int c = 0; c < out->channel_count && c < 6; c++) out->channels[c] = b[c];
     b += out->channel_count;
     out->first_channel = (int)ix->first_channel[j];
     out->has_end_site = *b++;
