@@ -297,7 +297,7 @@ static sw_fit_options paper_options(void) {
 }
 
 static int evaluate(const char *set, const sw_fit_options *fo, sw_eval_report *out) {
-    char manifest[128], truth[128];
+    char manifest[256], truth[256];
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", set);
     snprintf(truth, sizeof truth, "%s/truth.tsv", set);
     sw_eval_options o = {0};
