@@ -53,6 +53,7 @@ set(SW_RUNTIME_SOURCES
   src/model_load.c
   src/layout.c
   src/dtw_core.c
+  src/loop.c
   src/walk.c
   src/character.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})

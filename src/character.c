@@ -6,6 +6,7 @@
 
 #include "allocator.h"
 #include "desc.h"
+#include "loop.h"
 #include "walk_internal.h"
 
 /* The side a slope uses (downhill below 0), or NULL when the model lacks it. */
@@ -205,23 +206,24 @@ sw_result sw_character_sync(sw_character *follower, const sw_character *leader) 
     return SW_OK;
 }
 
-/* The reference time (0..M-1) that own frame time t (0..N-1) stands for: tau^-1(t), starting
- * from the precomputed index of floor(t). */
-static double reference_time(const sw_walk *w, double t, int i) {
-    int m = w->ref_at[i];
-    const double *tau = w->tau;
-    while (m + 1 < w->ref_frames - 1 && tau[m + 1] <= t) m++;
-    double span = tau[m + 1] - tau[m];
-    double r = (double)m + (t - tau[m]) / span;
-    return r < 0.0 ? 0.0 : r > (double)(w->ref_frames - 1) ? (double)(w->ref_frames - 1) : r;
+/* The reference time (0..M-1) that own frame time t (0..N-1) stands for: w(t) = tau^-1(t),
+ * the monotone cubic Hermite through the walk's w(n) at frame i = floor(t). */
+static inline float reference_time(const sw_walk *w, float t, int i) {
+    float f = t - (float)i, f2 = f * f, f3 = f2 * f;
+    float h00 = 2.0f * f3 - 3.0f * f2 + 1.0f, h10 = f3 - 2.0f * f2 + f, h01 = 3.0f * f2 - 2.0f * f3, h11 = f3 - f2;
+    float r = h00 * w->ref_time[i] + h10 * w->ref_rate[i] + h01 * w->ref_time[i + 1] + h11 * w->ref_rate[i + 1];
+    float last = (float)(w->ref_frames - 1);
+    return r < 0.0f ? 0.0f : r > last ? last : r;
 }
 
-/* Where the pose at the current phase is sampled: the own frames around t = p (N - 1) and
- * the difference vector's reference frames around tau^-1(t), with their weights. */
+/* Where the pose at the current phase is sampled: four own frames around t = p (N - 1) and
+ * four reference frames of the difference vector around w(t), with their Catmull-Rom
+ * weights (the difference vector's already multiplied by the slope), so the pose is C1 in
+ * the phase, across frames and across the loop's seam. */
 typedef struct sample_at {
-    const float *a, *b;   /* own frames i and i + 1 */
-    const float *da, *db; /* D at reference frames m and m + 1; NULL when the slope adds nothing */
-    float f, g, slope;
+    const float *a;  /* own frame i - 1 (padded rows); frames i .. i + 2 follow at C apart */
+    const float *d;  /* D at reference frame m - 1 (padded rows); NULL when the slope adds nothing */
+    float wa[4], wd[4];
 } sample_at;
 
 static inline void locate(const sw_character *ch, sample_at *s) {
@@ -230,42 +232,42 @@ static inline void locate(const sw_character *ch, sample_at *s) {
     double t = ch->phase * (double)(N - 1);
     int i = (int)t;
     if (i > N - 2) i = N - 2;
-    s->f = (float)(t - (double)i);
-    s->a = w->own + (size_t)i * (size_t)C;
-    s->b = s->a + C;
-    s->slope = ch->slope;
-    const float *dir = s->slope > 0.0f ? ch->model->direction[0] : s->slope < 0.0f ? ch->model->direction[1] : NULL;
-    s->da = s->db = NULL;
-    s->g = 0.0f;
-    if (dir) {
-        double r = reference_time(w, t, i);
+    sw__catmull_rom((float)(t - (double)i), s->wa);
+    s->a = w->own_padded + (size_t)i * (size_t)C;
+    const float slope = ch->slope;
+    const int side = slope > 0.0f ? 0 : slope < 0.0f ? 1 : -1;
+    s->d = NULL;
+    s->wd[0] = s->wd[1] = s->wd[2] = s->wd[3] = 0.0f;
+    if (side >= 0 && ch->model->direction[side]) {
+        float r = reference_time(w, (float)t, i);
         int m = (int)r;
         if (m > w->ref_frames - 2) m = w->ref_frames - 2;
-        s->g = (float)(r - (double)m);
-        s->da = dir + (size_t)m * (size_t)C;
-        s->db = s->da + C;
+        sw__bspline(r - (float)m, s->wd);
+        for (int k = 0; k < 4; k++) s->wd[k] *= slope;
+        s->d = ch->model->direction_padded[side] + (size_t)m * (size_t)C;
     }
 }
 
 /* The level pose (the own cycle alone) of channels [c0, c0 + n) into out[0 .. n). */
-static inline void sample_level(const sample_at *s, int c0, int n, float *out) {
-    const float *a = s->a + c0, *b = s->b + c0;
-    const float f = s->f;
-    for (int k = 0; k < n; k++) out[k] = a[k] + f * (b[k] - a[k]);
+static inline void sample_level(const sw_character *ch, const sample_at *s, int c0, int n, float *out) {
+    const size_t C = (size_t)ch->walk->channels;
+    const float *a0 = s->a + c0, *a1 = a0 + C, *a2 = a1 + C, *a3 = a2 + C;
+    const float w0 = s->wa[0], w1 = s->wa[1], w2 = s->wa[2], w3 = s->wa[3];
+    for (int k = 0; k < n; k++) out[k] = w0 * a0[k] + w1 * a1[k] + w2 * a2[k] + w3 * a3[k];
 }
 
-/* The pose of channels [c0, c0 + n) into out[0 .. n): own(t) + slope D(tau^-1(t)), limited. */
+/* The pose of channels [c0, c0 + n) into out[0 .. n): own(t) + slope D(w(t)), limited. */
 static inline void sample_channels(const sw_character *ch, const sample_at *s, int c0, int n, float *out) {
-    if (!s->da) {
-        sample_level(s, c0, n, out);
+    if (!s->d) {
+        sample_level(ch, s, c0, n, out);
     } else {
-        const float *a = s->a + c0, *b = s->b + c0, *da = s->da + c0, *db = s->db + c0;
-        const float f = s->f, g = s->g, slope = s->slope;
-        for (int k = 0; k < n; k++) {
-            float own = a[k] + f * (b[k] - a[k]);
-            float delta = da[k] + g * (db[k] - da[k]);
-            out[k] = own + slope * delta;
-        }
+        const size_t C = (size_t)ch->walk->channels;
+        const float *a0 = s->a + c0, *a1 = a0 + C, *a2 = a1 + C, *a3 = a2 + C;
+        const float *d0 = s->d + c0, *d1 = d0 + C, *d2 = d1 + C, *d3 = d2 + C;
+        const float w0 = s->wa[0], w1 = s->wa[1], w2 = s->wa[2], w3 = s->wa[3];
+        const float g0 = s->wd[0], g1 = s->wd[1], g2 = s->wd[2], g3 = s->wd[3];
+        for (int k = 0; k < n; k++)
+            out[k] = (w0 * a0[k] + w1 * a1[k] + w2 * a2[k] + w3 * a3[k]) + (g0 * d0[k] + g1 * d1[k] + g2 * d2[k] + g3 * d3[k]);
     }
     if (ch->limits) {
         const float *lo = ch->lo + c0, *hi = ch->hi + c0;
@@ -425,7 +427,7 @@ sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mo
     if (capacity / 4 < (size_t)J) return SW_ERROR_BUFFER_TOO_SMALL;
     sample_at s;
     locate(ch, &s);
-    if (!s.da) { /* the slope adds nothing: the full pose is the level pose */
+    if (!s.d) { /* the slope adds nothing: the full pose is the level pose */
         for (int j = 0; j < J; j++) {
             float *q = out_delta_rotations + 4 * (size_t)j;
             q[0] = q[1] = q[2] = 0.0f;
@@ -438,7 +440,7 @@ sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mo
     for (int j = 0, end, n; j < J; j = end) {
         int c0 = next_block(model, j, &end, &n);
         sample_channels(ch, &s, c0, n, full);
-        sample_level(&s, c0, n, level);
+        sample_level(ch, &s, c0, n, level);
         if (j == 0) {
             root_position(model, full, root_full);
             root_position(model, level, root_level);

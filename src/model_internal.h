@@ -15,7 +15,9 @@ struct sw_model {
     float *ranges;               /* C x 2 */
     int side_count;
     sw_model_side sides[2];      /* in file order: uphill first */
-    float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k; or NULL */
+    float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k closed at
+                                    the loop's seam (loop.h); or NULL */
+    float *direction_padded[2];  /* the same with a frame before and after ((M + 2) x C), for the cubic */
     int has_side[2];
 };
 

@@ -7,6 +7,7 @@
 #include "allocator.h"
 #include "crc32.h"
 #include "desc.h"
+#include "loop.h"
 #include "model_format.h"
 #include "model_internal.h"
 
@@ -275,7 +276,7 @@ static size_t model_layout(const parsed *m, void *memory, model_pieces *out) {
     out->intercept = sw__layout_take(&l, k * sizeof(double));
     out->slope = sw__layout_take(&l, k * sizeof(double));
     out->components = sw__layout_take(&l, k * mc * sizeof(float));
-    out->directions = sw__layout_take(&l, 2 * mc * sizeof(float));
+    out->directions = sw__layout_take(&l, 2 * (mc + 2 * (size_t)m->channels) * sizeof(float));
     return l.size;
 }
 
@@ -355,7 +356,9 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
         }
         read_f32s(components + k_at * mc, c, (uint64_t)m.component_count[s] * mc);
         /* The difference vector per unit of the parameter, once, for every character. */
-        float *d = model->direction[s] = directions + (size_t)s * mc;
+        const size_t padded = mc + 2 * (size_t)m.channels;
+        float *d = model->direction[s] = directions + (size_t)s * padded + m.channels;
+        model->direction_padded[s] = d - m.channels;
         for (size_t i = 0; i < mc; i++) {
             double sum = 0.0;
             for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
@@ -365,6 +368,10 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
                 return SW_ERROR_NON_FINITE;
             }
         }
+        /* Closed at the seam like every own cycle, so that a walk at a slope loops without a
+         * hitch too, and padded for the cubic. */
+        sw__loop_close(d, (int)m.frames, (int)m.channels, m.channels, NULL);
+        sw__loop_pad(d, (int)m.frames, (int)m.channels, model->direction_padded[s]);
         model->has_side[s] = 1;
         k_at += m.component_count[s];
     }

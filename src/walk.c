@@ -7,23 +7,27 @@
 #include "angle.h"
 #include "desc.h"
 #include "dtw_core.h"
+#include "loop.h"
 #include "walk_internal.h"
 
-/* A walk's block (sw__layout): the struct, then own (N x C), tau (M), ref_at (N), own_range
- * (C x 2). With memory NULL it only measures; else the walk stands at memory and its arrays
- * are pointed into the block. Returns the block's size. */
+/* A walk's block (sw__layout): the struct, then own padded ((N + 2) x C), tau (M), ref_time
+ * and ref_rate (N each), own_range (C x 2). With memory NULL it only measures; else the walk
+ * stands at memory and its arrays are pointed into the block. Returns the block's size. */
 static size_t walk_layout(const sw_model *model, int frames, void *memory) {
     size_t n = (size_t)frames, c = (size_t)model->info.channel_count, m = (size_t)model->info.frame_count;
     sw__layout l = {memory, 0};
     sw_walk *walk = sw__layout_take(&l, sizeof(sw_walk));
-    float *own = sw__layout_take(&l, n * c * sizeof(float));
+    float *own_padded = sw__layout_take(&l, (n + 2) * c * sizeof(float));
     double *tau = sw__layout_take(&l, m * sizeof(double));
-    int *ref_at = sw__layout_take(&l, n * sizeof(int));
+    float *ref_time = sw__layout_take(&l, n * sizeof(float));
+    float *ref_rate = sw__layout_take(&l, n * sizeof(float));
     float *own_range = sw__layout_take(&l, 2 * c * sizeof(float));
     if (walk) {
-        walk->own = own;
+        walk->own_padded = own_padded;
+        walk->own = own_padded + c;
         walk->tau = tau;
-        walk->ref_at = ref_at;
+        walk->ref_time = ref_time;
+        walk->ref_rate = ref_rate;
         walk->own_range = own_range;
     }
     return l.size;
@@ -102,6 +106,56 @@ sw_result sw__walk_check_values(const sw_walk_desc *desc) {
     return SW_OK;
 }
 
+/* Closes the own cycle at its seam (loop.h: rotation channels to whole turns) and pads it
+ * for the per-frame cubic. */
+static void close_own_cycle(const sw_model *model, sw_walk *walk) {
+    unsigned char angle[SW_MODEL_MAX_CHANNELS];
+    for (int j = 0; j < model->info.joint_count; j++) {
+        const sw_model_joint *joint = &model->joints[j];
+        for (int k = 0; k < joint->channel_count; k++) angle[joint->first_channel + k] = joint->channels[k] >= 3;
+    }
+    sw__loop_close(walk->own, walk->frames, walk->channels, (size_t)walk->channels, angle);
+    sw__loop_pad(walk->own, walk->frames, walk->channels, walk->own_padded);
+}
+
+/* Passes of the [1 2 1] / 4 kernel over the inverse time map: the DTW path moves in whole
+ * steps, and its inverse sampled at the own frames has corners a frame or so apart; four
+ * passes (a spread of 1.4 own frames) round them off without moving the map by more than a
+ * fraction of a frame. */
+enum { TIME_MAP_SMOOTHING = 4 };
+
+/* The inverse time map at every own frame, w(n) = tau^-1(n), smoothed with its ends pinned
+ * (both cycles start and end at a right-foot contact), and the slopes of the monotone cubic
+ * Hermite through it: the harmonic mean of the neighbouring secants (Fritsch and Butland),
+ * periodic across the seam, so w is C1 and strictly increasing and the difference vector
+ * read at w(t) has no corners from the warp. */
+static void inverse_time_map(sw_walk *walk) {
+    const int N = walk->frames, M = walk->ref_frames;
+    const double *tau = walk->tau;
+    float *w = walk->ref_time, *rate = walk->ref_rate;
+    for (int n = 0, m = 0; n < N; n++) {
+        while (m + 1 < M - 1 && tau[m + 1] <= (double)n) m++;
+        double r = (double)m + ((double)n - tau[m]) / (tau[m + 1] - tau[m]);
+        w[n] = (float)(r < 0.0 ? 0.0 : r > (double)(M - 1) ? (double)(M - 1) : r);
+    }
+    w[0] = 0.0f;
+    w[N - 1] = (float)(M - 1);
+    for (int pass = 0; pass < TIME_MAP_SMOOTHING; pass++) {
+        float previous = w[0];
+        for (int n = 1; n < N - 1; n++) {
+            float here = w[n];
+            w[n] = 0.25f * (previous + 2.0f * here + w[n + 1]);
+            previous = here;
+        }
+    }
+    for (int n = 0; n < N; n++) {
+        /* secants on both sides, across the seam at the ends */
+        float before = n > 0 ? w[n] - w[n - 1] : w[N - 1] - w[N - 2];
+        float after = n < N - 1 ? w[n + 1] - w[n] : w[1] - w[0];
+        rate[n] = before > 0.0f && after > 0.0f ? 2.0f * before * after / (before + after) : 0.0f;
+    }
+}
+
 sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allocator a, sw_walk *walk) {
     const int N = desc->frame_count, C = model->info.channel_count, M = model->info.frame_count;
     walk_layout(model, N, walk);
@@ -112,10 +166,11 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allo
     walk->duration = (double)(N - 1) / (double)desc->frame_rate;
     walk->ground_speed = desc->ground_speed;
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) walk->own[i] = desc->cycle[i];
+    close_own_cycle(model, walk);
     for (int c = 0; c < C; c++) {
         float lo = INFINITY, hi = -INFINITY;
         for (int f = 0; f < N; f++) {
-            float v = desc->cycle[(size_t)f * (size_t)C + (size_t)c];
+            float v = walk->own[(size_t)f * (size_t)C + (size_t)c];
             lo = v < lo ? v : lo;
             hi = v > hi ? v : hi;
         }
@@ -152,12 +207,7 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allo
     a.free(s, a.user);
     if (status != SW__DTW_OK) return status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
     walk->dtw_cost = total / (double)(M + N - 1);
-    /* Where the inverse map starts for each own frame: a per-frame look-up then moves at most
-     * a step or two instead of searching. */
-    for (int n = 0, m = 0; n < N; n++) {
-        while (m + 1 < M - 1 && walk->tau[m + 1] <= (double)n) m++;
-        walk->ref_at[n] = m;
-    }
+    inverse_time_map(walk);
     return SW_OK;
 }
 
@@ -195,6 +245,8 @@ sw_result sw_walk_memory_size(const sw_model *model, int frame_count, size_t *ou
 void sw_walk_destroy(sw_walk *walk) {
     if (walk) walk->allocator.free(walk, walk->allocator.user);
 }
+
+const float *sw_walk_cycle(const sw_walk *walk) { return walk ? walk->own : NULL; }
 
 sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;

@@ -13,9 +13,11 @@ struct sw_walk {
     double duration;         /* T_own, seconds */
     float ground_speed;
     double dtw_cost;
-    float *own;              /* N x C: the level cycle as given */
+    float *own;              /* N x C: the level cycle as given, closed at its seam (loop.h) */
+    float *own_padded;       /* (N + 2) x C: own with a frame before and after, for the cubic */
     double *tau;             /* M: own frame of each reference frame, strictly increasing */
-    int *ref_at;             /* N: the largest m with tau(m) <= n, where the inverse map starts */
+    float *ref_time;         /* N: w(n) = tau^-1(n), the reference time own frame n stands for */
+    float *ref_rate;         /* N: dw/dn at frame n (monotone cubic Hermite slopes) */
     float *own_range;        /* C x 2: min, max of the own cycle */
 };
 

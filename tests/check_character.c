@@ -173,40 +173,85 @@ static double expected_period(const sw_model *model, const sw_walk *walk, double
     return wi.duration * (side.cycle_intercept + side.cycle_slope * slope) / side.cycle_intercept;
 }
 
-/* The independent computation of METHOD.md 4-5 in double from the public data: the own
- * cycle linearly interpolated at t = p (N - 1), plus slope x sum_k slope_k e_k at the
- * reference time tau^-1(t) (sw_time_map_invert), linearly interpolated between reference
- * frames. No clamping of the slope, no limits. */
-static void reference_pose(const sw_model *model, const sw_walk *walk, const cycle_data *cycle, double phase,
-                           double slope, double *out) {
+/* The closing window of a cycle of F frames (docs/runtime.md, "Seamless loops"). */
+static int closing_window(int F) { return (F - 1 + 5) / 10 > 2 ? (F - 1 + 5) / 10 : 2; }
+
+/* Row r (-1..F) of a closed cycle of F rows, periodic across the seam: row -1 is row F-2 less
+ * the cycle's wrap (row F-1 - row 0), row F is row 1 plus it. */
+static double periodic_row(const float *x, int F, int C, int r, int c) {
+    double wrap = (double)x[(size_t)(F - 1) * C + c] - (double)x[c];
+    if (r < 0) return x[(size_t)(F - 2) * C + c] - wrap;
+    if (r > F - 1) return x[(size_t)C + c] + wrap;
+    return x[(size_t)r * C + c];
+}
+
+/* The inverse time map at own frame time t as docs/runtime.md states it, in double: w(n) =
+ * tau^-1(n) at every own frame (sw_time_map_invert), four passes of [1 2 1] / 4 with the ends
+ * pinned, then the cubic Hermite whose slopes are the harmonic means of the neighbouring
+ * secants (periodic at the seam). */
+static double reference_time_at(const sw_walk *walk, int M, int N, double t) {
+    sw_walk_info wi;
+    sw_walk_get_info(walk, &wi);
+    double *w = malloc((size_t)N * sizeof *w);
+    for (int n = 0; n < N; n++) w[n] = sw_time_map_invert(wi.time_map, M, (double)n);
+    w[0] = 0.0;
+    w[N - 1] = M - 1;
+    for (int pass = 0; pass < 4; pass++) {
+        double previous = w[0];
+        for (int n = 1; n < N - 1; n++) {
+            double here = w[n];
+            w[n] = 0.25 * (previous + 2.0 * here + w[n + 1]);
+            previous = here;
+        }
+    }
+    int i = (int)floor(t);
+    if (i > N - 2) i = N - 2;
+    double slope[2];
+    for (int k = 0; k < 2; k++) {
+        int n = i + k;
+        double before = n > 0 ? w[n] - w[n - 1] : w[N - 1] - w[N - 2];
+        double after = n < N - 1 ? w[n + 1] - w[n] : w[1] - w[0];
+        slope[k] = 2.0 * before * after / (before + after);
+    }
+    double f = t - i, h00 = 2 * f * f * f - 3 * f * f + 1, h10 = f * f * f - 2 * f * f + f, h01 = 3 * f * f - 2 * f * f * f,
+           h11 = f * f * f - f * f;
+    double r = h00 * w[i] + h10 * slope[0] + h01 * w[i + 1] + h11 * slope[1];
+    free(w);
+    return r < 0.0 ? 0.0 : r > M - 1 ? M - 1 : r;
+}
+
+/* The independent computation of METHOD.md 4-5 in double from the public data, evaluated as
+ * docs/runtime.md says: the walk's cycle (closed at its seam) as a Catmull-Rom spline at
+ * t = p (N - 1), plus slope x the model's difference vector (closed too) as a uniform cubic
+ * B-spline at the reference time w(t) (reference_time_at), both periodic across the seam. No
+ * clamping of the slope, no limits. */
+static void reference_pose(const sw_model *model, const sw_walk *walk, double phase, double slope, double *out) {
     sw_model_info info;
     sw_model_get_info(model, &info);
     sw_walk_info wi;
     sw_walk_get_info(walk, &wi);
-    const int C = info.channel_count, M = info.frame_count, N = cycle->frames;
+    const int C = info.channel_count, M = info.frame_count, N = wi.frame_count;
+    const float *own = sw_walk_cycle(walk);
     double t = phase * (N - 1);
     int i = (int)floor(t);
     if (i > N - 2) i = N - 2;
-    double f = t - i;
+    double f = t - i, cr[4] = {0.5 * (-f * f * f + 2 * f * f - f), 0.5 * (3 * f * f * f - 5 * f * f + 2),
+                                0.5 * (-3 * f * f * f + 4 * f * f + f), 0.5 * (f * f * f - f * f)};
     for (int c = 0; c < C; c++) {
-        double a = cycle->values[(size_t)i * C + c], b = cycle->values[(size_t)(i + 1) * C + c];
-        out[c] = a + f * (b - a);
+        out[c] = 0.0;
+        for (int k = 0; k < 4; k++) out[c] += cr[k] * periodic_row(own, N, C, i - 1 + k, c);
     }
-    sw_model_side side;
-    if (slope == 0.0 || !get_side(model, slope, &side)) return;
-    double r = sw_time_map_invert(wi.time_map, M, t);
+    if (slope == 0.0) return;
+    const float *D = sw_model_direction(model, slope < 0.0 ? 1 : 0);
+    if (!D) return;
+    double r = reference_time_at(walk, M, N, t);
     int m = (int)floor(r);
     if (m > M - 2) m = M - 2;
-    double g = r - m;
-    for (int c = 0; c < C; c++) {
-        double da = 0.0, db = 0.0;
-        for (int k = 0; k < side.component_count; k++) {
-            const float *e = side.components + (size_t)k * M * C;
-            da += side.slope[k] * e[(size_t)m * C + c];
-            db += side.slope[k] * e[(size_t)(m + 1) * C + c];
-        }
-        out[c] += slope * (da + g * (db - da));
-    }
+    double g = r - m, h = 1.0 - g;
+    double bs[4] = {h * h * h / 6.0, (3 * g * g * g - 6 * g * g + 4) / 6.0, (-3 * g * g * g + 3 * g * g + 3 * g + 1) / 6.0,
+                    g * g * g / 6.0};
+    for (int c = 0; c < C; c++)
+        for (int k = 0; k < 4; k++) out[c] += slope * bs[k] * periodic_row(D, M, C, m - 1 + k, c);
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -236,7 +281,7 @@ START_TEST(test_level_is_own_walk) {
                  * up to the phase error, 1e-6 x (N-1) frames x at most a few degrees per frame,
                  * plus float rounding of values under 360: far below 1e-4. */
                 sw_character_pose(ch, pose, (size_t)fx.C);
-                double d = max_abs_diff(pose, fx.own.values + (size_t)k * C, C);
+                double d = max_abs_diff(pose, sw_walk_cycle(walks[w]) + (size_t)k * C, C);
                 if (d > worst) worst = d;
             }
             sw_character_update(ch, dt, 0.0f);
@@ -246,6 +291,146 @@ START_TEST(test_level_is_own_walk) {
         sw_character_destroy(ch);
     }
     free(pose);
+}
+END_TEST
+
+/* 1 for the rotation channels of the model's skeleton (angle[c]). */
+static void rotation_channels(const sw_model *model, unsigned char *angle) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    for (int j = 0; j < info.joint_count; j++) {
+        sw_model_joint joint;
+        ck_assert_int_eq(sw_model_get_joint(model, j, &joint), SW_OK);
+        for (int k = 0; k < joint.channel_count; k++) angle[joint.first_channel + k] = joint.channels[k] >= 3;
+    }
+}
+
+/* What closing at the seam promises (docs/runtime.md, "Seamless loops"), for a closed cycle
+ * `closed` of the raw cycle `raw` (F rows of C): rows outside the two windows are the raw
+ * rows exactly; the ends meet (whole turns on rotation channels); the second difference across
+ * the seam is the mean of its neighbours'; nothing moves by more than the correction's bound.
+ * Returns the largest end-to-end difference the raw cycle had, so a caller can see the check
+ * was not vacuous. */
+static double expect_closed(const float *raw, const float *closed, int F, int C, const unsigned char *angle) {
+    const int W = closing_window(F);
+    /* h1(u) = u (1 - u)^2 peaks at 4/27; the correction's slope term is 0.5 excess / (W h1(1/W))
+     * times W h1(u), so it moves a row by at most 0.5 |excess| (4/27) / h1(1/W). */
+    const double h1_first = (1.0 / W) * (1.0 - 1.0 / W) * (1.0 - 1.0 / W);
+    double largest_gap = 0.0;
+    for (int c = 0; c < C; c++) {
+        for (int f = W + 1; f <= F - 2 - W; f++)
+            ck_assert_msg(closed[(size_t)f * C + c] == raw[(size_t)f * C + c], "row %d channel %d moved", f, c);
+        const float *x = raw + c, *y = closed + c;
+        double gap = (double)x[(size_t)(F - 1) * C] - x[0], wrap = angle[c] ? 360.0 * round(gap / 360.0) : 0.0;
+        largest_gap = fmax(largest_gap, fabs(gap - wrap));
+        double joined = (double)y[(size_t)(F - 1) * C] - y[0] - wrap;
+        /* float rows of values under a few hundred: 1e-4 */
+        ck_assert_msg(fabs(joined) < 1e-4, "channel %d: the ends differ by %g after closing", c, joined);
+        double second[3];
+        second[0] = (double)y[2 * (size_t)C] - 2.0 * y[C] + y[0];
+        second[1] = ((double)y[C] - y[0]) - ((double)y[(size_t)(F - 1) * C] - y[(size_t)(F - 2) * C]);
+        second[2] = (double)y[(size_t)(F - 1) * C] - 2.0 * y[(size_t)(F - 2) * C] + y[(size_t)(F - 3) * C];
+        ck_assert_msg(fabs(second[1] - 0.5 * (second[0] + second[2])) < 2e-4,
+                      "channel %d: the seam's second difference %g, its neighbours' %g and %g", c, second[1], second[0],
+                      second[2]);
+        double excess = ((double)x[C] - x[0]) - ((double)x[(size_t)(F - 1) * C] - x[(size_t)(F - 2) * C]) -
+                        0.5 * (((double)x[2 * (size_t)C] - 2.0 * x[C] + x[0]) +
+                               ((double)x[(size_t)(F - 1) * C] - 2.0 * x[(size_t)(F - 2) * C] + x[(size_t)(F - 3) * C]));
+        double bound = 0.5 * fabs(gap - wrap) + 0.5 * fabs(excess) * (4.0 / 27.0) / h1_first + 1e-4;
+        for (int f = 0; f < F; f++)
+            ck_assert_msg(fabs((double)y[(size_t)f * C] - x[(size_t)f * C]) <= bound, "row %d channel %d moved by %g > %g",
+                          f, c, fabs((double)y[(size_t)f * C] - x[(size_t)f * C]), bound);
+    }
+    return largest_gap;
+}
+
+START_TEST(test_cycle_closed_at_seam) {
+    const int C = fx.C, N = fx.own.frames, M = fx.up_info.frame_count;
+    unsigned char angle[256];
+    rotation_channels(fx.up, angle);
+    const float *closed = sw_walk_cycle(fx.up_walk);
+    ck_assert_ptr_nonnull(closed);
+    ck_assert_ptr_null(sw_walk_cycle(NULL));
+    double gap = expect_closed(fx.own.values, closed, N, C, angle);
+    fprintf(stderr, "character seam: the captured cycle's ends differ by up to %.3f (degrees or cm)\n", gap);
+    ck_assert_msg(gap > 0.05, "the fixture's cycle closes already (%g): the test would prove nothing", gap);
+    /* A closed cycle binds to itself: the correction is 0 when there is nothing to close (to
+     * the float rounding of the one pass, 1e-4). */
+    cycle_data again = {N, fx.own.rate, malloc((size_t)N * C * sizeof(float))};
+    memcpy(again.values, closed, (size_t)N * C * sizeof(float));
+    sw_walk *w2 = make_walk(fx.up, &again);
+    ck_assert_msg(max_abs_diff(sw_walk_cycle(w2), closed, N * C) < 1e-4, "closing a closed cycle moved it");
+    sw_walk_destroy(w2);
+    free(again.values);
+    /* The difference vector: the sum of the side's lines and components away from its ends,
+     * closed at them. */
+    sw_model_side side;
+    ck_assert_int_eq(sw_model_get_side(fx.up, 0, &side), SW_OK);
+    float *sum = malloc((size_t)M * C * sizeof *sum);
+    for (size_t i = 0; i < (size_t)M * C; i++) {
+        double d = 0.0;
+        for (int k = 0; k < side.component_count; k++) d += side.slope[k] * side.components[(size_t)k * M * C + i];
+        sum[i] = (float)d;
+    }
+    unsigned char none[256] = {0};
+    /* The load sums in double in the same order and rounds once, as here: away from the ends
+     * the two are the same floats. */
+    expect_closed(sum, sw_model_direction(fx.up, 0), M, C, none);
+    free(sum);
+}
+END_TEST
+
+/* The loop has no hitch at any slope: played at its own frame rate for three cycles, the
+ * largest second difference of any leg channel at a seam (the frames on both sides of each
+ * wrap) is no larger than the largest anywhere else (issue 9, goal 1). Uphill 0 to 30 (30
+ * extrapolated) and downhill to -10 on the two-sided model. */
+static double seam_ratio(const sw_model *model, const sw_walk *walk, float slope) {
+    const int C = fx.C;
+    sw_character_desc cd = {0};
+    cd.walk = walk;
+    cd.start_slope = slope;
+    cd.extrapolation = 2.0f;
+    sw_character *ch = NULL;
+    ck_assert_int_eq(sw_character_create(model, &cd, &ch), SW_OK);
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    const float dt = (float)(1.0 / fx.own.rate);
+    int frames = (int)ceil(3.0 * st.cycle_duration / dt);
+    float *x = malloc((size_t)frames * C * sizeof *x), previous = 0.0f;
+    char *wrap = calloc((size_t)frames, 1);
+    for (int f = 0; f < frames; f++) {
+        if (f) sw_character_update(ch, dt, slope);
+        sw_character_get_state(ch, &st);
+        wrap[f] = f > 0 && st.phase < previous;
+        previous = st.phase;
+        sw_character_pose(ch, x + (size_t)f * C, (size_t)C);
+    }
+    double at_seam = 0.0, elsewhere = 0.0;
+    for (int f = 1; f + 1 < frames; f++) {
+        int near = wrap[f] || wrap[f + 1] || (f > 1 && wrap[f - 1]);
+        for (int q = 0; q < fx.leg_count; q++) {
+            int c = fx.leg[q];
+            double d2 = fabs((double)x[(size_t)(f + 1) * C + c] - 2.0 * x[(size_t)f * C + c] + x[(size_t)(f - 1) * C + c]);
+            if (near) at_seam = fmax(at_seam, d2);
+            else elsewhere = fmax(elsewhere, d2);
+        }
+    }
+    free(x);
+    free(wrap);
+    sw_character_destroy(ch);
+    return at_seam / elsewhere;
+}
+
+START_TEST(test_seamless_at_every_slope) {
+    const float up[] = {0.0f, 10.0f, 20.0f, 30.0f}, down[] = {-5.0f, -10.0f};
+    double worst = 0.0;
+    for (int k = 0; k < 4; k++) {
+        double r = seam_ratio(fx.up, fx.up_walk, up[k]);
+        fprintf(stderr, "character seam kink at %4.0f deg: %.2f x the largest elsewhere\n", (double)up[k], r);
+        worst = fmax(worst, r);
+    }
+    for (int k = 0; k < 2; k++) worst = fmax(worst, seam_ratio(fx.two, fx.two_walk, down[k]));
+    ck_assert_msg(worst <= 1.0, "a seam kinks %.2f x the largest kink elsewhere", worst);
 }
 END_TEST
 
@@ -265,7 +450,7 @@ static double agreement(const sw_model *model, const sw_walk *walk, float slope)
         float p = j < 1000 ? (float)((j + 0.37) / 1000.0) : (float)((double)(j - 1000) / (N - 1));
         sw_character *ch = make_character(model, walk, p, slope);
         sw_character_pose(ch, pose, (size_t)fx.C);
-        reference_pose(model, walk, &fx.own, (double)p, slope, want);
+        reference_pose(model, walk, (double)p, slope, want);
         for (int c = 0; c < C; c++) worst = fmax(worst, fabs(pose[c] - want[c]));
         sw_character_destroy(ch);
     }
@@ -279,7 +464,7 @@ static double agreement(const sw_model *model, const sw_walk *walk, float slope)
         sw_character_pose(ch, pose, (size_t)fx.C);
         /* The state's float phase is within 6e-8 of the runtime's double one: 1e-5 frames,
          * 1e-4 degrees at the steepest channel's few degrees per frame at most. */
-        reference_pose(model, walk, &fx.own, (double)st.phase, slope, want);
+        reference_pose(model, walk, (double)st.phase, slope, want);
         for (int c = 0; c < C; c++) worst = fmax(worst, fabs(pose[c] - want[c]));
     }
     sw_character_destroy(ch);
@@ -306,8 +491,8 @@ START_TEST(test_agrees_with_method) {
     double *level = malloc((size_t)C * sizeof *level), *slope20 = malloc((size_t)C * sizeof *slope20);
     double biggest = 0.0;
     for (int j = 0; j < 100; j++) {
-        reference_pose(fx.up, fx.up_walk, &fx.own, j / 100.0, 0.0, level);
-        reference_pose(fx.up, fx.up_walk, &fx.own, j / 100.0, 20.0, slope20);
+        reference_pose(fx.up, fx.up_walk, j / 100.0, 0.0, level);
+        reference_pose(fx.up, fx.up_walk, j / 100.0, 20.0, slope20);
         for (int c = 0; c < C; c++) biggest = fmax(biggest, fabs(slope20[c] - level[c]));
     }
     ck_assert_msg(biggest > 1.0, "the 20-degree change is only %g degrees", biggest);
@@ -332,7 +517,7 @@ START_TEST(test_whole_turns_bind_alike) {
     int changed = 0;
     for (int j = 0; j < fx.J; j++) {
         sw_model_joint joint;
-        ck_assert(sw_model_get_joint(fx.up, j, &joint));
+        ck_assert_int_eq(sw_model_get_joint(fx.up, j, &joint), SW_OK);
         for (int k = 0; k < joint.channel_count; k++) {
             if (joint.channels[k] < 3) continue; /* positions */
             int c = joint.first_channel + k;
@@ -460,50 +645,52 @@ END_TEST
  * 4. Slope ramps and steps give no pop
  * ------------------------------------------------------------------------------------- */
 
-/* What bounds a frame-to-frame change of the pose P(p, s) = own(p) + s D(w(p)), per channel
- * (all in own frames t = p (N - 1)):
- *   P(p1, s1) - P(p0, s0) = [own(t1) - own(t0)] + s1 [D(w(t1)) - D(w(t0))] + (s1 - s0) D(w(t0)),
- * so |change| <= dt_frames (L_own + |s1| L_D) + |s1 - s0| max|D| (+ the cycle's own seam
- * |own(N-1) - own(0)| + |s1| |D(M-1) - D(0)| when the phase wraps in between), where L_own is
- * the own cycle's largest change per frame, L_D the largest change of D per own frame (its
- * change per reference frame over the reference frame's length in own frames, from the time
- * map) and dt_frames = (N - 1) dt / T(s1). It is the walk's own bound: a pop (a phase jump, a
- * misplaced warp, a side switched at the wrong time) breaks it. */
+/* What bounds a frame-to-frame change of the pose P(p, s) = own(p) + s D(w(p)), per channel:
+ *   P(p1, s1) - P(p0, s0) = [P(p1, s1) - P(p0, s1)] + (s1 - s0) D(w(p0)),
+ * so |change| <= |p1 - p0| max|dP/dp at s1| + |s1 - s0| max|D|. The pose is smooth in p across
+ * the seam too (docs/runtime.md), so the bound needs no term for a wrap. max|dP/dp| comes from
+ * the independent reference_pose, differenced at 1/8 of an own frame over the whole cycle at
+ * the slopes the test uses, with a tenth of margin for the spacing. It is the walk's own
+ * bound: a pop (a phase jump, a misplaced warp, a side switched at the wrong time, a seam)
+ * breaks it. */
 typedef struct jump_bound {
-    double *L_own, *L_D, *max_D, *seam_own, *seam_D; /* C each */
+    double *rate[2]; /* C each: max |dP/dp| (per cycle) at slope 0 and at 20 */
+    double *max_D;   /* C */
 } jump_bound;
 
 static void jump_bound_make(const sw_model *model, const sw_walk *walk, int side, jump_bound *b) {
     const int C = fx.C, N = fx.own.frames, M = fx.up_info.frame_count;
-    double *all = calloc(5 * (size_t)C, sizeof *all);
-    b->L_own = all;
-    b->L_D = all + C;
+    double *all = calloc(3 * (size_t)C, sizeof *all);
+    b->rate[0] = all;
+    b->rate[1] = all + C;
     b->max_D = all + 2 * C;
-    b->seam_own = all + 3 * C;
-    b->seam_D = all + 4 * C;
-    const float *own = fx.own.values, *D = sw_model_direction(model, side);
+    const float *D = sw_model_direction(model, side);
     ck_assert_ptr_nonnull(D);
-    sw_walk_info wi;
-    sw_walk_get_info(walk, &wi);
-    for (int c = 0; c < C; c++) {
-        for (int i = 0; i + 1 < N; i++)
-            b->L_own[c] = fmax(b->L_own[c], fabs(own[(size_t)(i + 1) * C + c] - own[(size_t)i * C + c]));
+    for (int c = 0; c < C; c++)
         for (int m = 0; m < M; m++) b->max_D[c] = fmax(b->max_D[c], fabs(D[(size_t)m * C + c]));
-        for (int m = 0; m + 1 < M; m++) {
-            double per_ref = fabs(D[(size_t)(m + 1) * C + c] - D[(size_t)m * C + c]);
-            b->L_D[c] = fmax(b->L_D[c], per_ref / (wi.time_map[m + 1] - wi.time_map[m]));
+    double *p0 = malloc((size_t)C * sizeof *p0), *p1 = malloc((size_t)C * sizeof *p1);
+    const int steps = 8 * (N - 1);
+    for (int k = 0; k < 2; k++) {
+        double slope = k ? 20.0 : 0.0;
+        reference_pose(model, walk, 0.0, slope, p0);
+        for (int i = 1; i <= steps; i++) {
+            reference_pose(model, walk, (double)i / steps, slope, p1);
+            for (int c = 0; c < C; c++) b->rate[k][c] = fmax(b->rate[k][c], 1.1 * fabs(p1[c] - p0[c]) * steps);
+            memcpy(p0, p1, (size_t)C * sizeof *p0);
         }
-        b->seam_own[c] = fabs(own[(size_t)(N - 1) * C + c] - own[c]);
-        b->seam_D[c] = fabs(D[(size_t)(M - 1) * C + c] - D[c]);
     }
+    free(p0);
+    free(p1);
 }
 
-/* Runs `frames` frames of the slope schedule at 60 Hz and returns the largest ratio of a
- * frame-to-frame change to its bound (over channels and frames); *largest gets the largest
- * change itself. The float margin: 1e-3 degrees (a few float roundings of values < 360). */
+/* Runs `frames` frames of the slope schedule (0..20 degrees) at 60 Hz and returns the
+ * largest ratio of a frame-to-frame change to its bound (over channels and frames); *largest
+ * gets the largest change itself. max|dP/dp| at s1 is taken linearly between its values at 0
+ * and 20 (P is linear in s, so |dP/dp| is at most that). The float margin: 1e-3 degrees (a
+ * few float roundings of values < 360). */
 static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothing, const float *slopes, int frames,
                        double *largest) {
-    const int C = fx.C, N = fx.own.frames;
+    const int C = fx.C;
     const float dt = 1.0f / 60.0f;
     jump_bound b;
     jump_bound_make(model, walk, 0, &b);
@@ -517,19 +704,18 @@ static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothi
     sw_character_state st;
     sw_character_get_state(ch, &st);
     sw_character_pose(ch, prev, (size_t)fx.C);
-    double s0 = st.slope, p0 = st.phase, worst = 0.0;
+    double s0 = st.slope, worst = 0.0;
     *largest = 0.0;
     for (int i = 1; i < frames; i++) {
         sw_character_update(ch, dt, slopes[i]);
         sw_character_get_state(ch, &st);
         sw_character_pose(ch, pose, (size_t)fx.C);
         double s1 = st.slope;
-        ck_assert(s1 >= 0.0);
-        double dt_frames = (N - 1) * (double)dt / expected_period(model, walk, s1);
-        int wrapped = st.phase < p0;
+        ck_assert(s1 >= 0.0 && s1 <= 20.0);
+        double dp = (double)dt / expected_period(model, walk, s1), u = s1 / 20.0;
         for (int c = 0; c < C; c++) {
-            double bound = dt_frames * (b.L_own[c] + s1 * b.L_D[c]) + fabs(s1 - s0) * b.max_D[c] + 1e-3;
-            if (wrapped) bound += b.seam_own[c] + s1 * b.seam_D[c];
+            double rate = (1.0 - u) * b.rate[0][c] + u * b.rate[1][c];
+            double bound = dp * rate + fabs(s1 - s0) * b.max_D[c] + 1e-3;
             double change = fabs(pose[c] - prev[c]);
             ck_assert_msg(change <= bound, "frame %d channel %d: a jump of %g degrees, the bound is %g", i, c, change,
                           bound);
@@ -538,11 +724,10 @@ static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothi
         }
         memcpy(prev, pose, (size_t)C * sizeof *pose);
         s0 = s1;
-        p0 = st.phase;
     }
     free(prev);
     free(pose);
-    free(b.L_own);
+    free(b.rate[0]);
     sw_character_destroy(ch);
     return worst;
 }
@@ -832,15 +1017,15 @@ END_TEST
 
 START_TEST(test_limits) {
     const int C = fx.C, N = fx.own.frames;
-    const float *ranges = sw_model_channel_ranges(fx.up);
+    const float *ranges = sw_model_channel_ranges(fx.up), *own = sw_walk_cycle(fx.up_walk);
     double *lo = malloc((size_t)C * sizeof *lo), *hi = malloc((size_t)C * sizeof *hi);
     const double margin = 10.0; /* the default limit_margin */
     for (int c = 0; c < C; c++) {
         lo[c] = ranges[2 * c];
         hi[c] = ranges[2 * c + 1];
         for (int f = 0; f < N; f++) {
-            lo[c] = fmin(lo[c], fx.own.values[(size_t)f * C + c]);
-            hi[c] = fmax(hi[c], fx.own.values[(size_t)f * C + c]);
+            lo[c] = fmin(lo[c], own[(size_t)f * C + c]);
+            hi[c] = fmax(hi[c], own[(size_t)f * C + c]);
         }
         lo[c] -= margin;
         hi[c] += margin;
@@ -919,6 +1104,10 @@ START_TEST(test_limits) {
     cd.limits = 1;
     sw_character *ch = NULL;
     ck_assert_int_eq(sw_character_create(fx.up, &cd, &ch), SW_OK);
+    /* Closing is the same for a cycle shifted by a constant: the odd walk plays the closed
+     * own walk shifted. */
+    for (int f = 0; f < N; f++)
+        for (int c = 0; c < C; c++) odd[(size_t)f * C + c] += own[(size_t)f * C + c] - fx.own.values[(size_t)f * C + c];
     for (int f = 0; f < N - 1; f++) {
         sw_character_pose(ch, on, (size_t)fx.C);
         ck_assert_msg(max_abs_diff(on, odd + (size_t)f * C, C) < 1e-4, "frame %d: the own walk was clamped", f);
@@ -986,12 +1175,12 @@ START_TEST(test_no_allocation_per_frame) {
     ck_assert_int_eq(sw_walk_memory_size(fx.up, fx.own.frames, &bytes, &scratch), SW_OK);
     ck_assert_uint_eq(bytes, walk_count.sizes[0]);
     ck_assert_uint_eq(scratch, walk_count.sizes[1]);
-    /* The header's formula: 4 N C + 8 M + 4 N + 8 C, each array rounded up to 16, plus the
-     * walk's own struct (under 256 bytes). */
+    /* The header's formula: 4 (N + 2) C + 8 M + 8 N + 8 C, each array rounded up to 16, plus
+     * the walk's own struct (under 256 bytes). */
     {
         size_t N = (size_t)fx.own.frames, Cs = (size_t)C, M = (size_t)fx.up_info.frame_count;
 #define UP16(n) (((n) + 15u) & ~(size_t)15u)
-        size_t arrays = UP16(4 * N * Cs) + UP16(8 * M) + UP16(4 * N) + UP16(8 * Cs);
+        size_t arrays = UP16(4 * (N + 2) * Cs) + UP16(8 * M) + 2 * UP16(4 * N) + UP16(8 * Cs);
 #undef UP16
         ck_assert_uint_gt(bytes, arrays);
         ck_assert_uint_lt(bytes, arrays + 256);
@@ -1839,6 +2028,8 @@ Suite *sw_character_suite(void) {
     tcase_add_unchecked_fixture(tc, fixture_setup, fixture_teardown);
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_level_is_own_walk);
+    tcase_add_test(tc, test_cycle_closed_at_seam);
+    tcase_add_test(tc, test_seamless_at_every_slope);
     tcase_add_test(tc, test_agrees_with_method);
     tcase_add_test(tc, test_whole_turns_bind_alike);
     tcase_add_test(tc, test_cycle_duration);

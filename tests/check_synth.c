@@ -118,11 +118,15 @@ static void synth_ok(const sw_bvh *in, double slope, int cycles, sw_bvh *out, sw
 
 /* Angles equal to 1e-4 degree (the level cycle is kept in floats: 2^-24 x 180 = 1e-5) and root
  * positions to 1e-3 cm (floats of the prepared, travel-free root: 2^-24 x 100 cm = 6e-6 cm,
- * the travel put back in double). Channels 0-2 are the root's position. */
+ * the travel put back in double). Channels 0-2 are the root's position. The frames within
+ * the closing window of either end of the cycle (a tenth of it: the runtime closes the bound
+ * cycle at its seam, docs/runtime.md, which check_character holds to its bounds) are not
+ * compared. */
 static void expect_same_frames(const sw_bvh *got, int from, const sw_bvh *want, int want_from, int count,
                                int compare_root_rotation_as_matrix) {
     double worst_angle = 0, worst_position = 0;
-    for (int f = 0; f < count; f++) {
+    const int window = count / 10 > 2 ? count / 10 : 2;
+    for (int f = window + 1; f < count - window; f++) {
         const double *a = got->values + (size_t)(from + f) * 66, *b = want->values + (size_t)(want_from + f) * 66;
         for (int c = 0; c < 66; c++) {
             if (compare_root_rotation_as_matrix && c >= 3 && c < 6) continue;
@@ -143,11 +147,11 @@ static void expect_same_frames(const sw_bvh *got, int from, const sw_bvh *want, 
                 for (int j = 0; j < 3; j++) ck_assert_double_eq_tol(ma[i][j], mb[i][j], 1e-4 * PI / 180.0);
         }
     }
-    printf("slope 0: %d frames equal to %.2g deg and %.2g cm\n", count, worst_angle, worst_position);
+    printf("slope 0: %d frames equal to %.2g deg and %.2g cm\n", count - 2 * window - 1, worst_angle, worst_position);
 }
 
-/* At slope 0 the output's first N-1 frames are the input cycle's frames first_frame..: the
- * runtime adds 0 x D and the cycle keeps its own length. */
+/* At slope 0 the output's first N-1 frames are the input cycle's frames first_frame.. (away
+ * from the seam's closing window): the runtime adds 0 x D and the cycle keeps its own length. */
 START_TEST(slope_0_reproduces_a_treadmill_walk) {
     need_model();
     sw_level_cycle lc;

@@ -275,7 +275,9 @@ SW_API const float *sw_model_channel_ranges(const sw_model *model); /* C pairs (
 
 /* The difference vector per unit of the parameter of one side, precomputed at load:
  * D(m) = sum_k slope_k e_k(m), M x C frame-major, so that delta(theta) = theta * D on that side
- * (METHOD.md 4: (score_k(theta) - score_k(0)) = slope_k theta). NULL when the side is absent. */
+ * (METHOD.md 4: (score_k(theta) - score_k(0)) = slope_k theta), closed at its seam as a bound
+ * cycle is (sw_walk_create): within a tenth of the cycle of either end it differs from the
+ * sum by the correction that makes D(M-1) meet D(0). NULL when the side is absent. */
 SW_API const float *sw_model_direction(const sw_model *model, int side);
 
 /* ---------------------------------------------------------------------------------------
@@ -368,7 +370,12 @@ typedef struct sw_walk_desc {
 /*
  * Binds a level cycle to a model. The cycle is copied; desc->cycle may be freed afterwards.
  * The layout is checked before any value of the cycle is read: only frame_count x
- * channel_count floats are ever read from desc->cycle.
+ * channel_count floats are ever read from desc->cycle. The copy is closed at its seam (a
+ * captured cycle never ends exactly where it began): the frames within a tenth of the cycle
+ * of either end move by a correction that fades out over that window, so that the last frame
+ * meets the first (rotation channels to whole turns) and the curvature across the seam is
+ * that of its neighbours; a cycle that closes already keeps its values (sw_walk_cycle gives
+ * the copy).
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a desc or layout size this library does not know,
  * counts out of range, a rate out of range, half an allocator, a DTW run limit that cannot
  * stretch the model's M frames onto N), SW_ERROR_LAYOUT_MISMATCH (channel_count or the layout
@@ -386,7 +393,7 @@ SW_API void sw_walk_destroy(sw_walk *walk);
 
 /*
  * The bytes sw_walk_create asks its allocator for, for a cycle of frame_count frames:
- * *out_bytes for the walk (4 N C + 8 M + 4 N + 8 C bytes, each array rounded up to 16, plus
+ * *out_bytes for the walk (4 (N + 2) C + 8 M + 8 N + 8 C bytes, each array rounded up to 16, plus
  * a header of about a hundred bytes; N frames, M and C the model's), *out_scratch_bytes for
  * the alignment's temporary block (about 12 M N + 8 (M + N) (C + W) bytes, W the weighted
  * channels: the DTW's cost and step tables and double copies of both cycles). Either output
@@ -407,6 +414,11 @@ typedef struct sw_walk_info {
 /* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
 SW_API sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
 
+/* The cycle the walk plays: N x C floats, frame-major, the desc's cycle closed at its seam
+ * (see sw_walk_create); at slope 0 a character's pose at own frame n is row n. Points into
+ * the walk; NULL for NULL. */
+SW_API const float *sw_walk_cycle(const sw_walk *walk);
+
 /* ---------------------------------------------------------------------------------------
  * Characters: one walking instance, updated every frame
  *
@@ -414,7 +426,10 @@ SW_API sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
  * T(slope) = T_own * T_line(slope) / T_line(0); sw_character_pose(ch, out, C) writes the pose
  * at the phase p: the own level walk at p plus slope * D(w(p)), where w(p) = tau^-1(p (N - 1))
  * is the reference time the own frame stands for (the inverse time warp: the character keeps
- * its own timing inside the cycle).
+ * its own timing inside the cycle). Every piece is smooth in the phase, across frames and
+ * across the loop's seam (docs/runtime.md, "Every frame"): the own cycle (closed at its
+ * seam) is a Catmull-Rom spline through its frames, w a monotone cubic through the inverse
+ * time map, D (closed at its seam too) a uniform cubic B-spline over its reference frames.
  *
  * An engine whose own graph owns time drives the phase instead: sw_character_update_slope
  * each frame (the slope filter alone), then sw_character_set_phase or
