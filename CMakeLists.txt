@@ -54,8 +54,11 @@ set(SW_RUNTIME_SOURCES
   src/layout.c
   src/dtw_core.c
   src/loop.c
+  src/legs.c
   src/walk.c
-  src/character.c)
+  src/character.c
+  src/contacts.c
+  src/foot_ik.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
 add_library(slopewalk_static STATIC ${SW_RUNTIME_SOURCES})
 # While the major version is 0 every minor version may break the ABI, so the soname carries

@@ -26,6 +26,15 @@ static double duration_ratio(const sw_model *model, float slope) {
     return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
 }
 
+/* stride(slope) / stride(0) from the model's stride line, kept within [1/4, 4] as the
+ * duration ratio is; 1 where the model carries no stride line. */
+static double stride_ratio(const sw_model *model, float slope) {
+    const sw__stride_line *line = &model->stride[slope < 0.0f ? 1 : 0];
+    if (!line->known || slope == 0.0f) return 1.0;
+    double ratio = (line->intercept + line->slope * (double)slope) / line->intercept;
+    return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
+}
+
 /* Reads and checks a character desc under the growth rule: *out the caller's desc, *bind its
  * binding desc when it binds one (the cycle's values not yet read). */
 static sw_result read_desc(const sw_model *model, const sw_character_desc *desc, sw_character_desc *out,
@@ -80,7 +89,7 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
     sw_character_desc d;
     sw_walk_desc bind;
     sw_result r = read_desc(model, desc, &d, &bind);
-    if (r == SW_OK && d.bind) r = sw__walk_check_values(&bind);
+    if (r == SW_OK && d.bind) r = sw__walk_check_values(model, &bind);
     if (r != SW_OK) return r;
     const int C = model->info.channel_count;
     sw_allocator a = sw__allocator_or_default(d.allocator);
@@ -168,12 +177,21 @@ static void advance(sw_character *ch, double cycles) {
 
 /* The whole update: the slope, then the phase by dt / T(slope). */
 static void update(sw_character *ch, float dt, float slope) {
-    if (step_slope(ch, dt, slope)) advance(ch, (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope)));
+    ch->last_step = 0.0;
+    if (step_slope(ch, dt, slope)) {
+        ch->last_step = (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope));
+        advance(ch, ch->last_step);
+    }
 }
 
-static void set_phase(sw_character *ch, float phase) {
+/* Puts the phase at `phase` (modulo 1); the step it went is the difference taken the short
+ * way round, in [-1/2, 1/2). */
+static void set_phase(sw_character *ch, double phase) {
+    double before = ch->phase;
     ch->phase = 0.0;
-    advance(ch, (double)phase);
+    advance(ch, phase);
+    double step = ch->phase - before;
+    ch->last_step = step - floor(step + 0.5);
 }
 
 sw_result sw_character_update(sw_character *ch, float dt, float slope) {
@@ -190,19 +208,20 @@ sw_result sw_character_update_slope(sw_character *ch, float dt, float slope) {
 
 sw_result sw_character_set_phase(sw_character *ch, float phase) {
     if (!ch || !isfinite(phase)) return SW_ERROR_INVALID_ARGUMENT;
-    set_phase(ch, phase);
+    set_phase(ch, (double)phase);
     return SW_OK;
 }
 
 sw_result sw_character_advance_phase(sw_character *ch, float delta) {
     if (!ch || !isfinite(delta)) return SW_ERROR_INVALID_ARGUMENT;
+    ch->last_step = (double)delta;
     advance(ch, (double)delta);
     return SW_OK;
 }
 
 sw_result sw_character_sync(sw_character *follower, const sw_character *leader) {
     if (!follower || !leader) return SW_ERROR_INVALID_ARGUMENT;
-    follower->phase = leader->phase;
+    set_phase(follower, leader->phase);
     return SW_OK;
 }
 
@@ -467,8 +486,19 @@ sw_result sw_character_get_state(const sw_character *ch, sw_character_state *out
     out->slope = ch->slope;
     out->cycle_duration = (float)(ch->walk->duration * ratio);
     out->time_scale = (float)(1.0 / ratio);
-    out->root_speed = (float)((double)ch->walk->ground_speed / ratio);
+    out->root_speed = (float)((double)ch->walk->ground_speed * stride_ratio(ch->model, ch->slope) / ratio);
     out->clamped = ch->clamped;
+    return SW_OK;
+}
+
+sw_result sw_character_root_motion(const sw_character *ch, float out_displacement[3]) {
+    if (!ch || !out_displacement) return SW_ERROR_INVALID_ARGUMENT;
+    const sw_walk *w = ch->walk;
+    double stride = (double)w->ground_speed * w->duration * stride_ratio(ch->model, ch->slope);
+    double along = stride * ch->last_step, angle = (double)ch->slope * (3.14159265358979323846 / 180.0);
+    out_displacement[0] = 0.0f;
+    out_displacement[1] = (float)(along * sin(angle));
+    out_displacement[2] = (float)(along * cos(angle));
     return SW_OK;
 }
 
@@ -526,7 +556,7 @@ sw_result sw_pose_job_run(const sw_pose_job *job) {
         float slope = slopes ? slopes[i] : ch->requested;
         if (phases) {
             step_slope(ch, dt, slope);
-            set_phase(ch, phases[i]);
+            set_phase(ch, (double)phases[i]);
         } else {
             update(ch, dt, slope);
         }

@@ -15,6 +15,21 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "slopewalk/slopewalk.h"
+
+/* sw_walk_desc as 0.2 had it, before the feet's fields: a caller built against it sets size to
+ * this struct's sizeof (or 0). */
+typedef struct sw__walk_desc_0_2 {
+    uint32_t size;
+    const float *cycle;
+    size_t channel_count;
+    int frame_count;
+    float frame_rate;
+    float ground_speed;
+    const sw_layout *layout;
+    sw_allocator allocator;
+} sw__walk_desc_0_2;
+
 /* Copies the caller's struct `desc` (its layout sizes: `first` for size 0, and `current`) into
  * `out` (current bytes). Returns 0, leaving out untouched, for a size this library does not know. */
 static inline int sw__desc_read(void *out, const void *desc, size_t first, size_t current) {

@@ -4,6 +4,12 @@
 
 #include "slopewalk/slopewalk.h"
 
+/* A stride length line of one side (the STRD section): units per cycle against the parameter. */
+typedef struct sw__stride_line {
+    int known; /* 0: the file has none for this side */
+    double intercept, slope;
+} sw__stride_line;
+
 struct sw_model {
     sw_allocator allocator;      /* the one that allocated this block */
     sw_model_info info;
@@ -19,6 +25,7 @@ struct sw_model {
                                     the loop's seam (loop.h); or NULL */
     float *direction_padded[2];  /* the same with a frame before and after ((M + 2) x C), for the cubic */
     int has_side[2];
+    sw__stride_line stride[2];   /* by side number */
 };
 
 /* The comparison behind sw_model_check_layout on a layout already read under the growth rule

@@ -11,7 +11,7 @@
 #include "walk_internal.h"
 
 /* A walk's block (sw__layout): the struct, then own padded ((N + 2) x C), tau (M), ref_time
- * and ref_rate (N each), own_range (C x 2). With memory NULL it only measures; else the walk
+ * and ref_rate (N each), own_range (C x 2), offsets (J x 3). With memory NULL it only measures; else the walk
  * stands at memory and its arrays are pointed into the block. Returns the block's size. */
 static size_t walk_layout(const sw_model *model, int frames, void *memory) {
     size_t n = (size_t)frames, c = (size_t)model->info.channel_count, m = (size_t)model->info.frame_count;
@@ -22,7 +22,9 @@ static size_t walk_layout(const sw_model *model, int frames, void *memory) {
     float *ref_time = sw__layout_take(&l, n * sizeof(float));
     float *ref_rate = sw__layout_take(&l, n * sizeof(float));
     float *own_range = sw__layout_take(&l, 2 * c * sizeof(float));
+    float *offsets = sw__layout_take(&l, 3 * (size_t)model->info.joint_count * sizeof(float));
     if (walk) {
+        walk->offsets = offsets;
         walk->own_padded = own_padded;
         walk->own = own_padded + c;
         walk->tau = tau;
@@ -84,7 +86,8 @@ int sw__walk_scratch_size(const sw_model *model, int frames, size_t *out) {
 }
 
 sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw_walk_desc *out) {
-    if (!model || !desc || !SW__DESC_READ(out, desc) || !out->cycle) return SW_ERROR_INVALID_ARGUMENT;
+    if (!model || !desc || !sw__desc_read(out, desc, sizeof(sw__walk_desc_0_2), sizeof *out) || !out->cycle)
+        return SW_ERROR_INVALID_ARGUMENT;
     /* The layout first: nothing of the cycle is read until its row length is the model's. */
     sw_layout layout;
     if (out->layout && !SW__DESC_READ(&layout, out->layout)) return SW_ERROR_INVALID_ARGUMENT;
@@ -94,16 +97,54 @@ sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw
     if (!(out->frame_rate > 0.0f && out->frame_rate <= 10000.0f)) return SW_ERROR_INVALID_ARGUMENT;
     if (!isfinite(out->ground_speed) || out->ground_speed < 0.0f) return SW_ERROR_INVALID_ARGUMENT;
     if (!out->allocator.alloc != !out->allocator.free) return SW_ERROR_INVALID_ARGUMENT;
+    const int J = model->info.joint_count;
+    if (out->right_foot < 0 || out->right_foot >= J || out->left_foot < 0 || out->left_foot >= J ||
+        (out->right_foot && out->right_foot == out->left_foot))
+        return SW_ERROR_INVALID_ARGUMENT;
     size_t scratch;
     if (!sw__walk_scratch_size(model, out->frame_count, &scratch)) return SW_ERROR_INVALID_ARGUMENT;
     return SW_OK;
 }
 
-sw_result sw__walk_check_values(const sw_walk_desc *desc) {
+/* The feet the walk uses: the desc's, else the model's (none yet: 0). */
+static void feet_of(const sw_model *model, const sw_walk_desc *desc, int feet[2]) {
+    (void)model;
+    feet[0] = desc->right_foot;
+    feet[1] = desc->left_foot;
+}
+
+sw_result sw__walk_check_values(const sw_model *model, const sw_walk_desc *desc) {
     size_t count = (size_t)desc->frame_count * desc->channel_count;
     for (size_t i = 0; i < count; i++)
         if (!isfinite(desc->cycle[i])) return SW_ERROR_NON_FINITE;
+    const size_t J = (size_t)model->info.joint_count;
+    if (desc->joint_offsets)
+        for (size_t i = 0; i < 3 * J; i++)
+            if (!isfinite(desc->joint_offsets[i])) return SW_ERROR_NON_FINITE;
+    /* Feet the desc names must be legs: a knee and a hip below the root, bones with length. */
+    float offsets[3 * SW_MODEL_MAX_JOINTS];
+    for (size_t i = 0; i < 3 * J; i++)
+        offsets[i] = desc->joint_offsets ? desc->joint_offsets[i] : (float)model->joints[i / 3].offset[i % 3];
+    sw__leg leg;
+    if ((desc->right_foot && !sw__leg_build(model, offsets, desc->right_foot, &leg)) ||
+        (desc->left_foot && !sw__leg_build(model, offsets, desc->left_foot, &leg)))
+        return SW_ERROR_INVALID_ARGUMENT;
     return SW_OK;
+}
+
+/* The joint offsets and, when both feet are known, the legs with their sole's contact points
+ * found on the closed cycle. */
+static void bind_legs(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk) {
+    const size_t J = (size_t)model->info.joint_count;
+    for (size_t i = 0; i < 3 * J; i++)
+        walk->offsets[i] = desc->joint_offsets ? desc->joint_offsets[i] : (float)model->joints[i / 3].offset[i % 3];
+    int feet[2];
+    feet_of(model, desc, feet);
+    walk->has_legs = feet[0] > 0 && feet[1] > 0;
+    for (int side = 0; side < 2 && walk->has_legs; side++) {
+        walk->has_legs = sw__leg_build(model, walk->offsets, feet[side], &walk->legs[side]);
+        if (walk->has_legs) sw__leg_calibrate(model, walk->offsets, walk->own, walk->frames, &walk->legs[side]);
+    }
 }
 
 /* Closes the own cycle at its seam (loop.h: rotation channels to whole turns) and pads it
@@ -167,6 +208,7 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allo
     walk->ground_speed = desc->ground_speed;
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) walk->own[i] = desc->cycle[i];
     close_own_cycle(model, walk);
+    bind_legs(model, desc, walk);
     for (int c = 0; c < C; c++) {
         float lo = INFINITY, hi = -INFINITY;
         for (int f = 0; f < N; f++) {
@@ -216,7 +258,7 @@ sw_result sw_walk_create(const sw_model *model, const sw_walk_desc *desc, sw_wal
     *out = NULL;
     sw_walk_desc d;
     sw_result r = sw__walk_read_desc(model, desc, &d);
-    if (r == SW_OK) r = sw__walk_check_values(&d);
+    if (r == SW_OK) r = sw__walk_check_values(model, &d);
     if (r != SW_OK) return r;
     sw_allocator a = sw__allocator_or_default(d.allocator);
     void *block = a.alloc(sw__walk_size(model, d.frame_count), a.user);

@@ -267,6 +267,15 @@ typedef struct sw_model_side {
  * such side); nothing is written on failure. */
 SW_API sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out);
 
+/* The stride length line of one side, stride(theta) = intercept + slope theta, in the data's
+ * units per cycle on the model's common character (the model format's STRD section; fitted
+ * like the cycle duration line, from every sample's ground speed times its cycle duration).
+ * The runtime scales each character's own stride by stride(theta) / stride(0).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_INDEX_OUT_OF_RANGE (the model has no such
+ * side), SW_ERROR_MISSING_SECTION (the file carries no stride line for it: characters keep
+ * their own stride at every slope); nothing is written on failure. */
+SW_API sw_result sw_model_get_stride_line(const sw_model *model, int side, double *out_intercept, double *out_slope);
+
 /* The model's arrays (M x C frame-major, or C): never NULL for a loaded model, NULL for NULL. */
 SW_API const float *sw_model_reference(const sw_model *model);
 SW_API const float *sw_model_mean(const sw_model *model);
@@ -365,6 +374,13 @@ typedef struct sw_walk_desc {
                               sw_character_state.root_speed; 0 if unknown */
     const sw_layout *layout; /* optional: the cycle's joints, checked against the model's */
     sw_allocator allocator;
+    /* Optional, for the feet (docs/runtime.md, "Feet on the ground"), appended after 0.2.0's
+     * first layout: set size = sizeof(sw_walk_desc) to use them (size 0 reads them as 0): */
+    const float *joint_offsets; /* joint_count x 3 floats: the character's own joint offsets (its
+                                   bone lengths) in the cycle's units, as BVH OFFSETs; NULL: the
+                                   model's skeleton */
+    int right_foot, left_foot;  /* the foot (ankle) joints; 0: the model's, when its fit knew
+                                   them. With both known the walk has legs for the foot IK */
 } sw_walk_desc;
 
 /*
@@ -573,12 +589,111 @@ typedef struct sw_character_state {
     float cycle_duration; /* T(slope), seconds */
     float time_scale;     /* T_own / T(slope): the rate at which an engine plays the level clip
                              to follow the slope's cadence */
-    float root_speed;     /* ground_speed x T_own / T(slope) (stride kept); 0 if unknown */
+    float root_speed;     /* ground_speed x (stride(slope) / stride(0)) x T_own / T(slope): the
+                             walking speed along the ground, the stride scaled by the model's
+                             stride line (kept where it has none); 0 if unknown */
     int clamped;          /* 1 when the requested slope was beyond the extrapolation limit */
 } sw_character_state;
 
 /* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
 SW_API sw_result sw_character_get_state(const sw_character *ch, sw_character_state *out);
+
+/*
+ * Root motion: how far the character moved over the ground during the last phase step, the
+ * step of the last call that moved the phase (sw_character_update, _advance_phase,
+ * _set_phase, _sync as the follower, or the job; _set_phase counts the short way round, so
+ * 0.98 -> 0.02 is a step of 0.04; an update whose dt does not advance is a step of 0;
+ * _update_slope leaves it). The distance is the step times the character's stride at the
+ * slope in use, stride_own x stride(slope) / stride(0), stride_own = ground_speed x T_own
+ * (sw_walk_desc); out_displacement: 3 floats in the character's frame (facing +Z, Y up) along
+ * a plane of the slope in use rising toward +Z, the model's parameter read as degrees: (0,
+ * d sin(slope), d cos(slope)). An engine that places the character's height from its own
+ * terrain takes the horizontal part. Moved by it on a plane of that slope, the stance foot
+ * of the pose stays where it landed, as the measurement program checks (`slopewalk feet`).
+ * A backward step gives a backward displacement; 0 when the walk's ground_speed is 0.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL). No allocation; read-only on ch.
+ */
+SW_API sw_result sw_character_root_motion(const sw_character *ch, float out_displacement[3]);
+
+/* ---------------------------------------------------------------------------------------
+ * Feet on the ground (docs/runtime.md, "Feet on the ground")
+ *
+ * A walk bound with both feet known (sw_walk_desc.right_foot/left_foot, or the model's) has
+ * legs: the chain above each foot with the character's bone lengths, and two contact points on
+ * each sole found from the level cycle (its floor is y = 0: the character stands on its
+ * origin). sw_character_foot_ik then puts the feet of a pose on the caller's terrain every
+ * frame: per foot, the ground near it as a plane (a point and a normal, which the caller
+ * samples from its own terrain: a heightfield's height and normal at the foot, a ray cast, or
+ * the plane itself on a plane).
+ * ------------------------------------------------------------------------------------- */
+
+/* The ground near one foot: a plane through `point` with normal `normal` (world; any length
+ * above 1e-6, made unit inside; pointing up, y > 0.1: steeper ground is not walked on). */
+typedef struct sw_ground {
+    float point[3];
+    float normal[3];
+} sw_ground;
+
+typedef struct sw_foot_ik_input {
+    uint32_t size;            /* 0 or sizeof(sw_foot_ik_input) */
+    float root_position[3];   /* the character's origin in the world (the level cycle's floor
+                                 below the root, where the engine places the character) */
+    float root_rotation[4];   /* the character's orientation in the world, x y z w (any length
+                                 above 1e-6, made unit inside; all 0: the identity) */
+    sw_ground ground[2];      /* right foot, left foot */
+    float weight;             /* [0, 1]: how much of the IK applies, for blending it in and out
+                                 (0: the pose is returned as it came; 1: all of it) */
+    const float *stance;      /* optional, 2 floats in [0, 1]: each foot's stance weight (1 on
+                                 the ground, 0 in the air), overriding the walk's contacts */
+    float clearance;          /* the swing foot's least height over the ground at mid-swing, in
+                                 the data's units; 0: 2 % of the leg's length */
+} sw_foot_ik_input;
+
+/* What the IK did, per foot (0 right, 1 left) and to the pelvis. */
+typedef struct sw_foot_ik_result {
+    float foot_position[2][3]; /* world: each ankle after the IK, where to sample the ground next frame */
+    float stance_weight[2];    /* the weight each foot was held to the ground with */
+    int grounded[2];           /* 0: that foot's ground was bad (not finite, a zero normal, too
+                                  steep) and the foot kept its pose */
+    int reached[2];            /* 0: the target was out of the leg's reach; the leg points at it,
+                                  straight (or folded, when it is too close to the hip) */
+    float pelvis_offset;       /* world units the root moved up (down when negative) */
+    int clamped;               /* 1: the pelvis offset was held at its limit (half a leg's length
+                                  down, a quarter up: the ground far above or below the pose) */
+} sw_foot_ik_result;
+
+/*
+ * Foot IK on terrain for one frame of a pose. In: rotations, 4 floats (x y z w) per joint in
+ * the model's joint order, capacity >= 4 x joint_count (as sw_character_pose_quat writes
+ * them: the engine may have changed them), and root_position (the root's position channels,
+ * the character's frame). Out, in place: the hip, knee and ankle rotations of both legs and
+ * the root's position; every other joint as it came.
+ * What it does, per foot (docs/runtime.md has the reasons): the pose was made for a plane of
+ * the character's slope through its origin; the foot moves by the height of the caller's
+ * ground above that plane, its rotation turns toward the ground's normal by its stance weight,
+ * its lowest contact point is pulled onto the ground by its stance weight and never below it,
+ * a foot in the air is kept at least `clearance` over the ground at mid-swing (less toward
+ * lift-off and landing), and a foot on the ground stays where it landed in the world (its
+ * contact points are held, the heel's and then the ball's, as the foot rolls over them, so the
+ * stance foot does not slide whatever the root does). The pelvis moves vertically by the
+ * stance feet's mean change, lower where a leg could not reach, within its limits. Each leg is
+ * solved analytically (two bones, hip to knee to ankle, the knee kept in the plane of the
+ * pose's knee bend). With `weight` below 1 each changed rotation is slerped from the pose's.
+ * Stance weights come from the walk's contacts (sw_character_contacts), blended in and out
+ * over 3 % of the cycle around each heel strike and toe-off, or from in->stance.
+ * State: the character keeps, per foot, where the stance foot's contact points landed (in the
+ * world), so this call writes the character (one thread at a time, like sw_character_update)
+ * and wants consecutive frames; a foot in the air forgets its point, and one held more than a
+ * leg's length from its pose (a teleport) lets go.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a size this library does not know, weight or
+ * stance weights outside [0, 1], a negative clearance, a root rotation of zero length, a walk
+ * without legs, no stance weights: neither contacts nor in->stance), SW_ERROR_NON_FINITE (a
+ * root transform, rotation or root position that is not finite), SW_ERROR_BUFFER_TOO_SMALL
+ * (capacity); nothing is written on failure. A bad ground is not an error: that foot keeps its
+ * pose (out->grounded). out (optional): what it did. No allocation, no locks; float alignment.
+ */
+SW_API sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *in, float *rotations, size_t capacity,
+                                      float root_position[3], sw_foot_ik_result *out);
 
 /* ---------------------------------------------------------------------------------------
  * Many characters at once (a job in ozz's manner: inputs, caller-owned outputs, validate, run)

@@ -497,6 +497,7 @@ void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
         const sw_fit_side *side = &fit->sides[s];
         out->sides[s] = (sw_model_side_data){side->side,           side->selected_count,     side->selected,
                                              side->selected_r,     side->selected_intercept, side->selected_slope,
-                                             side->selected_components, side->cycle_intercept, side->cycle_slope};
+                                             side->selected_components, side->cycle_intercept, side->cycle_slope,
+                                             side->stride_intercept,    side->stride_slope};
     }
 }

@@ -110,6 +110,29 @@ static void cycle_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x
     side->cycle_r = sw__pearson(x, y, m);
 }
 
+/* Step 7 too: stride length (the ground speed preparation measured, times the cycle's
+ * duration, on the common character) against the parameter, over every sample of the side.
+ * A sample without a ground speed (a walk that neither travels nor stands on a moving belt)
+ * leaves the side without a line (intercept 0), so the runtime keeps each character's own
+ * stride at every slope. x, y: sample_count doubles of scratch. */
+static void stride_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x, double *y) {
+    int m = 0;
+    side->stride_intercept = side->stride_slope = side->stride_r = 0.0;
+    for (int i = 0; i < fit->sample_count; i++) {
+        if (fit->samples[i].value * sign < 0) continue;
+        if (!(fit->samples[i].travel.ground_speed > 0.0)) return;
+        x[m] = fit->samples[i].value;
+        y[m] = fit->samples[i].travel.ground_speed * fit->samples[i].duration;
+        m++;
+    }
+    double intercept, slope;
+    sw__line_fit(x, y, m, &intercept, &slope);
+    if (!(intercept > 0.0) || !isfinite(intercept) || !isfinite(slope)) return;
+    side->stride_intercept = intercept;
+    side->stride_slope = slope;
+    side->stride_r = sw__pearson(x, y, m);
+}
+
 /* The selected components, their r, intercepts and slopes, packed for the model. */
 static sw_result pack_selected(const sw_fit *fit, sw_fit_side *side, sw_error *err) {
     const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
@@ -152,6 +175,7 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
     }
     int best = correlate_components(fit, side, column);
     cycle_line(fit, side, sign, x, y);
+    stride_line(fit, side, sign, x, y);
     free(column);
     free(x);
     free(y);

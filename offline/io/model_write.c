@@ -153,6 +153,9 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             BAD("side %d holds a non-finite value", i);
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
+        if (side->stride_intercept != 0.0 &&
+            (!(side->stride_intercept > 0.0) || !isfinite(side->stride_intercept) || !isfinite(side->stride_slope)))
+            BAD("side %d: the stride line must be finite and positive at 0 (or absent, intercept 0)", i);
     }
     return SW_OK;
 }
@@ -213,6 +216,28 @@ static void put_side(bytes *b, const sw_model_side_data *side, size_t mc) {
     close_section(b, at);
 }
 
+/* The sides that carry a stride line. */
+static int stride_lines(const sw_model_data *d) {
+    int n = 0;
+    for (int i = 0; i < d->side_count; i++) n += d->sides[i].stride_intercept > 0.0;
+    return n;
+}
+
+/* The STRD section (when a side has a stride line): their count, then per side its number and
+ * the stride length line. */
+static void put_strides(bytes *b, const sw_model_data *d) {
+    size_t at = open_section(b, SW_TAG_STRD);
+    put_u32(b, (uint32_t)stride_lines(d));
+    for (int i = 0; i < d->side_count; i++) {
+        const sw_model_side_data *side = &d->sides[i];
+        if (!(side->stride_intercept > 0.0)) continue;
+        put_u32(b, (uint32_t)side->side);
+        put_f64(b, side->stride_intercept);
+        put_f64(b, side->stride_slope);
+    }
+    close_section(b, at);
+}
+
 /* The header (docs/model-format.md) over the first SW_MODEL_HEADER_SIZE bytes, the CRC-32 of
  * the payload after it. */
 static void put_header(bytes *b, const sw_model_data *d) {
@@ -222,7 +247,8 @@ static void put_header(bytes *b, const sw_model_data *d) {
     sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
     sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
-    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count)); /* META, SKEL, 4 arrays, the sides */
+    /* META, SKEL, 4 arrays, the sides, STRD when a side has a stride line */
+    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (stride_lines(d) > 0)));
     sw__wr_u64(h + 24, (uint64_t)(b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 32, sw__crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);
@@ -258,6 +284,7 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         close_section(&b, at);
     }
     for (int i = 0; i < d->side_count; i++) put_side(&b, &d->sides[i], mc);
+    if (stride_lines(d) > 0) put_strides(&b, d);
     if (b.failed) {
         free(b.data);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");

@@ -69,6 +69,9 @@ typedef struct sw_fit_side {
      * intercepts and slopes. */
     double *selected_components, *selected_r, *selected_intercept, *selected_slope;
     double cycle_intercept, cycle_slope, cycle_r; /* cycle duration (s) against the parameter */
+    /* stride length (units per cycle: ground speed x cycle duration, on the common character)
+     * against the parameter; intercept 0 when a sample's ground speed is unknown */
+    double stride_intercept, stride_slope, stride_r;
 } sw_fit_side;
 
 typedef struct sw_fit {

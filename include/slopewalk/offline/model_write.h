@@ -29,6 +29,9 @@ typedef struct sw_model_side_data {
     const double *components; /* K x M x C, frame-major */
     double cycle_intercept;   /* seconds at parameter 0, > 0 */
     double cycle_slope;       /* seconds per unit of the parameter */
+    double stride_intercept;  /* stride length (units per cycle) at parameter 0, > 0; 0: no
+                                 stride line (the file then has no STRD section) */
+    double stride_slope;      /* units per cycle per unit of the parameter */
 } sw_model_side_data;
 
 /* Everything a model file holds. Arrays are M x C frame-major unless said otherwise. */

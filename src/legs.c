@@ -1,0 +1,137 @@
+/* A walk's legs: the chain above each foot, its bone lengths and the sole's contact points
+ * (legs.h). */
+#include "legs.h"
+
+#include <string.h>
+
+#include "ik_math.h"
+
+int sw__leg_build(const sw_model *model, const float *offsets, int ankle, sw__leg *out) {
+    memset(out, 0, sizeof *out);
+    const int J = model->info.joint_count;
+    if (ankle <= 0 || ankle >= J) return 0;
+    int knee = model->joints[ankle].parent, hip = knee > 0 ? model->joints[knee].parent : -1;
+    if (knee <= 0 || hip <= 0) return 0;
+    int path[SW__LEG_CHAIN_MAX], count = 0;
+    for (int j = ankle; j >= 0; j = model->joints[j].parent) {
+        if (count == SW__LEG_CHAIN_MAX - 1) return 0; /* room for the toe below */
+        path[count++] = j;
+    }
+    for (int k = 0; k < count; k++) out->joints[k] = path[count - 1 - k];
+    out->count = count;
+    out->ankle = count - 1;
+    out->knee = count - 2;
+    out->hip = count - 3;
+    out->toe = -1;
+    for (int j = ankle + 1; j < J; j++)
+        if (model->joints[j].parent == ankle) {
+            out->toe = out->count;
+            out->joints[out->count++] = j;
+            break;
+        }
+    const float *k3 = offsets + 3 * (size_t)knee, *a3 = offsets + 3 * (size_t)ankle;
+    out->thigh = sqrtf(sw__dot3(k3, k3));
+    out->shin = sqrtf(sw__dot3(a3, a3));
+    return out->thigh > 0.0f && out->shin > 0.0f && isfinite(out->thigh) && isfinite(out->shin);
+}
+
+/* A joint's local rotation from its channel values (row = its first channel's value), the
+ * rotation channels composed in listed order (R = R1 R2 R3), and its position channels. */
+static void joint_local(const sw_model_joint *joint, const float *row, float m[9], float position[3]) {
+    static const float identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    memcpy(m, identity, sizeof identity);
+    position[0] = position[1] = position[2] = 0.0f;
+    for (int k = 0; k < joint->channel_count; k++) {
+        int type = joint->channels[k];
+        float v = row[joint->first_channel + k];
+        if (type < 3) {
+            position[type] = v;
+            continue;
+        }
+        float a = v * 0.017453292519943295f, axis[3] = {0.0f, 0.0f, 0.0f}, r[9];
+        axis[type - 3] = 1.0f;
+        sw__mat3_axis_angle(axis, cosf(a), sinf(a), r);
+        sw__mat3_mul(m, r, m);
+    }
+}
+
+/* The chain of a leg in the level cycle's frame at one frame of channel values. */
+static void pose_frame(const sw_model *model, const float *offsets, const sw__leg *leg, const float *row,
+                       sw__leg_world *out) {
+    for (int k = 0; k < leg->count; k++) {
+        int j = leg->joints[k];
+        float local[9], moved[3], t[3];
+        joint_local(&model->joints[j], row, local, moved);
+        sw__madd3(offsets + 3 * (size_t)j, 1.0f, moved, t);
+        if (k == 0) {
+            memcpy(out->rotation[0], local, sizeof local);
+            memcpy(out->position[0], t, sizeof t);
+            continue;
+        }
+        float step[3];
+        sw__mat3_apply(out->rotation[k - 1], t, step);
+        sw__madd3(out->position[k - 1], 1.0f, step, out->position[k]);
+        sw__mat3_mul(out->rotation[k - 1], local, out->rotation[k]);
+    }
+}
+
+void sw__leg_calibrate(const sw_model *model, const float *offsets, const float *cycle, int N, sw__leg *leg) {
+    const size_t C = (size_t)model->info.channel_count;
+    const sw_model_joint *ankle = &model->joints[leg->joints[leg->ankle]];
+    sw__leg_world w;
+    float low_ankle = INFINITY, low_ball = INFINITY;
+    for (int n = 0; n < N; n++) {
+        pose_frame(model, offsets, leg, cycle + (size_t)n * C, &w);
+        const float *a = w.position[leg->ankle];
+        const float *ra = w.rotation[leg->ankle];
+        if (a[1] < low_ankle) {
+            low_ankle = a[1];
+            sw__mat3_apply_t(ra, (const float[3]){0.0f, -a[1], 0.0f}, leg->heel);
+        }
+        if (leg->toe >= 0) {
+            const float *t = w.position[leg->toe];
+            if (t[1] < low_ball) {
+                low_ball = t[1];
+                sw__mat3_apply_t(w.rotation[leg->toe], (const float[3]){0.0f, -t[1], 0.0f}, leg->ball);
+            }
+        } else if (ankle->has_end_site) {
+            float tip[3], end[3] = {(float)ankle->end_site[0], (float)ankle->end_site[1], (float)ankle->end_site[2]};
+            sw__mat3_apply(ra, end, tip);
+            if (a[1] + tip[1] < low_ball) {
+                low_ball = a[1] + tip[1];
+                float down[3];
+                sw__mat3_apply_t(ra, (const float[3]){0.0f, -(a[1] + tip[1]), 0.0f}, down);
+                sw__madd3(end, 1.0f, down, leg->ball);
+            }
+        }
+    }
+    if (leg->toe < 0 && !ankle->has_end_site) memcpy(leg->ball, leg->heel, sizeof leg->ball); /* one point */
+}
+
+void sw__leg_pose(const sw__leg *leg, const float *offsets, const float *rotations, const float root_position[3],
+                  const float place[9], const float at[3], sw__leg_world *out) {
+    for (int k = 0; k < leg->count; k++) {
+        int j = leg->joints[k];
+        float local[9];
+        sw__quat_to_mat3(rotations + 4 * (size_t)j, local);
+        const float *offset = offsets + 3 * (size_t)j;
+        if (k == 0) {
+            float t[3], step[3];
+            sw__madd3(offset, 1.0f, root_position, t);
+            sw__mat3_apply(place, t, step);
+            sw__madd3(at, 1.0f, step, out->position[0]);
+            sw__mat3_mul(place, local, out->rotation[0]);
+            continue;
+        }
+        float step[3];
+        sw__mat3_apply(out->rotation[k - 1], offset, step);
+        sw__madd3(out->position[k - 1], 1.0f, step, out->position[k]);
+        sw__mat3_mul(out->rotation[k - 1], local, out->rotation[k]);
+    }
+    float step[3];
+    sw__mat3_apply(out->rotation[leg->ankle], leg->heel, step);
+    sw__madd3(out->position[leg->ankle], 1.0f, step, out->heel);
+    int b = leg->toe >= 0 ? leg->toe : leg->ankle;
+    sw__mat3_apply(out->rotation[b], leg->ball, step);
+    sw__madd3(out->position[b], 1.0f, step, out->ball);
+}
