@@ -22,6 +22,18 @@ const char *sw_test_cmu_dir(void) {
     return dir;
 }
 
+const char *sw_test_realdata_dir(void) {
+    const char *dir = getenv("SW_REALDATA_DIR");
+    if (!dir || !*dir) dir = SW_REALDATA_DIR_DEFAULT;
+    char path[4096];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/curves.csv", dir);
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return NULL;
+    snprintf(path, sizeof path, "%s/people.json", dir);
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return NULL;
+    return dir;
+}
+
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size) {
     const char *dir = sw_test_cmu_dir();
     if (!dir) return NULL;
@@ -31,6 +43,32 @@ const char *sw_test_cmu_path(const char *file, char *buf, size_t size) {
 
 void sw_test_skip(const char *what, const char *why) {
     fprintf(stderr, "SKIP %s: %s\n", what, why);
+}
+
+/* Fits the manifest with the default options and loads the model from the fit's data; out_fit
+ * (optional) keeps the fit. *what names the step that failed. */
+static sw_result fit_and_load(const char *manifest, sw_fit *out_fit, sw_model **out_model, const char **what,
+                              sw_error *err) {
+    sw_fit fit;
+    *what = "sw_fit_run";
+    sw_result r = sw_fit_run(manifest, NULL, &fit, err);
+    if (r != SW_OK) return r;
+    sw_model_data data;
+    sw_fit_model_data(&fit, &data);
+    *what = "sw_model_from_data";
+    r = sw_model_from_data(&data, NULL, out_model, err);
+    if (r == SW_OK && out_fit) *out_fit = fit;
+    else sw_fit_free(&fit);
+    return r;
+}
+
+sw_model *sw_test_fit_manifest(const char *manifest) {
+    sw_model *model = NULL;
+    const char *what;
+    sw_error err;
+    sw_result r = fit_and_load(manifest, NULL, &model, &what, &err);
+    ck_assert_msg(r == SW_OK, "%s: %s: %s", what, err.file, err.message);
+    return model;
 }
 
 const char *sw_test_temp_dir(char *buf, size_t size) {
@@ -116,15 +154,9 @@ void sw_test_fit_model(const sw_gen_desc *gen, sw_fit *out_fit, sw_model **out_m
     sw_result r = sw_gen_write_set(gen, dir, NULL, &err);
     if (r != SW_OK) fixture_failed("sw_gen_write_set", r, &err);
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
-    sw_fit fit;
-    r = sw_fit_run(manifest, NULL, &fit, &err);
-    if (r != SW_OK) fixture_failed("sw_fit_run", r, &err);
-    sw_model_data data;
-    sw_fit_model_data(&fit, &data);
-    r = sw_model_from_data(&data, NULL, out_model, &err);
-    if (r != SW_OK) fixture_failed("sw_model_from_data", r, &err);
-    if (out_fit) *out_fit = fit;
-    else sw_fit_free(&fit);
+    const char *what;
+    r = fit_and_load(manifest, out_fit, out_model, &what, &err);
+    if (r != SW_OK) fixture_failed(what, r, &err);
     sw_test_remove_dir(dir);
 }
 
