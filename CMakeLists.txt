@@ -88,9 +88,9 @@ foreach(t slopewalk slopewalk_static)
   target_include_directories(${t} PRIVATE src src/shared)
   set_target_properties(${t} PROPERTIES C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
-# The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
+# The per-frame loops (character.c, the foot IK) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.
-set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+set_source_files_properties(src/character.c src/foot_ik.c src/legs.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 add_library(slopewalk::slopewalk ALIAS slopewalk)
 add_library(slopewalk::slopewalk_static ALIAS slopewalk_static)
 
@@ -103,7 +103,7 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
 set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json curves motion convert gen dtw pca fit synth derive eval
-  realism report)
+  realism report feet)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -142,6 +142,8 @@ add_library(slopewalk_offline STATIC
   offline/fit/fit.c
   offline/fit/fit_stats.c
   offline/eval/synth.c
+  offline/eval/plant.c
+  offline/eval/feet.c
   offline/eval/derive.c
   offline/eval/eval.c
   offline/eval/realism.c
@@ -174,6 +176,7 @@ if(SW_BUILD_CLI)
     offline/cli/cmd_inspect.c
     offline/cli/cmd_synth.c
     offline/cli/cmd_eval.c
+  offline/cli/cmd_feet.c
     offline/cli/cmd_compare.c
     offline/cli/cmd_convert.c
     offline/cli/read_clip.c)

@@ -101,6 +101,20 @@ static void check_sheet(const char *dir, const char *name) {
     free(img);
 }
 
+/* The feet's close-up: every tile shows its walker, yellow above (no IK), cyan below (IK). */
+static void check_feet(const char *dir, const char *name) {
+    const int tw = DEMO_FEET_TILE_WIDTH, th = DEMO_FEET_TILE_HEIGHT, w = tw * DEMO_FEET_COLUMNS;
+    unsigned char *img = load(dir, name, w, th * DEMO_FEET_ROWS);
+    if (!img) return;
+    for (int row = 0; row < DEMO_FEET_ROWS; row++)
+        for (int col = 0; col < DEMO_FEET_COLUMNS; col++) {
+            stats s = region(img, w, col * tw, row * th + 40, (col + 1) * tw, (row + 1) * th);
+            EXPECT((row ? s.cyan : s.yellow) > 2000, "%s: tile %d,%d shows no walker", name, row, col);
+            EXPECT(s.var > 50, "%s: tile %d,%d is flat", name, row, col);
+        }
+    free(img);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) {
         fprintf(stderr, "usage: check_render DIR\n");
@@ -109,6 +123,7 @@ int main(int argc, char **argv) {
     check_slopes(argv[1], "slopes-in-set.png");
     check_slopes(argv[1], "slopes-out-of-set.png");
     check_sheet(argv[1], "hills-contact-sheet.png");
+    check_feet(argv[1], "feet-20deg.png");
     if (failures) fprintf(stderr, "check_render: %d failure(s)\n", failures);
     else printf("check_render: all images as expected\n");
     return failures ? 1 : 0;

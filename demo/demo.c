@@ -2,8 +2,9 @@
  * by the runtime, every frame, to the terrain's slope under it (cyan).
  *
  * Mouse: drag to orbit, wheel to zoom. Keys: Space pause, N single step, [ ] playback speed,
- * Up/Down override the slope (T back to the terrain's), S smoothing, L limits, P the other
- * person (in the fitted set / not in it), Esc quit. */
+ * Up/Down override the slope (T back to the terrain's), S smoothing, L limits, K the foot IK
+ * on and off (both walkers stand on their own feet on the terrain, or are placed by their
+ * root over it), P the other person (in the fitted set / not in it), Esc quit. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +34,7 @@ static void usage(FILE *out) {
                  "  --help          this text\n\n"
                  "mouse: drag to orbit, wheel to zoom\n"
                  "keys:  Space pause   N step   [ ] speed   Up/Down slope by hand   T terrain slope\n"
-                 "       S smoothing   L limits   P other person   Esc quit\n");
+                 "       S smoothing   L limits   K foot IK   P other person   Esc quit\n");
 }
 
 static void on_key(GLFWwindow *win, int key, int scancode, int action, int mods) {
@@ -54,6 +55,7 @@ static void on_key(GLFWwindow *win, int key, int scancode, int action, int mods)
         sc->manual_slope += key == GLFW_KEY_UP ? 1.0f : -1.0f;
         break;
     case GLFW_KEY_T: sc->manual = 0; break;
+    case GLFW_KEY_K: sc->ik = !sc->ik; break;
     case GLFW_KEY_S:
     case GLFW_KEY_L:
     case GLFW_KEY_P:
@@ -175,12 +177,12 @@ static void draw_frame(const app *a, gfx *g, int w, int h, double frame_ms) {
              "%s   slope %+.1f deg (%s%s)   in use %+.1f deg\n"
              "cyan:   cycle %.3f s   phase %.2f   speed %.2f m/s\n"
              "yellow: cycle %.3f s   phase %.2f   (level walk, unchanged)\n"
-             "smoothing %s   limits %s   playback x%.3g%s   frame %.1f ms\n"
-             "[Space] pause [N] step [ ] speed [Up/Down] slope [T] terrain [S] smooth [L] limits [P] person",
+             "feet: %s   smoothing %s   limits %s   playback x%.3g%s   frame %.1f ms\n"
+             "[Space] pause [N] step [ ] speed [Up/Down] slope [T] terrain [S] smooth [L] limits [K] feet IK [P] person",
              sc->person->name, (double)sc->slope_in, sc->manual ? "by hand" : "terrain",
              st.clamped ? ", clamped" : "", (double)st.slope, (double)st.cycle_duration, (double)st.phase,
              (double)st.root_speed / 100, (double)lst.cycle_duration, (double)lst.phase,
-             sc->smoothing ? "on" : "off", sc->limits ? "on" : "off", (double)a->speed,
+             sc->ik ? "IK on (planted on the terrain)" : "IK off (placed by the root)", sc->smoothing ? "on" : "off", sc->limits ? "on" : "off", (double)a->speed,
              a->paused ? " (paused)" : "", frame_ms);
     const float white[3] = {0.95f, 0.96f, 0.97f};
     demo_text_draw(&g->text, &g->shader, w, h, 12, 12, 2, white, 1, overlay);

@@ -77,6 +77,8 @@ void demo_terrain_destroy(demo_terrain *t);
 float demo_terrain_height(const demo_terrain *t, float x, float z);
 /* The gradient along the walking direction (+Z) at z, in degrees. */
 float demo_terrain_slope(const demo_terrain *t, float z);
+/* The ground's unit normal at (x, z), from the height's differences 5 cm either way. */
+void demo_terrain_normal(const demo_terrain *t, float x, float z, vec3 out);
 /* Draws the periods that overlap [z0, z1]. */
 void demo_terrain_draw(const demo_terrain *t, const demo_shader *s, float z0, float z1);
 
@@ -88,6 +90,7 @@ typedef struct demo_person {
     sw_level_cycle cycle;
     double root_scale;  /* the model's leg length over this person's (root travel is scaled) */
     int root_pos[3];    /* the root's position channels */
+    int feet[2];        /* the right and left foot joints */
 } demo_person;
 
 /* Prints a message naming the file on failure. */
@@ -100,6 +103,9 @@ typedef struct demo_walker {
     float *pose;           /* C channels from the runtime */
     double *frame;         /* the same, root back on the person's scale, for FK */
     sw_joint_world *world; /* joint_count placements, treadmill-like (root near the origin) */
+    float *rotations;      /* joint_count x 4: the quaternion pose the foot IK works on */
+    sw_foot_ik_result feet; /* the last frame's foot IK (where to sample the ground next) */
+    int planted;           /* 1: the last update ran the foot IK */
 } demo_walker;
 
 typedef struct demo_walker_options {
@@ -108,11 +114,21 @@ typedef struct demo_walker_options {
     float start_phase, start_slope;
 } demo_walker_options;
 
+/* The ground under a walker, for its foot IK: the character's origin in the world and the
+ * terrain (NULL: a plane of the given slope through the origin). */
+typedef struct demo_ground {
+    const demo_terrain *terrain;
+    float slope;      /* for the plane, degrees */
+    vec3 origin;      /* the walker's place: under its root, on the ground */
+} demo_ground;
+
 sw_result demo_walker_create(const sw_model *model, const demo_person *person, const demo_walker_options *o,
                              demo_walker *out);
 void demo_walker_destroy(demo_walker *w);
-/* Advances the runtime by dt on this slope and runs FK on the new pose. */
-void demo_walker_update(demo_walker *w, float dt, float slope);
+/* Advances the runtime by dt on this slope and runs FK on the new pose. With ground (not
+ * NULL) the feet are planted on it by the runtime's foot IK first; world stays relative to the
+ * ground's origin either way. */
+void demo_walker_update(demo_walker *w, float dt, float slope, const demo_ground *ground);
 void demo_walker_state(const demo_walker *w, sw_character_state *out);
 /* How far the pose's lowest point (End Sites included) lies above a plane of this gradient
  * (tan of the slope, rising toward +Z) through the origin below the root; negative: below. */
@@ -137,6 +153,7 @@ typedef struct demo_scene {
     int manual;               /* 1: slope_in is manual_slope, not the terrain's */
     float manual_slope;
     int smoothing, limits;
+    int ik;                   /* 1: both walkers stand on their feet by the foot IK */
 } demo_scene;
 
 sw_result demo_scene_create(const sw_model *model, const demo_terrain *terrain, const demo_person *person,
@@ -180,5 +197,10 @@ int demo_png_read(const char *path, unsigned char **out, int *width, int *height
 #define DEMO_SHEET_ROWS 3
 #define DEMO_SHEET_TILE_WIDTH 480
 #define DEMO_SHEET_TILE_HEIGHT 320
+#define DEMO_FEET_COLUMNS 2 /* the close-up of the feet at 20 degrees: phases across ... */
+#define DEMO_FEET_ROWS 2    /* ... without the foot IK (top), with it (bottom) */
+#define DEMO_FEET_TILE_WIDTH 840
+#define DEMO_FEET_TILE_HEIGHT 315
+#define DEMO_FEET_SLOPE 20.0f
 
 #endif /* SW_DEMO_H */

@@ -114,6 +114,68 @@ static int slopes_figure(renderer *r, const sw_model *model, const demo_person *
     return finish(r, w, h, path);
 }
 
+/* The close-up of the feet on a 20-degree plane (the plane the runtime stands the pose on,
+ * through the character's origin), side view: two phases of the cycle across, the walk as
+ * the method makes it above, with the foot IK below. Each walker plays from a little over half
+ * a cycle before the phase shown, so the IK's hold on a standing foot is the one it built. */
+static int feet_figure(renderer *r, const sw_model *model, const demo_person *person, const char *path) {
+    const int tw = DEMO_FEET_TILE_WIDTH, th = DEMO_FEET_TILE_HEIGHT;
+    const int w = tw * DEMO_FEET_COLUMNS, h = th * DEMO_FEET_ROWS;
+    const float phases[DEMO_FEET_COLUMNS] = {0.1f, 0.35f}, slope = DEMO_FEET_SLOPE;
+    const float rad = slope * 3.14159265f / 180.0f, dt = 1.0f / 120.0f;
+    const float white[3] = {0.95f, 0.96f, 0.97f}, ramp[3] = {0.50f, 0.52f, 0.56f};
+    if (!begin(r, w, h)) return 0;
+    for (int row = 0; row < DEMO_FEET_ROWS; row++)
+        for (int col = 0; col < DEMO_FEET_COLUMNS; col++) {
+            demo_walker wk;
+            float start = phases[col] - 0.6f;
+            demo_walker_options o = {0, 0, start - floorf(start), slope};
+            if (demo_walker_create(model, person, &o, &wk) != SW_OK) return 0;
+            demo_ground plane = {NULL, slope, {0, 0, 0}};
+            sw_character_state st;
+            demo_walker_state(&wk, &st);
+            int frames = (int)lroundf(0.6f * st.cycle_duration / dt);
+            for (int f = 0; f < frames; f++) {
+                float step[3];
+                sw_character_root_motion(wk.ch, step);
+                for (int k = 0; k < 3; k++) plane.origin[k] += step[k] / (float)person->root_scale;
+                demo_walker_update(&wk, dt, slope, row ? &plane : NULL);
+            }
+            int x = col * tw, y = h - (row + 1) * th;
+            glViewport(x * SS, y * SS, tw * SS, th * SS);
+            glScissor(x * SS, y * SS, tw * SS, th * SS);
+            glEnable(GL_SCISSOR_TEST);
+            glClearColor(0.55f, 0.66f, 0.78f, 1);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            /* knee down: 160 cm along the ground around the root, 60 cm up from below the ground */
+            float zc = plane.origin[2] + wk.world[0].position[2], yc = plane.origin[1] + (zc - plane.origin[2]) * tanf(rad);
+            mat4 view, proj, vp, m;
+            glm_lookat((vec3){-1000, yc, zc}, (vec3){0, yc, zc}, (vec3){0, 1, 0}, view);
+            glm_ortho(-80, 80, -12, 48, 1, 2000, proj);
+            glm_mat4_mul(proj, view, vp);
+            demo_shader_use(&r->shader, vp);
+            glm_translate_make(m, (vec3){0, yc - 3.0f / cosf(rad), zc});
+            glm_rotate_x(m, -rad, m);
+            glm_scale(m, (vec3){70, 6, 300});
+            demo_shader_draw_setup(&r->shader, m, ramp, DEMO_MODE_TERRAIN, 1);
+            demo_mesh_draw(&r->shapes.box);
+            demo_figure_draw(&r->shader, &r->shapes, &person->bvh.skeleton, wk.world, plane.origin,
+                             row ? demo_cyan : demo_yellow);
+            glDisable(GL_SCISSOR_TEST);
+            glViewport(0, 0, w * SS, h * SS);
+            char label[96];
+            snprintf(label, sizeof label, "%s, phase %.2f", row ? "foot IK on" : "no foot IK", (double)phases[col]);
+            demo_text_draw(&r->text, &r->shader, w * SS, h * SS, (float)(x + 10) * SS, (float)(h - y - th + 10) * SS,
+                           1.8f * SS, white, 1, label);
+            demo_walker_destroy(&wk);
+        }
+    char title[160];
+    snprintf(title, sizeof title, "%s at %g deg: the walk as the method makes it (top), its feet planted by the IK (bottom)",
+             person->name, (double)slope);
+    demo_text_draw(&r->text, &r->shader, w * SS, h * SS, 10 * SS, (float)(h - 28) * SS, 1.8f * SS, white, 1, title);
+    return finish(r, w, h, path);
+}
+
 /* A perspective view that follows the walkers from their left side, a little ahead. */
 static void follow_camera(const demo_scene *sc, float aspect, mat4 out) {
     vec3 a, b, target, eye;
@@ -144,8 +206,8 @@ static void draw_scene_at(renderer *r, const demo_scene *sc, int x, int y, int w
 static void scene_label(const demo_scene *sc, float t, char *buf, size_t size) {
     sw_character_state st;
     demo_walker_state(&sc->slope, &st);
-    snprintf(buf, size, "t %.1f s   slope %.1f deg\ncycle %.2f s   phase %.2f", (double)t, (double)sc->slope_in,
-             (double)st.cycle_duration, (double)st.phase);
+    snprintf(buf, size, "t %.1f s   slope %.1f deg   feet %s\ncycle %.2f s   phase %.2f", (double)t,
+             (double)sc->slope_in, sc->ik ? "IK" : "no IK", (double)st.cycle_duration, (double)st.phase);
 }
 
 static int contact_sheet(renderer *r, demo_scene *sc, const char *path) {
@@ -276,6 +338,8 @@ static int render_all(renderer *r, const sw_model *model, const demo_person *in_
     snprintf(title, sizeof title, "%s (not in the fitted set): level walk (yellow), synthesized at 5-30 deg (cyan)",
              out_of_set->name);
     ok = ok && slopes_figure(r, model, out_of_set, args->phase, title, path);
+    snprintf(path, sizeof path, "%s/feet-20deg.png", args->dir);
+    ok = ok && feet_figure(r, model, in_set, path);
     demo_scene sc;
     if (ok && demo_scene_create(model, &r->terrain, in_set, 1, 1, &sc) == SW_OK) {
         snprintf(path, sizeof path, "%s/hills-contact-sheet.png", args->dir);

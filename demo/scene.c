@@ -1,9 +1,11 @@
 /* scene.c - the demo's scene: two walkers side by side on the terrain. The yellow one plays
  * the person's level walk unmodified (the runtime at slope 0); the cyan one gets the
- * terrain's slope under it every frame and walks it. Both follow the ground: each pose is
- * placed at the terrain's height under the walker (the pose keeps its own root height), and
- * both advance along +Z at the cyan walker's root speed (its stride kept, so it slows on a
- * climb as its cycle lengthens). */
+ * terrain's slope under it every frame and walks it. Both follow the ground: each is placed at
+ * the terrain's height under the walker and, with the foot IK on (the default), stands on its
+ * own feet, each foot on the terrain where it falls (without, the pose keeps its own root
+ * height over that one point, and its feet float or sink where the hill curves). Both advance
+ * along +Z at the cyan walker's root speed (its stride by the model's stride line, so it
+ * slows on a climb as its cycle lengthens). */
 #include <math.h>
 
 #include "demo.h"
@@ -31,6 +33,7 @@ sw_result demo_scene_create(const sw_model *model, const demo_terrain *terrain, 
     out->smoothing = smoothing;
     out->limits = limits;
     out->z = 100;
+    out->ik = 1;
     out->slope_in = demo_terrain_slope(terrain, out->z);
     return bind(out, person, 0, 0, out->slope_in);
 }
@@ -51,8 +54,11 @@ void demo_scene_destroy(demo_scene *sc) {
 
 void demo_scene_step(demo_scene *sc, float dt) {
     sc->slope_in = sc->manual ? sc->manual_slope : demo_terrain_slope(sc->terrain, sc->z);
-    demo_walker_update(&sc->level, dt, 0);
-    demo_walker_update(&sc->slope, dt, sc->slope_in);
+    demo_ground ground[2] = {{sc->terrain, 0, {0, 0, 0}}, {sc->terrain, 0, {0, 0, 0}}};
+    demo_scene_anchor(sc, 0, ground[0].origin);
+    demo_scene_anchor(sc, 1, ground[1].origin);
+    demo_walker_update(&sc->level, dt, 0, sc->ik ? &ground[0] : NULL);
+    demo_walker_update(&sc->slope, dt, sc->slope_in, sc->ik ? &ground[1] : NULL);
     sw_character_state st;
     demo_walker_state(&sc->slope, &st);
     float speed = st.root_speed > 0 ? st.root_speed : 120.0f; /* unknown ground speed: 1.2 m/s */

@@ -81,10 +81,8 @@ int demo_terrain_create(int with_mesh, demo_terrain *out) {
         for (int i = 0; i <= nx; i++) {
             float x = X_NEAR + 40.0f * (float)i, z = 25.0f * (float)j;
             float *p = v + ((size_t)j * (size_t)(nx + 1) + (size_t)i) * 6;
-            float dx = demo_terrain_height(out, x + 5, z) - demo_terrain_height(out, x - 5, z);
-            float dz = demo_terrain_height(out, x, z + 5) - demo_terrain_height(out, x, z - 5);
-            vec3 n = {-dx / 10, 1, -dz / 10};
-            glm_vec3_normalize(n);
+            vec3 n;
+            demo_terrain_normal(out, x, z, n);
             p[0] = x, p[1] = demo_terrain_height(out, x, z), p[2] = z;
             p[3] = n[0], p[4] = n[1], p[5] = n[2];
         }
@@ -133,6 +131,13 @@ float demo_terrain_height(const demo_terrain *t, float x, float z) {
 
 float demo_terrain_slope(const demo_terrain *t, float z) {
     return lookup(t->slope, z);
+}
+
+void demo_terrain_normal(const demo_terrain *t, float x, float z, vec3 out) {
+    float dx = demo_terrain_height(t, x + 5, z) - demo_terrain_height(t, x - 5, z);
+    float dz = demo_terrain_height(t, x, z + 5) - demo_terrain_height(t, x, z - 5);
+    out[0] = -dx / 10, out[1] = 1, out[2] = -dz / 10;
+    glm_vec3_normalize(out);
 }
 
 void demo_terrain_draw(const demo_terrain *t, const demo_shader *s, float z0, float z1) {

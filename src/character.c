@@ -29,9 +29,9 @@ static double duration_ratio(const sw_model *model, float slope) {
 /* stride(slope) / stride(0) from the model's stride line, kept within [1/4, 4] as the
  * duration ratio is; 1 where the model carries no stride line. */
 static double stride_ratio(const sw_model *model, float slope) {
-    const sw__stride_line *line = &model->stride[slope < 0.0f ? 1 : 0];
-    if (!line->known || slope == 0.0f) return 1.0;
-    double ratio = (line->intercept + line->slope * (double)slope) / line->intercept;
+    const sw__gait_lines *g = &model->gait[slope < 0.0f ? 1 : 0];
+    if (!g->known || slope == 0.0f) return 1.0;
+    double ratio = (g->lines.stride_intercept + g->lines.stride_slope * (double)slope) / g->lines.stride_intercept;
     return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
 }
 
@@ -243,6 +243,8 @@ typedef struct sample_at {
     const float *a;  /* own frame i - 1 (padded rows); frames i .. i + 2 follow at C apart */
     const float *d;  /* D at reference frame m - 1 (padded rows); NULL when the slope adds nothing */
     float wa[4], wd[4];
+    float lift;      /* added to the root's height: -ground(slope), so the pose's ground passes
+                        through the character's origin (sw_model_gait) */
 } sample_at;
 
 static inline void locate(const sw_character *ch, sample_at *s) {
@@ -257,6 +259,16 @@ static inline void locate(const sw_character *ch, sample_at *s) {
     const int side = slope > 0.0f ? 0 : slope < 0.0f ? 1 : -1;
     s->d = NULL;
     s->wd[0] = s->wd[1] = s->wd[2] = s->wd[3] = 0.0f;
+    s->lift = 0.0f;
+    if (side >= 0 && ch->model->gait[side].known) {
+        /* the curve is the data's within its range and extrapolates as far as the default
+         * extrapolation reaches (1.5 x), no farther: beyond, it holds its last value */
+        const sw_model_gait *g = &ch->model->gait[side].lines;
+        const sw_model_info *info = &ch->model->info;
+        double v = (double)slope, far = 1.5 * (side ? info->parameter_min : info->parameter_max);
+        if (side ? v < far : v > far) v = far;
+        s->lift = (float)(-(g->ground_linear * v + g->ground_square * v * v) * (double)w->ground_scale);
+    }
     if (side >= 0 && ch->model->direction[side]) {
         float r = reference_time(w, (float)t, i);
         int m = (int)r;
@@ -288,6 +300,8 @@ static inline void sample_channels(const sw_character *ch, const sample_at *s, i
         for (int k = 0; k < n; k++)
             out[k] = (w0 * a0[k] + w1 * a1[k] + w2 * a2[k] + w3 * a3[k]) + (g0 * d0[k] + g1 * d1[k] + g2 * d2[k] + g3 * d3[k]);
     }
+    const int height = ch->model->root_height - c0;
+    if (height >= 0 && height < n) out[height] += s->lift;
     if (ch->limits) {
         const float *lo = ch->lo + c0, *hi = ch->hi + c0;
         for (int k = 0; k < n; k++) out[k] = fminf(fmaxf(out[k], lo[k]), hi[k]);

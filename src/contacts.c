@@ -28,3 +28,27 @@ void sw__foot_phase_at(const sw_walk *walk, int foot, double phase, sw__foot_pha
     else if (fabs(to_off) < w) out->weight = 1.0f - smoothstep((to_off + w) / (2.0 * w));
     else out->weight = out->stance ? 1.0f : 0.0f;
 }
+
+/* 1 when going from phase a by `step` (either way) passes phase e. */
+static int crosses(double a, double step, double e) {
+    if (step >= 1.0 || step <= -1.0) return 1;
+    if (step > 0.0) return forward(e - a) > 0.0 && forward(e - a) <= step;
+    if (step < 0.0) return forward(a - e) >= 0.0 && forward(a - e) < -step;
+    return 0;
+}
+
+sw_result sw_character_contacts(const sw_character *ch, sw_foot_contact out[2]) {
+    if (!ch || !out || !ch->walk->has_contacts) return SW_ERROR_INVALID_ARGUMENT;
+    const sw_walk *w = ch->walk;
+    const double before = forward(ch->phase - ch->last_step);
+    for (int f = 0; f < 2; f++) {
+        sw__foot_phase p;
+        sw__foot_phase_at(w, f, ch->phase, &p);
+        out[f].stance = p.stance;
+        out[f].progress = p.progress;
+        out[f].weight = p.weight;
+        out[f].events = (crosses(before, ch->last_step, w->strike[f]) ? SW_CONTACT_HEEL_STRIKE : 0u) |
+                        (crosses(before, ch->last_step, w->toe_off[f]) ? SW_CONTACT_TOE_OFF : 0u);
+    }
+    return SW_OK;
+}

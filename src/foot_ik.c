@@ -17,12 +17,14 @@
 #define PELVIS_DOWN 0.5f        /* the pelvis moves at most this far down ... */
 #define PELVIS_UP 0.25f         /* ... and this far up */
 #define REACH 0.9995f           /* the longest the leg is stretched, of its length */
+#define HOLD_MAX 0.3f           /* the farthest a held foot is kept from its pose; beyond, it slides */
 
 /* The ground a foot stands on, and what becomes of the foot. */
 typedef struct foot_plan {
     int grounded;           /* the ground is usable */
     float weight;           /* the stance weight */
     float floor;            /* the least height of the lowest contact point over the ground */
+    float flat;             /* how far the sole is laid flat on the ground (foot-flat: 1) */
     float point[3], normal[3];
     sw__leg_world pose;     /* the leg as posed */
     float turn[9];          /* the foot's rotation toward the ground's normal, about the ankle */
@@ -133,11 +135,14 @@ static void hold(sw__foot_lock *lock, foot_plan *plan, const float heel[3], cons
     float c[3];
     for (int k = 0; k < 3; k++) c[k] = heel_low * (lock->heel[k] - heel[k]) + (1.0f - heel_low) * (lock->ball[k] - ball[k]);
     sw__madd3(c, -sw__dot3(c, plan->normal), plan->normal, c);
-    if (sw__dot3(c, c) > leg * leg) { /* held a leg's length away: a teleport; let go and hold anew */
+    float far = sqrtf(sw__dot3(c, c));
+    if (far > leg) { /* held a leg's length away: a teleport; let go and hold anew */
         memcpy(lock->heel, heel, sizeof lock->heel);
         memcpy(lock->ball, ball, sizeof lock->ball);
         return;
     }
+    if (far > HOLD_MAX * leg) /* a pose that runs away from its hold drags the foot after it */
+        for (int k = 0; k < 3; k++) c[k] *= HOLD_MAX * leg / far;
     for (int k = 0; k < 3; k++) {
         lock->heel[k] += (1.0f - heel_low) * (heel[k] + c[k] - lock->heel[k]);
         lock->ball[k] += heel_low * (ball[k] + c[k] - lock->ball[k]);
@@ -152,6 +157,16 @@ static void plan_foot(const sw__leg *leg, sw__foot_lock *lock, const float plane
                       foot_plan *plan) {
     const float length = leg->thigh + leg->shin, *ankle = plan->pose.position[leg->ankle];
     sw__mat3_between(plane_normal, plan->normal, plan->weight, plan->turn);
+    if (plan->flat > 0.0f) { /* the sole, heel to ball, turned into the ground's plane */
+        float sole[3], along[3], lay[9];
+        sw__sub3(plan->pose.ball, plan->pose.heel, sole);
+        sw__mat3_apply(plan->turn, sole, sole);
+        sw__madd3(sole, -sw__dot3(sole, plan->normal), plan->normal, along);
+        if (sw__normalize3(sole) > 0.0f && sw__normalize3(along) > 0.0f) {
+            sw__mat3_between(sole, along, plan->flat, lay);
+            sw__mat3_mul(lay, plan->turn, plan->turn);
+        }
+    }
     plan->move[0] = plan->move[2] = 0.0f;
     plan->move[1] = plane_y(plan->point, plan->normal, ankle[0], ankle[2]) -
                     plane_y(plane_point, plane_normal, ankle[0], ankle[2]);
@@ -187,10 +202,10 @@ static float pelvis_move(const sw__leg legs[2], const foot_plan plans[2], int *c
         float d[3];
         sw__sub3(plans[f].target, hip, d);
         float r = REACH * (legs[f].thigh + legs[f].shin), across = d[0] * d[0] + d[2] * d[2];
-        if (across < r * r) {
-            float top = d[1] + sqrtf(r * r - across); /* the highest the hip may go up to */
-            if (p > top) p = top;
-        }
+        /* the highest the hip may go and still reach; level with the target when it is out of
+         * reach sideways whatever the height (the closest the leg then comes) */
+        float top = d[1] + (across < r * r ? sqrtf(r * r - across) : 0.0f);
+        if (p > top) p = top;
     }
     const float length = 0.5f * (legs[0].thigh + legs[0].shin + legs[1].thigh + legs[1].shin);
     *clamped = 0;
@@ -232,17 +247,19 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
     sw__normalize3(line0);
     sw__normalize3(thigh0);
     sw__normalize3(shin0);
-    /* the knee's side: the thigh off the hip-ankle line; a straight leg bends toward the
-     * hip joint's forward (+Z) */
-    float pole[3];
-    sw__madd3(thigh0, -sw__dot3(thigh0, line0), line0, pole);
-    if (sw__dot3(pole, pole) < 1e-8f) {
-        float forward[3] = {pose->rotation[leg->hip][6], pose->rotation[leg->hip][7], pose->rotation[leg->hip][8]};
-        sw__madd3(forward, -sw__dot3(forward, line0), line0, pole);
-    }
+    /* The plane the knee bends in: the knee's hinge turned with the hip (so a straight leg
+     * knows its side too), made normal to the hip-ankle line; without a hinge (a knee that did
+     * not bend in the level cycle), the plane of the pose's thigh and that line. */
     float n0[3];
-    sw__cross3(line0, pole, n0);
-    if (!(sw__normalize3(n0) > 0.0f)) { /* the forward lies along the leg too: keep the pose */
+    if (sw__dot3(leg->hinge, leg->hinge) > 0.0f) {
+        sw__mat3_apply(pose->rotation[leg->hip], leg->hinge, n0);
+        sw__madd3(n0, -sw__dot3(n0, line0), line0, n0);
+    } else {
+        float pole[3];
+        sw__madd3(thigh0, -sw__dot3(thigh0, line0), line0, pole);
+        sw__cross3(line0, pole, n0);
+    }
+    if (!(sw__normalize3(n0) > 0.0f)) { /* the hinge lies along the leg: keep the pose */
         memcpy(hip_rotation, pose->rotation[leg->hip], 9 * sizeof *hip_rotation);
         memcpy(knee_rotation, pose->rotation[leg->knee], 9 * sizeof *knee_rotation);
         return 1;
@@ -326,6 +343,7 @@ sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *input, 
         sw__leg_pose(leg, w->offsets, rotations, root_position, place, in.root_position, &p->pose);
         p->grounded = ground_usable(&in.ground[f], p->point, p->normal);
         float progress = 0.0f;
+        p->flat = 0.0f;
         if (in.stance) {
             p->weight = in.stance[f];
         } else {
@@ -333,6 +351,10 @@ sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *input, 
             sw__foot_phase_at(w, f, ch->phase, &fp);
             p->weight = fp.weight;
             progress = fp.stance ? 0.0f : fp.progress;
+            /* foot-flat: from the end of the heel's roll (15 % of the stance) to the heel's
+             * rise (55 % on, to 70 %), the pose's own pitch before and after */
+            if (fp.stance)
+                p->flat = smooth01((fp.progress - 0.02f) / 0.13f) * (1.0f - smooth01((fp.progress - 0.55f) / 0.15f));
         }
         /* the floor: 0 on the ground, the clearance at mid-swing (a flat-topped bump over the
          * swing; with in->stance the swing's progress is not known and the ground is the floor) */

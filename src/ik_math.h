@@ -136,23 +136,25 @@ static inline void sw__mat3_axis_angle(const float axis[3], float c, float s, fl
     m[8] = c + t * z * z;
 }
 
-/* The smallest rotation taking unit vector a onto unit vector b, scaled to `amount` of its
- * angle (0: the identity, 1: all of it). Opposite vectors turn about any axis normal to a. */
+/* The smallest rotation taking unit vector a onto unit vector b, `amount` (0..1) of the way:
+ * the quaternion (a x b, 1 + a.b) made unit, taken that far from the identity along the
+ * chord (an nlerp: the same rotation at 0 and 1, monotone and smooth in between; no
+ * trigonometry). Opposite vectors turn about an axis normal to a. */
 static inline void sw__mat3_between(const float a[3], const float b[3], float amount, float m[9]) {
-    float axis[3];
-    sw__cross3(a, b, axis);
-    float s = sw__normalize3(axis), c = sw__dot3(a, b);
-    if (s < 1e-7f) {
-        if (c > 0.0f || amount == 0.0f) {
-            sw__mat3_axis_angle((const float[3]){1.0f, 0.0f, 0.0f}, 1.0f, 0.0f, m);
-            return;
-        }
+    float q[4];
+    sw__cross3(a, b, q);
+    q[3] = 1.0f + sw__dot3(a, b);
+    if (q[3] < 1e-6f) { /* opposite: a half turn about an axis normal to a */
         float other[3] = {fabsf(a[0]) < 0.9f ? 1.0f : 0.0f, fabsf(a[0]) < 0.9f ? 0.0f : 1.0f, 0.0f};
-        sw__cross3(a, other, axis);
-        sw__normalize3(axis);
+        sw__cross3(a, other, q);
+        q[3] = 0.0f;
     }
-    float angle = atan2f(s, c) * amount;
-    sw__mat3_axis_angle(axis, cosf(angle), sinf(angle), m);
+    float n = sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (int k = 0; k < 3; k++) q[k] *= amount / n;
+    q[3] = 1.0f - amount + amount * q[3] / n;
+    n = 1.0f / sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (int k = 0; k < 4; k++) q[k] *= n;
+    sw__quat_to_mat3(q, m);
 }
 
 #endif

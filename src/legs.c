@@ -79,9 +79,19 @@ void sw__leg_calibrate(const sw_model *model, const float *offsets, const float 
     const size_t C = (size_t)model->info.channel_count;
     const sw_model_joint *ankle = &model->joints[leg->joints[leg->ankle]];
     sw__leg_world w;
-    float low_ankle = INFINITY, low_ball = INFINITY;
+    float low_ankle = INFINITY, low_ball = INFINITY, bend = 0.0f;
+    memset(leg->hinge, 0, sizeof leg->hinge);
     for (int n = 0; n < N; n++) {
         pose_frame(model, offsets, leg, cycle + (size_t)n * C, &w);
+        float thigh[3], shin[3], normal[3];
+        sw__sub3(w.position[leg->knee], w.position[leg->hip], thigh);
+        sw__sub3(w.position[leg->ankle], w.position[leg->knee], shin);
+        sw__cross3(shin, thigh, normal);
+        float s = sw__normalize3(normal) / (leg->thigh * leg->shin); /* the sine of the bend */
+        if (s > bend && s > 0.02f) {
+            bend = s;
+            sw__mat3_apply_t(w.rotation[leg->hip], normal, leg->hinge);
+        }
         const float *a = w.position[leg->ankle];
         const float *ra = w.rotation[leg->ankle];
         if (a[1] < low_ankle) {

@@ -23,6 +23,9 @@ typedef struct sw__leg {
     float thigh, shin;             /* bone lengths: hip to knee, knee to ankle */
     float heel[3];                 /* the heel's contact point in the ankle's frame */
     float ball[3];                 /* the ball's contact point in the toe's frame (the ankle's without a toe) */
+    float hinge[3];                /* the knee's bend: the normal of the plane of thigh and shin, in
+                                      the hip's frame, turned as (shin x thigh) at the level cycle's
+                                      most bent knee; 0 when the knee never bends there */
 } sw__leg;
 
 /* One leg posed in the world: each chain entry's rotation and position. */

@@ -4,11 +4,11 @@
 
 #include "slopewalk/slopewalk.h"
 
-/* A stride length line of one side (the STRD section): units per cycle against the parameter. */
-typedef struct sw__stride_line {
+/* The gait lines of one side (the GAIT section). */
+typedef struct sw__gait_lines {
     int known; /* 0: the file has none for this side */
-    double intercept, slope;
-} sw__stride_line;
+    sw_model_gait lines;
+} sw__gait_lines;
 
 struct sw_model {
     sw_allocator allocator;      /* the one that allocated this block */
@@ -25,7 +25,8 @@ struct sw_model {
                                     the loop's seam (loop.h); or NULL */
     float *direction_padded[2];  /* the same with a frame before and after ((M + 2) x C), for the cubic */
     int has_side[2];
-    sw__stride_line stride[2];   /* by side number */
+    sw__gait_lines gait[2];      /* by side number */
+    int root_height;             /* the root's Y position channel, or -1 */
 };
 
 /* The comparison behind sw_model_check_layout on a layout already read under the growth rule

@@ -18,7 +18,7 @@ typedef struct section {
 } section;
 
 typedef struct parsed {
-    section meta, skel, refc, wght, mean, rang, side[2], strd;
+    section meta, skel, refc, wght, mean, rang, side[2], gait;
     int side_seen[2];
     uint32_t channels, frames, joints, people, samples, side_count;
     double parameter_min, parameter_max, reference_duration, dtw_band, dtw_slope_factor;
@@ -56,7 +56,7 @@ static sw_result find_sections(const unsigned char *payload, uint64_t size, uint
         case SW_TAG_WGHT: slot = &m->wght; break;
         case SW_TAG_MEAN: slot = &m->mean; break;
         case SW_TAG_RANG: slot = &m->rang; break;
-        case SW_TAG_STRD: slot = &m->strd; break;
+        case SW_TAG_GAIT: slot = &m->gait; break;
         case SW_TAG_SIDE: {
             if (body < 4) return SW_ERROR_BAD_SECTION;
             uint32_t side = sw__rd_u32(b);
@@ -222,37 +222,39 @@ static sw_result parse_arrays(parsed *m) {
     return SW_OK;
 }
 
-/* STRD (optional): a stride length line for sides the file has, each at most once. */
-static sw_result parse_strides(const parsed *m) {
-    if (!m->strd.body) return SW_OK;
-    const unsigned char *b = m->strd.body;
-    if (m->strd.size < 4) return SW_ERROR_BAD_SECTION;
+/* GAIT (optional): gait lines for sides the file has, each at most once. */
+static sw_result parse_gait(const parsed *m) {
+    if (!m->gait.body) return SW_OK;
+    const unsigned char *b = m->gait.body;
+    if (m->gait.size < 4) return SW_ERROR_BAD_SECTION;
     uint32_t count = sw__rd_u32(b);
     if (count < 1 || count > 2) return SW_ERROR_INDEX_OUT_OF_RANGE;
-    if (m->strd.size != 4u + count * SW_STRD_PER_LINE) return SW_ERROR_BAD_SECTION;
+    if (m->gait.size != 4u + count * SW_GAIT_PER_SIDE) return SW_ERROR_BAD_SECTION;
     int seen[2] = {0, 0};
     for (uint32_t i = 0; i < count; i++) {
-        const unsigned char *line = b + 4 + i * SW_STRD_PER_LINE;
+        const unsigned char *line = b + 4 + i * SW_GAIT_PER_SIDE;
         uint32_t side = sw__rd_u32(line);
         if (side > 1 || !m->side_seen[side]) return SW_ERROR_INDEX_OUT_OF_RANGE;
         if (seen[side]++) return SW_ERROR_BAD_SECTION;
-        double intercept = sw__rd_f64(line + 4), slope = sw__rd_f64(line + 12);
-        if (!isfinite(intercept) || !isfinite(slope)) return SW_ERROR_NON_FINITE;
-        if (!(intercept > 0.0)) return SW_ERROR_BAD_SECTION;
+        for (int k = 0; k < 4; k++)
+            if (!isfinite(sw__rd_f64(line + 4 + 8 * k))) return SW_ERROR_NON_FINITE;
+        if (!(sw__rd_f64(line + 4) > 0.0)) return SW_ERROR_BAD_SECTION; /* the stride at 0 */
     }
     return SW_OK;
 }
 
-/* Copies the validated stride lines into the model. */
-static void read_strides(const parsed *m, sw_model *model) {
-    if (!m->strd.body) return;
-    uint32_t count = sw__rd_u32(m->strd.body);
+/* Copies the validated gait lines into the model. */
+static void read_gait(const parsed *m, sw_model *model) {
+    if (!m->gait.body) return;
+    uint32_t count = sw__rd_u32(m->gait.body);
     for (uint32_t i = 0; i < count; i++) {
-        const unsigned char *line = m->strd.body + 4 + i * SW_STRD_PER_LINE;
-        sw__stride_line *out = &model->stride[sw__rd_u32(line)];
+        const unsigned char *line = m->gait.body + 4 + i * SW_GAIT_PER_SIDE;
+        sw__gait_lines *out = &model->gait[sw__rd_u32(line)];
         out->known = 1;
-        out->intercept = sw__rd_f64(line + 4);
-        out->slope = sw__rd_f64(line + 12);
+        out->lines.stride_intercept = sw__rd_f64(line + 4);
+        out->lines.stride_slope = sw__rd_f64(line + 12);
+        out->lines.ground_linear = sw__rd_f64(line + 20);
+        out->lines.ground_square = sw__rd_f64(line + 28);
     }
 }
 
@@ -276,7 +278,7 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (r == SW_OK && ((flags & SW_MODEL_FLAG_DOWNHILL) != 0) != (m->side_seen[1] != 0)) r = SW_ERROR_BAD_HEADER;
     if (r == SW_OK) r = parse_skel(m, NULL, NULL, NULL, &m->name_bytes);
     if (r == SW_OK) r = parse_arrays(m);
-    if (r == SW_OK) r = parse_strides(m);
+    if (r == SW_OK) r = parse_gait(m);
     return r;
 }
 
@@ -412,7 +414,10 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
         k_at += m.component_count[s];
     }
 
-    read_strides(&m, model);
+    read_gait(&m, model);
+    model->root_height = -1;
+    for (int k = 0; k < model->joints[0].channel_count; k++)
+        if (model->joints[0].channels[k] == 1) model->root_height = k;
     sw_model_info *info = &model->info;
     info->format_version = SW_MODEL_FORMAT_VERSION;
     info->file_size = size;
@@ -505,12 +510,11 @@ sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out)
     return SW_ERROR_INDEX_OUT_OF_RANGE;
 }
 
-sw_result sw_model_get_stride_line(const sw_model *model, int side, double *out_intercept, double *out_slope) {
-    if (!model || !out_intercept || !out_slope) return SW_ERROR_INVALID_ARGUMENT;
+sw_result sw_model_get_gait(const sw_model *model, int side, sw_model_gait *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
     if (side < 0 || side > 1 || !model->has_side[side]) return SW_ERROR_INDEX_OUT_OF_RANGE;
-    if (!model->stride[side].known) return SW_ERROR_MISSING_SECTION;
-    *out_intercept = model->stride[side].intercept;
-    *out_slope = model->stride[side].slope;
+    if (!model->gait[side].known) return SW_ERROR_MISSING_SECTION;
+    *out = model->gait[side].lines;
     return SW_OK;
 }
 

@@ -21,6 +21,8 @@ struct sw_walk {
     float *ref_rate;         /* N: dw/dn at frame n (monotone cubic Hermite slopes) */
     float *own_range;        /* C x 2: min, max of the own cycle */
     float *offsets;          /* J x 3: the character's joint offsets (the desc's, else the model's) */
+    float ground_scale;      /* the character's size over the model's (right leg over right leg;
+                                1 without legs): scales the model's ground curve */
     int has_legs;            /* 1 when both feet are known: legs[0] right, legs[1] left */
     sw__leg legs[2];
     /* each foot's stance as phases of the own cycle (legs[] order): it lands at strike and

@@ -16,7 +16,7 @@ set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi eval cmu_pipeline cli curves realdata feet)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)

@@ -13,8 +13,12 @@
  * - the same work done the straightforward way (below), in the same run, as a ratio;
  * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
  *   (the blocks' sizes, counted by the desc's allocator).
- * Goal: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
- * straightforward. A checksum of every output is printed so nothing is optimised away. */
+ * - the foot IK's cost per character-frame on top of update + sw_character_pose_quat (both feet
+ *   on a plane of the slope, the character moved by its root motion), and the contact query's
+ *   (sw_character_contacts), for 100 characters sharing one walk bound with its feet.
+ * Goals: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
+ * straightforward; the foot IK <= 100 ns on top of the pose. A checksum of every output is
+ * printed so nothing is optimised away. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -407,6 +411,79 @@ static void bench_frames(const sw_model *model, const sw_walk *walk, const sw_le
            worst_ratio >= 3.0 ? "met" : "NOT met");
 }
 
+/* The foot IK and the contact query on top of the quaternion pose, for 100 characters at
+ * slopes spread over 0-20 degrees, each moved by its root motion on the plane of its slope. The
+ * three loops are interleaved within each repetition, as run_all does. */
+static void bench_feet(const sw_model *model, const sw_level_cycle *cycle) {
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    sw_skeleton skeleton;
+    if (sw_gen_standard_skeleton(&skeleton) != SW_OK) fail("sw_gen_standard_skeleton", SW_ERROR_OUT_OF_MEMORY, NULL);
+    sw_walk_desc wd = sw_level_cycle_walk_desc(cycle);
+    wd.size = sizeof wd;
+    wd.right_foot = sw_skeleton_find_foot(&skeleton, 1);
+    wd.left_foot = sw_skeleton_find_foot(&skeleton, 0);
+    sw_skeleton_free(&skeleton);
+    sw_walk *walk = NULL;
+    sw_result r = sw_walk_create(model, &wd, &walk);
+    if (r != SW_OK) fail("sw_walk_create with feet", r, NULL);
+    enum { COUNT = 100 };
+    const int J = info.joint_count, frames = WORK / COUNT;
+    sw_character *chars[COUNT];
+    float slope[COUNT], at[COUNT][3], *q = malloc((size_t)J * 4 * sizeof *q), root[3];
+    for (int i = 0; i < COUNT; i++) {
+        sw_character_desc cd = {0};
+        cd.walk = walk;
+        cd.start_phase = (float)i / COUNT;
+        slope[i] = 20.0f * (float)i / (COUNT - 1);
+        cd.start_slope = slope[i];
+        if ((r = sw_character_create(model, &cd, &chars[i])) != SW_OK) fail("sw_character_create", r, NULL);
+        at[i][0] = at[i][1] = at[i][2] = 0.0f;
+    }
+    const float dt = 1.0f / 60.0f;
+    double best[3] = {INFINITY, INFINITY, INFINITY};
+    for (int rep = 0; rep < REPS; rep++)
+        for (int how = 0; how < 3; how++) {
+            double t0 = now_s();
+            for (int f = 0; f < frames; f++)
+                for (int i = 0; i < COUNT; i++) {
+                    sw_character_update(chars[i], dt, slope[i]);
+                    if (how == 2) {
+                        sw_foot_contact contact[2];
+                        sw_character_contacts(chars[i], contact);
+                        checksum += (double)contact[0].weight + (double)contact[1].events;
+                        continue;
+                    }
+                    sw_character_pose_quat(chars[i], q, (size_t)J * 4, root);
+                    if (how == 1) {
+                        float step[3];
+                        sw_character_root_motion(chars[i], step);
+                        sw_foot_ik_input in = {0};
+                        in.size = sizeof in;
+                        in.weight = 1.0f;
+                        float a = slope[i] * 0.017453293f;
+                        for (int k = 0; k < 3; k++) in.root_position[k] = at[i][k] += step[k];
+                        for (int k = 0; k < 2; k++) {
+                            in.ground[k].normal[1] = cosf(a);
+                            in.ground[k].normal[2] = -sinf(a);
+                        }
+                        if (sw_character_foot_ik(chars[i], &in, q, (size_t)J * 4, root, NULL) != SW_OK)
+                            fail("sw_character_foot_ik", SW_ERROR_INVALID_ARGUMENT, NULL);
+                    }
+                    checksum += (double)q[(size_t)(f & 15)] + (double)root[1];
+                }
+            best[how] = fmin(best[how], (now_s() - t0) * 1e9 / ((double)frames * COUNT));
+        }
+    printf("\nfeet, %d characters over one walk with its feet, ns per character-frame, best of %d:\n", COUNT, REPS);
+    printf("  update + pose_quat %.1f; + foot IK %.1f: the IK %.1f; update + contacts %.1f\n", best[0], best[1],
+           best[1] - best[0], best[2]);
+    printf("goal: <= 100 ns per character-frame for the foot IK on top of the pose: %.1f ns, %s\n", best[1] - best[0],
+           best[1] - best[0] <= 100.0 ? "met" : "NOT met");
+    for (int i = 0; i < COUNT; i++) sw_character_destroy(chars[i]);
+    free(q);
+    sw_walk_destroy(walk);
+}
+
 /* Person 0's level walk of the default generator, prepared: the bound cycle. */
 static void bench_cycle(const sw_model_info *info, sw_level_cycle *out) {
     sw_gen_desc gen = {0};
@@ -459,6 +536,7 @@ int main(int argc, char **argv) {
     printf("straightforward vs runtime: max |difference| %.2g deg (the same method)\n",
            naive_agreement(model, walk, cycle.values, &nm));
     bench_frames(model, walk, &cycle, &nm);
+    bench_feet(model, &cycle);
     printf("checksum %.6e\n", checksum);
 
     sw_walk_destroy(walk);

@@ -242,6 +242,14 @@ static void reference_pose(const sw_model *model, const sw_walk *walk, double ph
         for (int k = 0; k < 4; k++) out[c] += cr[k] * periodic_row(own, N, C, i - 1 + k, c);
     }
     if (slope == 0.0) return;
+    /* the pose stood on its ground through the origin: the root lifted by -ground(slope), the
+     * curve held beyond 1.5 x the fitted range (docs/runtime.md, "The ground under the pose") */
+    sw_model_gait gait;
+    if (sw_model_get_gait(model, slope < 0.0 ? 1 : 0, &gait) == SW_OK) {
+        double v = slope, far = 1.5 * (slope < 0.0 ? info.parameter_min : info.parameter_max);
+        if (slope < 0.0 ? v < far : v > far) v = far;
+        out[1] -= gait.ground_linear * v + gait.ground_square * v * v; /* channel 1: the root's Y */
+    }
     const float *D = sw_model_direction(model, slope < 0.0 ? 1 : 0);
     if (!D) return;
     double r = reference_time_at(walk, M, N, t);
@@ -594,10 +602,15 @@ START_TEST(test_cycle_duration) {
         /* The state's duration is T in float. */
         ck_assert_msg(fabs(st.cycle_duration - T) <= 1e-6 * T, "run %zu: state says %.9g s, the line %.9g s", r,
                       (double)st.cycle_duration, T);
-        /* The stride is kept: root speed = ground speed x T_own / T (the walks say 120). */
+        /* The stride follows the model's stride line: root speed = ground speed x T_own / T x
+         * stride(slope) / stride(0) (the walks say 120). */
         sw_walk_info wi;
         sw_walk_get_info(runs[r].walk, &wi);
-        ck_assert_double_eq_tol(st.root_speed, 120.0 * wi.duration / T, 1e-4);
+        sw_model_gait g;
+        double stride = 1.0, s = runs[r].slope;
+        if (s != 0.0 && sw_model_get_gait(runs[r].model, s < 0.0 ? 1 : 0, &g) == SW_OK)
+            stride = (g.stride_intercept + g.stride_slope * s) / g.stride_intercept;
+        ck_assert_double_eq_tol(st.root_speed, 120.0 * wi.duration / T * stride, 1e-4);
         if (r < 4) {
             ck_assert_msg(st.cycle_duration > previous_duration, "uphill: T(%g) = %g is not longer than before",
                           (double)runs[r].slope, (double)st.cycle_duration);
@@ -1175,15 +1188,15 @@ START_TEST(test_no_allocation_per_frame) {
     ck_assert_int_eq(sw_walk_memory_size(fx.up, fx.own.frames, &bytes, &scratch), SW_OK);
     ck_assert_uint_eq(bytes, walk_count.sizes[0]);
     ck_assert_uint_eq(scratch, walk_count.sizes[1]);
-    /* The header's formula: 4 (N + 2) C + 8 M + 8 N + 8 C, each array rounded up to 16, plus
-     * the walk's own struct (under 256 bytes). */
+    /* The header's formula: 4 (N + 2) C + 8 M + 8 N + 8 C + 12 J, each array rounded up to 16,
+     * plus the walk's own struct with its legs (under a kilobyte). */
     {
         size_t N = (size_t)fx.own.frames, Cs = (size_t)C, M = (size_t)fx.up_info.frame_count;
 #define UP16(n) (((n) + 15u) & ~(size_t)15u)
-        size_t arrays = UP16(4 * (N + 2) * Cs) + UP16(8 * M) + 2 * UP16(4 * N) + UP16(8 * Cs);
+        size_t arrays = UP16(4 * (N + 2) * Cs) + UP16(8 * M) + 2 * UP16(4 * N) + UP16(8 * Cs) + UP16(12 * (size_t)J);
 #undef UP16
         ck_assert_uint_gt(bytes, arrays);
-        ck_assert_uint_lt(bytes, arrays + 256);
+        ck_assert_uint_lt(bytes, arrays + 1024);
     }
 
     sw_character_desc sd = {0};

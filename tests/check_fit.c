@@ -758,6 +758,7 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
     sw_synth_options so = {0};
     so.slope = 20.0;
     so.cycles = 2;
+    so.no_ik = 1; /* the method's angles, before the feet are planted */
     so.right_contacts = level_truth.frames; /* the synthesized cycle starts at a true contact */
     so.right_contact_count = level_truth.count;
     sw_synth_result res;

@@ -29,6 +29,7 @@ Suite *sw_layout_suite(void);
 Suite *sw_abi_suite(void);
 Suite *sw_eval_suite(void);
 Suite *sw_cmu_pipeline_suite(void);
+Suite *sw_feet_suite(void);
 Suite *sw_curves_suite(void);
 Suite *sw_realdata_suite(void);
 int sw_test_write_model_fixture(const char *path);
@@ -45,7 +46,7 @@ static const struct {
     {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
-    {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"cli", sw_cli_suite},
+    {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite}, {"feet", sw_feet_suite}, {"cli", sw_cli_suite},
     {"curves", sw_curves_suite}, {"realdata", sw_realdata_suite, sw_test_realdata_dir},
 };
 

@@ -106,10 +106,13 @@ static void teardown_model(void) {
 
 static void need_model(void) { ck_assert_msg(g_setup_error[0] == '\0', "fixture: %s", g_setup_error); }
 
+/* The method's pose through the runtime, the feet as it leaves them (no foot IK: the tests
+ * here check the method's synthesis; check_feet and the feet table measure the IK's). */
 static void synth_ok(const sw_bvh *in, double slope, int cycles, sw_bvh *out, sw_synth_result *res) {
     sw_synth_options o = {0};
     o.slope = slope;
     o.cycles = cycles;
+    o.no_ik = 1;
     o.name = "level.bvh";
     sw_error err;
     sw_result r = sw_synth(g_model, in, &o, out, res, &err);
@@ -320,7 +323,11 @@ START_TEST(frames_follow_the_cycle_and_the_root_travels_on) {
             if (e > worst) worst = e;
             ck_assert_msg(e < surge[k], "slope %s frame %d: the root moves %.3f cm, the travel is %.3f cm a frame",
                           k ? "20" : "0", f, sqrt(dx * dx + dz * dz), step);
-            ck_assert_msg(fabs(dy) < rise, "slope %s frame %d: the root rises %.3f cm", k ? "20" : "0", f, dy);
+            /* a walk that travels climbs the slope with its travel: dz tan(slope) more */
+            double climb = dy - (dx * sin(HEADING_DEG * PI / 180.0) + dz * cos(HEADING_DEG * PI / 180.0)) *
+                                    (k ? tan(20.0 * PI / 180.0) : 0.0);
+            ck_assert_msg(fabs(climb) < rise, "slope %s frame %d: the root rises %.3f cm beyond the slope's", k ? "20" : "0",
+                          f, climb);
             /* along the heading, forward */
             ck_assert_double_gt(dx * sin(HEADING_DEG * PI / 180.0) + dz * cos(HEADING_DEG * PI / 180.0), 0.0);
         }
@@ -372,11 +379,16 @@ START_TEST(cli_synth) {
     sw_bvh written, direct;
     sw_error err;
     ck_assert_int_eq(sw_bvh_read_file(out_path, NULL, &written, &err), SW_OK);
-    /* the same as the library's output for the same file (read back: 9 digits) */
+    /* the same as the library's output for the same file (read back: 9 digits), the feet
+     * planted by default as the library plants them with zeroed options */
     sw_bvh level;
     ck_assert_int_eq(sw_bvh_read_file(g_level_path, NULL, &level, &err), SW_OK);
     sw_synth_result res;
-    synth_ok(&level, 10.0, 3, &direct, &res);
+    sw_synth_options so = {0};
+    so.slope = 10.0;
+    so.cycles = 3;
+    ck_assert_int_eq(sw_synth(g_model, &level, &so, &direct, &res, &err), SW_OK);
+    ck_assert_int_eq(res.planted, 1);
     ck_assert_int_eq(written.frame_count, res.frames);
     ck_assert_int_eq(written.skeleton.channel_count, 66);
     for (size_t i = 0; i < (size_t)res.frames * 66; i++)
@@ -511,12 +523,14 @@ static void teardown_blender_model(void) {
     sw_test_remove_dir(b_dir);
 }
 
-/* The largest distance between the joints of got's frames from.. and want's want_from.. */
+/* The largest distance between the joints of got's frames from.. and want's want_from.., away
+ * from the closing window of the cycle's seam at either end (see expect_same_frames). */
 static double max_joint_distance(const sw_bvh *got, int from, const sw_bvh *want, int want_from, int count) {
     int J = want->skeleton.joint_count;
     sw_joint_world *a = malloc((size_t)J * sizeof *a), *b = malloc((size_t)J * sizeof *b);
     double worst = 0.0;
-    for (int f = 0; f < count; f++) {
+    const int window = count / 10 > 2 ? count / 10 : 2;
+    for (int f = window + 1; f < count - window; f++) {
         sw_fk_frame(&got->skeleton, got->values + (size_t)(from + f) * (size_t)got->skeleton.channel_count, a);
         sw_fk_frame(&want->skeleton, want->values + (size_t)(want_from + f) * (size_t)want->skeleton.channel_count, b);
         for (int j = 0; j < J; j++) {
@@ -547,6 +561,7 @@ START_TEST(per_joint_positions_pass_through_synth) {
     ck_assert_int_eq(sw_level_cycle_from_bvh(&shaped, NULL, 1.0, &lc, &err), SW_OK);
     sw_synth_options o = {0};
     o.cycles = 1;
+    o.no_ik = 1;
     sw_synth_result res;
     ck_assert_msg(sw_synth(b_model, &shaped, &o, &out, &res, &err) == SW_OK, "%s", err.message);
     double d = max_joint_distance(&out, 0, &shaped, lc.first_frame, lc.frame_count - 1);
@@ -566,7 +581,7 @@ START_TEST(cli_synth_of_a_z_up_walk_writes_z_up) {
     ck_assert_msg(b_setup_error[0] == '\0', "fixture: %s", b_setup_error);
     char args[2048], path[300];
     snprintf(path, sizeof path, "%s/zup_out.bvh", b_dir);
-    snprintf(args, sizeof args, "synth '%s' '%s/blender/zup.bvh' --slope 0 --cycles 1 -o '%s'", b_model_path,
+    snprintf(args, sizeof args, "synth '%s' '%s/blender/zup.bvh' --slope 0 --cycles 1 --no-ik -o '%s'", b_model_path,
              SW_TEST_DATA_DIR, path);
     ck_assert_int_eq(sw_test_run_cli(args, out_text, sizeof out_text), 0);
     ck_assert_msg(strstr(out_text, "zup.bvh looks Z up"), "%s", out_text);

@@ -267,14 +267,27 @@ typedef struct sw_model_side {
  * such side); nothing is written on failure. */
 SW_API sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out);
 
-/* The stride length line of one side, stride(theta) = intercept + slope theta, in the data's
- * units per cycle on the model's common character (the model format's STRD section; fitted
- * like the cycle duration line, from every sample's ground speed times its cycle duration).
- * The runtime scales each character's own stride by stride(theta) / stride(0).
- * Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_INDEX_OUT_OF_RANGE (the model has no such
- * side), SW_ERROR_MISSING_SECTION (the file carries no stride line for it: characters keep
- * their own stride at every slope); nothing is written on failure. */
-SW_API sw_result sw_model_get_stride_line(const sw_model *model, int side, double *out_intercept, double *out_slope);
+/* The gait lines of one side (the model format's GAIT section), on the model's common
+ * character, in the data's units: fitted like the cycle duration line, over every sample. */
+typedef struct sw_model_gait {
+    double stride_intercept, stride_slope; /* stride(theta): length per cycle (ground speed x
+                                              cycle duration); each character's own stride is
+                                              scaled by stride(theta) / stride(0) */
+    double ground_linear, ground_square;   /* ground(theta) = linear theta + square theta^2: the
+                                              height of the ground the data walked on below the
+                                              root's mean place (0 at theta = 0, the level floor
+                                              y = 0). On a treadmill the walker stands further
+                                              back on an uphill belt, so the ground under the
+                                              root is lower; the pose is lifted by -ground so
+                                              that its ground passes through the character's
+                                              origin at every slope */
+} sw_model_gait;
+
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL), SW_ERROR_INDEX_OUT_OF_RANGE (the model has no such
+ * side), SW_ERROR_MISSING_SECTION (the file carries no gait lines for it: characters keep their
+ * own stride at every slope and their pose where the method puts it); nothing is written on
+ * failure. */
+SW_API sw_result sw_model_get_gait(const sw_model *model, int side, sw_model_gait *out);
 
 /* The model's arrays (M x C frame-major, or C): never NULL for a loaded model, NULL for NULL. */
 SW_API const float *sw_model_reference(const sw_model *model);
@@ -409,8 +422,8 @@ SW_API void sw_walk_destroy(sw_walk *walk);
 
 /*
  * The bytes sw_walk_create asks its allocator for, for a cycle of frame_count frames:
- * *out_bytes for the walk (4 (N + 2) C + 8 M + 8 N + 8 C bytes, each array rounded up to 16, plus
- * a header of about a hundred bytes; N frames, M and C the model's), *out_scratch_bytes for
+ * *out_bytes for the walk (4 (N + 2) C + 8 M + 8 N + 8 C + 12 J bytes, each array rounded up to
+ * 16, plus a header with the legs of under a kilobyte; N frames, M, C and J the model's), *out_scratch_bytes for
  * the alignment's temporary block (about 12 M N + 8 (M + N) (C + W) bytes, W the weighted
  * channels: the DTW's cost and step tables and double copies of both cycles). Either output
  * may be NULL. Errors: SW_ERROR_INVALID_ARGUMENT (model NULL, frame_count outside
@@ -626,6 +639,33 @@ SW_API sw_result sw_character_root_motion(const sw_character *ch, float out_disp
  * samples from its own terrain: a heightfield's height and normal at the foot, a ray cast, or
  * the plane itself on a plane).
  * ------------------------------------------------------------------------------------- */
+
+/* The contact events a foot crosses, as bits of sw_foot_contact.events. */
+typedef enum sw_contact_event {
+    SW_CONTACT_HEEL_STRIKE = 1, /* the foot lands: its stance begins */
+    SW_CONTACT_TOE_OFF = 2,     /* the foot lifts off: its swing begins */
+    SW_CONTACT_EVENT_FORCE_U32 = 0x7FFFFFFF
+} sw_contact_event;
+
+/* Where one foot is in its cycle. */
+typedef struct sw_foot_contact {
+    int stance;      /* 1 on the ground (from its heel strike to its toe-off), 0 in the air */
+    float progress;  /* [0, 1): the fraction of the stance (or of the swing) gone */
+    float weight;    /* the stance weight the foot IK holds it with: 1 on the ground, 0 in the
+                        air, blended over 3 % of the cycle around each event */
+    uint32_t events; /* SW_CONTACT_* bits: the events the last phase step crossed (the step of
+                        sw_character_root_motion), either way for a backward step; a step of a
+                        whole cycle or more crosses both */
+} sw_foot_contact;
+
+/*
+ * The feet at the character's phase, 0 right, 1 left: for footstep sounds, effects and the
+ * foot IK's weights. The contacts are each foot's heel strike and toe-off on the walk's own
+ * cycle (its level walk's events, kept at every slope as the whole walk keeps its own timing).
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a walk without contacts: its feet unknown); nothing
+ * is written on failure. No allocation; read-only on ch.
+ */
+SW_API sw_result sw_character_contacts(const sw_character *ch, sw_foot_contact out[2]);
 
 /* The ground near one foot: a plane through `point` with normal `normal` (world; any length
  * above 1e-6, made unit inside; pointing up, y > 0.1: steeper ground is not walked on). */

@@ -42,6 +42,8 @@
  *             slopewalk/offline/derive.h                 slope walks derived from level walks
  *             slopewalk/offline/eval.h                   leave-one-person-out evaluation
  *             slopewalk/offline/realism.h                a model's walks against real curves
+ *             slopewalk/offline/feet.h                   the feet against the slope's plane,
+ *                                                        without and with the foot IK
  *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers, the
  *                                                        realism table's figures
  *
@@ -77,6 +79,7 @@
 #include "offline/derive.h"
 #include "offline/eval.h"
 #include "offline/realism.h"
+#include "offline/feet.h"
 #include "offline/report.h"
 
 #endif /* SLOPEWALK_OFFLINE_H */

@@ -15,6 +15,7 @@ int sw_cmd_fit(int argc, char **argv);
 int sw_cmd_inspect(int argc, char **argv);
 int sw_cmd_synth(int argc, char **argv);
 int sw_cmd_eval(int argc, char **argv);
+int sw_cmd_feet(int argc, char **argv);
 int sw_cmd_compare(int argc, char **argv);
 int sw_cmd_convert(int argc, char **argv);
 

@@ -21,6 +21,8 @@ static void help(FILE *out) {
                  "  --cycles N           cycles to write, 1..1000                         default 4\n"
                  "  --extrapolation F    limit as a factor of the largest fitted slope    default 1.5\n"
                  "  --limits             clamp channels to the fitted ranges (+10 deg margin)\n"
+                 "  --no-ik              leave the feet as the method makes them (default: planted on the\n"
+                 "                       slope's plane by the runtime's foot IK)\n"
                  "  --up auto|y|z        LEVEL.bvh's up axis; a Z-up walk is written back Z up  default auto\n"
                  "  --right-foot JOINT   --left-foot JOINT   the foot joints (default: by name)\n");
 }
@@ -58,6 +60,8 @@ static int parse_args(int argc, char **argv, synth_args *a) {
                 return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--limits") == 0) {
             o->limits = 1;
+        } else if (strcmp(arg, "--no-ik") == 0) {
+            o->no_ik = 1;
         } else if (strcmp(arg, "--up") == 0) {
             if (!(v = sw_arg_value("synth", argc, argv, &i)) || !sw_arg_up("synth", arg, v, &a->up)) return SW_EXIT_USAGE;
         } else if (strcmp(arg, "--right-foot") == 0) {

@@ -18,6 +18,7 @@ static const struct {
     {"synth", sw_cmd_synth, "play a level walk at a slope through the runtime and write a BVH"},
     {"convert", sw_cmd_convert, "re-write a BVH: up axis, rotation order, units, frames"},
     {"eval", sw_cmd_eval, "leave one person out: the method against baselines, per slope"},
+    {"feet", sw_cmd_feet, "the feet against the slope's plane, without and with the foot IK"},
     {"compare", sw_cmd_compare, "a model's walks against real ramp walking (the realism table)"},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])

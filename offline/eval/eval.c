@@ -298,6 +298,7 @@ static sw_result predict(const fold_context *fc, const sw_model *model, const sw
     so.right_contact_count = known->count;
     so.slope = value;
     so.cycles = 2;
+    so.no_ik = 1; /* the method's pose: what the fit predicts, the feet as it leaves them */
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
     so.name = name;
     sw_bvh walk;

@@ -44,6 +44,7 @@ static sw_result add_cycle(const sw_model *model, const sw_bvh *level, const int
     sw_synth_options so = {0};
     so.slope = slope;
     so.cycles = 1;
+    so.no_ik = 1; /* the method's joint angles, before the feet are planted */
     so.extrapolation = 10.0; /* the reference's slopes are what is measured: never clamp */
     so.name = name;
     so.right_contacts = known;

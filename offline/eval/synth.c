@@ -7,6 +7,7 @@
 
 #include "slopewalk/offline/synth.h"
 #include "slopewalk/offline/motion.h"
+#include "eval/plant.h"
 #include "io/error_internal.h"
 #include "motion/root_layout.h"
 
@@ -29,9 +30,9 @@ static sw_result check_layout(const sw_model *model, const sw_skeleton *s, char 
 
 
 /* The options with defaults, the skeleton against the model's, the root's layout and the
- * right foot. */
+ * feet (the left one is looked for only when the IK needs it; -1 otherwise). */
 static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synth_options *o, const char *name,
-                             sw__root_layout *root, int *out_foot, sw_error *err) {
+                             sw__root_layout *root, int out_feet[2], sw_error *err) {
     if (o->cycles == 0) o->cycles = 4;
     if (!isfinite(o->slope) || o->cycles < 1 || o->cycles > 1000 || !(o->extrapolation == 0 || o->extrapolation >= 1)) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
@@ -50,24 +51,50 @@ static sw_result check_input(const sw_model *model, const sw_bvh *level, sw_synt
                       "the root needs one position and one rotation channel of each axis");
         return SW_ERROR_INVALID_ARGUMENT;
     }
-    *out_foot = o->right_foot ? sw_skeleton_find_joint(s, o->right_foot) : sw_skeleton_find_foot(s, 1);
-    if (*out_foot <= 0) {
+    out_feet[0] = o->right_foot ? sw_skeleton_find_joint(s, o->right_foot) : sw_skeleton_find_foot(s, 1);
+    if (out_feet[0] <= 0) {
         sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "no right foot joint found; name it with --right-foot");
         return SW_ERROR_INVALID_ARGUMENT;
+    }
+    out_feet[1] = -1;
+    if (!o->no_ik) {
+        out_feet[1] = o->left_foot ? sw_skeleton_find_joint(s, o->left_foot) : sw_skeleton_find_foot(s, 0);
+        if (out_feet[1] <= 0 || out_feet[1] == out_feet[0]) {
+            sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0,
+                          "no left foot joint found for the foot IK; name it with --left-foot (or turn the IK off)");
+            return SW_ERROR_INVALID_ARGUMENT;
+        }
     }
     return SW_OK;
 }
 
-/* The character that plays the level cycle at o->slope, through the runtime. */
-static sw_result bind(const sw_model *model, const sw_level_cycle *cycle, const sw_synth_options *o, const char *name,
-                      sw_character **out, sw_error *err) {
+/* The character that plays the level cycle at o->slope, through the runtime; with the IK,
+ * bound with the input's feet and its bone lengths scaled as its root is (`scale`, the
+ * model's leg over the input's), the units the cycle is in. */
+static sw_result bind(const sw_model *model, const sw_level_cycle *cycle, const sw_skeleton *s, const int feet[2],
+                      double scale, const sw_synth_options *o, const char *name, sw_character **out, sw_error *err) {
     sw_walk_desc walk = sw_level_cycle_walk_desc(cycle);
+    float *offsets = NULL;
+    if (!o->no_ik) {
+        offsets = malloc((size_t)s->joint_count * 3 * sizeof *offsets);
+        if (!offsets) {
+            sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory");
+            return SW_ERROR_OUT_OF_MEMORY;
+        }
+        for (int j = 0; j < s->joint_count; j++)
+            for (int k = 0; k < 3; k++) offsets[3 * j + k] = (float)(s->joints[j].offset[k] * scale);
+        walk.size = sizeof walk;
+        walk.joint_offsets = offsets;
+        walk.right_foot = feet[0];
+        walk.left_foot = feet[1];
+    }
     sw_character_desc cd = {0};
     cd.bind = &walk;
     cd.extrapolation = (float)o->extrapolation;
     cd.limits = o->limits;
     cd.start_slope = (float)o->slope;
     sw_result r = sw_character_create(model, &cd, out);
+    free(offsets);
     if (r != SW_OK) sw__error_set(err, r, name, 0, 0, "the runtime cannot bind this walk: %s", sw_result_string(r));
     return r;
 }
@@ -79,19 +106,30 @@ typedef struct travel_back {
     const sw_cycle_travel *travel;
     sw__root_layout root;
     double speed_ratio, scale, frame_time;
+    double rise; /* tan(slope) for a walk that travels: its root climbs with its travel; 0 on a treadmill */
     double cos_h, sin_h, turn[3][3];
     double previous[3]; /* the last frame's root angles, for continuity */
 } travel_back;
 
+/* Where the character's origin stands at frame f in the heading frame (the travel put back,
+ * before the heading), in the model's units: the IK's world. */
+static void travel_at(const travel_back *tb, int f, double out[3]) {
+    const sw_cycle_travel *tr = tb->travel;
+    double t = f * tb->frame_time;
+    out[0] = tr->velocity[0] * tb->speed_ratio * t + tr->offset[0];
+    out[2] = tr->velocity[2] * tb->speed_ratio * t + tr->offset[2];
+    out[1] = out[2] * tb->rise;
+}
+
 static void put_travel_back(travel_back *tb, int f, double *row) {
     const sw_cycle_travel *tr = tb->travel;
     const sw__root_layout *root = &tb->root;
-    double t = f * tb->frame_time;
-    double px = row[root->pos[0]] + tr->velocity[0] * tb->speed_ratio * t + tr->offset[0];
-    double pz = row[root->pos[2]] + tr->velocity[2] * tb->speed_ratio * t + tr->offset[2];
+    double travel[3];
+    travel_at(tb, f, travel);
+    double px = row[root->pos[0]] + travel[0], pz = row[root->pos[2]] + travel[2];
     /* back to the input's heading: the inverse of prepare's turn by -heading */
     row[root->pos[0]] = (tb->cos_h * px + tb->sin_h * pz) / tb->scale;
-    row[root->pos[1]] /= tb->scale;
+    row[root->pos[1]] = (row[root->pos[1]] + travel[1]) / tb->scale;
     row[root->pos[2]] = (-tb->sin_h * px + tb->cos_h * pz) / tb->scale;
     if (tr->heading_deg == 0.0) return;
     double angles[3] = {row[root->rot[0]], row[root->rot[1]], row[root->rot[2]]}, m[3][3], w[3][3];
@@ -114,19 +152,22 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     const char *name = o.name ? o.name : "<bvh>";
     if (!model || !level) return SW_ERROR_INVALID_ARGUMENT;
     travel_back tb = {0};
-    int foot;
-    sw_result r = check_input(model, level, &o, name, &tb.root, &foot, err);
+    int feet[2];
+    sw_result r = check_input(model, level, &o, name, &tb.root, feet, err);
     if (r != SW_OK) return r;
     const sw_skeleton *s = &level->skeleton;
     /* The model's numbers are on its common character: scale this character's root travel
      * onto it, and back on the way out. */
-    tb.scale = sw_root_scale_to_model(model, s, foot);
+    tb.scale = sw_root_scale_to_model(model, s, feet[0]);
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name, o.right_contacts, o.right_contact_count};
     sw_level_cycle cycle;
     r = sw_level_cycle_from_bvh(level, &co, tb.scale, &cycle, err);
     if (r != SW_OK) return r;
     sw_character *ch;
-    r = bind(model, &cycle, &o, name, &ch, err);
+    r = bind(model, &cycle, s, feet, tb.scale, &o, name, &ch, err);
+    sw__plant plant = {0};
+    if (r == SW_OK && !o.no_ik && (r = sw__plant_init(s, feet[0], feet[1], name, &plant, err)) != SW_OK)
+        sw_character_destroy(ch);
     if (r != SW_OK) {
         sw_level_cycle_free(&cycle);
         return r;
@@ -143,6 +184,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     float *pose = malloc((size_t)s->channel_count * sizeof *pose);
     if (r != SW_OK || !pose) {
         free(pose);
+        sw__plant_free(&plant);
         sw_bvh_free(out);
         sw_character_destroy(ch);
         sw_level_cycle_free(&cycle);
@@ -153,16 +195,40 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     tb.speed_ratio = own / period;
     tb.frame_time = level->frame_time;
     const double pi = 3.14159265358979323846, heading = cycle.travel.heading_deg;
+    tb.rise = cycle.travel.treadmill ? 0.0 : tan((double)state.slope * pi / 180.0);
     tb.cos_h = cos(heading * pi / 180.0);
     tb.sin_h = sin(heading * pi / 180.0);
     double yaw[3] = {0.0, heading, 0.0};
     sw_euler_to_rotation(yaw, SW_ORDER_ZXY, tb.turn);
-    for (int f = 0; f < frames; f++) {
+    /* The IK's world: the heading frame, the character at its travel; on a treadmill its belt,
+     * which carries the character forward by the root motion under a fixed root. */
+    double belt[3] = {0.0, 0.0, 0.0};
+    for (int f = 0; f < frames && r == SW_OK; f++) {
         if (f > 0) sw_character_update(ch, (float)level->frame_time, (float)o.slope);
         sw_character_pose(ch, pose, (size_t)s->channel_count);
         double *row = out->values + (size_t)f * (size_t)s->channel_count;
         for (int c = 0; c < s->channel_count; c++) row[c] = pose[c];
+        if (!o.no_ik) {
+            double origin[3];
+            travel_at(&tb, f, origin);
+            if (cycle.travel.treadmill) {
+                float step[3];
+                sw_character_root_motion(ch, step);
+                for (int k = 0; k < 3; k++) origin[k] = belt[k] += (double)step[k];
+            }
+            r = sw__plant_frame(&plant, ch, (double)state.slope, origin, row);
+            if (r != SW_OK)
+                sw__error_set(err, r, name, 0, 0, "the foot IK failed at frame %d: %s", f, sw_result_string(r));
+        }
         put_travel_back(&tb, f, row);
+    }
+    sw__plant_free(&plant);
+    if (r != SW_OK) {
+        free(pose);
+        sw_bvh_free(out);
+        sw_character_destroy(ch);
+        sw_level_cycle_free(&cycle);
+        return r;
     }
     sw_character_get_state(ch, &state);
     if (result) {
@@ -171,6 +237,8 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         result->own_duration = own;
         result->cycle_duration = state.cycle_duration;
         result->frames = frames;
+        result->ground_speed = (double)state.root_speed / tb.scale;
+        result->planted = !o.no_ik;
     }
     free(pose);
     sw_character_destroy(ch);

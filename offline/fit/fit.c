@@ -163,6 +163,37 @@ static sw_result check_design(sw_fit *fit, const char *manifest_path, sw_error *
     return SW_OK;
 }
 
+/* A joint at or below `foot`. */
+static int below(const sw_skeleton *s, int j, int foot) {
+    for (; j >= 0; j = s->joints[j].parent)
+        if (j == foot) return 1;
+    return 0;
+}
+
+/* sample->floor (see sw_fit_sample) of a prepared cycle, by forward kinematics. */
+static sw_result sample_floor(const sw_fit *fit, const double *cycle, int frames, const int feet[2],
+                              sw_fit_sample *sample, sw_error *err) {
+    const sw_skeleton *s = &fit->skeleton;
+    sw_joint_world *w = malloc((size_t)s->joint_count * sizeof *w);
+    if (!w) {
+        sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, sample->path, 0, 0, "out of memory");
+        return SW_ERROR_OUT_OF_MEMORY;
+    }
+    const double rise = strcmp(fit->parameter, "slope_deg") == 0 ? tan(sample->value * 3.14159265358979323846 / 180.0) : 0.0;
+    double low = INFINITY;
+    for (int f = 0; f < frames; f++) {
+        sw_fk_frame(s, cycle + (size_t)f * (size_t)s->channel_count, w);
+        for (int j = 0; j < s->joint_count; j++) {
+            if (!below(s, j, feet[0]) && !below(s, j, feet[1])) continue;
+            low = fmin(low, (double)w[j].position[1] - rise * (double)w[j].position[2]);
+            if (s->joints[j].has_end_site) low = fmin(low, (double)w[j].end_site[1] - rise * (double)w[j].end_site[2]);
+        }
+    }
+    free(w);
+    sample->floor = low;
+    return SW_OK;
+}
+
 /* One clip to one prepared cycle (cycle_out: the cycle's frames, malloc'ed). */
 static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, int right_foot, double common_leg,
                              double **cycle_out, int *frames_out, sw_error *err) {
@@ -217,6 +248,7 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     sample->first_frame = gait.contacts[chosen];
     sample->last_frame = gait.contacts[chosen + 1];
     sample->duration = (sample->last_frame - sample->first_frame) * bvh.frame_time;
+    const int feet[2] = {gait.right_foot, gait.left_foot};
     sw_gait_free(&gait);
 
     int frames = sample->last_frame - sample->first_frame + 1;
@@ -229,6 +261,7 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     memcpy(cycle, bvh.values + (size_t)sample->first_frame * (size_t)fit->channels, n * sizeof *cycle);
     r = sw_cycle_prepare(&fit->skeleton, cycle, frames, bvh.frame_time, NULL, &co, cycle, &sample->travel, err);
     sw_bvh_free(&bvh);
+    if (r == SW_OK) r = sample_floor(fit, cycle, frames, feet, sample, err);
     if (r != SW_OK) {
         free(cycle);
         return r;
@@ -507,6 +540,7 @@ void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
         out->sides[s] = (sw_model_side_data){side->side,           side->selected_count,     side->selected,
                                              side->selected_r,     side->selected_intercept, side->selected_slope,
                                              side->selected_components, side->cycle_intercept, side->cycle_slope,
-                                             side->stride_intercept,    side->stride_slope};
+                                             side->stride_intercept,    side->stride_slope,
+                                             side->ground_linear,       side->ground_square};
     }
 }

@@ -155,6 +155,36 @@ static sw_result pack_selected(const sw_fit *fit, sw_fit_side *side, sw_error *e
     return SW_OK;
 }
 
+/* Step 7 too: the ground's height under the prepared frame's origin (see sw_fit_side) against
+ * the parameter, least squares through 0 with a linear and a square term: each sample's floor
+ * less its person's level floor. A side with one value (no square term to tell apart) gets a
+ * line through 0. */
+static void ground_curve(const sw_fit *fit, sw_fit_side *side, int sign) {
+    double s2 = 0, s3 = 0, s4 = 0, sy = 0, s2y = 0;
+    side->ground_linear = side->ground_square = 0.0;
+    for (int i = 0; i < fit->sample_count; i++) {
+        const sw_fit_sample *a = &fit->samples[i];
+        if (a->value * sign <= 0 || !isfinite(a->floor)) continue;
+        double level = NAN;
+        for (int k = 0; k < fit->sample_count; k++)
+            if (fit->samples[k].person == a->person && fit->samples[k].value == 0.0) level = fit->samples[k].floor;
+        if (!isfinite(level)) continue;
+        double v = a->value, y = a->floor - level;
+        s2 += v * v;
+        s3 += v * v * v;
+        s4 += v * v * v * v;
+        sy += v * y;
+        s2y += v * v * y;
+    }
+    double det = s2 * s4 - s3 * s3;
+    if (det > 1e-9 * s2 * s4) {
+        side->ground_linear = (sy * s4 - s2y * s3) / det;
+        side->ground_square = (s2 * s2y - s3 * sy) / det;
+    } else if (s2 > 0.0) {
+        side->ground_linear = sy / s2;
+    }
+}
+
 sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
     const int k_count = fit->pca.component_count, n = fit->sample_count;
     sw_result r = side_values(fit, side, sign, err);
@@ -176,6 +206,7 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
     int best = correlate_components(fit, side, column);
     cycle_line(fit, side, sign, x, y);
     stride_line(fit, side, sign, x, y);
+    ground_curve(fit, side, sign);
     free(column);
     free(x);
     free(y);

@@ -154,8 +154,9 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
         if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
             BAD("side %d: the cycle duration line must be finite and positive at 0", i);
         if (side->stride_intercept != 0.0 &&
-            (!(side->stride_intercept > 0.0) || !isfinite(side->stride_intercept) || !isfinite(side->stride_slope)))
-            BAD("side %d: the stride line must be finite and positive at 0 (or absent, intercept 0)", i);
+            (!(side->stride_intercept > 0.0) || !isfinite(side->stride_intercept) || !isfinite(side->stride_slope) ||
+             !isfinite(side->ground_linear) || !isfinite(side->ground_square)))
+            BAD("side %d: the gait lines must be finite, the stride positive at 0 (or absent, intercept 0)", i);
     }
     return SW_OK;
 }
@@ -216,24 +217,26 @@ static void put_side(bytes *b, const sw_model_side_data *side, size_t mc) {
     close_section(b, at);
 }
 
-/* The sides that carry a stride line. */
-static int stride_lines(const sw_model_data *d) {
+/* The sides that carry gait lines. */
+static int gait_lines(const sw_model_data *d) {
     int n = 0;
     for (int i = 0; i < d->side_count; i++) n += d->sides[i].stride_intercept > 0.0;
     return n;
 }
 
-/* The STRD section (when a side has a stride line): their count, then per side its number and
- * the stride length line. */
-static void put_strides(bytes *b, const sw_model_data *d) {
-    size_t at = open_section(b, SW_TAG_STRD);
-    put_u32(b, (uint32_t)stride_lines(d));
+/* The GAIT section (when a side has gait lines): their count, then per side its number, the
+ * stride length line and the ground curve. */
+static void put_gait(bytes *b, const sw_model_data *d) {
+    size_t at = open_section(b, SW_TAG_GAIT);
+    put_u32(b, (uint32_t)gait_lines(d));
     for (int i = 0; i < d->side_count; i++) {
         const sw_model_side_data *side = &d->sides[i];
         if (!(side->stride_intercept > 0.0)) continue;
         put_u32(b, (uint32_t)side->side);
         put_f64(b, side->stride_intercept);
         put_f64(b, side->stride_slope);
+        put_f64(b, side->ground_linear);
+        put_f64(b, side->ground_square);
     }
     close_section(b, at);
 }
@@ -247,8 +250,8 @@ static void put_header(bytes *b, const sw_model_data *d) {
     sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
     sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
-    /* META, SKEL, 4 arrays, the sides, STRD when a side has a stride line */
-    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (stride_lines(d) > 0)));
+    /* META, SKEL, 4 arrays, the sides, GAIT when a side has gait lines */
+    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (gait_lines(d) > 0)));
     sw__wr_u64(h + 24, (uint64_t)(b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 32, sw__crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);
@@ -284,7 +287,7 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         close_section(&b, at);
     }
     for (int i = 0; i < d->side_count; i++) put_side(&b, &d->sides[i], mc);
-    if (stride_lines(d) > 0) put_strides(&b, d);
+    if (gait_lines(d) > 0) put_gait(&b, d);
     if (b.failed) {
         free(b.data);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, "model", 0, 0, "out of memory while writing the model");

@@ -21,15 +21,16 @@ static const unsigned char sw__model_magic[8] = {0x53, 0x57, 0x4D, 0x44, 0x0D, 0
 #define SW_TAG_MEAN SW_TAG('M', 'E', 'A', 'N')
 #define SW_TAG_RANG SW_TAG('R', 'A', 'N', 'G')
 #define SW_TAG_SIDE SW_TAG('S', 'I', 'D', 'E')
-#define SW_TAG_STRD SW_TAG('S', 'T', 'R', 'D')
+#define SW_TAG_GAIT SW_TAG('G', 'A', 'I', 'T')
 
 /* Fixed part of META before the name bytes: 6 u32, 5 f64, 2 u32. */
 #define SW_META_FIXED_SIZE (6u * 4u + 5u * 8u + 2u * 4u)
 /* Fixed part of SIDE: 2 u32 + 2 f64; then per component u32 + 3 f64. */
 #define SW_SIDE_FIXED_SIZE (2u * 4u + 2u * 8u)
 #define SW_SIDE_PER_COMPONENT (4u + 3u * 8u)
-/* STRD: u32 count (1 or 2), then per line u32 side + 2 f64 (intercept, slope). */
-#define SW_STRD_PER_LINE (4u + 2u * 8u)
+/* GAIT: u32 count (1 or 2), then per side u32 side + 4 f64 (stride intercept and slope, ground
+ * linear and square terms). */
+#define SW_GAIT_PER_SIDE (4u + 4u * 8u)
 
 static inline uint32_t sw__rd_u32(const unsigned char *p) {
     return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;

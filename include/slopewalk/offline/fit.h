@@ -52,6 +52,10 @@ typedef struct sw_fit_sample {
     int first_frame, last_frame; /* the chosen cycle: contact to contact, inclusive */
     double duration;           /* seconds */
     sw_cycle_travel travel;    /* what preparation removed */
+    double floor;              /* the feet's lowest point (feet and toes, joints and End Sites)
+                                  over the prepared cycle, as a height over the plane of the
+                                  sample's slope through the prepared frame's origin (level for a
+                                  parameter other than slope_deg) */
     double dtw_cost;
 } sw_fit_sample;
 
@@ -72,6 +76,12 @@ typedef struct sw_fit_side {
     /* stride length (units per cycle: ground speed x cycle duration, on the common character)
      * against the parameter; intercept 0 when a sample's ground speed is unknown */
     double stride_intercept, stride_slope, stride_r;
+    /* the ground's height at the prepared frame's origin against the parameter, through 0 (the
+     * level walk's floor is y = 0): ground(v) = ground_linear v + ground_square v^2, from every
+     * sample's floor less its person's level floor. On a treadmill it is where the walker
+     * stands on the belt: up a slope the hips stay behind the belt's origin, so the prepared
+     * root stands over a ground that is lower */
+    double ground_linear, ground_square;
 } sw_fit_side;
 
 typedef struct sw_fit {

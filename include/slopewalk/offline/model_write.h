@@ -30,8 +30,10 @@ typedef struct sw_model_side_data {
     double cycle_intercept;   /* seconds at parameter 0, > 0 */
     double cycle_slope;       /* seconds per unit of the parameter */
     double stride_intercept;  /* stride length (units per cycle) at parameter 0, > 0; 0: no
-                                 stride line (the file then has no STRD section) */
+                                 gait lines for this side (no GAIT entry) */
     double stride_slope;      /* units per cycle per unit of the parameter */
+    double ground_linear;     /* the ground's height at the origin of the prepared frame: */
+    double ground_square;     /* ground(v) = ground_linear v + ground_square v^2 */
 } sw_model_side_data;
 
 /* Everything a model file holds. Arrays are M x C frame-major unless said otherwise. */

@@ -25,6 +25,8 @@ typedef struct sw_synth_options {
     const char *name;       /* the input's name for messages */
     const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
     int right_contact_count;
+    int no_ik;              /* 1: the pose as the method makes it; 0 (the default): the feet
+                               planted on the slope's plane by the runtime's foot IK */
 } sw_synth_options;
 
 typedef struct sw_synth_result {
@@ -33,6 +35,9 @@ typedef struct sw_synth_result {
     double own_duration;    /* the input's level cycle, seconds */
     double cycle_duration;  /* T(slope) */
     int frames;
+    double ground_speed;    /* the walk's speed along the ground (the runtime's root speed, in
+                               the input's units per second): a treadmill walk's belt speed */
+    int planted;            /* 1 when the foot IK planted the feet */
 } sw_synth_result;
 
 /*
@@ -41,8 +46,12 @@ typedef struct sw_synth_result {
  * prepares its cycle, binds it with the runtime (sw_character_create: DTW to the model's
  * reference), and plays `cycles` cycles at `slope` through sw_character_update/pose at the
  * input's frame rate, the root travelling continuously along the input's heading (the stride
- * kept, so the ground speed falls as the cycle lengthens). out: a BVH on the input's skeleton.
- * At slope 0 the frames are the input cycle's own frames.
+ * kept, so the ground speed falls as the cycle lengthens) and, for a walk that travels (not
+ * a treadmill walk), rising along the slope. Unless no_ik, each frame's feet are then planted
+ * on the slope's plane (the plane y = z tan(slope) of the heading frame, travelling with a
+ * treadmill walk's belt) by sw_character_foot_ik: the walk's legs are bound with the input's
+ * feet and bone lengths (scaled as the root is). out: a BVH on the input's skeleton. At slope
+ * 0 without the IK the frames are the input cycle's own frames (closed at the seam).
  * Errors: SW_ERROR_LAYOUT_MISMATCH (a skeleton that differs from the model's: *err names the
  * first joint or channel that differs), SW_ERROR_INVALID_ARGUMENT (options out of range), those
  * of sw_level_cycle_from_bvh and sw_character_create, SW_ERROR_OUT_OF_MEMORY.
