@@ -17,6 +17,7 @@ static const double slopes[] = {0.0, 10.0, 20.0};
 
 static struct fixture {
     int ready;
+    sw_gen_desc gen;      /* the set the model is fitted on */
     sw_model *model;
     sw_skeleton skeleton; /* the generator's standard character */
     int C, J, feet[2], legs[2][3]; /* hip, knee, ankle of each leg */
@@ -34,6 +35,7 @@ static void fixture_setup(void) {
     g.slope_count = 3;
     g.slopes_deg = slopes;
     g.duration_s = 6.0;
+    fx.gen = g;
     sw_test_fit_model(&g, NULL, &fx.model);
     if (sw_gen_standard_skeleton(&fx.skeleton) != SW_OK) abort();
     fx.C = fx.skeleton.channel_count;
@@ -509,6 +511,81 @@ START_TEST(test_root_motion) {
 }
 END_TEST
 
+/* ---------------------------------------------------------------------------------------
+ * The gait lines the fit carries
+ * ------------------------------------------------------------------------------------- */
+
+/* Measured on the generated walks themselves: the belt speed (the toe joint's speed along the
+ * belt while it stands, the median over the clip's frames where it is within 0.2 cm of its
+ * lowest over the belt) times the clip's mean cycle (its true contacts), and where the walker's
+ * hips stand over the belt (the belt runs through the origin: the ground under the root's mean
+ * place is mean(root z) tan(slope) high). */
+static void measured_gait(int person, double slope, double *stride, double *ground) {
+    sw_bvh b;
+    sw_gen_contacts truth;
+    ck_assert_int_eq(sw_gen_walk(&fx.gen, person, slope, &b, &truth), SW_OK);
+    sw_joint_world *w = NULL;
+    ck_assert_int_eq(sw_fk_bvh(&b, &w), SW_OK);
+    const int toe = fx.feet[0] + 1, J = fx.J;
+    const double rise = tan(slope * 3.14159265358979 / 180.0);
+    double low = INFINITY, *speed = malloc((size_t)b.frame_count * sizeof *speed), z = 0.0;
+    for (int f = 0; f < b.frame_count; f++) {
+        const float *p = w[(size_t)f * J + toe].position;
+        low = fmin(low, (double)p[1] - rise * (double)p[2]);
+        z += b.values[(size_t)f * fx.C + 2];
+    }
+    int n = 0;
+    for (int f = 0; f + 1 < b.frame_count; f++) {
+        const float *p = w[(size_t)f * J + toe].position, *q = w[(size_t)(f + 1) * J + toe].position;
+        if ((double)p[1] - rise * (double)p[2] > low + 0.2) continue;
+        double d[3] = {(double)q[0] - p[0], (double)q[1] - p[1], (double)q[2] - p[2]};
+        speed[n++] = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / b.frame_time;
+    }
+    for (int i = 1; i < n; i++) /* insertion sort for the median */
+        for (int j = i; j > 0 && speed[j] < speed[j - 1]; j--) {
+            double t = speed[j];
+            speed[j] = speed[j - 1];
+            speed[j - 1] = t;
+        }
+    double cycle = (double)(truth.frames[truth.count - 1] - truth.frames[0]) / (truth.count - 1) * b.frame_time;
+    *stride = speed[n / 2] * cycle;
+    *ground = z / b.frame_count * rise;
+    free(speed);
+    free(w);
+    sw_gen_contacts_free(&truth);
+    sw_bvh_free(&b);
+}
+
+/* The fit's stride line and ground curve against the walks' own: the least-squares line
+ * through every (slope, measured stride) of the set, the same regression the fit runs on its
+ * own measurement (each sample's ground speed times its representative cycle), agrees within
+ * 1.5 % at 0, 10 and 20 degrees (a clip's cycles vary by 1-2 % and the fit takes one of them);
+ * the ground within 0.5 cm (the fit measures it from the feet of one cycle, not the root's
+ * mean: the hips surge a few cm along the belt through a cycle, 0.4 cm of height at 20). */
+START_TEST(test_gait_lines_match_the_walks) {
+    sw_model_gait g;
+    ck_assert_int_eq(sw_model_get_gait(fx.model, 0, &g), SW_OK);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, ground[3] = {0, 0, 0};
+    int n = 0;
+    for (int k = 0; k < 3; k++)
+        for (int p = 0; p < fx.gen.people; p++) {
+            double stride, z;
+            measured_gait(p, slopes[k], &stride, &z);
+            sx += slopes[k], sy += stride, sxx += slopes[k] * slopes[k], sxy += slopes[k] * stride, n++;
+            ground[k] += z / fx.gen.people;
+        }
+    double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), intercept = (sy - slope * sx) / n;
+    for (int k = 0; k < 3; k++) {
+        double s = slopes[k], fitted = g.stride_intercept + g.stride_slope * s, measured = intercept + slope * s;
+        double curve = g.ground_linear * s + g.ground_square * s * s;
+        fprintf(stderr, "feet gait at %2g deg: stride %.1f (measured %.1f), ground %.2f cm (measured %.2f)\n", s, fitted,
+                measured, curve, ground[k]);
+        ck_assert_msg(fabs(fitted - measured) < 0.015 * measured, "stride at %g: %g, measured %g", s, fitted, measured);
+        ck_assert_msg(fabs(curve - ground[k]) < 0.5, "ground at %g: %g, measured %g", s, curve, ground[k]);
+    }
+}
+END_TEST
+
 Suite *sw_feet_suite(void) {
     Suite *s = suite_create("feet");
     TCase *tc = tcase_create("feet");
@@ -524,6 +601,7 @@ Suite *sw_feet_suite(void) {
     tcase_add_test(tc, test_feet_must_be_legs);
     tcase_add_test(tc, test_standing_foot_is_held);
     tcase_add_test(tc, test_root_motion);
+    tcase_add_test(tc, test_gait_lines_match_the_walks);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -425,6 +425,99 @@ START_TEST(section_level_corruptions) {
 }
 END_TEST
 
+/* The gait lines (GAIT, docs/model-format.md): written for the sides that have them, read back
+ * to the bit; a file without them (the committed fixture) says so; every corruption of the
+ * section its own code. */
+static unsigned char *write_gait_model(int downhill, size_t *size) {
+    test_model t;
+    make_test_model(&t, downhill);
+    t.data.sides[0].stride_intercept = 131.25;
+    t.data.sides[0].stride_slope = 0.5;
+    t.data.sides[0].ground_linear = -0.0625;
+    t.data.sides[0].ground_square = -0.03125;
+    t.data.sides[1].stride_intercept = 129.5;
+    t.data.sides[1].stride_slope = -1.25;
+    t.data.sides[1].ground_linear = 0.125;
+    t.data.sides[1].ground_square = -0.015625;
+    unsigned char *bytes;
+    sw_error err;
+    ck_assert_msg(sw_model_write_memory(&t.data, &bytes, size, &err) == SW_OK, "%s", err.message);
+    return bytes;
+}
+
+START_TEST(gait_lines) {
+    size_t size;
+    unsigned char *b = write_gait_model(1, &size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_OK);
+    sw_model_gait g;
+    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_OK);
+    ck_assert(g.stride_intercept == 131.25 && g.stride_slope == 0.5 && g.ground_linear == -0.0625 &&
+              g.ground_square == -0.03125);
+    ck_assert_int_eq(sw_model_get_gait(model, 1, &g), SW_OK);
+    ck_assert(g.stride_intercept == 129.5 && g.stride_slope == -1.25 && g.ground_linear == 0.125 &&
+              g.ground_square == -0.015625);
+    ck_assert_int_eq(sw_model_get_gait(model, 2, &g), SW_ERROR_INDEX_OUT_OF_RANGE);
+    ck_assert_int_eq(sw_model_get_gait(NULL, 0, &g), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_model_get_gait(model, 0, NULL), SW_ERROR_INVALID_ARGUMENT);
+    sw_model_destroy(model);
+    /* the fixture, written before the section: no gait lines, and characters keep their stride */
+    ck_assert_int_eq(sw_model_load_file(SW_TEST_DATA_DIR "/model_v1.swm", NULL, &model), SW_OK);
+    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_ERROR_MISSING_SECTION);
+    sw_model_destroy(model);
+    /* corruptions behind a valid CRC */
+    size_t at = find_section(b, size, SW_TAG_GAIT);
+    const struct {
+        const char *what;
+        size_t offset; /* from the body; ~0: the section's size field */
+        int f64;
+        double value;
+        sw_result expected;
+    } cases[] = {
+        {"no lines", 0, 0, 0, SW_ERROR_INDEX_OUT_OF_RANGE},
+        {"three lines", 0, 0, 3, SW_ERROR_INDEX_OUT_OF_RANGE},
+        {"one line for two", 0, 0, 1, SW_ERROR_BAD_SECTION},
+        {"side 2", 4, 0, 2, SW_ERROR_INDEX_OUT_OF_RANGE},
+        {"a side twice", 4 + SW_GAIT_PER_SIDE, 0, 0, SW_ERROR_BAD_SECTION},
+        {"a NaN stride", 8, 1, NAN, SW_ERROR_NON_FINITE},
+        {"an infinite ground term", 8 + 24, 1, INFINITY, SW_ERROR_NON_FINITE},
+        {"no stride at 0", 8, 1, 0.0, SW_ERROR_BAD_SECTION},
+        {"a negative stride", 8 + SW_GAIT_PER_SIDE, 1, -5.0, SW_ERROR_BAD_SECTION},
+        {"a size that is not its lines'", ~(size_t)0, 0, 4 + SW_GAIT_PER_SIDE + 4, SW_ERROR_BAD_SECTION},
+    };
+    unsigned char *c = malloc(size);
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        memcpy(c, b, size);
+        if (cases[k].offset == ~(size_t)0) sw__wr_u32(c + at - 4, (uint32_t)cases[k].value);
+        else if (cases[k].f64) sw__wr_f64(c + at + cases[k].offset, cases[k].value);
+        else sw__wr_u32(c + at + cases[k].offset, (uint32_t)cases[k].value);
+        fix_crc(c, size);
+        sw_result r = sw_model_load_memory(c, size, NULL, &model);
+        ck_assert_msg(r == cases[k].expected, "%s: got %s", cases[k].what, sw_result_string(r));
+        ck_assert_ptr_null(model);
+    }
+    free(c);
+    free(b);
+    /* a line for a side the file lacks */
+    b = write_gait_model(0, &size);
+    at = find_section(b, size, SW_TAG_GAIT);
+    sw__wr_u32(b + at + 4, 1);
+    fix_crc(b, size);
+    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
+    free(b);
+    /* the writer refuses what the loader would */
+    test_model t;
+    make_test_model(&t, 0);
+    t.data.sides[0].stride_intercept = -1.0;
+    unsigned char *bytes;
+    sw_error err;
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    t.data.sides[0].stride_intercept = 130.0;
+    t.data.sides[0].ground_square = NAN;
+    ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+}
+END_TEST
+
 START_TEST(random_corruption_never_crashes) {
     /* Random bytes changed behind a valid CRC: whatever the result, no crash and no read out
      * of bounds (the ASan run checks), and a success still gives a usable model. */
@@ -533,6 +626,7 @@ Suite *sw_model_suite(void) {
     tcase_add_loop_test(tc, payload_corruptions_behind_a_valid_crc, 0,
                         (int)(sizeof payload_cases / sizeof payload_cases[0]));
     tcase_add_test(tc, section_level_corruptions);
+    tcase_add_test(tc, gait_lines);
     tcase_add_test(tc, random_corruption_never_crashes);
     tcase_add_test(tc, one_allocation_through_the_allocator);
     tcase_add_test(tc, writer_refuses_what_the_loader_would);

@@ -266,7 +266,7 @@ static sw_result measure(const person *p, const sw_bvh *walk, double slope, doub
         free(acc), free(wrap), free(w);
         return SW_ERROR_OUT_OF_MEMORY;
     }
-    if (out->clearance == INFINITY) out->clearance = 0.0;
+    if (isinf(out->clearance)) out->clearance = 0.0;
     qsort(acc, (size_t)acc_count, sizeof *acc, by_value);
     out->foot_accel = acc_count ? acc[(int)floor(0.99 * (acc_count - 1))] : 0.0;
     angle_figures(x, F, count, wrap, out);

@@ -110,19 +110,23 @@ static void cycle_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x
     side->cycle_r = sw__pearson(x, y, m);
 }
 
-/* Step 7 too: stride length (the ground speed preparation measured, times the cycle's
- * duration, on the common character) against the parameter, over every sample of the side.
- * A sample without a ground speed (a walk that neither travels nor stands on a moving belt)
- * leaves the side without a line (intercept 0), so the runtime keeps each character's own
- * stride at every slope. x, y: sample_count doubles of scratch. */
+/* Step 7 too: stride length along the ground (the ground speed preparation measured, times the
+ * cycle's duration, on the common character) against the parameter, over every sample of the
+ * side. Preparation measures the speed in the horizontal plane; along a slope (a parameter
+ * named slope_deg) the ground is longer by 1 / cos(slope). A sample without a ground speed (a
+ * walk that neither travels nor stands on a moving belt) leaves the side without a line
+ * (intercept 0), so the runtime keeps each character's own stride at every slope. x, y:
+ * sample_count doubles of scratch. */
 static void stride_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x, double *y) {
     int m = 0;
+    const int on_slope = strcmp(fit->parameter, "slope_deg") == 0;
     side->stride_intercept = side->stride_slope = side->stride_r = 0.0;
     for (int i = 0; i < fit->sample_count; i++) {
         if (fit->samples[i].value * sign < 0) continue;
         if (!(fit->samples[i].travel.ground_speed > 0.0)) return;
         x[m] = fit->samples[i].value;
-        y[m] = fit->samples[i].travel.ground_speed * fit->samples[i].duration;
+        double along = on_slope ? 1.0 / cos(fit->samples[i].value * 3.14159265358979323846 / 180.0) : 1.0;
+        y[m] = fit->samples[i].travel.ground_speed * along * fit->samples[i].duration;
         m++;
     }
     double intercept, slope;
