@@ -27,7 +27,7 @@ typedef struct foot_plan {
     float flat;             /* how far the sole is laid flat on the ground (foot-flat: 1) */
     float point[3], normal[3];
     sw__leg_world pose;     /* the leg as posed */
-    float turn[9];          /* the foot's rotation toward the ground's normal, about the ankle */
+    float turn[4];          /* the foot's rotation toward the ground's normal, about the ankle */
     float move[3];          /* the foot's translation */
     float target[3];        /* the ankle's target */
 } foot_plan;
@@ -64,11 +64,11 @@ static int ground_usable(const sw_ground *g, float point[3], float normal[3]) {
     return normal[1] > 0.1f;
 }
 
-/* The character's placement: its rotation matrix (from a quaternion of any length above 1e-6;
- * all zeros the identity). Returns 0 for a zero-length or non-finite one. */
-static int placement(const float q_in[4], float m[9]) {
-    float q[4] = {q_in[0], q_in[1], q_in[2], q_in[3]}, n = 0.0f;
-    for (int k = 0; k < 4; k++) n += q[k] * q[k];
+/* The character's placement as a unit quaternion (from one of any length above 1e-6; all zeros
+ * the identity). Returns 0 for a zero-length or non-finite one. */
+static int placement(const float q_in[4], float q[4]) {
+    float n = 0.0f;
+    for (int k = 0; k < 4; k++) n += (q[k] = q_in[k]) * q_in[k];
     if (n == 0.0f) {
         q[3] = 1.0f;
         n = 1.0f;
@@ -76,13 +76,12 @@ static int placement(const float q_in[4], float m[9]) {
     if (!isfinite(n) || !(n > 1e-12f)) return 0;
     n = 1.0f / sqrtf(n);
     for (int k = 0; k < 4; k++) q[k] *= n;
-    sw__quat_to_mat3(q, m);
     return 1;
 }
 
 /* Validates the input and the pose the IK reads (the legs' joints and the root). */
 static sw_result check_input(const sw_character *ch, const sw_foot_ik_input *in, const float *rotations,
-                             const float root[3], float place[9]) {
+                             const float root[3], float place[4]) {
     if (!(in->weight >= 0.0f && in->weight <= 1.0f) || !(in->clearance >= 0.0f) || !isfinite(in->clearance))
         return SW_ERROR_INVALID_ARGUMENT;
     if (in->stance)
@@ -103,10 +102,10 @@ static sw_result check_input(const sw_character *ch, const sw_foot_ik_input *in,
 }
 
 /* Where the contact point p of a foot turned by `turn` about ankle a and moved by `move` goes. */
-static void moved_point(const float p[3], const float a[3], const float turn[9], const float move[3], float out[3]) {
+static void moved_point(const float p[3], const float a[3], const float turn[4], const float move[3], float out[3]) {
     float r[3], d[3];
     sw__sub3(p, a, d);
-    sw__mat3_apply(turn, d, r);
+    sw__quat_rotate(turn, d, r);
     out[0] = a[0] + r[0] + move[0];
     out[1] = a[1] + r[1] + move[1];
     out[2] = a[2] + r[2] + move[2];
@@ -156,15 +155,15 @@ static void hold(sw__foot_lock *lock, foot_plan *plan, const float heel[3], cons
 static void plan_foot(const sw__leg *leg, sw__foot_lock *lock, const float plane_point[3], const float plane_normal[3],
                       foot_plan *plan) {
     const float length = leg->thigh + leg->shin, *ankle = plan->pose.position[leg->ankle];
-    sw__mat3_between(plane_normal, plan->normal, plan->weight, plan->turn);
+    sw__quat_between(plane_normal, plan->normal, plan->weight, plan->turn);
     if (plan->flat > 0.0f) { /* the sole, heel to ball, turned into the ground's plane */
-        float sole[3], along[3], lay[9];
+        float sole[3], along[3], lay[4];
         sw__sub3(plan->pose.ball, plan->pose.heel, sole);
-        sw__mat3_apply(plan->turn, sole, sole);
+        sw__quat_rotate(plan->turn, sole, sole);
         sw__madd3(sole, -sw__dot3(sole, plan->normal), plan->normal, along);
         if (sw__normalize3(sole) > 0.0f && sw__normalize3(along) > 0.0f) {
-            sw__mat3_between(sole, along, plan->flat, lay);
-            sw__mat3_mul(lay, plan->turn, plan->turn);
+            sw__quat_between(sole, along, plan->flat, lay);
+            sw__quat_mul(lay, plan->turn, plan->turn);
         }
     }
     plan->move[0] = plan->move[2] = 0.0f;
@@ -219,25 +218,20 @@ static float pelvis_move(const sw__leg legs[2], const foot_plan plans[2], int *c
     return p;
 }
 
-/* The rotation taking frame (a, n) to frame (b, m): a, b unit directions, n, m unit normals
- * of them; the frames [a, n x a, n] and [b, m x b, m]. */
-static void frame_turn(const float a[3], const float n[3], const float b[3], const float m[3], float out[9]) {
-    float from[9], to[9];
-    memcpy(from, a, 3 * sizeof *a);
-    sw__cross3(n, a, from + 3);
-    memcpy(from + 6, n, 3 * sizeof *n);
-    memcpy(to, b, 3 * sizeof *b);
-    sw__cross3(m, b, to + 3);
-    memcpy(to + 6, m, 3 * sizeof *m);
-    /* out = to from^T */
-    for (int c = 0; c < 3; c++)
-        for (int r = 0; r < 3; r++) out[3 * c + r] = to[r] * from[c] + to[3 + r] * from[3 + c] + to[6 + r] * from[6 + c];
+/* The rotation taking frame (a, n) to frame (b, m) (a, b unit directions, n, m unit normals of
+ * them): a onto b the shortest way, then about b until n lies on m. */
+static void frame_turn(const float a[3], const float n[3], const float b[3], const float m[3], float out[4]) {
+    float first[4], turned[3], twist[4];
+    sw__quat_between(a, b, 1.0f, first);
+    sw__quat_rotate(first, n, turned);
+    sw__quat_between(turned, m, 1.0f, twist);
+    sw__quat_mul(twist, first, out);
 }
 
 /* Two bones: the hip at `hip`, the ankle to `target`, the knee in the plane of the pose's knee
  * bend. Writes the world rotations of hip and knee. Returns 0 when the target was out of reach. */
 static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float hip[3], const float target[3],
-                    float hip_rotation[9], float knee_rotation[9]) {
+                    float hip_rotation[4], float knee_rotation[4]) {
     const float l1 = leg->thigh, l2 = leg->shin, *k0 = pose->position[leg->knee], *a0 = pose->position[leg->ankle],
                 *h0 = pose->position[leg->hip];
     float line0[3], thigh0[3], shin0[3];
@@ -252,7 +246,7 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
      * not bend in the level cycle), the plane of the pose's thigh and that line. */
     float n0[3];
     if (sw__dot3(leg->hinge, leg->hinge) > 0.0f) {
-        sw__mat3_apply(pose->rotation[leg->hip], leg->hinge, n0);
+        sw__quat_rotate(pose->rotation[leg->hip], leg->hinge, n0);
         sw__madd3(n0, -sw__dot3(n0, line0), line0, n0);
     } else {
         float pole[3];
@@ -260,10 +254,17 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
         sw__cross3(line0, pole, n0);
     }
     if (!(sw__normalize3(n0) > 0.0f)) { /* the hinge lies along the leg: keep the pose */
-        memcpy(hip_rotation, pose->rotation[leg->hip], 9 * sizeof *hip_rotation);
-        memcpy(knee_rotation, pose->rotation[leg->knee], 9 * sizeof *knee_rotation);
+        memcpy(hip_rotation, pose->rotation[leg->hip], 4 * sizeof *hip_rotation);
+        memcpy(knee_rotation, pose->rotation[leg->knee], 4 * sizeof *knee_rotation);
         return 1;
     }
+    /* the thigh and the shin against the bend's plane normal: each bone's frame (direction,
+     * normal), turned onto its new direction in the new plane */
+    float thigh_n[3], shin_n[3];
+    sw__madd3(n0, -sw__dot3(n0, thigh0), thigh0, thigh_n);
+    sw__madd3(n0, -sw__dot3(n0, shin0), shin0, shin_n);
+    sw__normalize3(thigh_n);
+    sw__normalize3(shin_n);
     float line[3];
     sw__sub3(target, hip, line);
     float dist = sw__normalize3(line);
@@ -283,11 +284,11 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
     for (int k = 0; k < 3; k++) shin[k] = ((dist - a) * line[k] - h * side[k]) / l2;
     sw__normalize3(thigh);
     sw__normalize3(shin);
-    float turn[9];
-    frame_turn(thigh0, n0, thigh, n, turn);
-    sw__mat3_mul(turn, pose->rotation[leg->hip], hip_rotation);
-    frame_turn(shin0, n0, shin, n, turn);
-    sw__mat3_mul(turn, pose->rotation[leg->knee], knee_rotation);
+    float turn[4];
+    frame_turn(thigh0, thigh_n, thigh, n, turn);
+    sw__quat_mul(turn, pose->rotation[leg->hip], hip_rotation);
+    frame_turn(shin0, shin_n, shin, n, turn);
+    sw__quat_mul(turn, pose->rotation[leg->knee], knee_rotation);
     return reached;
 }
 
@@ -312,14 +313,16 @@ static void slerp_toward(const float from[4], float q[4], float t) {
 }
 
 /* The local rotation of chain entry e whose world rotation becomes `world`, below a parent of
- * world rotation `parent`, blended from the pose's by `weight`, into the pose. */
-static void set_local(const sw__leg *leg, int e, const float parent[9], const float world[9], float weight,
+ * world rotation `parent`, blended from the pose's by `weight`, into the pose, on the pose's
+ * hemisphere (so an engine blending it turns the short way). */
+static void set_local(const sw__leg *leg, int e, const float parent[4], const float world[4], float weight,
                       float *rotations) {
-    float local[9], q[4];
-    sw__mat3_mul_t(parent, world, local);
-    sw__mat3_to_quat(local, q);
+    float q[4];
+    sw__quat_conj_mul(parent, world, q);
     float *out = rotations + 4 * (size_t)leg->joints[e];
     slerp_toward(out, q, weight);
+    if (out[0] * q[0] + out[1] * q[1] + out[2] * q[2] + out[3] * q[3] < 0.0f)
+        for (int k = 0; k < 4; k++) q[k] = -q[k];
     memcpy(out, q, sizeof q);
 }
 
@@ -328,14 +331,14 @@ sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *input, 
     sw_foot_ik_input in;
     if (!ch || !input || !rotations || !root_position || !SW__DESC_READ(&in, input)) return SW_ERROR_INVALID_ARGUMENT;
     if (capacity / 4 < (size_t)ch->model->info.joint_count) return SW_ERROR_BUFFER_TOO_SMALL;
-    float place[9];
+    float place[4];
     sw_result r = check_input(ch, &in, rotations, root_position, place);
     if (r != SW_OK) return r;
     const sw_walk *w = ch->walk;
     /* The pose's plane: the slope in use through the character's origin, rising toward +Z. */
     const float angle = ch->slope * 0.017453292519943295f, local_normal[3] = {0.0f, cosf(angle), -sinf(angle)};
     float plane_normal[3];
-    sw__mat3_apply(place, local_normal, plane_normal);
+    sw__quat_rotate(place, local_normal, plane_normal);
     foot_plan plans[2];
     for (int f = 0; f < 2; f++) {
         const sw__leg *leg = &w->legs[f];
@@ -380,8 +383,8 @@ sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *input, 
             continue;
         }
         float hip[3] = {p->pose.position[leg->hip][0], p->pose.position[leg->hip][1] + up, p->pose.position[leg->hip][2]};
-        float hip_rotation[9], knee_rotation[9], foot_rotation[9];
-        sw__mat3_mul(p->turn, p->pose.rotation[leg->ankle], foot_rotation);
+        float hip_rotation[4], knee_rotation[4], foot_rotation[4];
+        sw__quat_mul(p->turn, p->pose.rotation[leg->ankle], foot_rotation);
         int reached = two_bone(leg, &p->pose, hip, p->target, hip_rotation, knee_rotation);
         set_local(leg, leg->hip, p->pose.rotation[leg->hip - 1], hip_rotation, in.weight, rotations);
         set_local(leg, leg->knee, hip_rotation, knee_rotation, in.weight, rotations);
@@ -390,15 +393,15 @@ sw_result sw_character_foot_ik(sw_character *ch, const sw_foot_ik_input *input, 
             out->reached[f] = reached;
             /* where the ankle ended: the hip, then the two bones as solved */
             float step[3], knee[3];
-            sw__mat3_apply(hip_rotation, w->offsets + 3 * (size_t)leg->joints[leg->knee], step);
+            sw__quat_rotate(hip_rotation, w->offsets + 3 * (size_t)leg->joints[leg->knee], step);
             sw__madd3(hip, 1.0f, step, knee);
-            sw__mat3_apply(knee_rotation, w->offsets + 3 * (size_t)leg->joints[leg->ankle], step);
+            sw__quat_rotate(knee_rotation, w->offsets + 3 * (size_t)leg->joints[leg->ankle], step);
             sw__madd3(knee, 1.0f, step, out->foot_position[f]);
         }
     }
     /* The pelvis' move, world up, into the character's frame. */
-    float moved[3];
-    sw__mat3_apply_t(place, (const float[3]){0.0f, in.weight * up, 0.0f}, moved);
+    float moved[3], back[4] = {-place[0], -place[1], -place[2], place[3]};
+    sw__quat_rotate(back, (const float[3]){0.0f, in.weight * up, 0.0f}, moved);
     for (int k = 0; k < 3; k++) root_position[k] += moved[k];
     if (out) {
         out->pelvis_offset = in.weight * up;

@@ -65,63 +65,6 @@ static inline void sw__mat3_mul(const float a[9], const float b[9], float out[9]
     for (int k = 0; k < 9; k++) out[k] = r[k];
 }
 
-/* out = a^T b (out may be a or b) */
-static inline void sw__mat3_mul_t(const float a[9], const float b[9], float out[9]) {
-    float r[9];
-    for (int c = 0; c < 3; c++) sw__mat3_apply_t(a, b + 3 * c, r + 3 * c);
-    for (int k = 0; k < 9; k++) out[k] = r[k];
-}
-
-/* The rotation matrix of a unit quaternion (x, y, z, w). */
-static inline void sw__quat_to_mat3(const float q[4], float m[9]) {
-    float x = q[0], y = q[1], z = q[2], w = q[3];
-    m[0] = 1.0f - 2.0f * (y * y + z * z);
-    m[1] = 2.0f * (x * y + z * w);
-    m[2] = 2.0f * (x * z - y * w);
-    m[3] = 2.0f * (x * y - z * w);
-    m[4] = 1.0f - 2.0f * (x * x + z * z);
-    m[5] = 2.0f * (y * z + x * w);
-    m[6] = 2.0f * (x * z + y * w);
-    m[7] = 2.0f * (y * z - x * w);
-    m[8] = 1.0f - 2.0f * (x * x + y * y);
-}
-
-/* The unit quaternion (w >= 0) of a rotation matrix (Shepperd's method: the largest of the
- * four squares first, so no branch divides by a small number). */
-static inline void sw__mat3_to_quat(const float m[9], float q[4]) {
-    float t = m[0] + m[4] + m[8], x, y, z, w;
-    if (t > 0.0f) {
-        float s = sqrtf(t + 1.0f) * 2.0f;
-        w = 0.25f * s;
-        x = (m[5] - m[7]) / s;
-        y = (m[6] - m[2]) / s;
-        z = (m[1] - m[3]) / s;
-    } else if (m[0] > m[4] && m[0] > m[8]) {
-        float s = sqrtf(1.0f + m[0] - m[4] - m[8]) * 2.0f;
-        w = (m[5] - m[7]) / s;
-        x = 0.25f * s;
-        y = (m[3] + m[1]) / s;
-        z = (m[6] + m[2]) / s;
-    } else if (m[4] > m[8]) {
-        float s = sqrtf(1.0f + m[4] - m[0] - m[8]) * 2.0f;
-        w = (m[6] - m[2]) / s;
-        x = (m[3] + m[1]) / s;
-        y = 0.25f * s;
-        z = (m[7] + m[5]) / s;
-    } else {
-        float s = sqrtf(1.0f + m[8] - m[0] - m[4]) * 2.0f;
-        w = (m[1] - m[3]) / s;
-        x = (m[6] + m[2]) / s;
-        y = (m[7] + m[5]) / s;
-        z = 0.25f * s;
-    }
-    float sign = w < 0.0f ? -1.0f : 1.0f, n = sign / sqrtf(x * x + y * y + z * z + w * w);
-    q[0] = x * n;
-    q[1] = y * n;
-    q[2] = z * n;
-    q[3] = w * n;
-}
-
 /* The rotation about unit axis `axis` by the angle whose cosine and sine are c and s. */
 static inline void sw__mat3_axis_angle(const float axis[3], float c, float s, float m[9]) {
     float t = 1.0f - c, x = axis[0], y = axis[1], z = axis[2];
@@ -136,12 +79,40 @@ static inline void sw__mat3_axis_angle(const float axis[3], float c, float s, fl
     m[8] = c + t * z * z;
 }
 
+/* out = a b, Hamilton's product (out may be a or b). */
+static inline void sw__quat_mul(const float a[4], const float b[4], float out[4]) {
+    float x = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
+    float y = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
+    float z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
+    float w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = w;
+}
+
+/* out = conj(a) b: b seen from a's frame (out may be a or b). */
+static inline void sw__quat_conj_mul(const float a[4], const float b[4], float out[4]) {
+    const float c[4] = {-a[0], -a[1], -a[2], a[3]};
+    sw__quat_mul(c, b, out);
+}
+
+/* out = q v q^-1 for a unit q (out may be v): v + w t + q x t with t = 2 q x v. */
+static inline void sw__quat_rotate(const float q[4], const float v[3], float out[3]) {
+    float t[3], u[3];
+    sw__cross3(q, v, t);
+    t[0] *= 2.0f, t[1] *= 2.0f, t[2] *= 2.0f;
+    sw__cross3(q, t, u);
+    out[0] = v[0] + q[3] * t[0] + u[0];
+    out[1] = v[1] + q[3] * t[1] + u[1];
+    out[2] = v[2] + q[3] * t[2] + u[2];
+}
+
 /* The smallest rotation taking unit vector a onto unit vector b, `amount` (0..1) of the way:
- * the quaternion (a x b, 1 + a.b) made unit, taken that far from the identity along the
- * chord (an nlerp: the same rotation at 0 and 1, monotone and smooth in between; no
- * trigonometry). Opposite vectors turn about an axis normal to a. */
-static inline void sw__mat3_between(const float a[3], const float b[3], float amount, float m[9]) {
-    float q[4];
+ * the quaternion (a x b, 1 + a.b) made unit, taken that far from the identity along the chord
+ * (an nlerp: the same rotation at 0 and 1, monotone and smooth in between; no trigonometry).
+ * Opposite vectors turn about an axis normal to a. */
+static inline void sw__quat_between(const float a[3], const float b[3], float amount, float q[4]) {
     sw__cross3(a, b, q);
     q[3] = 1.0f + sw__dot3(a, b);
     if (q[3] < 1e-6f) { /* opposite: a half turn about an axis normal to a */
@@ -150,11 +121,13 @@ static inline void sw__mat3_between(const float a[3], const float b[3], float am
         q[3] = 0.0f;
     }
     float n = sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (int k = 0; k < 3; k++) q[k] *= amount / n;
-    q[3] = 1.0f - amount + amount * q[3] / n;
-    n = 1.0f / sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (amount < 1.0f) {
+        for (int k = 0; k < 3; k++) q[k] *= amount;
+        q[3] = (1.0f - amount) * n + amount * q[3];
+        n = sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    }
+    n = 1.0f / n;
     for (int k = 0; k < 4; k++) q[k] *= n;
-    sw__quat_to_mat3(q, m);
 }
 
 #endif

@@ -55,9 +55,15 @@ static void joint_local(const sw_model_joint *joint, const float *row, float m[9
     }
 }
 
+/* A leg in the level cycle's frame, with rotation matrices (binding only). */
+typedef struct leg_frame {
+    float rotation[SW__LEG_CHAIN_MAX][9]; /* 3x3 column-major */
+    float position[SW__LEG_CHAIN_MAX][3];
+} leg_frame;
+
 /* The chain of a leg in the level cycle's frame at one frame of channel values. */
 static void pose_frame(const sw_model *model, const float *offsets, const sw__leg *leg, const float *row,
-                       sw__leg_world *out) {
+                       leg_frame *out) {
     for (int k = 0; k < leg->count; k++) {
         int j = leg->joints[k];
         float local[9], moved[3], t[3];
@@ -78,7 +84,7 @@ static void pose_frame(const sw_model *model, const float *offsets, const sw__le
 void sw__leg_calibrate(const sw_model *model, const float *offsets, const float *cycle, int N, sw__leg *leg) {
     const size_t C = (size_t)model->info.channel_count;
     const sw_model_joint *ankle = &model->joints[leg->joints[leg->ankle]];
-    sw__leg_world w;
+    leg_frame w;
     float low_ankle = INFINITY, low_ball = INFINITY, bend = 0.0f;
     memset(leg->hinge, 0, sizeof leg->hinge);
     for (int n = 0; n < N; n++) {
@@ -119,29 +125,26 @@ void sw__leg_calibrate(const sw_model *model, const float *offsets, const float 
 }
 
 void sw__leg_pose(const sw__leg *leg, const float *offsets, const float *rotations, const float root_position[3],
-                  const float place[9], const float at[3], sw__leg_world *out) {
+                  const float place[4], const float at[3], sw__leg_world *out) {
     for (int k = 0; k < leg->count; k++) {
-        int j = leg->joints[k];
-        float local[9];
-        sw__quat_to_mat3(rotations + 4 * (size_t)j, local);
-        const float *offset = offsets + 3 * (size_t)j;
+        const float *local = rotations + 4 * (size_t)leg->joints[k], *offset = offsets + 3 * (size_t)leg->joints[k];
+        float step[3];
         if (k == 0) {
-            float t[3], step[3];
+            float t[3];
             sw__madd3(offset, 1.0f, root_position, t);
-            sw__mat3_apply(place, t, step);
+            sw__quat_rotate(place, t, step);
             sw__madd3(at, 1.0f, step, out->position[0]);
-            sw__mat3_mul(place, local, out->rotation[0]);
+            sw__quat_mul(place, local, out->rotation[0]);
             continue;
         }
-        float step[3];
-        sw__mat3_apply(out->rotation[k - 1], offset, step);
+        sw__quat_rotate(out->rotation[k - 1], offset, step);
         sw__madd3(out->position[k - 1], 1.0f, step, out->position[k]);
-        sw__mat3_mul(out->rotation[k - 1], local, out->rotation[k]);
+        sw__quat_mul(out->rotation[k - 1], local, out->rotation[k]);
     }
     float step[3];
-    sw__mat3_apply(out->rotation[leg->ankle], leg->heel, step);
+    sw__quat_rotate(out->rotation[leg->ankle], leg->heel, step);
     sw__madd3(out->position[leg->ankle], 1.0f, step, out->heel);
     int b = leg->toe >= 0 ? leg->toe : leg->ankle;
-    sw__mat3_apply(out->rotation[b], leg->ball, step);
+    sw__quat_rotate(out->rotation[b], leg->ball, step);
     sw__madd3(out->position[b], 1.0f, step, out->ball);
 }

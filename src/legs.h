@@ -30,7 +30,7 @@ typedef struct sw__leg {
 
 /* One leg posed in the world: each chain entry's rotation and position. */
 typedef struct sw__leg_world {
-    float rotation[SW__LEG_CHAIN_MAX][9]; /* 3x3 column-major */
+    float rotation[SW__LEG_CHAIN_MAX][4]; /* unit quaternions x y z w */
     float position[SW__LEG_CHAIN_MAX][3];
     float heel[3], ball[3]; /* the contact points */
 } sw__leg_world;
@@ -44,9 +44,9 @@ int sw__leg_build(const sw_model *model, const float *offsets, int ankle, sw__le
 void sw__leg_calibrate(const sw_model *model, const float *offsets, const float *cycle, int N, sw__leg *leg);
 
 /* The leg's chain and contact points in the world for a pose of local rotations (J x 4, x y z
- * w) and the root's position (the character's frame), the character placed by `place`
- * (rotation, 3x3 column-major) and `at` (position). Only the chain's joints are read. */
+ * w, unit) and the root's position (the character's frame), the character placed by `place`
+ * (a unit quaternion) and `at` (position). Only the chain's joints are read. */
 void sw__leg_pose(const sw__leg *leg, const float *offsets, const float *rotations, const float root_position[3],
-                  const float place[9], const float at[3], sw__leg_world *out);
+                  const float place[4], const float at[3], sw__leg_world *out);
 
 #endif

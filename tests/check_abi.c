@@ -66,6 +66,7 @@ START_TEST(test_enums_are_32_bits) {
     ck_assert_uint_eq(sizeof(sw_rotation_order), 4);
     ck_assert_uint_eq(sizeof(sw_layout_difference), 4);
     ck_assert_uint_eq(sizeof(sw_additive_mode), 4);
+    ck_assert_uint_eq(sizeof(sw_contact_event), 4);
     ck_assert_uint_eq(sizeof(SW_ERROR_SYNTAX), sizeof(sw_result)); /* the offline codes are sw_result */
     /* the offline placements are plain floats, whatever cglm's alignment settings */
     ck_assert_uint_eq(sizeof(sw_joint_world), 10 * sizeof(float));

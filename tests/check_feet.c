@@ -98,6 +98,23 @@ static void fk(const float *rotations, const float root[3], const double at[3], 
     }
 }
 
+/* One pose's placements by fk(). */
+typedef struct placed {
+    double (*R)[9];
+    double (*p)[3];
+} placed;
+
+static placed placed_make(void) {
+    placed out = {malloc((size_t)fx.J * sizeof *out.R), malloc((size_t)fx.J * sizeof *out.p)};
+    ck_assert(out.R && out.p);
+    return out;
+}
+
+static void placed_free(placed *a) {
+    free(a->R);
+    free(a->p);
+}
+
 /* A character on the fixture's walk at a phase and slope, and its quaternion pose. */
 static sw_character *posed(const sw_walk *walk, float phase, float slope, float *rotations, float root[3]) {
     sw_character_desc cd = {0};
@@ -166,13 +183,11 @@ END_TEST
 START_TEST(test_raised_ground_raises_feet_and_pelvis) {
     const int J = fx.J;
     float *q = malloc(4 * (size_t)J * sizeof *q), root[3];
-    double (*R0)[9] = malloc((size_t)J * sizeof *R0), (*p0)[3] = malloc((size_t)J * sizeof *p0);
-    double (*R1)[9] = malloc((size_t)J * sizeof *R1), (*p1)[3] = malloc((size_t)J * sizeof *p1);
+    placed after = placed_make();
     const double at[3] = {0, 0, 0};
     const float stance[2] = {1.0f, 1.0f};
     /* phase 0.05: both feet down (double support after the right heel strike) */
     sw_character *ch = posed(fx.walk, 0.05f, 0.0f, q, root);
-    fk(q, root, at, R0, p0);
     sw_foot_ik_input level = plane_input(0.0f, 0.0f, stance);
     sw_foot_ik_result flat;
     ck_assert_int_eq(sw_character_foot_ik(ch, &level, q, 4 * (size_t)J, root, &flat), SW_OK);
@@ -181,10 +196,10 @@ START_TEST(test_raised_ground_raises_feet_and_pelvis) {
     sw_foot_ik_input in = plane_input(0.0f, 3.0f, stance);
     sw_foot_ik_result res;
     ck_assert_int_eq(sw_character_foot_ik(ch, &in, q, 4 * (size_t)J, root, &res), SW_OK);
-    fk(q, root, at, R1, p1);
+    fk(q, root, at, after.R, after.p);
     for (int f = 0; f < 2; f++) {
         ck_assert(res.grounded[f] && res.reached[f]);
-        const double *a = p1[fx.feet[f]];
+        const double *a = after.p[fx.feet[f]];
         for (int k = 0; k < 3; k++)
             ck_assert_msg(fabs(a[k] - res.foot_position[f][k]) < 1e-3, "foot %d axis %d: FK %g, result %g", f, k, a[k],
                           (double)res.foot_position[f][k]);
@@ -195,7 +210,8 @@ START_TEST(test_raised_ground_raises_feet_and_pelvis) {
                   (double)(res.pelvis_offset - flat.pelvis_offset));
     ck_assert_int_eq(res.clamped, 0);
     sw_character_destroy(ch);
-    free(q), free(R0), free(p0), free(R1), free(p1);
+    free(q);
+    placed_free(&after);
 }
 END_TEST
 
@@ -205,23 +221,22 @@ END_TEST
 START_TEST(test_standing_foot_turns_to_the_normal) {
     const int J = fx.J;
     float *q = malloc(4 * (size_t)J * sizeof *q), root[3];
-    double (*R0)[9] = malloc((size_t)J * sizeof *R0), (*p0)[3] = malloc((size_t)J * sizeof *p0);
-    double (*R1)[9] = malloc((size_t)J * sizeof *R1), (*p1)[3] = malloc((size_t)J * sizeof *p1);
+    placed before = placed_make(), after = placed_make();
     const double at[3] = {0, 0, 0};
     const float stance[2] = {1.0f, 1.0f};
     sw_character *ch = posed(fx.walk, 0.2f, 0.0f, q, root);
-    fk(q, root, at, R0, p0);
+    fk(q, root, at, before.R, before.p);
     sw_foot_ik_input in = plane_input(0.0f, 0.0f, stance);
     const double tilt = 12.0 * 3.14159265358979 / 180.0;
     in.ground[0].normal[0] = (float)-sin(tilt);
     in.ground[0].normal[1] = (float)cos(tilt);
     in.ground[0].normal[2] = 0.0f;
-    in.ground[0].point[0] = (float)p0[fx.feet[0]][0];
-    in.ground[0].point[2] = (float)p0[fx.feet[0]][2];
+    in.ground[0].point[0] = (float)before.p[fx.feet[0]][0];
+    in.ground[0].point[2] = (float)before.p[fx.feet[0]][2];
     sw_foot_ik_result res;
     ck_assert_int_eq(sw_character_foot_ik(ch, &in, q, 4 * (size_t)J, root, &res), SW_OK);
-    fk(q, root, at, R1, p1);
-    const double *a = R1[fx.feet[0]], *b = R0[fx.feet[0]];
+    fk(q, root, at, after.R, after.p);
+    const double *a = after.R[fx.feet[0]], *b = before.R[fx.feet[0]];
     /* turn = a b^T applied to (0, 1, 0): row 1 of b^T is b's column 1 ... done by hand */
     double up_local[3] = {b[1], b[4], b[7]}; /* b^T (0, 1, 0) */
     double turned[3];
@@ -230,7 +245,9 @@ START_TEST(test_standing_foot_turns_to_the_normal) {
                       fabs(turned[2]) < 1e-4,
                   "the foot turned the normal to (%g, %g, %g)", turned[0], turned[1], turned[2]);
     sw_character_destroy(ch);
-    free(q), free(R0), free(p0), free(R1), free(p1);
+    free(q);
+    placed_free(&before);
+    placed_free(&after);
 }
 END_TEST
 
@@ -244,7 +261,7 @@ END_TEST
 START_TEST(test_ground_out_of_reach) {
     const int J = fx.J;
     float *q = malloc(4 * (size_t)J * sizeof *q), root[3];
-    double (*R)[9] = malloc((size_t)J * sizeof *R), (*p)[3] = malloc((size_t)J * sizeof *p);
+    placed after = placed_make();
     const float stance[2] = {1.0f, 1.0f};
     sw_character *ch = posed(fx.walk, 0.2f, 0.0f, q, root);
     sw_foot_ik_input in = plane_input(0.0f, -300.0f, stance);
@@ -254,16 +271,17 @@ START_TEST(test_ground_out_of_reach) {
     ck_assert_int_eq(res.clamped, 1);
     ck_assert_float_eq_tol(res.pelvis_offset, -0.5f * fx.leg, 1e-3f);
     const double at[3] = {0, 0, 0};
-    fk(q, root, at, R, p);
+    fk(q, root, at, after.R, after.p);
     for (int f = 0; f < 2; f++) {
         ck_assert_int_eq(res.reached[f], 0);
-        const double *h = p[fx.legs[f][0]], *a = p[fx.legs[f][2]];
+        const double *h = after.p[fx.legs[f][0]], *a = after.p[fx.legs[f][2]];
         double d = sqrt((a[0] - h[0]) * (a[0] - h[0]) + (a[1] - h[1]) * (a[1] - h[1]) + (a[2] - h[2]) * (a[2] - h[2]));
         ck_assert_msg(fabs(d - 0.9995 * fx.leg) < 1e-3 * fx.leg, "leg %d spans %g of %g", f, d, (double)fx.leg);
         ck_assert_msg(a[1] < h[1] - 0.99 * fx.leg, "leg %d does not point down at its target", f);
     }
     sw_character_destroy(ch);
-    free(q), free(R), free(p);
+    free(q);
+    placed_free(&after);
 }
 END_TEST
 
@@ -428,7 +446,7 @@ END_TEST
 static double toe_travel(int ik) {
     const int J = fx.J;
     float *q = malloc(4 * (size_t)J * sizeof *q), root[3];
-    double (*R)[9] = malloc((size_t)J * sizeof *R), (*p)[3] = malloc((size_t)J * sizeof *p);
+    placed w = placed_make();
     sw_character *ch = posed(fx.walk, 0.0f, 20.0f, q, root);
     double at[3] = {0, 0, 0}, lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     const int toe = fx.feet[0] + 1;
@@ -446,15 +464,16 @@ static double toe_travel(int ik) {
         for (int k = 0; k < 3; k++) in.root_position[k] = (float)at[k];
         if (ik) ck_assert_int_eq(sw_character_foot_ik(ch, &in, q, 4 * (size_t)J, root, NULL), SW_OK);
         if (i < 150 || st.phase < 0.25f || st.phase > 0.4f) continue; /* the second cycle */
-        fk(q, root, at, R, p);
+        fk(q, root, at, w.R, w.p);
         for (int k = 0; k < 3; k++) {
-            double ball = p[toe][k] - 2.0 * R[toe][3 + k]; /* (0, -2, 0) in the toe's frame */
+            double ball = w.p[toe][k] - 2.0 * w.R[toe][3 + k]; /* (0, -2, 0) in the toe's frame */
             lo[k] = fmin(lo[k], ball);
             hi[k] = fmax(hi[k], ball);
         }
     }
     sw_character_destroy(ch);
-    free(q), free(R), free(p);
+    free(q);
+    placed_free(&w);
     return fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
 }
 
@@ -507,6 +526,66 @@ START_TEST(test_root_motion) {
     ck_assert_double_eq_tol(d[2], -stride * 0.1 * cos(a), 1e-4 * stride * 0.1);
     ck_assert_int_eq(sw_character_root_motion(NULL, d), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_character_root_motion(ch, NULL), SW_ERROR_INVALID_ARGUMENT);
+    sw_character_destroy(ch);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------
+ * Contacts
+ * ------------------------------------------------------------------------------------- */
+
+/* Played frame by frame over three cycles, each foot crosses one heel strike and one toe-off a
+ * cycle, each in the frame where its stance flag turns on or off, alternating; the stance
+ * weight is 1 on the ground and 0 in the air away from the events, within [0, 1] always; the
+ * progress rises through each stance and swing. Played backward the same events come, the
+ * other way. A step of more than a cycle crosses both. A walk without feet has no contacts. */
+START_TEST(test_contacts) {
+    float q[4 * 64], root[3];
+    sw_character *ch = posed(fx.walk, 0.0f, 10.0f, q, root);
+    sw_foot_contact c[2], before[2];
+    ck_assert_int_eq(sw_character_contacts(ch, before), SW_OK);
+    int strikes[2] = {0, 0}, offs[2] = {0, 0}, last[2] = {0, 0};
+    for (int i = 0; i < 3 * 130; i++) {
+        ck_assert_int_eq(sw_character_update(ch, 1.0f / 120.0f, 10.0f), SW_OK);
+        ck_assert_int_eq(sw_character_contacts(ch, c), SW_OK);
+        for (int f = 0; f < 2; f++) {
+            ck_assert(c[f].weight >= 0.0f && c[f].weight <= 1.0f && c[f].progress >= 0.0f && c[f].progress < 1.0f);
+            int struck = (c[f].events & SW_CONTACT_HEEL_STRIKE) != 0, off = (c[f].events & SW_CONTACT_TOE_OFF) != 0;
+            ck_assert_msg(struck == (c[f].stance && !before[f].stance), "frame %d foot %d: a strike %d, stance %d -> %d", i,
+                          f, struck, before[f].stance, c[f].stance);
+            ck_assert_msg(off == (!c[f].stance && before[f].stance), "frame %d foot %d: a toe-off %d, stance %d -> %d", i,
+                          f, off, before[f].stance, c[f].stance);
+            if (struck || off) {
+                ck_assert_msg(last[f] != (struck ? 1 : 2), "foot %d: two %s in a row", f, struck ? "strikes" : "toe-offs");
+                last[f] = struck ? 1 : 2;
+            }
+            strikes[f] += struck;
+            offs[f] += off;
+            if (c[f].stance == before[f].stance) ck_assert(c[f].progress >= before[f].progress);
+            if (c[f].progress > 0.25f && c[f].progress < 0.75f) ck_assert(c[f].weight == (c[f].stance ? 1.0f : 0.0f));
+        }
+        memcpy(before, c, sizeof c);
+    }
+    for (int f = 0; f < 2; f++) {
+        ck_assert_msg(strikes[f] == 3 && offs[f] == 3, "foot %d: %d strikes and %d toe-offs in 3 cycles", f, strikes[f],
+                      offs[f]);
+    }
+    /* backward */
+    int back = 0;
+    for (int i = 0; i < 130; i++) {
+        ck_assert_int_eq(sw_character_advance_phase(ch, -1.0f / 130.0f), SW_OK);
+        sw_character_contacts(ch, c);
+        back += (c[0].events & SW_CONTACT_HEEL_STRIKE) != 0;
+    }
+    ck_assert_int_eq(back, 1);
+    ck_assert_int_eq(sw_character_advance_phase(ch, 1.5f), SW_OK);
+    sw_character_contacts(ch, c);
+    ck_assert_uint_eq(c[0].events, SW_CONTACT_HEEL_STRIKE | SW_CONTACT_TOE_OFF);
+    ck_assert_int_eq(sw_character_contacts(NULL, c), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_character_contacts(ch, NULL), SW_ERROR_INVALID_ARGUMENT);
+    sw_character_destroy(ch);
+    ch = posed(fx.bare, 0.0f, 10.0f, q, root);
+    ck_assert_int_eq(sw_character_contacts(ch, c), SW_ERROR_INVALID_ARGUMENT);
     sw_character_destroy(ch);
 }
 END_TEST
@@ -601,6 +680,7 @@ Suite *sw_feet_suite(void) {
     tcase_add_test(tc, test_feet_must_be_legs);
     tcase_add_test(tc, test_standing_foot_is_held);
     tcase_add_test(tc, test_root_motion);
+    tcase_add_test(tc, test_contacts);
     tcase_add_test(tc, test_gait_lines_match_the_walks);
     suite_add_tcase(s, tc);
     return s;

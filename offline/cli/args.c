@@ -83,3 +83,39 @@ const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i) {
     *i += 1;
     return argv[*i];
 }
+
+int sw_arg_positional(const char *cmd, const char *arg, const char **args, int max, int *count) {
+    if (arg[0] == '-' && arg[1] != '\0') {
+        fprintf(stderr, "slopewalk %s: unknown option '%s' (see slopewalk %s --help)\n", cmd, arg, cmd);
+        return 0;
+    }
+    if (*count >= max) {
+        fprintf(stderr, "slopewalk %s: unexpected argument '%s'\n", cmd, arg);
+        return 0;
+    }
+    args[(*count)++] = arg;
+    return 1;
+}
+
+int sw_arg_formats(const char *cmd, int json, int markdown) {
+    if (json && markdown) {
+        fprintf(stderr, "slopewalk %s: --json and --markdown exclude each other\n", cmd);
+        return 0;
+    }
+    return 1;
+}
+
+sw_model *sw_arg_load_model(const char *path) {
+    sw_model *model;
+    sw_result r = sw_model_load_file(path, NULL, &model);
+    if (r != SW_OK) fprintf(stderr, "%s: cannot load the model: %s\n", path, sw_result_string(r));
+    return r == SW_OK ? model : NULL;
+}
+
+int sw_arg_flush(const char *cmd, int ok) {
+    if (!ok || fflush(stdout) != 0) {
+        fprintf(stderr, "slopewalk %s: cannot write the output\n", cmd);
+        return SW_EXIT_FAILURE;
+    }
+    return SW_EXIT_OK;
+}

@@ -30,6 +30,16 @@ int sw_arg_double_list(const char *cmd, const char *option, const char *text, do
 /* The value of an option that takes one: argv[*i + 1], advancing *i; NULL (with a message)
  * when it is missing. */
 const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i);
+/* A positional argument into args (at most max): 0, with a message, for an unknown option
+ * (a '-' word) or one argument too many. */
+int sw_arg_positional(const char *cmd, const char *arg, const char **args, int max, int *count);
+/* 0, with a message, when both --json and --markdown are asked for. */
+int sw_arg_formats(const char *cmd, int json, int markdown);
+/* The model at path, or NULL with a message naming the file and the reason. */
+sw_model *sw_arg_load_model(const char *path);
+/* The exit status after printing to stdout: a failure, with a message, when printing failed
+ * (ok 0) or stdout cannot be flushed. */
+int sw_arg_flush(const char *cmd, int ok);
 
 /* --up's value: auto (SW_UP_UNKNOWN: detect), y or z. */
 int sw_arg_up(const char *cmd, const char *option, const char *text, sw_up_axis *out);

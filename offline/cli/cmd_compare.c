@@ -48,13 +48,7 @@ int sw_cmd_compare(int argc, char **argv) {
             if (!(v = sw_arg_value("compare", argc, argv, &i)) ||
                 !sw_arg_double("compare", a, v, -60.0, -0.1, &o.decline_deg))
                 return SW_EXIT_USAGE;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "slopewalk compare: unknown option '%s' (see slopewalk compare --help)\n", a);
-            return SW_EXIT_USAGE;
-        } else if (nargs < 3) {
-            args[nargs++] = a;
-        } else {
-            fprintf(stderr, "slopewalk compare: unexpected argument '%s'\n", a);
+        } else if (!sw_arg_positional("compare", a, args, 3, &nargs)) {
             return SW_EXIT_USAGE;
         }
     }
@@ -62,20 +56,13 @@ int sw_cmd_compare(int argc, char **argv) {
         fprintf(stderr, "slopewalk compare: MODEL, MANIFEST and REFERENCE are required (see slopewalk compare --help)\n");
         return SW_EXIT_USAGE;
     }
-    if (json && markdown) {
-        fprintf(stderr, "slopewalk compare: --json and --markdown exclude each other\n");
-        return SW_EXIT_USAGE;
-    }
-    sw_model *model;
-    sw_result r = sw_model_load_file(args[0], NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", args[0], sw_result_string(r));
-        return SW_EXIT_FAILURE;
-    }
+    if (!sw_arg_formats("compare", json, markdown)) return SW_EXIT_USAGE;
+    sw_model *model = sw_arg_load_model(args[0]);
+    if (!model) return SW_EXIT_FAILURE;
     sw_reference_curves ref;
     sw_error err;
     sw_realism real = {0};
-    r = sw_reference_curves_read_file(args[2], &ref, &err);
+    sw_result r = sw_reference_curves_read_file(args[2], &ref, &err);
     if (r == SW_OK) {
         r = sw_realism_run(model, args[1], &ref, &o, &real, &err);
         sw_reference_curves_free(&ref);
@@ -90,9 +77,5 @@ int sw_cmd_compare(int argc, char **argv) {
     int ok = json ? sw_realism_print_json(&real, stdout)
                   : markdown ? sw_realism_print_markdown(&real, stdout) : sw_realism_print_text(&real, stdout);
     sw_realism_free(&real);
-    if (!ok || fflush(stdout) != 0) {
-        fprintf(stderr, "slopewalk compare: cannot write the output\n");
-        return SW_EXIT_FAILURE;
-    }
-    return SW_EXIT_OK;
+    return sw_arg_flush("compare", ok);
 }

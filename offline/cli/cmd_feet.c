@@ -49,13 +49,7 @@ int sw_cmd_feet(int argc, char **argv) {
         } else if (strcmp(a, "--cycles") == 0) {
             if (!(v = sw_arg_value("feet", argc, argv, &i)) || !sw_arg_int("feet", a, v, 1, 100, &o.cycles))
                 return SW_EXIT_USAGE;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "slopewalk feet: unknown option '%s' (see slopewalk feet --help)\n", a);
-            return SW_EXIT_USAGE;
-        } else if (nargs < 2) {
-            args[nargs++] = a;
-        } else {
-            fprintf(stderr, "slopewalk feet: unexpected argument '%s'\n", a);
+        } else if (!sw_arg_positional("feet", a, args, 2, &nargs)) {
             return SW_EXIT_USAGE;
         }
     }
@@ -63,19 +57,12 @@ int sw_cmd_feet(int argc, char **argv) {
         fprintf(stderr, "slopewalk feet: MODEL and MANIFEST are required (see slopewalk feet --help)\n");
         return SW_EXIT_USAGE;
     }
-    if (json && markdown) {
-        fprintf(stderr, "slopewalk feet: --json and --markdown exclude each other\n");
-        return SW_EXIT_USAGE;
-    }
-    sw_model *model;
-    sw_result r = sw_model_load_file(args[0], NULL, &model);
-    if (r != SW_OK) {
-        fprintf(stderr, "%s: cannot load the model: %s\n", args[0], sw_result_string(r));
-        return SW_EXIT_FAILURE;
-    }
+    if (!sw_arg_formats("feet", json, markdown)) return SW_EXIT_USAGE;
+    sw_model *model = sw_arg_load_model(args[0]);
+    if (!model) return SW_EXIT_FAILURE;
     sw_feet feet;
     sw_error err;
-    r = sw_feet_run(model, args[1], &o, &feet, &err);
+    sw_result r = sw_feet_run(model, args[1], &o, &feet, &err);
     sw_model_destroy(model);
     if (r != SW_OK) {
         sw_error_print(&err, stderr);
@@ -84,9 +71,5 @@ int sw_cmd_feet(int argc, char **argv) {
     int ok = json ? sw_feet_print_json(&feet, stdout)
                   : markdown ? sw_feet_print_markdown(&feet, stdout) : sw_feet_print_text(&feet, stdout);
     sw_feet_free(&feet);
-    if (!ok || fflush(stdout) != 0) {
-        fprintf(stderr, "slopewalk feet: cannot write the output\n");
-        return SW_EXIT_FAILURE;
-    }
-    return SW_EXIT_OK;
+    return sw_arg_flush("feet", ok);
 }
