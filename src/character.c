@@ -128,7 +128,7 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
             ch->hi[c] = hi + margin;
         }
     }
-    ch->phase = d.start_phase;
+    ch->phase = ch->phase_before = d.start_phase;
     float start = d.start_slope;
     ch->clamped = start > ch->slope_max || start < ch->slope_min;
     ch->requested = start;
@@ -170,6 +170,7 @@ static int step_slope(sw_character *ch, float dt, float slope) {
 
 /* Moves the phase by `cycles`, modulo 1, keeping it in [0, 1). */
 static void advance(sw_character *ch, double cycles) {
+    ch->phase_before = ch->phase;
     ch->phase += cycles;
     ch->phase -= floor(ch->phase);
     if (!(ch->phase >= 0.0 && ch->phase < 1.0)) ch->phase = 0.0;
@@ -178,6 +179,7 @@ static void advance(sw_character *ch, double cycles) {
 /* The whole update: the slope, then the phase by dt / T(slope). */
 static void update(sw_character *ch, float dt, float slope) {
     ch->last_step = 0.0;
+    ch->phase_before = ch->phase;
     if (step_slope(ch, dt, slope)) {
         ch->last_step = (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope));
         advance(ch, ch->last_step);
@@ -192,6 +194,7 @@ static void set_phase(sw_character *ch, double phase) {
     advance(ch, phase);
     double step = ch->phase - before;
     ch->last_step = step - floor(step + 0.5);
+    ch->phase_before = before;
 }
 
 sw_result sw_character_update(sw_character *ch, float dt, float slope) {

@@ -29,26 +29,33 @@ void sw__foot_phase_at(const sw_walk *walk, int foot, double phase, sw__foot_pha
     else out->weight = out->stance ? 1.0f : 0.0f;
 }
 
-/* 1 when going from phase a by `step` (either way) passes phase e. */
-static int crosses(double a, double step, double e) {
-    if (step >= 1.0 || step <= -1.0) return 1;
-    if (step > 0.0) return forward(e - a) > 0.0 && forward(e - a) <= step;
-    if (step < 0.0) return forward(a - e) >= 0.0 && forward(a - e) < -step;
-    return 0;
+/* The events a move of `step` cycles crosses, from `before` to `after` (both as the phase gone
+ * since the heel strike, in [0, 1)), the stance ending at `stance`: read from the same values
+ * that say stance or swing, so an event comes exactly with the flag's change. Going forward
+ * the strike is crossed when the phase since it wraps round, the toe-off when `stance` lies in
+ * (before, after] (round the wrap where there is one); backward the other way round. A step of
+ * a whole cycle or more crosses both. */
+static unsigned events_crossed(double before, double after, double stance, double step) {
+    if (step >= 1.0 || step <= -1.0) return SW_CONTACT_HEEL_STRIKE | SW_CONTACT_TOE_OFF;
+    if (step == 0.0) return 0u;
+    const double from = step > 0.0 ? before : after, to = step > 0.0 ? after : before; /* forward */
+    const int wraps = to < from;
+    const int off = wraps ? (stance > from || stance <= to) : (from < stance && stance <= to);
+    return (wraps ? SW_CONTACT_HEEL_STRIKE : 0u) | (off ? SW_CONTACT_TOE_OFF : 0u);
 }
 
 sw_result sw_character_contacts(const sw_character *ch, sw_foot_contact out[2]) {
     if (!ch || !out || !ch->walk->has_contacts) return SW_ERROR_INVALID_ARGUMENT;
     const sw_walk *w = ch->walk;
-    const double before = forward(ch->phase - ch->last_step);
     for (int f = 0; f < 2; f++) {
         sw__foot_phase p;
         sw__foot_phase_at(w, f, ch->phase, &p);
         out[f].stance = p.stance;
         out[f].progress = p.progress;
         out[f].weight = p.weight;
-        out[f].events = (crosses(before, ch->last_step, w->strike[f]) ? SW_CONTACT_HEEL_STRIKE : 0u) |
-                        (crosses(before, ch->last_step, w->toe_off[f]) ? SW_CONTACT_TOE_OFF : 0u);
+        const double strike = w->strike[f], stance = forward(w->toe_off[f] - strike);
+        out[f].events = events_crossed(forward(ch->phase_before - strike), forward(ch->phase - strike), stance,
+                                       ch->last_step);
     }
     return SW_OK;
 }

@@ -134,14 +134,16 @@ static void hold(sw__foot_lock *lock, foot_plan *plan, const float heel[3], cons
     float c[3];
     for (int k = 0; k < 3; k++) c[k] = heel_low * (lock->heel[k] - heel[k]) + (1.0f - heel_low) * (lock->ball[k] - ball[k]);
     sw__madd3(c, -sw__dot3(c, plan->normal), plan->normal, c);
-    float far = sqrtf(sw__dot3(c, c));
-    if (far > leg) { /* held a leg's length away: a teleport; let go and hold anew */
+    const float far2 = sw__dot3(c, c), most = HOLD_MAX * leg;
+    if (far2 > leg * leg) { /* held a leg's length away: a teleport; let go and hold anew */
         memcpy(lock->heel, heel, sizeof lock->heel);
         memcpy(lock->ball, ball, sizeof lock->ball);
         return;
     }
-    if (far > HOLD_MAX * leg) /* a pose that runs away from its hold drags the foot after it */
-        for (int k = 0; k < 3; k++) c[k] *= HOLD_MAX * leg / far;
+    if (far2 > most * most) { /* a pose that runs away from its hold drags the foot after it */
+        const float k = most / sqrtf(far2);
+        for (int i = 0; i < 3; i++) c[i] *= k;
+    }
     for (int k = 0; k < 3; k++) {
         lock->heel[k] += (1.0f - heel_low) * (heel[k] + c[k] - lock->heel[k]);
         lock->ball[k] += heel_low * (ball[k] + c[k] - lock->ball[k]);
@@ -239,8 +241,10 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
     sw__sub3(k0, h0, thigh0);
     sw__sub3(a0, k0, shin0);
     sw__normalize3(line0);
-    sw__normalize3(thigh0);
-    sw__normalize3(shin0);
+    for (int k = 0; k < 3; k++) { /* the bones keep their lengths */
+        thigh0[k] /= l1;
+        shin0[k] /= l2;
+    }
     /* The plane the knee bends in: the knee's hinge turned with the hip (so a straight leg
      * knows its side too), made normal to the hip-ankle line; without a hinge (a knee that did
      * not bend in the level cycle), the plane of the pose's thigh and that line. */
@@ -280,10 +284,8 @@ static int two_bone(const sw__leg *leg, const sw__leg_world *pose, const float h
     sw__cross3(n, line, side); /* in the plane, normal to the line, on the knee's side */
     float a = (l1 * l1 - l2 * l2 + dist * dist) / (2.0f * dist), h2 = l1 * l1 - a * a, h = h2 > 0.0f ? sqrtf(h2) : 0.0f;
     float thigh[3], shin[3];
-    for (int k = 0; k < 3; k++) thigh[k] = (a * line[k] + h * side[k]) / l1;
+    for (int k = 0; k < 3; k++) thigh[k] = (a * line[k] + h * side[k]) / l1; /* unit: a^2 + h^2 = l1^2 */
     for (int k = 0; k < 3; k++) shin[k] = ((dist - a) * line[k] - h * side[k]) / l2;
-    sw__normalize3(thigh);
-    sw__normalize3(shin);
     float turn[4];
     frame_turn(thigh0, thigh_n, thigh, n, turn);
     sw__quat_mul(turn, pose->rotation[leg->hip], hip_rotation);

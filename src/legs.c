@@ -124,6 +124,42 @@ void sw__leg_calibrate(const sw_model *model, const float *offsets, const float 
     if (leg->toe < 0 && !ankle->has_end_site) memcpy(leg->ball, leg->heel, sizeof leg->ball); /* one point */
 }
 
+/* The height of the leg's lower contact point over the level floor at one frame. */
+static float lowest_point(const sw_model *model, const float *offsets, const sw__leg *leg, const float *row) {
+    leg_frame w;
+    pose_frame(model, offsets, leg, row, &w);
+    int b = leg->toe >= 0 ? leg->toe : leg->ankle;
+    float heel[3], ball[3];
+    sw__mat3_apply(w.rotation[leg->ankle], leg->heel, heel);
+    sw__mat3_apply(w.rotation[b], leg->ball, ball);
+    float h = w.position[leg->ankle][1] + heel[1], t = w.position[b][1] + ball[1];
+    return h < t ? h : t;
+}
+
+int sw__leg_stance(const sw_model *model, const float *offsets, const float *cycle, int N, const sw__leg *leg,
+                   double *out_strike, double *out_toe_off) {
+    const size_t C = (size_t)model->info.channel_count;
+    const int F = N - 1; /* distinct frames: the last is the first again */
+    const float near = SW__STANCE_NEAR * (leg->thigh + leg->shin);
+    if (F < 2) return 0;
+    /* the longest run of frames down, round the seam: two passes over the cycle */
+    int run = 0, best = 0, best_end = 0, down_count = 0;
+    for (int i = 0; i < 2 * F; i++) {
+        int down = lowest_point(model, offsets, leg, cycle + (size_t)(i % F) * C) < near;
+        down_count += down && i < F;
+        run = down ? run + 1 : 0;
+        if (run > best && run < F) {
+            best = run;
+            best_end = i;
+        }
+    }
+    if (best == 0 || down_count == F) return 0; /* never down, or never up */
+    const int start = (best_end - best + 1) % F;
+    *out_strike = (double)start / F;
+    *out_toe_off = (double)((start + best) % F) / F;
+    return 1;
+}
+
 void sw__leg_pose(const sw__leg *leg, const float *offsets, const float *rotations, const float root_position[3],
                   const float place[4], const float at[3], sw__leg_world *out) {
     for (int k = 0; k < leg->count; k++) {

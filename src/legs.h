@@ -43,6 +43,17 @@ int sw__leg_build(const sw_model *model, const float *offsets, int ankle, sw__le
 /* Finds the contact points from a level cycle (N x C, frame-major) as the header says. */
 void sw__leg_calibrate(const sw_model *model, const float *offsets, const float *cycle, int N, sw__leg *leg);
 
+/* How near the level floor a contact point counts as down, of the leg's length. */
+#define SW__STANCE_NEAR 0.005f
+
+/* The foot's stance along a level cycle (N x C, frame-major, closed: frame N - 1 is frame 0),
+ * the leg calibrated: the longest run of frames, round the seam, where the lower contact point
+ * is within SW__STANCE_NEAR of the floor y = 0. *out_strike is the run's first frame and
+ * *out_toe_off the frame after its last, as phases (frame / (N - 1)). Returns 0, writing
+ * nothing, when the foot is never down or never up. */
+int sw__leg_stance(const sw_model *model, const float *offsets, const float *cycle, int N, const sw__leg *leg,
+                   double *out_strike, double *out_toe_off);
+
 /* The leg's chain and contact points in the world for a pose of local rotations (J x 4, x y z
  * w, unit) and the root's position (the character's frame), the character placed by `place`
  * (a unit quaternion) and `at` (position). Only the chain's joints are read. */

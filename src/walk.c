@@ -132,53 +132,6 @@ sw_result sw__walk_check_values(const sw_model *model, const sw_walk_desc *desc)
     return SW_OK;
 }
 
-/* PROVISIONAL, until the gait events of the fidelity branch: each foot's stance where its
- * lowest contact point is within 0.5 % of the leg's length of the level floor. */
-static void provisional_contacts(const sw_model *model, sw_walk *walk) {
-    static const float identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, zero[3] = {0, 0, 0};
-    float *q = malloc((size_t)model->info.joint_count * 4 * sizeof *q);
-    int N = walk->frames;
-    char *down = malloc((size_t)N * 2);
-    for (int n = 0; n < N; n++) {
-        const float *row = walk->own + (size_t)n * (size_t)walk->channels;
-        for (int j = 0; j < model->info.joint_count; j++) {
-            const sw_model_joint *joint = &model->joints[j];
-            float xyz[3] = {0, 0, 0};
-            int order_axes[3], m = 0;
-            for (int k = 0; k < joint->channel_count; k++)
-                if (joint->channels[k] >= 3) { xyz[joint->channels[k] - 3] = row[joint->first_channel + k]; order_axes[m++] = joint->channels[k] - 3; }
-            sw_rotation_order order = SW_ORDER_ZXY;
-            for (int o = 0; o < 6 && m == 3; o++) { int ax[3]; sw_rotation_order_axes((sw_rotation_order)o, ax); if (ax[0]==order_axes[0]&&ax[1]==order_axes[1]&&ax[2]==order_axes[2]) order=(sw_rotation_order)o; }
-            sw_euler_to_quat(xyz, order, q + 4 * j);
-        }
-        float root[3] = {0, 0, 0};
-        for (int k = 0; k < model->joints[0].channel_count; k++)
-            if (model->joints[0].channels[k] < 3) root[model->joints[0].channels[k]] = row[model->joints[0].first_channel + k];
-        for (int f = 0; f < 2; f++) {
-            sw__leg_world w;
-            sw__leg_pose(&walk->legs[f], walk->offsets, q, root, identity, zero, &w);
-            float low = w.heel[1] < w.ball[1] ? w.heel[1] : w.ball[1];
-            down[2 * n + f] = low < 0.005f * (walk->legs[f].thigh + walk->legs[f].shin);
-        }
-    }
-    for (int f = 0; f < 2; f++) {
-        int best = 0, best_start = 0;
-        for (int start = 0; start < N - 1; start++) {
-            int prev = (start + N - 2) % (N - 1);
-            if (!down[2 * start + f] || down[2 * prev + f]) continue;
-            int len = 0;
-            while (len < N - 1 && down[2 * ((start + len) % (N - 1)) + f]) len++;
-            if (len > best) best = len, best_start = start;
-        }
-        walk->strike[f] = (double)best_start / (N - 1);
-        double off = (double)(best_start + best) / (N - 1);
-        walk->toe_off[f] = off - floor(off);
-    }
-    walk->has_contacts = 1;
-    free(q);
-    free(down);
-}
-
 /* The joint offsets and, when both feet are known, the legs with their sole's contact points
  * found on the closed cycle. */
 static void bind_legs(const sw_model *model, const sw_walk_desc *desc, sw_walk *walk) {
@@ -193,8 +146,13 @@ static void bind_legs(const sw_model *model, const sw_walk_desc *desc, sw_walk *
         if (walk->has_legs) sw__leg_calibrate(model, walk->offsets, walk->own, walk->frames, &walk->legs[side]);
     }
     walk->ground_scale = 1.0f;
+    walk->has_contacts = 0;
     if (walk->has_legs) {
-        provisional_contacts(model, walk);
+        /* each foot's stance on the level cycle (legs.h) */
+        walk->has_contacts = 1;
+        for (int f = 0; f < 2; f++)
+            walk->has_contacts &= sw__leg_stance(model, walk->offsets, walk->own, walk->frames, &walk->legs[f],
+                                                 &walk->strike[f], &walk->toe_off[f]);
         const sw__leg *leg = &walk->legs[0];
         float model_leg = 0.0f;
         for (int e = leg->knee; e <= leg->ankle; e++) {

@@ -49,6 +49,7 @@ struct sw_character {
     /* state */
     double phase;                /* [0, 1) */
     double last_step;            /* cycles the last phase move went (update, advance, set, sync) */
+    double phase_before;         /* the phase before that move (the contacts' events lie between) */
     float requested;             /* the last valid slope asked for */
     float slope, slope_velocity; /* the filter's output and its rate */
     int clamped;

@@ -544,8 +544,13 @@ START_TEST(test_contacts) {
     sw_character *ch = posed(fx.walk, 0.0f, 10.0f, q, root);
     sw_foot_contact c[2], before[2];
     ck_assert_int_eq(sw_character_contacts(ch, before), SW_OK);
+    /* three cycles at 120 Hz to the nearest frame: no event lies within half a frame (0.4 % of
+     * the cycle) of the start, phase 0, so none is counted twice or missed at the ends */
+    sw_character_state st;
+    sw_character_get_state(ch, &st);
+    const int frames = (int)lround(3.0 * st.cycle_duration * 120.0);
     int strikes[2] = {0, 0}, offs[2] = {0, 0}, last[2] = {0, 0};
-    for (int i = 0; i < 3 * 130; i++) {
+    for (int i = 0; i < frames; i++) {
         ck_assert_int_eq(sw_character_update(ch, 1.0f / 120.0f, 10.0f), SW_OK);
         ck_assert_int_eq(sw_character_contacts(ch, c), SW_OK);
         for (int f = 0; f < 2; f++) {
