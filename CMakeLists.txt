@@ -36,8 +36,18 @@ if(SW_WERROR)
   list(APPEND SW_WARNINGS -Werror)
 endif()
 if(SW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: a float beyond an int's range cast to int (GCC leaves it out of
+  # -fsanitize=undefined; clang has it there).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+option(SW_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/tsan.sh; not with SW_SANITIZE)" OFF)
+if(SW_SANITIZE_THREAD)
+  if(SW_SANITIZE)
+    message(FATAL_ERROR "SW_SANITIZE_THREAD and SW_SANITIZE exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 function(sw_target_defaults target)
@@ -102,8 +112,8 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write json curves motion convert gen dtw pca fit synth derive eval
-  realism report feet)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit synth
+  derive eval realism report feet)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -111,6 +121,7 @@ endforeach()
 add_library(slopewalk_offline STATIC
   offline/io/error.c
   offline/io/fs.c
+  offline/io/atomic_file.c
   offline/io/finite.c
   offline/io/skeleton.c
   offline/io/bvh_number.c
@@ -122,6 +133,7 @@ add_library(slopewalk_offline STATIC
   offline/io/gait_curves.c
   offline/io/reference_curves.c
   offline/io/model_write.c
+  offline/io/model_check.c
   offline/motion/fk.c
   offline/motion/cycle.c
   offline/motion/gait_contacts.c
@@ -129,10 +141,18 @@ add_library(slopewalk_offline STATIC
   offline/motion/level_cycle.c
   offline/motion/up_axis.c
   offline/motion/bvh_edit.c
+  offline/retarget/role_names.c
+  offline/retarget/role_map.c
+  offline/retarget/roles.c
+  offline/retarget/anatomy.c
+  offline/retarget/transfer.c
+  offline/retarget/retarget.c
+  offline/retarget/clip.c
   offline/gen/gen_desc.c
   offline/gen/gen_skeleton.c
   offline/gen/gen_walk.c
   offline/gen/gen_set.c
+  offline/gen/gen_variant.c
   offline/gen/curve_walk.c
   offline/gen/gen_curves.c
   offline/gen/gen_calibrate.c
@@ -146,6 +166,8 @@ add_library(slopewalk_offline STATIC
   offline/eval/feet.c
   offline/eval/derive.c
   offline/eval/eval.c
+  offline/eval/transfer_eval.c
+  offline/eval/level_walk.c
   offline/eval/realism.c
   offline/report/report.c
   offline/report/svg_plot.c
@@ -179,6 +201,7 @@ if(SW_BUILD_CLI)
   offline/cli/cmd_feet.c
     offline/cli/cmd_compare.c
     offline/cli/cmd_convert.c
+    offline/cli/cmd_retarget.c
     offline/cli/read_clip.c)
   set_target_properties(slopewalk_cli PROPERTIES OUTPUT_NAME slopewalk)
   sw_target_defaults(slopewalk_cli)

@@ -29,6 +29,10 @@ int sw__leg_build(const sw_model *model, const float *offsets, int ankle, sw__le
             out->joints[out->count++] = j;
             break;
         }
+    const sw_model_joint *root = &model->joints[0];
+    for (int k = 0; k < 3; k++) out->root_offset[k] = offsets[k];
+    for (int c = 0; c < root->channel_count; c++)
+        if (root->channels[c] < 3) out->root_offset[root->channels[c]] = 0.0f;
     const float *k3 = offsets + 3 * (size_t)knee, *a3 = offsets + 3 * (size_t)ankle;
     out->thigh = sqrtf(sw__dot3(k3, k3));
     out->shin = sqrtf(sw__dot3(a3, a3));
@@ -36,11 +40,14 @@ int sw__leg_build(const sw_model *model, const float *offsets, int ankle, sw__le
 }
 
 /* A joint's local rotation from its channel values (row = its first channel's value), the
- * rotation channels composed in listed order (R = R1 R2 R3), and its position channels. */
-static void joint_local(const sw_model_joint *joint, const float *row, float m[9], float position[3]) {
+ * rotation channels composed in listed order (R = R1 R2 R3), and its translation: the offset
+ * with each component a position channel has replaced by the channel (as the offline FK reads
+ * BVH, Blender's and assimp's way). */
+static void joint_local(const sw_model_joint *joint, const float *offset, const float *row, float m[9],
+                        float position[3]) {
     static const float identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     memcpy(m, identity, sizeof identity);
-    position[0] = position[1] = position[2] = 0.0f;
+    memcpy(position, offset, 3 * sizeof *position);
     for (int k = 0; k < joint->channel_count; k++) {
         int type = joint->channels[k];
         float v = row[joint->first_channel + k];
@@ -66,9 +73,8 @@ static void pose_frame(const sw_model *model, const float *offsets, const sw__le
                        leg_frame *out) {
     for (int k = 0; k < leg->count; k++) {
         int j = leg->joints[k];
-        float local[9], moved[3], t[3];
-        joint_local(&model->joints[j], row, local, moved);
-        sw__madd3(offsets + 3 * (size_t)j, 1.0f, moved, t);
+        float local[9], t[3];
+        joint_local(&model->joints[j], offsets + 3 * (size_t)j, row, local, t);
         if (k == 0) {
             memcpy(out->rotation[0], local, sizeof local);
             memcpy(out->position[0], t, sizeof t);
@@ -167,7 +173,7 @@ void sw__leg_pose(const sw__leg *leg, const float *offsets, const float *rotatio
         float step[3];
         if (k == 0) {
             float t[3];
-            sw__madd3(offset, 1.0f, root_position, t);
+            sw__madd3(leg->root_offset, 1.0f, root_position, t);
             sw__quat_rotate(place, t, step);
             sw__madd3(at, 1.0f, step, out->position[0]);
             sw__quat_mul(place, local, out->rotation[0]);

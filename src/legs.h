@@ -21,6 +21,8 @@ typedef struct sw__leg {
     int count;                     /* entries in joints */
     int hip, knee, ankle, toe;     /* their entries in joints; toe -1 when the foot has no child joint */
     float thigh, shin;             /* bone lengths: hip to knee, knee to ankle */
+    float root_offset[3];          /* the root's offset, 0 in each axis a position channel of the
+                                      root replaces (as the offline FK reads BVH) */
     float heel[3];                 /* the heel's contact point in the ankle's frame */
     float ball[3];                 /* the ball's contact point in the toe's frame (the ankle's without a toe) */
     float hinge[3];                /* the knee's bend: the normal of the plane of thigh and shin, in

@@ -13,6 +13,7 @@ static void help(FILE *out) {
             "captured walk; the same for three baselines (the level walk unchanged, the people's mean\n"
             "slope-minus-level difference, the method with every component) and for the steepest\n"
             "slope left out of the fit too (extrapolation). See docs/evaluation.md.\n\n"
+            "  -o, --output FILE    write the table into FILE (atomically) instead of stdout\n"
             "  --holdout PERSON     leave out only this person\n"
             "  --json               print JSON instead of the table\n"
             "  --markdown           print the per-slope means as Markdown tables\n"
@@ -23,7 +24,12 @@ static void help(FILE *out) {
             "  --band F             DTW band of the fits, fraction of the cycle, (0, 1]  default 0.2\n"
             "  --quiet              no progress on stderr\n\n"
             "When every walk has its heel strikes beside it (FILE.contacts, as slopewalk gen --contacts\n"
-            "writes them), a second table compares in true phase, without DTW, with an oracle floor.\n",
+            "writes them), a second table compares in true phase, without DTW, with an oracle floor.\n\n"
+            "usage: slopewalk eval TRAIN.tsv --transfer MODEL.swm --test TEST.tsv [--rest-frame N] [--quiet]\n\n"
+            "Measured transfer (docs/retarget.md): fits TRAIN.tsv, then predicts every TEST.tsv person's\n"
+            "slope walks with that fit and with MODEL.swm (fitted on another skeleton, retargeted onto\n"
+            "this one), and prints a Markdown table of both errors and their ratio on the legs.\n"
+            "  --rest-frame N       each level walk's frame N is its rest pose (for the retarget)\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
 }
 
@@ -43,11 +49,40 @@ static int derive_cmu(int argc, char **argv, int i) {
     return SW_EXIT_OK;
 }
 
+/* eval TRAIN --transfer MODEL --test TEST: the native fit against the retargeted model. */
+static int transfer(const char *train, const char *model_path, const char *test, const sw_eval_options *eo, int rest_frame) {
+    sw_model *model;
+    sw_error err;
+    if (sw_model_read_file(model_path, NULL, &model, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    sw_transfer_options o = {0};
+    o.fit = eo->fit;
+    o.progress = eo->progress;
+    o.has_rest_frame = rest_frame >= 0;
+    o.rest_frame = rest_frame;
+    sw_transfer_report report;
+    int status = SW_EXIT_OK;
+    if (sw_transfer_eval_run(train, test, model, &o, &report, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        status = SW_EXIT_FAILURE;
+    } else {
+        if (!sw_transfer_print_markdown(&report, stdout) || fflush(stdout) != 0) {
+            fprintf(stderr, "slopewalk eval: cannot write the output\n");
+            status = SW_EXIT_FAILURE;
+        }
+        sw_transfer_report_free(&report);
+    }
+    sw_model_destroy(model);
+    return status;
+}
+
 int sw_cmd_eval(int argc, char **argv) {
     sw_eval_options o = {0};
     o.progress = stderr;
-    const char *manifest = NULL;
-    int json = 0, markdown = 0;
+    const char *manifest = NULL, *output = NULL, *transfer_model = NULL, *test = NULL;
+    int json = 0, markdown = 0, rest_frame = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -63,6 +98,15 @@ int sw_cmd_eval(int argc, char **argv) {
             markdown = 1;
         } else if (strcmp(a, "--no-extrapolation") == 0) {
             o.no_extrapolation = 1;
+        } else if (strcmp(a, "--transfer") == 0) {
+            if (!(transfer_model = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--test") == 0) {
+            if (!(test = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(a, "--rest-frame") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_int("eval", a, v, 0, SW_BVH_MAX_FRAMES - 1, &rest_frame))
+                return SW_EXIT_USAGE;
+        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+            if (!(output = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--holdout") == 0) {
             if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
         } else if (strcmp(a, "--frames") == 0) {
@@ -93,6 +137,15 @@ int sw_cmd_eval(int argc, char **argv) {
         fprintf(stderr, "slopewalk eval: MANIFEST is required (see slopewalk eval --help)\n");
         return SW_EXIT_USAGE;
     }
+    if (!transfer_model != !test) {
+        fprintf(stderr, "slopewalk eval: --transfer and --test go together\n");
+        return SW_EXIT_USAGE;
+    }
+    if (transfer_model && output) {
+        fprintf(stderr, "slopewalk eval: --transfer prints its table on stdout; -o is for the leave-one-out table\n");
+        return SW_EXIT_USAGE;
+    }
+    if (transfer_model) return transfer(manifest, transfer_model, test, &o, rest_frame);
     if (json && markdown) {
         fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
         return SW_EXIT_USAGE;
@@ -103,12 +156,21 @@ int sw_cmd_eval(int argc, char **argv) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
-    int ok = json ? sw_eval_print_json(&report, stdout)
-                  : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
-    sw_eval_report_free(&report);
-    if (!ok || fflush(stdout) != 0) {
-        fprintf(stderr, "slopewalk eval: cannot write the output\n");
-        return SW_EXIT_FAILURE;
+    sw_eval_format format = json ? SW_EVAL_JSON : markdown ? SW_EVAL_MARKDOWN : SW_EVAL_TEXT;
+    int status = SW_EXIT_OK;
+    if (output) {
+        if (sw_eval_write_file(&report, format, output, &err) != SW_OK) {
+            sw_error_print(&err, stderr);
+            status = SW_EXIT_FAILURE;
+        }
+    } else {
+        int ok = json ? sw_eval_print_json(&report, stdout)
+                      : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
+        if (!ok || fflush(stdout) != 0) {
+            fprintf(stderr, "slopewalk eval: cannot write the output\n");
+            status = SW_EXIT_FAILURE;
+        }
     }
-    return SW_EXIT_OK;
+    sw_eval_report_free(&report);
+    return status;
 }

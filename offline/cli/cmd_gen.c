@@ -10,17 +10,18 @@ static void help(FILE *out) {
             "usage: slopewalk gen [options] -o DIR\n"
             "       slopewalk gen --from-curves FILE.json [--incline DEG] [--decline DEG] [options] -o DIR\n\n"
             "Writes synthetic treadmill walks of several people at several slopes on the standard 21-joint\n"
-            "character (66 channels), with manifest.tsv (subject, slope_deg, path) beside them.\n"
+            "character (66 channels) or another layout (--skeleton), with manifest.tsv (subject, slope_deg,\n"
+            "path) beside them.\n"
             "The walks are made up, their legs calibrated to real ramp walking, not captured: see\n"
             "docs/generator.md. The output is a pure function of the options.\n\n"
             "With --from-curves, one walk per person and condition of a file of real people's own\n"
             "hip, knee and ankle curves (level, incline, decline; docs/generator.md says the format\n"
-            "and what is filled in): <person>_<slope>.bvh; --seed, --people, --slopes and\n"
-            "--extra-people do not apply, --duration defaults to 10.\n\n"
+            "and what is filled in): <person>_<slope>.bvh; --seed, --people, --slopes, --extra-people\n"
+            "and --skeleton do not apply, --duration defaults to 10.\n\n"
             "  -o, --output DIR    directory to write (created if missing)      required\n"
             "  --seed N            random seed                                   default 1\n"
             "  --people N          people in the set, 1..%d                      default 6\n"
-            "  --slopes LIST       slopes in degrees, e.g. -10,-5,0,5,10,15,20   default 0,5,10,15,20\n"
+            "  --slopes LIST       slopes in degrees, -30..30, e.g. -10,0,10     default -20,-15,..,15,20\n"
             "  --duration S        seconds per walk, 1..600                      default 20\n"
             "  --fps N             frames per second, 10..1000                   default 120\n"
             "  --extra-people N    also write level walks of N people NOT in the set (extra.tsv)\n"
@@ -28,8 +29,12 @@ static void help(FILE *out) {
             "  --from-curves FILE  walks of the people in FILE (JSON) instead of generated ones\n"
             "  --incline DEG       with --from-curves: the slope of the incline walks   default 10.6\n"
             "  --decline DEG       with --from-curves: the slope of the decline walks   default -incline\n"
-            "  --quiet             no progress lines\n",
+            "  --skeleton NAME     write the same walks on another skeleton layout  default builtin\n"
+            "  --quiet             no progress lines\n\n"
+            "Skeleton layouts (the same motion in the world; docs/generator.md, \"Other skeletons\"):\n",
             SW_GEN_MAX_PEOPLE);
+    for (int i = 0; sw_gen_skeleton_name(i); i++)
+        fprintf(out, "  %-8s %s\n", sw_gen_skeleton_name(i), sw_gen_skeleton_description(i));
 }
 
 /* --from-curves: read, check, write. */
@@ -83,6 +88,14 @@ typedef struct gen_args {
     int quiet;
 } gen_args;
 
+/* 1 when name is a layout the generator writes, else 0 (reported). */
+static int known_skeleton(const char *name) {
+    for (int k = 0; sw_gen_skeleton_name(k); k++)
+        if (strcmp(name, sw_gen_skeleton_name(k)) == 0) return 1;
+    fprintf(stderr, "slopewalk gen: --skeleton '%s' is not one of the layouts (see slopewalk gen --help)\n", name);
+    return 0;
+}
+
 /* The options that take a value; 0 when `a` is none of them, -1 on a bad value (reported). */
 static int parse_value_option(int argc, char **argv, int *i, gen_args *g) {
     const char *a = argv[*i], *v = NULL;
@@ -100,6 +113,10 @@ static int parse_value_option(int argc, char **argv, int *i, gen_args *g) {
         if (!(v = sw_arg_value("gen", argc, argv, i)) ||
             !sw_arg_double("gen", a, v, -30.0, -0.1, &g->cdesc.decline_deg))
             return -1;
+    } else if (strcmp(a, "--skeleton") == 0) {
+        g->generator_only = a;
+        if (!(d->skeleton = sw_arg_value("gen", argc, argv, i))) return -1;
+        if (!known_skeleton(d->skeleton)) return -1;
     } else if (strcmp(a, "--seed") == 0) {
         g->generator_only = a;
         if (!(v = sw_arg_value("gen", argc, argv, i)) || !sw_arg_u64("gen", a, v, &d->seed)) return -1;

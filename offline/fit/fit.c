@@ -431,6 +431,28 @@ static sw_result align_samples(sw_fit *fit, const sw_fit_options *o, double **cy
     return r;
 }
 
+/* The PCA's data matrix is the largest thing the fit holds (with the cycles, about twice its
+ * size): a design over its caps is refused here, before any clip is read, rather than after
+ * all of them. */
+static sw_result check_pca_caps(const sw_fit *fit, const char *manifest_path, sw_error *err) {
+    size_t values_per_sample = (size_t)fit->frames * (size_t)fit->channels;
+    if ((size_t)fit->sample_count > SW_PCA_MAX_VALUES / values_per_sample) {
+        sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, manifest_path, 0, 0,
+                      "%d samples x %d frames x %d channels are more than the PCA's cap of %zu values "
+                      "(SW_PCA_MAX_VALUES, 1 GiB); fit fewer samples or fewer --frames",
+                      fit->sample_count, fit->frames, fit->channels, (size_t)SW_PCA_MAX_VALUES);
+        return SW_ERROR_LIMIT_EXCEEDED;
+    }
+    if ((size_t)fit->sample_count > SW_EIGEN_MAX_N && values_per_sample > SW_EIGEN_MAX_N) {
+        sw__error_set(err, SW_ERROR_LIMIT_EXCEEDED, manifest_path, 0, 0,
+                      "%d samples of %zu values need a %d x %d eigenproblem (the smaller of the two), more than "
+                      "the cap of %d (SW_EIGEN_MAX_N); fit fewer samples or fewer --frames",
+                      fit->sample_count, values_per_sample, fit->sample_count, fit->sample_count, SW_EIGEN_MAX_N);
+        return SW_ERROR_LIMIT_EXCEEDED;
+    }
+    return SW_OK;
+}
+
 /* Steps 1-3: one prepared cycle per clip (load_sample), aligned onto the reference. The
  * cycles live only for these steps. */
 static sw_result prepare_and_align(sw_fit *fit, const sw_fit_options *o, const char *manifest_path, int right,
@@ -504,6 +526,7 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
     int right = 0;
     sw_result r = read_design(fit, &o, manifest_path, err);
     if (r == SW_OK) r = read_common_character(fit, &o, manifest_path, &right, err);
+    if (r == SW_OK) r = check_pca_caps(fit, manifest_path, err);
     if (r == SW_OK) r = prepare_and_align(fit, &o, manifest_path, right, err);
     if (r == SW_OK) r = channel_ranges(fit, manifest_path, err);
     if (r == SW_OK) {

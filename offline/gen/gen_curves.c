@@ -126,7 +126,7 @@ sw_result sw_gen_write_curves_set(const sw_gait_curves *curves, const sw_curves_
     }
     r = sw__mkdir_p(out_dir, err);
     if (r != SW_OK) return r;
-    char comment[1024], path[4096];
+    char comment[1024];
     snprintf(comment, sizeof comment,
              "real people's sagittal hip, knee and ankle curves%s%s on slopewalk %s's built-in character, incline at "
              "%g deg, decline at %g deg; pelvis, trunk, arms, toes and root filled in the same for everyone "
@@ -135,12 +135,12 @@ sw_result sw_gen_write_curves_set(const sw_gait_curves *curves, const sw_curves_
              rd.slope[SW_RAMP_DECLINE]);
     for (char *c = comment; *c; c++)
         if (*c == '\n' || *c == '\r') *c = ' ';
-    FILE *m = sw__gen_manifest_open(out_dir, "manifest.tsv", comment, path, sizeof path, err);
-    if (!m) return err ? err->result : SW_ERROR_IO;
+    sw__gen_manifest m;
+    if (!sw__gen_manifest_open(&m, out_dir, "manifest.tsv", comment, err)) return err ? err->result : SW_ERROR_IO;
     set_context sc = {curves, &rd};
     for (int p = 0; r == SW_OK && p < curves->person_count; p++)
         for (int c = 0; r == SW_OK && c < SW_RAMP_CONDITION_COUNT; c++)
             r = sw__gen_write_walk(make_from_curves, &sc, p, curves->people[p].person, rd.slope[c], rd.fps,
-                                   rd.write_contacts, out_dir, m, progress, err);
-    return sw__gen_manifest_close(m, path, r, err);
+                                   rd.write_contacts, out_dir, m.text.f, progress, err);
+    return sw__gen_manifest_close(&m, r, err);
 }

@@ -5,6 +5,7 @@
 #define SW_OFFLINE_GEN_H
 
 #include "slopewalk/offline/gen.h"
+#include "io/atomic_file.h"
 
 /* Joint indices of the standard character, in file order (parents first). */
 enum {
@@ -63,6 +64,7 @@ typedef struct sw__gen_resolved {
     int extra_people;
     int write_contacts;
     int frame_count;
+    int variant; /* the layout: 0 the standard character, else sw__gen_variant_index's */
 } sw__gen_resolved;
 
 #define SW__GEN_MAX_EXTRA_PEOPLE 64
@@ -71,6 +73,15 @@ typedef struct sw__gen_resolved {
  * [-30, 30] and distinct, fps in [10, 1000], duration in [1, 600] s). On failure returns
  * SW_ERROR_INVALID_ARGUMENT with a sentence naming the field in *err (optional). */
 sw_result sw__gen_resolve(const sw_gen_desc *desc, sw__gen_resolved *out, sw_error *err);
+
+/* (gen_variant.c) The layout of this name: 0 for the standard character ("builtin", "" or
+ * NULL), 1.. for the others, -1 for an unknown name. Pure. */
+int sw__gen_variant_index(const char *name);
+
+/* (gen_variant.c) A walk of the standard character written on layout `index` (>= 1): out gets
+ * the variant's skeleton and frames (a rest frame first when the layout has one; *first_frame
+ * says 1 then, else 0). Errors: SW_ERROR_OUT_OF_MEMORY, SW_ERROR_INVALID_ARGUMENT. */
+sw_result sw__gen_on_variant(int index, const sw_bvh *standard, sw_bvh *out, int *first_frame);
 
 /* Makes one walk of `person` at `slope_deg` (the generator, or walks from measured curves). */
 typedef sw_result (*sw__gen_walk_fn)(const void *context, int person, double slope_deg, sw_bvh *out,
@@ -85,11 +96,19 @@ sw_result sw__gen_write_walk(sw__gen_walk_fn make, const void *context, int pers
                              double fps, int with_contacts, const char *out_dir, FILE *manifest, FILE *progress,
                              sw_error *err);
 
-/* Creates out_dir/file and writes a manifest's comment line (`# comment`) and header; NULL
- * with *err on failure. path (size bytes) receives the file's path. */
-FILE *sw__gen_manifest_open(const char *out_dir, const char *file, const char *comment, char *path, size_t size,
-                            sw_error *err);
-/* Closes a manifest; an earlier failure r is returned as it is, else a write error as SW_ERROR_IO. */
-sw_result sw__gen_manifest_close(FILE *f, const char *path, sw_result r, sw_error *err);
+/* A manifest being written (docs/reliability.md): its rows gather in memory (text.f) while the
+ * walks are written, and the file is written, atomically, after them; the old file is removed
+ * when it starts. So a directory with a manifest holds a whole set. */
+typedef struct sw__gen_manifest {
+    sw__text_file text;
+    char path[4096];
+} sw__gen_manifest;
+
+/* Removes out_dir/file and starts the manifest with its comment line (`# comment`) and
+ * header. Returns 1, or 0 with *err filled (and nothing to close). */
+int sw__gen_manifest_open(sw__gen_manifest *m, const char *out_dir, const char *file, const char *comment,
+                          sw_error *err);
+/* Writes the manifest when r is SW_OK, else drops it; returns r, or the write's failure. */
+sw_result sw__gen_manifest_close(sw__gen_manifest *m, sw_result r, sw_error *err);
 
 #endif

@@ -57,6 +57,16 @@ void sw__fk_place(const sw_joint *joint, const double *frame, const sw__fk_state
     out->rotation = m3_mul(&parent->rotation, &local);
 }
 
+void sw__fk_rest_frame(const sw_skeleton *skeleton, double *frame) {
+    for (int i = 0; i < skeleton->joint_count; i++) {
+        const sw_joint *j = &skeleton->joints[i];
+        for (int c = 0; c < j->channel_count; c++) {
+            int t = (int)j->channels[c];
+            frame[j->first_channel + c] = t <= SW_CHANNEL_ZPOSITION ? j->offset[t] : 0.0;
+        }
+    }
+}
+
 void sw__fk_joint(const sw_skeleton *skeleton, const double *frame, int joint, sw__fk_state *out) {
     int chain[SW_BVH_MAX_JOINTS], n = 0;
     for (int j = joint; j >= 0 && n < SW_BVH_MAX_JOINTS; j = skeleton->joints[j].parent) chain[n++] = j;
@@ -67,39 +77,12 @@ void sw__fk_joint(const sw_skeleton *skeleton, const double *frame, int joint, s
     }
 }
 
-/* A rotation matrix (row-major, for column vectors) as a unit quaternion x, y, z, w with
- * w >= 0 (Shepperd's method: the largest of the four squares first, for accuracy). */
+/* A rotation matrix as plain float quaternion, w >= 0 (unit to about 1e-15 already, far
+ * below float's precision). */
 static void matrix_to_quat(const m3 *m, float out[4]) {
-    const double(*a)[3] = m->a;
-    double tr = a[0][0] + a[1][1] + a[2][2], q[4];
-    if (tr > 0.0) {
-        double s = 2.0 * sqrt(tr + 1.0);
-        q[3] = 0.25 * s;
-        q[0] = (a[2][1] - a[1][2]) / s;
-        q[1] = (a[0][2] - a[2][0]) / s;
-        q[2] = (a[1][0] - a[0][1]) / s;
-    } else if (a[0][0] > a[1][1] && a[0][0] > a[2][2]) {
-        double s = 2.0 * sqrt(1.0 + a[0][0] - a[1][1] - a[2][2]);
-        q[3] = (a[2][1] - a[1][2]) / s;
-        q[0] = 0.25 * s;
-        q[1] = (a[0][1] + a[1][0]) / s;
-        q[2] = (a[0][2] + a[2][0]) / s;
-    } else if (a[1][1] > a[2][2]) {
-        double s = 2.0 * sqrt(1.0 + a[1][1] - a[0][0] - a[2][2]);
-        q[3] = (a[0][2] - a[2][0]) / s;
-        q[0] = (a[0][1] + a[1][0]) / s;
-        q[1] = 0.25 * s;
-        q[2] = (a[1][2] + a[2][1]) / s;
-    } else {
-        double s = 2.0 * sqrt(1.0 + a[2][2] - a[0][0] - a[1][1]);
-        q[3] = (a[1][0] - a[0][1]) / s;
-        q[0] = (a[0][2] + a[2][0]) / s;
-        q[1] = (a[1][2] + a[2][1]) / s;
-        q[2] = 0.25 * s;
-    }
-    /* unit to about 1e-15 already, far below float's precision: only the sign is chosen */
-    double sign = q[3] < 0.0 ? -1.0 : 1.0;
-    for (int k = 0; k < 4; k++) out[k] = (float)(sign * q[k]);
+    double q[4];
+    m3_to_quat(m, q);
+    for (int k = 0; k < 4; k++) out[k] = (float)q[k];
 }
 
 /* The joints whose double placement one sw_fk_frame call keeps on the stack (12 KB): more than
@@ -144,6 +127,7 @@ sw_result sw_fk_bvh(const sw_bvh *bvh, sw_joint_world **out) {
         return SW_ERROR_INVALID_ARGUMENT;
     size_t joints = (size_t)bvh->skeleton.joint_count, channels = (size_t)bvh->skeleton.channel_count;
     size_t count = (size_t)bvh->frame_count * joints; /* both capped: no overflow */
+    if (count > SW_FK_MAX_PLACEMENTS) return SW_ERROR_LIMIT_EXCEEDED;
     sw_joint_world *w = malloc((count ? count : 1) * sizeof *w);
     if (!w) return SW_ERROR_OUT_OF_MEMORY;
     for (int f = 0; f < bvh->frame_count; f++)

@@ -21,6 +21,11 @@ typedef struct sw__fk_state {
  * one frame. Allocates nothing. */
 void sw__fk_place(const sw_joint *joint, const double *frame, const sw__fk_state *parent, sw__fk_state *out);
 
+/* The skeleton's rest pose as a frame (channel_count values into frame): each position channel
+ * at its component of OFFSET, every rotation 0, so that the placement is the OFFSET hierarchy
+ * itself whatever channels the joints carry. Allocates nothing. */
+void sw__fk_rest_frame(const sw_skeleton *skeleton, double *frame);
+
 /* The placement of one joint of a valid skeleton, composed down its chain from the root.
  * Allocates nothing. */
 void sw__fk_joint(const sw_skeleton *skeleton, const double *frame, int joint, sw__fk_state *out);

@@ -1,5 +1,4 @@
 /* The fit's report: report.json, one SVG per figure of the paper, and index.html. */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,6 +6,7 @@
 
 #include "slopewalk/offline/report.h"
 #include "slopewalk/offline/json.h"
+#include "io/atomic_file.h"
 #include "io/error_internal.h"
 #include "io/fs.h"
 #include "report/svg_plot.h"
@@ -19,12 +19,10 @@ static void json_numbers(FILE *f, const double *v, int n) {
 
 static const char *side_name(const sw_fit_side *side) { return side->side ? "downhill" : "uphill"; }
 
-static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) {
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
+/* sw__write_file's writer of report.json. */
+static sw_result write_json(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const sw_fit *fit = context;
     const sw_pca *pca = &fit->pca;
     int k = pca->component_count;
     fprintf(f, "{\n  \"parameter\": ");
@@ -74,10 +72,6 @@ static sw_result write_json(const sw_fit *fit, const char *path, sw_error *err) 
         fprintf(f, "}%s\n", i + 1 < fit->sample_count ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
-    if (ferror(f) | (fclose(f) != 0)) {
-        sw__error_set(err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
     return SW_OK;
 }
 
@@ -292,18 +286,13 @@ static void realism_link(FILE *f, const char *dir) {
                "joint: <a href=\"realism.html\">realism.html</a>.</p>\n");
 }
 
-/* index.html: the fit in numbers (one table per side), every figure with its caption and,
- * when present, the link to the realism table. */
-static sw_result write_index(const report *rp) {
+/* sw__write_file's writer of index.html: the fit in numbers (one table per side), every figure
+ * with its caption and, when present, the link to the realism table. */
+static sw_result write_index_page(FILE *f, const void *context, sw_error *err) {
+    (void)err;
+    const report *rp = context;
     const sw_fit *fit = rp->fit;
     int k = fit->pca.component_count;
-    char path[4096];
-    sw__path_join(path, sizeof path, rp->dir, "index.html");
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        sw__error_set(rp->err, SW_ERROR_IO, path, 0, 0, "cannot create the file: %s", strerror(errno));
-        return SW_ERROR_IO;
-    }
     fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>slopewalk fit report</title>\n"
                "<style>body{font-family:sans-serif;max-width:820px;margin:2em auto;color:#222}"
                "figure{margin:2em 0}figcaption{color:#444}table{border-collapse:collapse}"
@@ -328,11 +317,13 @@ static sw_result write_index(const report *rp) {
                 rp->figures[i].file, rp->figures[i].file, rp->figures[i].caption);
     realism_link(f, rp->dir);
     fprintf(f, "</body></html>\n");
-    if (ferror(f) | (fclose(f) != 0)) {
-        sw__error_set(rp->err, SW_ERROR_IO, path, 0, 0, "cannot write the file");
-        return SW_ERROR_IO;
-    }
     return SW_OK;
+}
+
+static sw_result write_index(const report *rp) {
+    char path[4096];
+    sw__path_join(path, sizeof path, rp->dir, "index.html");
+    return sw__write_file(path, write_index_page, rp, rp->err);
 }
 
 sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
@@ -340,9 +331,13 @@ sw_result sw_report_write(const sw_fit *fit, const char *dir, sw_error *err) {
     if (!fit || !dir) return SW_ERROR_INVALID_ARGUMENT;
     sw_result r = sw__mkdir_p(dir, err);
     if (r != SW_OK) return r;
+    /* index.html is written last and removed first, so a report that has one is complete. */
     char path[4096];
-    if (!sw__path_join(path, sizeof path, dir, "report.json")) return SW_ERROR_INVALID_ARGUMENT;
-    r = write_json(fit, path, err);
+    if (!sw__path_join(path, sizeof path, dir, "index.html")) return SW_ERROR_INVALID_ARGUMENT;
+    r = sw__remove_if_present(path, err);
+    if (r != SW_OK) return r;
+    sw__path_join(path, sizeof path, dir, "report.json");
+    r = sw__write_file(path, write_json, fit, err);
     if (r != SW_OK) return r;
 
     report rp;
