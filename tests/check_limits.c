@@ -90,7 +90,9 @@ static void wide_skeleton(sw_bvh *bvh, int joints, int frames) {
 }
 
 /* Forward kinematics of a whole clip is capped at SW_FK_MAX_PLACEMENTS frame x joint
- * placements (768 MiB); the gait finder names the cap. */
+ * placements (768 MiB). The gait finder places one frame at a time (60 bytes a frame kept), so
+ * the same clip is no limit for it: it gets to the contact search, which finds no step in a
+ * clip that stands still. */
 START_TEST(forward_kinematics_cap) {
     sw_bvh bvh;
     int joints = SW_BVH_MAX_JOINTS, frames = (int)(SW_FK_MAX_PLACEMENTS / (size_t)joints) + 1;
@@ -102,9 +104,8 @@ START_TEST(forward_kinematics_cap) {
     snprintf(bvh.skeleton.joints[joints - 2].name, SW_NAME_MAX, "LeftFoot");
     sw_gait gait;
     sw_error err;
-    ck_assert_int_eq(sw_gait_find(&bvh, NULL, &gait, &err), SW_ERROR_LIMIT_EXCEEDED);
-    ck_assert_msg(strstr(err.message, "16385 frames x 1024 joints are more than the 16777216 joint placements"),
-                  "%s", err.message);
+    ck_assert_int_eq(sw_gait_find(&bvh, NULL, &gait, &err), SW_ERROR_FRAME_MISMATCH);
+    ck_assert_msg(strstr(err.message, "found 0 right-foot contacts"), "%s", err.message);
     /* a clip within the cap is computed */
     sw_bvh_free(&bvh);
     wide_skeleton(&bvh, 64, 1000);
