@@ -668,8 +668,11 @@ typedef struct sw_foot_contact {
 /*
  * The feet at the character's phase, 0 right, 1 left: for footstep sounds, effects and the
  * foot IK's weights. The contacts are each foot's heel strike and toe-off on the walk's own
- * cycle (its level walk's events, kept at every slope as the whole walk keeps its own timing).
- * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a walk without contacts: its feet unknown); nothing
+ * cycle (its level walk's events, kept at every slope as the whole walk keeps its own timing),
+ * found at binding: a foot's stance is the longest run of the level cycle's frames where its
+ * sole's lower contact point is within 0.5 % of the leg's length of the floor y = 0.
+ * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a walk without contacts: its feet unknown, or a foot
+ * never down or never up in the level cycle); nothing
  * is written on failure. No allocation; read-only on ch.
  */
 SW_API sw_result sw_character_contacts(const sw_character *ch, sw_foot_contact out[2]);
