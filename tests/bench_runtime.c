@@ -76,8 +76,8 @@ static sw_model *default_model(void) {
 }
 
 /* ---------------------------------------------------------------------------------------
- * The straightforward implementation: what one writes from METHOD.md without thinking about
- * cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
+ * The straightforward implementation: what one writes from docs/method.md#4-the-difference-vector
+ * and #5-timing without thinking about cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
  * time found by a linear scan of tau from its start; for every channel the sum over the
  * selected components of slope_k x slope x e_k(r), each e_k interpolated between reference
  * frames.

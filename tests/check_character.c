@@ -1,7 +1,7 @@
 /* The runtime's walks and characters (src/walk.c, src/character.c) against models fitted in
  * process from small generated sets: the level walk comes back exactly, the per-frame pose
- * agrees with an independent double-precision computation of METHOD.md 4-5, the timing
- * follows the cycle line, the slope policy of slopewalk.h holds, no frame allocates, threads
+ * agrees with an independent double-precision computation of docs/method.md#4-the-difference-vector
+ * and #5-timing, the timing follows the cycle line, the slope policy of slopewalk.h holds, no frame allocates, threads
  * and the batch job give the same bits as single calls. */
 #include <dirent.h>
 #include <float.h>
@@ -164,7 +164,7 @@ static int get_side(const sw_model *model, double slope, sw_model_side *out) {
     return sw_model_get_side(model, slope < 0.0 ? 1 : 0, out) == SW_OK;
 }
 
-/* T(slope) = T_own * T_line(slope) / T_line(0) (METHOD.md 5), straight from the side's line. */
+/* T(slope) = T_own * T_line(slope) / T_line(0) (docs/method.md#5-timing), straight from the side's line. */
 static double expected_period(const sw_model *model, const sw_walk *walk, double slope) {
     sw_walk_info wi;
     sw_walk_get_info(walk, &wi);
@@ -173,8 +173,8 @@ static double expected_period(const sw_model *model, const sw_walk *walk, double
     return wi.duration * (side.cycle_intercept + side.cycle_slope * slope) / side.cycle_intercept;
 }
 
-/* The independent computation of METHOD.md 4-5 in double from the public data: the own
- * cycle linearly interpolated at t = p (N - 1), plus slope x sum_k slope_k e_k at the
+/* The independent computation of docs/method.md#4-the-difference-vector and #5-timing in double
+ * from the public data: the own cycle linearly interpolated at t = p (N - 1), plus slope x sum_k slope_k e_k at the
  * reference time tau^-1(t) (sw_time_map_invert), linearly interpolated between reference
  * frames. No clamping of the slope, no limits. */
 static void reference_pose(const sw_model *model, const sw_walk *walk, const cycle_data *cycle, double phase,
@@ -1620,7 +1620,7 @@ START_TEST(test_out_of_set_person) {
             "character out-of-set person at 20 deg: leg RMS to the true walk %.2f deg (synthesised) vs %.2f "
             "(level); in-set person 0: %.2f vs %.2f\n",
             synth, level, synth_in, level_in);
-    /* The method's claim (METHOD.md 4): the change works for people outside the fitted set.
+    /* The method's claim (docs/method.md#4-the-difference-vector): the change works for people outside the fitted set.
      * The synthesised walk must be clearly nearer the truth than the level walk is. */
     ck_assert_msg(synth < level, "synthesised %g is not nearer the true 20-degree walk than level %g", synth, level);
     ck_assert_msg(synth_in < level_in, "in-set: synthesised %g, level %g", synth_in, level_in);

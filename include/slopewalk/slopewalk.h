@@ -275,7 +275,8 @@ SW_API const float *sw_model_channel_ranges(const sw_model *model); /* C pairs (
 
 /* The difference vector per unit of the parameter of one side, precomputed at load:
  * D(m) = sum_k slope_k e_k(m), M x C frame-major, so that delta(theta) = theta * D on that side
- * (METHOD.md 4: (score_k(theta) - score_k(0)) = slope_k theta). NULL when the side is absent. */
+ * (docs/method.md#4-the-difference-vector: (score_k(theta) - score_k(0)) = slope_k theta). NULL
+ * when the side is absent. */
 SW_API const float *sw_model_direction(const sw_model *model, int side);
 
 /* ---------------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
-/* Dynamic time warping of one gait cycle onto a reference cycle (METHOD.md section 1) and the
- * time map that undoes it later (section 5). The design is in docs/dtw.md.
+/* Dynamic time warping of one gait cycle onto a reference cycle (docs/method.md#1-time-alignment)
+ * and the time map that undoes it in the timing step (docs/method.md#5-timing). The design is in
+ * docs/dtw.md.
  *
  * The core lives in the runtime (src/dtw_core.c), so binding a character at run time aligns
  * exactly as the fit does; this file validates with messages and forms the outputs. */

@@ -70,7 +70,7 @@ static sw_result side_values(const sw_fit *fit, sw_fit_side *side, int sign, sw_
 }
 
 /* Steps 5-6 per component: the people-averaged score per value (the average over people
- * removes the people's own variation, METHOD.md 3), Pearson's r and the least-squares line
+ * removes the people's own variation, docs/method.md#3-slope-components), Pearson's r and the least-squares line
  * against the values, and the selection |r| >= min_corr. column: value_count doubles of
  * scratch. Returns the component of largest |r| (-1 without components). */
 static int correlate_components(const sw_fit *fit, sw_fit_side *side, double *column) {

@@ -45,8 +45,9 @@ typedef enum sw_dtw_merge {
      * interpolation error. */
     SW_DTW_MERGE_DEFAULT = 0,
     SW_DTW_MERGE_INTERPOLATE = SW_DTW_MERGE_DEFAULT,
-    /* METHOD.md literally: a reference frame matched to several sample frames gets their mean;
-     * reference frames that share one sample frame get it interpolated at tau(m) as above. */
+    /* The averaging rule (docs/method.md#1-time-alignment): a reference frame matched to several
+     * sample frames gets their mean; reference frames that share one sample frame get it
+     * interpolated at tau(m) as above. */
     SW_DTW_MERGE_AVERAGE
 } sw_dtw_merge;
 
