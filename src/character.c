@@ -141,9 +141,11 @@ static int step_slope(sw_character *ch, float dt, float slope) {
     if (ch->smoothing_time <= 0.0f) ch->slope = target; /* unsmoothed: applies even when paused */
     if (!(dt > 0.0f) || !isfinite(dt)) return 0;
     if (ch->smoothing_time > 0.0f) {
-        /* Critically damped spring toward the target, integrated exactly for a constant
-         * target over dt (the Pade form of exp(-w dt), Game Programming Gems 4, 1.10): no
-         * overshoot, stable for any dt. */
+        /* Critically damped spring toward the target, stepped in closed form for a constant
+         * target over dt with exp(-w dt) replaced by the rational 1 / (1 + x + 0.48 x^2 +
+         * 0.235 x^3), x = w dt (Game Programming Gems 4, 1.10; within 0.13 % of exp for
+         * x <= 1): the decay stays in (0, 1], so it is stable for any dt and does not
+         * overshoot a step (test_slope_ramp_no_pop). */
         float omega = 2.0f / ch->smoothing_time, x = omega * dt;
         float decay = 1.0f / (1.0f + x + 0.48f * x * x + 0.235f * x * x * x);
         float change = ch->slope - target;

@@ -7,8 +7,8 @@
  * the level walks) into a temporary directory, times sw_fit_run on each (best of 3, one
  * thread), then times the fit's phases by running the same modules itself: reading the BVH
  * files, finding and preparing each clip's cycle, choosing the reference (DTW of every level
- * cycle against every other), aligning every sample (DTW) and the PCA. The goal: the default
- * set fits in under 0.5 s on one core. --quick skips the large set. Not a test: it prints. */
+ * cycle against every other), aligning every sample (DTW) and the PCA. It prints whether the
+ * target holds: the default set fits in under 0.5 s on one core. --quick skips the large set. Not a test: it prints. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -13,8 +13,8 @@
  * - the same work done the straightforward way (below), in the same run, as a ratio;
  * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
  *   (the blocks' sizes, counted by the desc's allocator).
- * Goal: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
- * straightforward. A checksum of every output is printed so nothing is optimised away. */
+ * It prints whether the runtime's two targets hold: <= 150 ns per character-frame with channel
+ * output (66 channels), and >= 3x faster than straightforward. A checksum of every output is printed so nothing is optimised away. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

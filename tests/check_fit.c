@@ -732,7 +732,7 @@ static double mean_cycle(const sw_gen_contacts *c, double fps) {
 }
 
 /*
- * The issue's "done when": a person the fit never saw (generator person 6, 7, 8, 9: past the
+ * The method's claim for people outside the fitted set: a person the fit never saw (generator person 6, 7, 8, 9: past the
  * set's 6) gets, from their own level walk, a 20-degree walk whose leg angles are closer to
  * their own generated 20-degree walk than their level walk is, with a longer cycle.
  *

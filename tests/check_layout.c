@@ -1,7 +1,7 @@
 /* The layout check (src/layout.c): a cycle laid out otherwise than the model's skeleton is
  * refused before a value of it is read, with SW_ERROR_LAYOUT_MISMATCH and a sentence naming the
  * first difference. Every wrong buffer here is allocated at exactly its own size, so under
- * AddressSanitizer a read past it (the 42-channel case used to be one) fails the test. */
+ * AddressSanitizer any read past it (a 42-channel cycle read as 66 would be one) fails the test. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,8 +61,8 @@ static void assert_refused(const sw_walk_desc *d) {
     ck_assert_int_eq(sw_character_memory_size(fx.model, &cd, &bytes, &scratch), SW_ERROR_LAYOUT_MISMATCH);
 }
 
-/* The issue's two cases, 42 and 132 channels per frame against the 66 of the model, given by
- * the channel count alone. */
+/* Cycles whose channel count alone differs from the model's 66 (42 and 132, CMU's count, well
+ * away; 65 and 67, one either side; 0) are refused with the count named. */
 START_TEST(test_wrong_channel_counts) {
     const size_t counts[] = {42, 132, 65, 67, 0};
     const int N = 40;

@@ -2,8 +2,8 @@
  * al. 2021, pooled curves.csv and ten people's own people.json; the suite exits 77, skipped,
  * when they are absent): the readers on the real files, the generator's calibration is the
  * data's, the generator's people-averaged walks lie within the real between-person SD with
- * a comparable spread and the real stride trend (issue 11, item 4), walks of real people are
- * their curves, the evaluation on real people against the curve-space floor (issue 16), and
+ * a comparable spread and the real stride trend, walks of real people are their curves, the
+ * evaluation on real people against the curve-space floor, and
  * the default model's realism table. */
 #include <math.h>
 #include <stdio.h>
@@ -291,7 +291,7 @@ static const sw_eval_row *summary_at(const sw_eval_report *r, double value) {
  * for the same reason); the method removes most of the slope's effect (under
  * 0.65 of the unchanged walk's error in true phase); and with the fits' DTW kept linear
  * (band 0.001: time normalised between the heel strikes) the method lies within 1.1 times the
- * floor over the legs (measured 1.01 up, 1.05 down), which says that what stands between today's
+ * floor over the legs (measured 1.01 up, 1.05 down), which says that what stands between the
  * default (DTW band 0.2: 1.6 times the floor, docs/evaluation.md) and the goal is the
  * alignment, not the rest of the pipeline.
  */

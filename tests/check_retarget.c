@@ -633,7 +633,7 @@ END_TEST
 /* The measured transfer on every layout, at a small scale: people 1-4 fit on the standard
  * character (the source model) and natively on the layout; people 5 and 6 are held out; slopes
  * on both sides of level, every walk with its known heel strikes. The retargeted model's leg
- * error must stay within 1.25 times the native fit's (the issue's bar; the full-size tables in
+ * error must stay within 1.25 times the native fit's (the bar docs/retarget.md sets; the full-size tables in
  * the README show 0.90-1.04 over all slopes), and far below the unchanged walk's. */
 START_TEST(measured_transfer_on_every_layout) {
     static const double slopes[] = {-10, 0, 10, 20};
@@ -786,8 +786,8 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
 }
 END_TEST
 
-/* A walk whose every joint carries position channels besides its rotations (issue 10 saw
- * "differs in name, parent or channels" when only the channels differed), written as Blender
+/* A walk whose every joint carries position channels besides its rotations (a difference in
+ * the channels alone must not read "differs in name, parent or channels"), written as Blender
  * exports it: each position channel holds its OFFSET component, which it replaces (docs/bvh.md).
  * It synthesizes, its rotations equal the 66-channel walk's (to the float rounding of the two
  * models) and its joints' position channels stay at their OFFSETs (the runtime's floats: bones

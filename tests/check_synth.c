@@ -222,8 +222,8 @@ START_TEST(another_skeleton_is_refused) {
     snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightThigh");
     ck_assert_int_eq(sw_synth(g_model, &copy, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
     ck_assert_msg(strstr(err.message, "joint 17 is named 'RightThigh', the model's 'RightUpLeg'"), "%s", err.message);
-    /* the same joints with one channel order changed: the channel is named (issue 10 saw
-     * "differs in name, parent or channels" for a difference in the channels alone) */
+    /* the same joints with one channel order changed: the channel is named, not only
+     * "differs in name, parent or channels" */
     snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightUpLeg");
     sw_channel_type first = copy.skeleton.joints[17].channels[0];
     copy.skeleton.joints[17].channels[0] = copy.skeleton.joints[17].channels[1];

@@ -1,4 +1,4 @@
-/* Individual differences (issue 16, item 4): can a person's own response to a ramp be
+/* Individual differences: can a person's own response to a ramp be
  * predicted from their level walk better than by the others' mean difference? Leave one
  * person out over the people of a curves file, in curve space (the curves themselves, perfect
  * alignment), each predictor against that mean-difference floor. The study program
