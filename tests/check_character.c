@@ -500,9 +500,10 @@ static void jump_bound_make(const sw_model *model, const sw_walk *walk, int side
 
 /* Runs `frames` frames of the slope schedule at 60 Hz and returns the largest ratio of a
  * frame-to-frame change to its bound (over channels and frames); *largest gets the largest
- * change itself. The float margin: 1e-3 degrees (a few float roundings of values < 360). */
+ * change itself, used[i] (frames values) the slope in use after frame i (used[0]: at creation).
+ * The float margin: 1e-3 degrees (a few float roundings of values < 360). */
 static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothing, const float *slopes, int frames,
-                       double *largest) {
+                       double *largest, double *used) {
     const int C = fx.C, N = fx.own.frames;
     const float dt = 1.0f / 60.0f;
     jump_bound b;
@@ -519,11 +520,13 @@ static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothi
     sw_character_pose(ch, prev, (size_t)fx.C);
     double s0 = st.slope, p0 = st.phase, worst = 0.0;
     *largest = 0.0;
+    used[0] = s0;
     for (int i = 1; i < frames; i++) {
         sw_character_update(ch, dt, slopes[i]);
         sw_character_get_state(ch, &st);
         sw_character_pose(ch, pose, (size_t)fx.C);
         double s1 = st.slope;
+        used[i] = s1;
         ck_assert(s1 >= 0.0);
         double dt_frames = (N - 1) * (double)dt / expected_period(model, walk, s1);
         int wrapped = st.phase < p0;
@@ -547,21 +550,59 @@ static double ramp_run(const sw_model *model, const sw_walk *walk, float smoothi
     return worst;
 }
 
+/* The largest |x[i+1] - x[i]| and |x[i+1] - 2 x[i] + x[i-1]| over a sequence. */
+static void differences(const double *x, int n, double *first, double *second) {
+    *first = *second = 0.0;
+    for (int i = 0; i + 1 < n; i++) *first = fmax(*first, fabs(x[i + 1] - x[i]));
+    for (int i = 1; i + 1 < n; i++) *second = fmax(*second, fabs(x[i + 1] - 2.0 * x[i] + x[i - 1]));
+}
+
+/* A slope ramp 0 -> 20 degrees over 1 s, then held, at 60 Hz: every frame's pose change stays
+ * within the walk's own bound (ramp_run asserts it per channel and frame), with and without
+ * smoothing, and so does a constant 20. What smoothing adds is asserted on the slope in use:
+ * - unsmoothed, the slope follows the ramp at once: 1/3 degree per frame, and its rate jumps by
+ *   1/3 degree per frame at the ramp's start and end (the second difference);
+ * - smoothed (critically damped, omega = 2 / 0.2 s = 10 / s), the slope is never above 20,
+ *   never falls, and never moves faster than the ramp (a critically damped filter following a
+ *   ramp of rate r from rest moves at r (1 - (1 + omega t) e^(-omega t)) < r); its rate changes
+ *   by at most r omega / e x dt^2 = 20 x 10 / e / 3600 = 0.020 degree per frame per frame (the
+ *   largest of r omega^2 t e^(-omega t)), asserted with 50 % for the discrete steps and the
+ *   filter's rational decay: under 0.03, against the unsmoothed 0.33;
+ * - it settles: 2 s after the ramp ends (10 time constants) it is within 0.01 of 20. */
 START_TEST(test_slope_ramp_no_pop) {
     enum { FRAMES = 180 };
+    const double rate = 20.0 / 60.0; /* degrees per frame */
     float ramp[FRAMES], constant[FRAMES];
+    double used_ramp[FRAMES], used_smooth[FRAMES], used_constant[FRAMES];
     for (int i = 0; i < FRAMES; i++) {
         ramp[i] = i < 60 ? 20.0f * (float)i / 60.0f : 20.0f; /* 0 -> 20 over 1 s, then held */
         constant[i] = 20.0f;
     }
     double largest_ramp, largest_smooth, largest_constant;
-    double ratio_ramp = ramp_run(fx.up, fx.up_walk, 0.0f, ramp, FRAMES, &largest_ramp);
-    double ratio_smooth = ramp_run(fx.up, fx.up_walk, 0.2f, ramp, FRAMES, &largest_smooth);
-    double ratio_constant = ramp_run(fx.up, fx.up_walk, 0.0f, constant, FRAMES, &largest_constant);
+    double ratio_ramp = ramp_run(fx.up, fx.up_walk, 0.0f, ramp, FRAMES, &largest_ramp, used_ramp);
+    double ratio_smooth = ramp_run(fx.up, fx.up_walk, 0.2f, ramp, FRAMES, &largest_smooth, used_smooth);
+    double ratio_constant = ramp_run(fx.up, fx.up_walk, 0.0f, constant, FRAMES, &largest_constant, used_constant);
+    double rate_ramp, jerk_ramp, rate_smooth, jerk_smooth, rate_constant, jerk_constant;
+    differences(used_ramp, FRAMES, &rate_ramp, &jerk_ramp);
+    differences(used_smooth, FRAMES, &rate_smooth, &jerk_smooth);
+    differences(used_constant, FRAMES, &rate_constant, &jerk_constant);
     fprintf(stderr,
             "character ramp: largest frame change %.3f deg (ramp), %.3f (ramp, smoothed), %.3f (constant 20); "
-            "largest change / bound %.2f, %.2f, %.2f\n",
-            largest_ramp, largest_smooth, largest_constant, ratio_ramp, ratio_smooth, ratio_constant);
+            "largest change / bound %.2f, %.2f, %.2f; slope per frame %.4f / %.4f, its change per frame "
+            "%.4f / %.4f (unsmoothed / smoothed)\n",
+            largest_ramp, largest_smooth, largest_constant, ratio_ramp, ratio_smooth, ratio_constant, rate_ramp,
+            rate_smooth, jerk_ramp, jerk_smooth);
+    ck_assert_double_eq_tol(rate_ramp, rate, 1e-5);
+    ck_assert_double_eq_tol(jerk_ramp, rate, 1e-5);
+    ck_assert_double_eq_tol(rate_constant, 0.0, 1e-6);
+    for (int i = 1; i < FRAMES; i++) {
+        ck_assert_msg(used_smooth[i] >= used_smooth[i - 1], "frame %d: the smoothed slope fell from %g to %g", i,
+                      used_smooth[i - 1], used_smooth[i]);
+        ck_assert_msg(used_smooth[i] <= 20.0, "frame %d: the smoothed slope overshoots to %.9g", i, used_smooth[i]);
+    }
+    ck_assert_msg(rate_smooth <= rate + 1e-5, "the smoothed slope moves %g per frame, faster than the ramp", rate_smooth);
+    ck_assert_msg(jerk_smooth < 0.03, "the smoothed slope's rate changes by %g per frame", jerk_smooth);
+    ck_assert_double_eq_tol(used_smooth[FRAMES - 1], 20.0, 0.01);
 }
 END_TEST
 
@@ -569,8 +610,8 @@ START_TEST(test_smoothing_step) {
     /* A step 0 -> 20 through the critically damped filter (omega = 2 / smoothing_time): the
      * exact response is 20 (1 - (1 + omega t) e^(-omega t)), monotonic, never above 20, within
      * 0.01 degrees of 20 after 5 time constants (omega t = 10: 11 e^-10 = 5e-4 of the step).
-     * The runtime integrates with a Pade form of the exponential (relative error ~2e-4 per
-     * 60 Hz step); 0.2 degrees along the curve is far tighter than a 10% error of the time
+     * The runtime steps with a rational approximation of the exponential (relative error
+     * ~2e-4 per 60 Hz step); 0.2 degrees along the curve is far tighter than a 10% error of the time
      * constant (about 1 degree at t = 0.2 s). */
     const float tc = 0.2f, dt = 1.0f / 60.0f;
     sw_character_desc cd = {0};
@@ -1620,10 +1661,23 @@ START_TEST(test_out_of_set_person) {
             "character out-of-set person at 20 deg: leg RMS to the true walk %.2f deg (synthesised) vs %.2f "
             "(level); in-set person 0: %.2f vs %.2f\n",
             synth, level, synth_in, level_in);
-    /* The method's claim (docs/method.md#4-the-difference-vector): the change works for people outside the fitted set.
-     * The synthesised walk must be clearly nearer the truth than the level walk is. */
-    ck_assert_msg(synth < level, "synthesised %g is not nearer the true 20-degree walk than level %g", synth, level);
-    ck_assert_msg(synth_in < level_in, "in-set: synthesised %g, level %g", synth_in, level_in);
+    /* The method's claim (docs/method.md#4-the-difference-vector): the change works for people
+     * outside the fitted set as it does inside. Two bounds:
+     * - it removes at least 40 % of the slope's effect on the legs (synthesised within 0.6 of
+     *   the level walk's distance to the truth), the bound check_eval holds every left-out
+     *   person to; there the oracle (the others' mean change, perfectly aligned) leaves 0.35,
+     *   what is individual in a response, and the rest is room for the alignment. Measured
+     *   0.47 out of the set, 0.50 in it;
+     * - out of the set it is at most 1.3 times the in-set person's error. If the residual were
+     *   all individual response of spread sigma, an in-set person is expected sigma sqrt(1 - 1/6)
+     *   from a mean of 6 people that holds them, a new person sigma sqrt(1 + 1/6): a ratio of
+     *   sqrt(7/5) = 1.18, and 1.3 over that for one person's draw. Measured 1.02. */
+    ck_assert_msg(synth <= 0.6 * level, "out of the set: synthesised %g, level %g (ratio %g > 0.6)", synth, level,
+                  synth / level);
+    ck_assert_msg(synth_in <= 0.6 * level_in, "in the set: synthesised %g, level %g (ratio %g > 0.6)", synth_in,
+                  level_in, synth_in / level_in);
+    ck_assert_msg(synth <= 1.3 * synth_in, "out of the set %g, in the set %g: ratio %g > 1.3", synth, synth_in,
+                  synth / synth_in);
 }
 END_TEST
 
