@@ -22,7 +22,7 @@ foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
 endforeach()
 
-add_executable(sw_tests check_main.c test_util.c individual_study.c ${SW_SUITE_SOURCES})
+add_executable(sw_tests check_main.c test_util.c bvh_bad_cases.c individual_study.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
 target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX

@@ -5,12 +5,14 @@
  * inputs built in memory, exactness against strtod, an allocation failure inside the number
  * parser, and a truncate-and-flip fuzz loop.
  */
+#include <dirent.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "bvh_bad_cases.h"
 #include "io/bvh_number.h"
 #include "test_util.h"
 
@@ -72,78 +74,33 @@ static const char small_bvh[] = "HIERARCHY\n"
 
 /* ---- the malformed fixtures ----------------------------------------------------------- */
 
-typedef struct bad_case {
-    const char *fixture; /* tests/data/bad/<fixture>.bvh */
-    sw_result result;
-    int line; /* 0: no position (the input has no content) */
-    const char *phrase; /* must occur in the message */
-} bad_case;
+/* The table of fixtures and their verdicts is bvh_bad_cases.c (the tool's tests read it too). */
 
-static const bad_case bad_cases[] = {
-    {"empty", SW_ERROR_EMPTY_INPUT, 0, "empty"},
-    {"only_white_space", SW_ERROR_EMPTY_INPUT, 0, "empty"},
-    {"not_bvh_text", SW_ERROR_NOT_BVH, 1, "'Hello,'"},
-    {"not_bvh_json", SW_ERROR_NOT_BVH, 1, "HIERARCHY"},
-    {"no_root", SW_ERROR_SYNTAX, 2, "expected ROOT"},
-    {"root_without_name", SW_ERROR_SYNTAX, 3, "joint name"},
-    {"missing_open_brace", SW_ERROR_SYNTAX, 7, "expected '{'"},
-    {"missing_close_brace", SW_ERROR_SYNTAX, 15, "'}' is missing"},
-    {"missing_close_brace_at_end", SW_ERROR_SYNTAX, 15, "'}' is missing"},
-    {"extra_close_brace", SW_ERROR_SYNTAX, 16, "without a matching"},
-    {"unknown_keyword", SW_ERROR_SYNTAX, 8, "unknown keyword 'OFFSETS'"},
-    {"unknown_keyword_after_hierarchy", SW_ERROR_SYNTAX, 16, "expected MOTION"},
-    {"second_root", SW_ERROR_SYNTAX, 16, "second ROOT"},
-    {"missing_offset", SW_ERROR_SYNTAX, 9, "no OFFSET"},
-    {"missing_channels", SW_ERROR_SYNTAX, 9, "no CHANNELS"},
-    {"second_offset", SW_ERROR_SYNTAX, 9, "second OFFSET"},
-    {"offset_two_numbers", SW_ERROR_BAD_NUMBER, 9, "found 'CHANNELS'"},
-    {"offset_not_a_number", SW_ERROR_BAD_NUMBER, 8, "found 'ten'"},
-    {"end_site_with_channels", SW_ERROR_SYNTAX, 13, "End Site holds just"},
-    {"end_without_site", SW_ERROR_SYNTAX, 11, "expected 'Site'"},
-    {"bad_channel_name", SW_ERROR_BAD_CHANNEL, 9, "unknown channel 'Xrot'"},
-    {"channel_count_above_names", SW_ERROR_BAD_CHANNEL, 10, "declares 4 channels but names 3"},
-    {"channel_count_below_names", SW_ERROR_BAD_CHANNEL, 9, "declares 2 channels but names more"},
-    {"channel_count_seven", SW_ERROR_BAD_CHANNEL, 5, "from 0 to 6"},
-    {"channel_count_negative", SW_ERROR_BAD_CHANNEL, 9, "found '-3'"},
-    {"channel_count_missing", SW_ERROR_BAD_CHANNEL, 9, "found 'Zrotation'"},
-    {"channel_repeated", SW_ERROR_BAD_CHANNEL, 9, "'Zrotation' appears twice"},
-    {"duplicate_joint_name", SW_ERROR_DUPLICATE_NAME, 6, "named 'hip'"},
-    {"name_too_long", SW_ERROR_LIMIT_EXCEEDED, 6, "more than the cap of 63"},
-    {"name_with_brace", SW_ERROR_SYNTAX, 6, "brace"},
-    {"frames_missing", SW_ERROR_SYNTAX, 17, "expected 'Frames:'"},
-    {"frames_not_a_number", SW_ERROR_BAD_NUMBER, 17, "found 'two'"},
-    {"frames_negative", SW_ERROR_BAD_NUMBER, 17, "found '-2'"},
-    {"frames_absurd", SW_ERROR_LIMIT_EXCEEDED, 17, "over the cap"},
-    {"frames_over_cap", SW_ERROR_LIMIT_EXCEEDED, 17, "over the cap"},
-    {"frame_time_missing", SW_ERROR_SYNTAX, 18, "expected 'Frame Time:'"},
-    {"frame_time_zero", SW_ERROR_BAD_FRAME_TIME, 18, "'0' is not a duration"},
-    {"frame_time_negative", SW_ERROR_BAD_FRAME_TIME, 18, "above 0"},
-    {"frame_time_absurd", SW_ERROR_BAD_FRAME_TIME, 18, "at most 1e6"},
-    {"frame_time_not_a_number", SW_ERROR_BAD_NUMBER, 18, "found 'fast'"},
-    {"frame_value_word", SW_ERROR_BAD_NUMBER, 20, "frame 2, channel 5: 'abc' is not a number"},
-    {"frame_value_inf", SW_ERROR_BAD_NUMBER, 19, "'inf' is not a number"},
-    {"frame_value_nan", SW_ERROR_BAD_NUMBER, 19, "'NaN' is not a number"},
-    {"frame_value_overflow", SW_ERROR_BAD_NUMBER, 19, "too large for a double"},
-    {"frame_value_hex_float", SW_ERROR_BAD_NUMBER, 19, "'0x1p3' is not a number"},
-    {"frame_value_two_points", SW_ERROR_BAD_NUMBER, 19, "'1.2.3'"},
-    {"frame_value_comma_decimal", SW_ERROR_BAD_NUMBER, 19, "'1,5'"},
-    {"frame_value_bare_exponent", SW_ERROR_BAD_NUMBER, 19, "'1e'"},
-    {"frame_too_few_numbers", SW_ERROR_FRAME_MISMATCH, 20, "frame 2 has 8 numbers, the hierarchy declares 9"},
-    {"frame_too_many_numbers", SW_ERROR_FRAME_MISMATCH, 19,
-     "frame 1 has 11 numbers, the hierarchy declares 9"},
-    {"frame_split_over_two_lines", SW_ERROR_FRAME_MISMATCH, 19, "frame 1 has 4 numbers"},
-    {"fewer_frames_than_declared", SW_ERROR_FRAME_MISMATCH, 21,
-     "ends after 2 frame lines, 'Frames:' declares 3"},
-    {"more_frames_than_declared", SW_ERROR_FRAME_MISMATCH, 20, "more frame lines than the 1"},
-    {"text_after_frame_time", SW_ERROR_SYNTAX, 18, "after the frame time"},
-    {"binary_nul_byte", SW_ERROR_BINARY_DATA, 8, "byte 0x00"},
-    {"binary_control_byte", SW_ERROR_BINARY_DATA, 19, "byte 0x01"},
-    {"binary_garbage", SW_ERROR_BINARY_DATA, 1, "binary file"},
-};
-#define BAD_CASE_COUNT ((int)(sizeof bad_cases / sizeof bad_cases[0]))
+/* Every .bvh file in data/bad/ has a row, and every row a file: no fixture goes untested. */
+START_TEST(test_every_fixture_has_a_row) {
+    DIR *d = opendir(SW_TEST_DATA_DIR "/bad");
+    ck_assert_ptr_nonnull(d);
+    int files = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        size_t n = strlen(e->d_name);
+        if (n < 5 || strcmp(e->d_name + n - 4, ".bvh") != 0) continue;
+        int row = -1;
+        for (int i = 0; i < sw_test_bad_bvh_count; i++)
+            if (strlen(sw_test_bad_bvh_cases[i].fixture) == n - 4 &&
+                strncmp(sw_test_bad_bvh_cases[i].fixture, e->d_name, n - 4) == 0)
+                row = i;
+        ck_assert_msg(row >= 0, "data/bad/%s has no row in bvh_bad_cases.c", e->d_name);
+        files++;
+    }
+    closedir(d);
+    ck_assert_int_eq(files, sw_test_bad_bvh_count);
+    ck_assert_int_eq(sw_test_bad_bvh_count, 57); /* the count README.md and docs/bvh.md state */
+}
+END_TEST
 
 START_TEST(test_bad_fixture) {
-    const bad_case *c = &bad_cases[_i];
+    const sw_test_bad_bvh *c = &sw_test_bad_bvh_cases[_i];
     char path[1024];
     snprintf(path, sizeof path, "%s/bad/%s.bvh", SW_TEST_DATA_DIR, c->fixture);
     sw_bvh bvh;
@@ -167,7 +124,7 @@ END_TEST
 
 /* The same bytes from memory give the same verdict (the memory path has no NUL of its own). */
 START_TEST(test_bad_fixture_memory) {
-    const bad_case *c = &bad_cases[_i];
+    const sw_test_bad_bvh *c = &sw_test_bad_bvh_cases[_i];
     char path[1024];
     snprintf(path, sizeof path, "%s/bad/%s.bvh", SW_TEST_DATA_DIR, c->fixture);
     FILE *f = fopen(path, "rb");
@@ -758,8 +715,9 @@ END_TEST
 Suite *sw_bvh_suite(void) {
     Suite *s = suite_create("bvh");
     TCase *bad = tcase_create("bad_fixtures");
-    tcase_add_loop_test(bad, test_bad_fixture, 0, BAD_CASE_COUNT);
-    tcase_add_loop_test(bad, test_bad_fixture_memory, 0, BAD_CASE_COUNT);
+    tcase_add_test(bad, test_every_fixture_has_a_row);
+    tcase_add_loop_test(bad, test_bad_fixture, 0, sw_test_bad_bvh_count);
+    tcase_add_loop_test(bad, test_bad_fixture_memory, 0, sw_test_bad_bvh_count);
     tcase_add_test(bad, test_allow_missing_frames);
     suite_add_tcase(s, bad);
     TCase *good = tcase_create("good_paths");

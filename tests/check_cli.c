@@ -1,9 +1,9 @@
 /* The slopewalk tool as a user runs it: exit statuses and messages. */
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "bvh_bad_cases.h"
 #include "test_util.h"
 
 Suite *sw_cli_suite(void);
@@ -47,25 +47,26 @@ START_TEST(bad_arguments_are_usage_errors) {
 }
 END_TEST
 
-/* Every malformed fixture: status 1 and "FILE:LINE" first on the message. */
+/* Every malformed fixture (bvh_bad_cases.c, which check_bvh holds to the directory's files):
+ * status 1, and the message starts with "FILE:LINE:COLUMN: " at the row's line (with "FILE: "
+ * alone where the input has no content) and holds the row's phrase. */
 START_TEST(malformed_files_exit_1_with_file_and_line) {
-    DIR *d = opendir(SW_TEST_DATA_DIR "/bad");
-    ck_assert_ptr_nonnull(d);
-    int seen = 0;
-    struct dirent *e;
-    while ((e = readdir(d))) {
-        size_t n = strlen(e->d_name);
-        if (n < 5 || strcmp(e->d_name + n - 4, ".bvh") != 0) continue;
-        char args[2048], prefix[1024];
-        snprintf(args, sizeof args, "info '%s/bad/%s'", SW_TEST_DATA_DIR, e->d_name);
-        snprintf(prefix, sizeof prefix, "%s/bad/%s:", SW_TEST_DATA_DIR, e->d_name);
-        int status = sw_test_run_cli(args, out, sizeof out);
-        ck_assert_msg(status == 1, "%s: status %d, printed: %s", e->d_name, status, out);
-        ck_assert_msg(strncmp(out, prefix, strlen(prefix)) == 0, "%s printed: %s", e->d_name, out);
-        seen++;
+    const sw_test_bad_bvh *c = &sw_test_bad_bvh_cases[_i];
+    char path[1024], args[2048], prefix[1100];
+    snprintf(path, sizeof path, "%s/bad/%s.bvh", SW_TEST_DATA_DIR, c->fixture);
+    snprintf(args, sizeof args, "info '%s'", path);
+    int status = sw_test_run_cli(args, out, sizeof out);
+    ck_assert_msg(status == 1, "%s: status %d, printed: %s", c->fixture, status, out);
+    if (c->line > 0) snprintf(prefix, sizeof prefix, "%s:%d:", path, c->line);
+    else snprintf(prefix, sizeof prefix, "%s: ", path);
+    ck_assert_msg(strncmp(out, prefix, strlen(prefix)) == 0, "%s: expected '%s...', printed: %s", c->fixture, prefix,
+                  out);
+    if (c->line > 0) { /* then the column, a number from 1, and ": " */
+        char *end;
+        long column = strtol(out + strlen(prefix), &end, 10);
+        ck_assert_msg(column >= 1 && strncmp(end, ": ", 2) == 0, "%s: no column after the line: %s", c->fixture, out);
     }
-    closedir(d);
-    ck_assert_int_ge(seen, 15); /* the list of bad cases */
+    ck_assert_msg(strstr(out, c->phrase), "%s: '%s' is not in: %s", c->fixture, c->phrase, out);
 }
 END_TEST
 
@@ -159,7 +160,7 @@ Suite *sw_cli_suite(void) {
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, usage_and_help);
     tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));
-    tcase_add_test(tc, malformed_files_exit_1_with_file_and_line);
+    tcase_add_loop_test(tc, malformed_files_exit_1_with_file_and_line, 0, sw_test_bad_bvh_count);
     tcase_add_test(tc, missing_file_exits_1);
     tcase_add_test(tc, info_on_a_real_capture);
     tcase_add_test(tc, gen_then_summary);
