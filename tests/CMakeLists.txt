@@ -33,6 +33,7 @@ target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
   SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SW_PROJECT_VERSION="${PROJECT_VERSION}"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>"
   SW_FAULT_SHIM_PATH="$<TARGET_FILE:sw_fault_shim>")
 add_dependencies(sw_tests slopewalk_cli sw_fault_shim)

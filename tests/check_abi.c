@@ -2,6 +2,7 @@
  * result named, the desc size rule, outputs that need float alignment only and carry their
  * capacity, the memory queries, the zero-default options. The export list and the soname
  * are checked on the built library by tests/abi_exports.sh. */
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -57,7 +58,11 @@ START_TEST(test_version) {
     char want[32];
     snprintf(want, sizeof want, "%d.%d.%d", SW_VERSION_MAJOR, SW_VERSION_MINOR, SW_VERSION_PATCH);
     ck_assert_str_eq(sw_version_string(), want);
-    ck_assert_str_eq(sw_version_string(), "0.2.0");
+    /* the header's macros are the project's version (CMake's project(VERSION)) */
+    ck_assert_str_eq(sw_version_string(), SW_PROJECT_VERSION);
+    int major = -1, minor = -1, patch = -1;
+    ck_assert_int_eq(sscanf(sw_version_string(), "%d.%d.%d", &major, &minor, &patch), 3);
+    ck_assert_int_eq(major * 10000 + minor * 100 + patch, sw_version());
 }
 END_TEST
 
@@ -73,7 +78,8 @@ START_TEST(test_enums_are_32_bits) {
 END_TEST
 
 /* Every code by its macro's name, runtime and offline, so a renumbering or a missing name
- * shows; values nobody defined are "unknown". */
+ * shows; each name is "MACRO: description", the descriptions distinct, so no two codes read
+ * alike; values nobody defined are "unknown". */
 #define NAMED(code) {code, #code}
 static const struct {
     sw_result code;
@@ -94,12 +100,19 @@ START_TEST(test_result_names) {
     const size_t n = sizeof every_code / sizeof every_code[0];
     ck_assert_uint_eq(n, 27);
     for (size_t i = 0; i < n; i++) {
-        /* the values are the ones 0.1 had, and the two new codes appended */
+        /* the values are 0.1's, with 0.2's two codes (25 and 26) after them */
         ck_assert_int_eq((int)every_code[i].code, (int)i);
         const char *s = sw_result_string(every_code[i].code);
         size_t len = strlen(every_code[i].name);
-        ck_assert_msg(strncmp(s, every_code[i].name, len) == 0 && s[len] == ':', "%d is named '%s'",
-                      (int)every_code[i].code, s);
+        ck_assert_msg(strncmp(s, every_code[i].name, len) == 0 && s[len] == ':' && s[len + 1] == ' ',
+                      "%d is named '%s'", (int)every_code[i].code, s);
+        /* a description in words ("success", "the data ends early"), not the macro again */
+        const char *what = s + len + 2;
+        ck_assert_msg(strlen(what) >= 5 && islower((unsigned char)what[0]) && strstr(what, "SW_") == NULL,
+                      "%s: the description '%s' says little", every_code[i].name, what);
+        for (size_t j = 0; j < i; j++)
+            ck_assert_msg(strcmp(what, strchr(sw_result_string(every_code[j].code), ':') + 2) != 0,
+                          "%s and %s read alike: '%s'", every_code[j].name, every_code[i].name, what);
     }
     const int unknown[] = {27, -1, 1000, 0x7FFFFFFF};
     for (size_t i = 0; i < sizeof unknown / sizeof unknown[0]; i++)
