@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "slopewalk/offline/derive.h"
 #include "slopewalk/offline/eval.h"
@@ -170,16 +169,12 @@ END_TEST
 
 START_TEST(report_comes_out) {
     SKIP_WITHOUT_DATA("the report on CMU data");
-    char report[128], file[192];
+    char report[128];
     snprintf(report, sizeof report, "%s/report", dir);
     sw_error err;
     ck_assert_msg(sw_report_write(&fit, report, &err) == SW_OK, "%s", err.message);
-    static const char *const files[] = {"report.json", "index.html"};
-    for (int i = 0; i < 2; i++) {
-        struct stat st;
-        snprintf(file, sizeof file, "%s/%s", report, files[i]);
-        ck_assert_msg(stat(file, &st) == 0 && st.st_size > 100, "%s", file);
-    }
+    sw_test_check_report(&fit, report); /* 9 samples of 3 people: the fit's numbers in every file */
+    ck_assert_int_eq(fit.sample_count, 9);
 }
 END_TEST
 

@@ -608,20 +608,6 @@ END_TEST
  * The report
  * ------------------------------------------------------------------------------------- */
 
-static char *read_text(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(s);
-    ck_assert_uint_eq(fread(s, 1, (size_t)n, f), (size_t)n);
-    s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
 START_TEST(report_files) {
     need_fit();
     char dir[256], path[320];
@@ -629,48 +615,8 @@ START_TEST(report_files) {
     snprintf(path, sizeof path, "%s/sub/dir", dir); /* created if missing */
     sw_error err;
     ck_assert_msg(sw_report_write(&g_fit, path, &err) == SW_OK, "%s: %s", err.file, err.message);
-    char file[400];
-    snprintf(file, sizeof file, "%s/report.json", path);
-    char *json = read_text(file);
-    ck_assert_ptr_nonnull(json);
-    ck_assert_ptr_nonnull(strstr(json, "\"eigenvalues\": ["));
-    ck_assert_ptr_nonnull(strstr(json, "\"cumulative_contribution\": ["));
-    ck_assert_ptr_nonnull(strstr(json, "\"samples\": ["));
-    ck_assert_ptr_nonnull(strstr(json, "\"parameter\": \"slope_deg\""));
-    /* the first eigenvalue is the PCA's largest variance, as written with %.10g */
-    char first[64];
-    snprintf(first, sizeof first, "\"eigenvalues\": [%.10g, ", g_fit.pca.variances[0]);
-    ck_assert_ptr_nonnull(strstr(json, first));
-    /* one sample object per sample, and the braces balance (a minimal well-formedness check) */
-    int samples = 0, depth = 0, min_depth = 0;
-    for (const char *p = json; (p = strstr(p, "{\"subject\": ")); p++) samples++;
-    ck_assert_int_eq(samples, 30);
-    for (const char *p = json; *p; p++) {
-        depth += (*p == '{' || *p == '[') - (*p == '}' || *p == ']');
-        if (depth < min_depth) min_depth = depth;
-    }
-    ck_assert_int_eq(depth, 0);
-    ck_assert_int_eq(min_depth, 0);
-    free(json);
-    static const char *const svgs[] = {"fig06_scores_pc1_pc2.svg",   "fig07_cumulative_contribution.svg",
-                                       "fig08_r_per_component.svg",  "fig09_high_r_component.svg",
-                                       "fig10_low_r_component.svg",  "fig14_cycle_duration.svg"};
-    snprintf(file, sizeof file, "%s/index.html", path);
-    char *html = read_text(file);
-    ck_assert_ptr_nonnull(html);
-    ck_assert_ptr_nonnull(strstr(html, "<!DOCTYPE html>"));
-    for (int i = 0; i < 6; i++) {
-        snprintf(file, sizeof file, "%s/%s", path, svgs[i]);
-        char *svg = read_text(file);
-        ck_assert_msg(svg != NULL, "%s is missing", svgs[i]);
-        ck_assert_msg(strncmp(svg, "<svg", 4) == 0, "%s starts with '%.20s'", svgs[i], svg);
-        ck_assert_ptr_nonnull(strstr(svg, "</svg>"));
-        free(svg);
-        char ref[128];
-        snprintf(ref, sizeof ref, "<img src=\"%s\"", svgs[i]);
-        ck_assert_msg(strstr(html, ref), "index.html does not show %s", svgs[i]);
-    }
-    free(html);
+    sw_test_check_report(&g_fit, path); /* the folders were made, the report is the fit's */
+    ck_assert_int_eq(g_fit.sample_count, 30);
 }
 END_TEST
 

@@ -93,6 +93,88 @@ int sw_test_remove_dir(const char *dir) {
     return stat(dir, &st) == 0 ? -1 : 0;
 }
 
+char *sw_test_read_text(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    char *s = NULL;
+    long n = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+    if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (s = malloc((size_t)n + 1)) != NULL) {
+        if (fread(s, 1, (size_t)n, f) == (size_t)n) s[n] = '\0';
+        else {
+            free(s);
+            s = NULL;
+        }
+    }
+    fclose(f);
+    return s;
+}
+
+/* Occurrences of `what` in text. */
+static int count_of(const char *text, const char *what) {
+    int n = 0;
+    for (const char *p = text; (p = strstr(p, what)) != NULL; p += strlen(what)) n++;
+    return n;
+}
+
+void sw_test_check_report(const sw_fit *fit, const char *dir) {
+    char file[4096], want[512];
+    snprintf(file, sizeof file, "%s/report.json", dir);
+    char *json = sw_test_read_text(file);
+    ck_assert_msg(json != NULL, "%s is missing", file);
+    snprintf(want, sizeof want, "\"parameter\": \"%s\"", fit->parameter);
+    ck_assert_msg(strstr(json, want), "report.json lacks %s", want);
+    snprintf(want, sizeof want, "\"frames\": %d,\n  \"channels\": %d,", fit->frames, fit->channels);
+    ck_assert_msg(strstr(json, want), "report.json lacks %s", want);
+    snprintf(want, sizeof want, "\"reference_sample\": %d,", fit->reference_sample);
+    ck_assert_msg(strstr(json, want), "report.json lacks %s", want);
+    for (int p = 0; p < fit->person_count; p++) {
+        snprintf(want, sizeof want, "\"%s\"", fit->people[p]);
+        ck_assert_msg(strstr(json, want), "report.json does not name person %s", fit->people[p]);
+    }
+    snprintf(want, sizeof want, "\"eigenvalues\": [%.10g", fit->pca.variances[0]);
+    ck_assert_msg(strstr(json, want), "report.json lacks %s", want);
+    ck_assert_ptr_nonnull(strstr(json, "\"cumulative_contribution\": ["));
+    ck_assert_ptr_nonnull(strstr(json, "\"samples\": ["));
+    ck_assert_int_eq(count_of(json, "{\"subject\": "), fit->sample_count);
+    int depth = 0, min_depth = 0;
+    for (const char *p = json; *p; p++) {
+        depth += (*p == '{' || *p == '[') - (*p == '}' || *p == ']');
+        if (depth < min_depth) min_depth = depth;
+    }
+    ck_assert_int_eq(depth, 0);
+    ck_assert_int_eq(min_depth, 0);
+    free(json);
+
+    static const char *const svgs[] = {"fig06_scores_pc1_pc2.svg",  "fig07_cumulative_contribution.svg",
+                                       "fig08_r_per_component.svg", "fig09_high_r_component.svg",
+                                       "fig10_low_r_component.svg", "fig14_cycle_duration.svg"};
+    snprintf(file, sizeof file, "%s/index.html", dir);
+    char *html = sw_test_read_text(file);
+    ck_assert_msg(html != NULL, "%s is missing", file);
+    ck_assert_ptr_nonnull(strstr(html, "<!DOCTYPE html>"));
+    ck_assert_ptr_nonnull(strstr(html, "<a href=\"report.json\">"));
+    for (size_t i = 0; i < sizeof svgs / sizeof svgs[0]; i++) {
+        snprintf(file, sizeof file, "%s/%s", dir, svgs[i]);
+        char *svg = sw_test_read_text(file);
+        ck_assert_msg(svg != NULL, "%s is missing", svgs[i]);
+        ck_assert_msg(strncmp(svg, "<svg", 4) == 0, "%s starts with '%.20s'", svgs[i], svg);
+        ck_assert_msg(count_of(svg, "<svg") == 1 && strstr(svg, "</svg>"), "%s is not one closed <svg>", svgs[i]);
+        ck_assert_msg(count_of(svg, "<path") + count_of(svg, "<circle") + count_of(svg, "<rect") >= 3,
+                      "%s draws nearly nothing", svgs[i]);
+        if (i == 0) { /* a marker per sample, and at most one more per person (the legend) */
+            int markers = count_of(svg, "<circle");
+            ck_assert_msg(markers >= fit->sample_count && markers <= fit->sample_count + fit->person_count,
+                          "Fig. 6 has %d markers for %d samples", markers, fit->sample_count);
+        }
+        if (i == 2)
+            ck_assert_int_eq(count_of(svg, "<rect class=\"bar\""), fit->pca.component_count * fit->side_count);
+        free(svg);
+        snprintf(want, sizeof want, "<img src=\"%s\"", svgs[i]);
+        ck_assert_msg(strstr(html, want), "index.html does not show %s", svgs[i]);
+    }
+    free(html);
+}
+
 int sw_test_run_cli(const char *args, char *out, size_t size) {
     char cmd[4096];
     snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", SW_CLI_PATH, args);

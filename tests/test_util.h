@@ -38,6 +38,16 @@ const char *sw_test_temp_dir(char *buf, size_t size);
  * success, and prints what it could not remove. */
 int sw_test_remove_dir(const char *dir);
 
+/* A whole file as a NUL-terminated string (free it), or NULL when it cannot be read. */
+char *sw_test_read_text(const char *path);
+
+/* Asserts that dir holds the report sw_report_write makes of `fit`, by its content:
+ * report.json names the fit's parameter, frames, channels, people and reference, its first
+ * eigenvalue as written (%.10g), one object per sample, and its brackets balance; each of the
+ * six figures is a closed <svg> with the fit's data in it (Fig. 6 a marker per sample, Fig. 8
+ * a bar per component and side); index.html shows every figure and links report.json. */
+void sw_test_check_report(const sw_fit *fit, const char *dir);
+
 /* Runs the slopewalk tool with the given argument string (passed to /bin/sh), capturing its
  * stdout and stderr together into out (NUL-terminated, cut to size). Returns its exit status,
  * or -1 when it could not be run. */
