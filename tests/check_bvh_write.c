@@ -3,12 +3,10 @@
  * significant digits by default), a hand-built skeleton with every channel layout and a
  * joint order that is not depth-first, the output's shape, argument checks and I/O errors.
  */
-#define _POSIX_C_SOURCE 200809L /* access, rmdir */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "test_util.h"
 
@@ -298,8 +296,7 @@ START_TEST(test_io_errors) {
     ck_assert_int_eq(sw_bvh_write_file(&in, path, NULL, &err), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_bvh_read_file(path, NULL, &back, &err), SW_OK);
     sw_bvh_free(&back);
-    remove(path);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
     sw_bvh_free(&in);
 }
 END_TEST

@@ -75,8 +75,13 @@ int main(int argc, char **argv) {
         fprintf(stderr, "sw_tests: no suite named '%s'\n", argc > 1 ? argv[1] : "");
         return 2;
     }
+    if (!sw_test_temp_root_begin()) fprintf(stderr, "sw_tests: no root for temporary directories; using /tmp\n");
     srunner_run_all(runner, CK_NORMAL);
     int failed = srunner_ntests_failed(runner);
     srunner_free(runner);
+    if (sw_test_temp_root_end() != 0) {
+        fprintf(stderr, "sw_tests: temporary directories were left behind\n");
+        failed++;
+    }
     return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

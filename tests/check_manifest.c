@@ -39,8 +39,7 @@ START_TEST(reads_rows_comments_crlf_and_parameter_name) {
     ck_assert_double_eq(m.rows[2].value, -3.0);
     sw_manifest_free(&m);
     sw_manifest_free(&m); /* freeing twice is harmless */
-    remove(path);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 
@@ -82,8 +81,7 @@ START_TEST(bad_manifests) {
     ck_assert_msg(strstr(err.message, bad[_i].says), "%s: message '%s'", bad[_i].name, err.message);
     ck_assert_int_eq(m.row_count, 0);
     ck_assert_ptr_null(m.rows);
-    remove(path);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 
@@ -98,7 +96,7 @@ START_TEST(nul_byte_and_missing_file) {
     remove(path);
     ck_assert_int_eq(sw_manifest_read(path, &m, &err), SW_ERROR_IO);
     ck_assert_ptr_nonnull(strstr(err.message, "cannot open"));
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 

@@ -661,8 +661,7 @@ START_TEST(test_deterministic_and_file_equals_stream) {
     ck_assert_int_eq(sw_plot_write_svg(&plot, path, &err), SW_OK);
     char *c = read_whole(path);
     ck_assert_str_eq(a, c);
-    remove(path);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
     free(a);
     free(b);
     free(c);
@@ -726,7 +725,7 @@ START_TEST(test_bad_arguments) {
         ck_assert_int_eq(ftell(f), 0); /* nothing written */
         fclose(f);
     }
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 
@@ -771,7 +770,7 @@ START_TEST(test_io_errors) {
     ck_assert_int_eq(res, SW_ERROR_IO);
     ck_assert_str_eq(err.file, path2);
     ck_assert_int_ne(stat(path2, &st), 0);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 
@@ -898,16 +897,7 @@ START_TEST(test_report_figures) {
                     .y_label = "cycle duration (s)", .series = fig5_series, .series_count = 2};
     write_example(dir, "5_duration_vs_slope", &fig5);
 
-    if (!keep) {
-        static const char *const names[] = {"1_pca_scores", "2_contribution", "3_pearson_r",
-                                            "4_score_vs_slope", "5_duration_vs_slope"};
-        for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-            char path[512];
-            snprintf(path, sizeof path, "%s/%s.svg", dir, names[i]);
-            remove(path);
-        }
-        rmdir(dir);
-    }
+    if (!keep) ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST
 

@@ -72,8 +72,27 @@ sw_model *sw_test_fit_manifest(const char *manifest) {
 }
 
 const char *sw_test_temp_dir(char *buf, size_t size) {
-    snprintf(buf, size, "/tmp/sw_test_XXXXXX");
+    const char *root = getenv("SW_TEST_TMP");
+    int n = snprintf(buf, size, "%s/sw_test_XXXXXX", root && *root ? root : "/tmp");
+    if (n < 0 || (size_t)n >= size) return NULL;
     return mkdtemp(buf);
+}
+
+static char temp_root[64];
+
+const char *sw_test_temp_root_begin(void) {
+    snprintf(temp_root, sizeof temp_root, "/tmp/sw_tests_XXXXXX");
+    if (!mkdtemp(temp_root) || setenv("SW_TEST_TMP", temp_root, 1) != 0) {
+        temp_root[0] = '\0';
+        return NULL;
+    }
+    return temp_root;
+}
+
+int sw_test_temp_root_end(void) {
+    int r = sw_test_remove_dir(temp_root);
+    temp_root[0] = '\0';
+    return r;
 }
 
 static int remove_entry(const char *path, const struct stat *st, int type, struct FTW *ftw) {

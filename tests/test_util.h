@@ -31,8 +31,18 @@ extern const char *const sw_test_cmu_all[];
  * (sw_model_from_data); aborts the test on failure. Destroy with sw_model_destroy. */
 sw_model *sw_test_fit_manifest(const char *manifest);
 
-/* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
+/* A fresh empty directory for a test that writes files: under the run's root (below) when
+ * there is one, else under /tmp. Writes its path into buf and returns buf; NULL when it cannot
+ * (or the path does not fit in size). */
 const char *sw_test_temp_dir(char *buf, size_t size);
+
+/* The run's root for temporary directories: the runner makes one (/tmp/sw_tests_XXXXXX) before
+ * the suites run and names it in SW_TEST_TMP, which the tests' forked processes inherit, and
+ * removes it with everything in it after they ran. A test whose assertion fails ends its
+ * process before its own clean-up; what it left is removed with the root. NULL or nonzero:
+ * the root could not be made or removed. */
+const char *sw_test_temp_root_begin(void);
+int sw_test_temp_root_end(void);
 
 /* Removes a directory tree the test made (like rm -rf; nothing for "" or NULL). Returns 0 on
  * success, and prints what it could not remove. */
