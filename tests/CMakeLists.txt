@@ -55,8 +55,15 @@ foreach(suite ${SW_SUITES})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
-# The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
-set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
+# The suites whose every test needs data beside the project exit 77 (skipped) without it.
+set_tests_properties(realdata bvh_cmu cmu_pipeline PROPERTIES SKIP_RETURN_CODE 77)
+# The suites' test cases on the CMU captures (tagged "cmu") run as entries of their own, which
+# exit 77 (skipped) when the captures are absent; the suite's own entry runs the rest.
+set(SW_CMU_CASE_SUITES bvh_write cli convert cycle fk layout prepare retarget synth)
+foreach(suite ${SW_CMU_CASE_SUITES})
+  add_test(NAME ${suite}_cmu COMMAND sw_tests ${suite} cmu)
+  set_tests_properties(${suite}_cmu PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
 
 # The individual-differences study on a curves file prints its table (docs/evaluation.md).
 add_executable(study_individual study_individual.c individual_study.c)

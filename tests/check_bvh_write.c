@@ -305,8 +305,11 @@ Suite *sw_bvh_write_suite(void) {
     int files = 0;
     while (sw_test_cmu_all[files]) files++;
     Suite *s = suite_create("bvh_write");
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_add_loop_test(cmu, test_cmu_round_trip, 0, files);
+    suite_add_tcase(s, cmu);
     TCase *tc = tcase_create("write");
-    tcase_add_loop_test(tc, test_cmu_round_trip, 0, files);
     tcase_add_test(tc, test_hand_built_round_trip);
     tcase_add_test(tc, test_output_shape);
     tcase_add_test(tc, test_invalid_input);

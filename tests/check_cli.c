@@ -162,10 +162,13 @@ Suite *sw_cli_suite(void) {
     tcase_add_loop_test(tc, bad_arguments_are_usage_errors, 0, (int)(sizeof bad_args / sizeof bad_args[0]));
     tcase_add_loop_test(tc, malformed_files_exit_1_with_file_and_line, 0, sw_test_bad_bvh_count);
     tcase_add_test(tc, missing_file_exits_1);
-    tcase_add_test(tc, info_on_a_real_capture);
     tcase_add_test(tc, gen_then_summary);
     tcase_add_test(tc, summary_reports_broken_manifest_line);
     tcase_add_test(tc, refused_model_names_section_and_field);
     suite_add_tcase(s, tc);
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_add_test(cmu, info_on_a_real_capture);
+    suite_add_tcase(s, cmu);
     return s;
 }

@@ -452,7 +452,6 @@ Suite *sw_convert_suite(void) {
     tcase_add_test(tc, per_joint_positions_survive_the_writer);
     tcase_add_test(tc, per_joint_positions_match_assimp);
     tcase_add_test(tc, up_axis_detected);
-    tcase_add_test(tc, up_axis_of_every_cmu_file_is_y);
     tcase_add_test(tc, z_up_walk_read_as_y_up);
     tcase_add_test(tc, change_up_turns_the_pose);
     tcase_add_loop_test(tc, rotation_order_keeps_the_pose, 0, SW_ORDER_COUNT_);
@@ -460,5 +459,10 @@ Suite *sw_convert_suite(void) {
     tcase_add_test(tc, unconvertible_joints_are_refused_unchanged);
     tcase_add_test(tc, convert_command);
     suite_add_tcase(s, tc);
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_set_timeout(cmu, 60);
+    tcase_add_test(cmu, up_axis_of_every_cmu_file_is_y);
+    suite_add_tcase(s, cmu);
     return s;
 }

@@ -376,6 +376,7 @@ Suite *sw_cycle_suite(void) {
     tcase_add_loop_test(gen, generator_contacts_found, 0, (int)(sizeof slopes / sizeof slopes[0]));
     suite_add_tcase(s, gen);
     TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
     tcase_add_loop_test(cmu, cmu_walks_have_plausible_cycles, 0, 10);
     tcase_add_loop_test(cmu, cmu_other_clips_do_not_crash, 0, 3);
     suite_add_tcase(s, cmu);

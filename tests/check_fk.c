@@ -286,6 +286,7 @@ Suite *sw_fk_suite(void) {
     tcase_add_test(tc, rejects_malformed_skeletons);
     suite_add_tcase(s, tc);
     TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
     tcase_add_loop_test(cmu, cmu_hip_height_and_feet_on_floor, 0, 10);
     suite_add_tcase(s, cmu);
     return s;

@@ -271,10 +271,15 @@ Suite *sw_layout_suite(void) {
     tcase_add_unchecked_fixture(tc, fixture_setup, fixture_teardown);
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_wrong_channel_counts);
-    tcase_add_test(tc, test_cmu_cycle_is_refused);
     tcase_add_test(tc, test_own_layout_agrees);
     tcase_add_loop_test(tc, test_each_difference_is_named, 0, EDIT_COUNT);
     tcase_add_test(tc, test_bad_layouts_are_invalid);
     suite_add_tcase(s, tc);
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_add_unchecked_fixture(cmu, fixture_setup, fixture_teardown);
+    tcase_set_timeout(cmu, 120);
+    tcase_add_test(cmu, test_cmu_cycle_is_refused);
+    suite_add_tcase(s, cmu);
     return s;
 }

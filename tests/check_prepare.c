@@ -304,6 +304,7 @@ Suite *sw_prepare_suite(void) {
     tcase_add_loop_test(gen, generator_walk_passes_through, 0, 3);
     suite_add_tcase(s, gen);
     TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
     tcase_add_loop_test(cmu, cmu_heading_removed, 0, 10);
     suite_add_tcase(s, cmu);
     return s;

@@ -1045,12 +1045,28 @@ START_TEST(cli_retarget) {
     ck_assert_int_eq(sw_bvh_detect_up(&written, &d), SW_OK);
     ck_assert_int_eq(d.axis, SW_UP_Z);
     sw_bvh_free(&written);
+    /* usage errors */
+    snprintf(args, sizeof args, "retarget '%s'", model);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
+    ck_assert_int_eq(sw_test_run_cli("gen --skeleton bogus -o /tmp/never", out, sizeof out), 2);
+    ck_assert_msg(strstr(out, "--skeleton 'bogus' is not one of the layouts"), "%s", out);
+    sw_test_remove_dir(dir);
+}
+END_TEST
+
+/* The tool on CMU's 35_01: the roles it finds and how, a model for the rig, a map naming an
+ * absent joint, and synth through the retargeted model (read back by assimp when it is there). */
+START_TEST(cli_retarget_on_a_cmu_file) {
+    char dir[256], model[512], args[2048], out[16384];
     char cmu[1024];
     if (!sw_test_cmu_path("35_01", cmu, sizeof cmu)) {
         sw_test_skip("slopewalk retarget on a CMU file", "../shared/data/cmu is absent");
-        sw_test_remove_dir(dir);
         return;
     }
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(model, sizeof model, "%s/model.swm", dir);
+    sw_gen_desc gen = sw_test_small_set(5);
+    write_model_file(&gen, model);
     snprintf(args, sizeof args, "retarget --dry-run '%s' '%s'", model, cmu);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "  names: the CMU Daz convention"), "%s", out);
@@ -1077,11 +1093,6 @@ START_TEST(cli_retarget) {
     snprintf(args, sizeof args, "retarget --dry-run --map '%s/bad.map' '%s' '%s'", dir, model, cmu);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
     ck_assert_msg(strstr(out, "bad.map:2: no joint named 'lAnkle'"), "%s", out);
-    /* usage errors */
-    snprintf(args, sizeof args, "retarget '%s'", model);
-    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
-    ck_assert_int_eq(sw_test_run_cli("gen --skeleton bogus -o /tmp/never", out, sizeof out), 2);
-    ck_assert_msg(strstr(out, "--skeleton 'bogus' is not one of the layouts"), "%s", out);
     /* synth says it retargeted; the output is read by assimp, when it is installed */
     snprintf(args, sizeof args, "synth '%s' '%s' --slope 20 -o '%s/out.bvh'", model, cmu, dir);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
@@ -1107,7 +1118,6 @@ Suite *sw_retarget_suite(void) {
     tcase_add_test(tc, roles_of_the_standard_character);
     tcase_add_loop_test(tc, roles_by_name_in_every_convention, 0, (int)(sizeof renamings / sizeof renamings[0]));
     tcase_add_test(tc, roles_by_topology);
-    tcase_add_test(tc, roles_of_the_cmu_files);
     tcase_add_test(tc, map_file_overrides_and_says_none);
     tcase_add_loop_test(tc, bad_map_files, 0, (int)(sizeof bad_maps / sizeof bad_maps[0]));
     tcase_add_test(tc, map_file_too_large_and_missing);
@@ -1126,15 +1136,28 @@ Suite *sw_retarget_suite(void) {
     tcase_add_test(tc, retarget_agrees_with_the_generators_layouts);
     tcase_add_test(tc, clip_onto_the_standard_skeleton);
     tcase_add_loop_test(tc, measured_transfer_on_every_layout, 0, 3);
-    tcase_add_test(tc, cmu_files_synthesize_with_the_standard_model);
     tcase_add_test(tc, joints_with_position_channels);
     tcase_add_test(tc, cli_retarget);
     suite_add_tcase(s, tc);
     tc = tcase_create("two-sided");
     tcase_add_unchecked_fixture(tc, setup_two_sided, teardown_two_sided);
     tcase_set_timeout(tc, 600);
-    tcase_add_test(tc, cmu_files_uphill_and_downhill);
     tcase_add_test(tc, realism_through_the_retarget);
+    suite_add_tcase(s, tc);
+    /* the CMU files: the same fixtures, tagged, run apart (a CTest entry that skips without them) */
+    tc = tcase_create("cmu");
+    tcase_set_tags(tc, SW_TEST_CMU_TAG);
+    tcase_add_unchecked_fixture(tc, setup_model, teardown_model);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, roles_of_the_cmu_files);
+    tcase_add_test(tc, cmu_files_synthesize_with_the_standard_model);
+    tcase_add_test(tc, cli_retarget_on_a_cmu_file);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("cmu two-sided");
+    tcase_set_tags(tc, SW_TEST_CMU_TAG);
+    tcase_add_unchecked_fixture(tc, setup_two_sided, teardown_two_sided);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, cmu_files_uphill_and_downhill);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -593,7 +593,6 @@ Suite *sw_synth_suite(void) {
     tcase_add_unchecked_fixture(tc, setup_model, teardown_model);
     tcase_add_test(tc, slope_0_reproduces_a_treadmill_walk);
     tcase_add_test(tc, slope_0_reproduces_an_overground_walk);
-    tcase_add_test(tc, another_skeleton_is_refused);
     tcase_add_test(tc, bad_options_are_refused);
     tcase_add_test(tc, frames_follow_the_cycle_and_the_root_travels_on);
     tcase_add_test(tc, extrapolation_is_clamped);
@@ -607,5 +606,11 @@ Suite *sw_synth_suite(void) {
     tcase_add_test(blender, per_joint_positions_pass_through_synth);
     tcase_add_test(blender, cli_synth_of_a_z_up_walk_writes_z_up);
     suite_add_tcase(s, blender);
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_set_timeout(cmu, 120);
+    tcase_add_unchecked_fixture(cmu, setup_model, teardown_model);
+    tcase_add_test(cmu, another_skeleton_is_refused);
+    suite_add_tcase(s, cmu);
     return s;
 }

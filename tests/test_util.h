@@ -15,6 +15,12 @@ const char *sw_test_cmu_dir(void);
  * ../shared/data/camargo2021 beside the project), or NULL when it or its two files are absent. */
 const char *sw_test_realdata_dir(void);
 
+/* The Check tag of the test cases that need the CMU folder. `sw_tests NAME` runs suite NAME's
+ * other cases; `sw_tests NAME cmu` runs these alone and exits with CTest's skip code, 77, when
+ * the folder is absent (each is a CTest entry of its own, NAME_cmu). A case so tagged still
+ * skips inside (sw_test_skip) when the whole runner runs without the data. */
+#define SW_TEST_CMU_TAG "cmu"
+
 /* Full path of a file in the CMU folder into buf; returns buf, or NULL when the folder is
  * absent. */
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size);
