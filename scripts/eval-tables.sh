@@ -1,10 +1,11 @@
 #!/bin/sh
-# Regenerates the tables the README and docs/evaluation.md quote, in Markdown: the evaluation
+# Prints, in Markdown, the tables docs/evaluation.md carries ("Results"): the evaluation
 # of the default generated set (slopewalk gen defaults: 6 people x -20..20 deg x 20 s) and of
 # the CMU-derived set (4 real walkers, slope walks derived by offline/eval/derive.c); with the
 # real ramp-walking curves beside the project (../shared/data/camargo2021), the evaluation on
 # the ten real people with its oracle floor, the default model's realism table, and the
-# individual-differences study. The first lines name the machine, the compiler and the commit.
+# individual-differences study. The first lines name the CPU, the system, the compiler and the
+# commit, and say what the slope walks of the sets are.
 # usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR] [CURVES_DIR]
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,9 +17,18 @@ tool="$build/slopewalk"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-cc=$(sed -n 's/^CMAKE_C_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null || echo cc)
-echo "Measured on $(uname -srm), $(nproc 2>/dev/null || echo '?') cores, $("$cc" --version 2>/dev/null | head -n 1)," \
+cc=$(sed -n 's/^CMAKE_C_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null)
+build_type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null)
+cpu=$(sed -n 's/^model name[[:space:]]*:[[:space:]]*//p' /proc/cpuinfo 2>/dev/null | head -n 1)
+[ -n "$cpu" ] || cpu=$(uname -p 2>/dev/null || echo 'unknown CPU')
+echo "Measured on $cpu ($(nproc 2>/dev/null || echo '?') cores), $(uname -srm)," \
+     "compiled by $("${cc:-cc}" --version 2>/dev/null | head -n 1) (${build_type:-no build type})," \
      "slopewalk $("$tool" --version | cut -d' ' -f2), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')."
+echo
+echo "No slope walk here is a motion capture: the generated set's are synthetic (the generator's, legs"
+echo "calibrated to real ramp walking), the CMU-derived set's are synthetic (real level walks plus a"
+echo "made-up slope response), and the ten real people's legs follow each person's measured sagittal"
+echo "curves on the built-in character, the rest of the body filled in."
 echo
 
 "$tool" gen --quiet --contacts --extra-people 1 -o "$work/gen"

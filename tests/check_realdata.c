@@ -128,7 +128,7 @@ static void generated(const sw_gen_desc *d, int people, double slope, double mea
 }
 
 /*
- * Issue 11 item 4: the generator's people-averaged hip, knee and ankle curves at +10.6 and
+ * The generator's people-averaged hip, knee and ankle curves at +10.6 and
  * -10.6 deg lie within the real between-person SD of the real incline and decline mean curves
  * over at least 90 % of the stride, and level within the level SD, for the default set (six
  * people, seed 1) and another seed (measured: 100 % everywhere; the set's people come in
@@ -283,7 +283,7 @@ static const sw_eval_row *summary_at(const sw_eval_report *r, double value) {
 }
 
 /*
- * Issue 16 item 2, through the normal eval on the ten real people's walks: the oracle of its
+ * Through the normal eval on the ten real people's walks: the oracle of its
  * true-phase table is the floor computed from the curves alone (within 0.25 deg: eval resamples
  * to 40 frames and spreads each curve's gap, and the cycles' ends lie on whole frames, up to
  * half a frame (0.4 % of the stride) from the heel strikes, which at the knee's 400 deg/s moves
@@ -338,10 +338,10 @@ START_TEST(real_people_evaluated_against_the_floor) {
 END_TEST
 
 /*
- * Issue 11 item 5, the default model (the generator's default set, 8-second walks here, the
+ * The default model (the generator's default set, 8-second walks here, the
  * default fit) against the real curves: at level its walks are the people's own, within the
  * real SD over the whole stride; on the ramps its change from level follows the real change
- * in shape (correlation over 0.6). The issue's goals (75 % within the SD and a change within
+ * in shape (correlation over 0.6). The goals (75 % within the SD and a change within
  * 4.5 deg RMS, up and down) are not met with the fit's default DTW (docs/evaluation.md,
  * "Against real ramp walking": the DTW moves the swing's timing, the decline knee most); the
  * figures are printed.
@@ -371,7 +371,7 @@ START_TEST(default_model_realism) {
 END_TEST
 
 /*
- * Issue 16 item 4, individual differences: four ways of predicting a person's own response
+ * Individual differences: four ways of predicting a person's own response
  * from their level walk, leave one of the ten out, in curve space (individual_study.c). Its
  * floor is curve_floor's (the same mean difference, to 1e-9), and none reaches the goal of
  * 0.9 times that floor up or down: the best is 0.98 (incline, regression on the level walk's
