@@ -12,8 +12,8 @@
  * and, once per run, sw_bvh_read_file on every file (from the page cache: open, one read,
  * parse). Times are this thread's CPU time (CLOCK_THREAD_CPUTIME_ID), the best of RUNS runs,
  * so that time the scheduler gives other processes on a shared machine is not counted.
- * Goals: >= 600 MB/s over whole files and >= 4x the strtod scan's bytes per second. Prints
- * figures and always exits 0 (1 on a usage error).
+ * It prints whether the targets hold: >= 600 MB/s over whole files and >= 4x the strtod
+ * scan's bytes per second. Prints figures and always exits 0 (1 on a usage error).
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, opendir */
 #include <dirent.h>

@@ -15,9 +15,10 @@
  * time and page faults, best of 3). In-process times are this thread's CPU time
  * (CLOCK_THREAD_CPUTIME_ID; the fit is single-threaded), so that waiting for a core on a
  * loaded machine is not counted; the fresh processes are timed by the wall clock too, as the
- * goal asks. --quick runs the 1x set and the fresh processes only.
- * Goals: 10x the people costs <= 10.5x; `slopewalk fit` on the default set <= 0.5 s wall in a
- * fresh process. Not a test: it prints, and exits 1 only when something fails to run. */
+ * target is stated. --quick runs the 1x set and the fresh processes only.
+ * It prints whether the targets hold: 10x the people costs <= 10.5x; `slopewalk fit` on the
+ * default set <= 0.5 s wall in a fresh process. Not a test: it prints, and exits 1 only when
+ * something fails to run. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, clock_gettime, getrusage */
 #include <math.h>
 #include <stdio.h>

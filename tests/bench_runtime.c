@@ -13,8 +13,8 @@
  * - the same work done the straightforward way (below), in the same run, as a ratio;
  * - the time to bind a cycle (sw_walk_create) and the memory per character and per walk
  *   (the blocks' sizes, counted by the desc's allocator).
- * Goal: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
- * straightforward. A checksum of every output is printed so nothing is optimised away. */
+ * It prints whether the runtime's two targets hold: <= 150 ns per character-frame with channel
+ * output (66 channels), and >= 3x faster than straightforward. A checksum of every output is printed so nothing is optimised away. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -76,8 +76,8 @@ static sw_model *default_model(void) {
 }
 
 /* ---------------------------------------------------------------------------------------
- * The straightforward implementation: what one writes from METHOD.md without thinking about
- * cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
+ * The straightforward implementation: what one writes from docs/method.md#4-the-difference-vector
+ * and #5-timing without thinking about cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
  * time found by a linear scan of tau from its start; for every channel the sum over the
  * selected components of slope_k x slope x e_k(r), each e_k interpolated between reference
  * frames.
