@@ -261,6 +261,30 @@ END_TEST
  * Feet on the belt
  * ---------------------------------------------------------------------------------------- */
 
+/* Frames f0..f1 of a walk's world poses w (21 joints a frame), where one foot carries the body
+ * alone: its lowest sole point moves backward along the belt (over 0.3 m/s) at one steady
+ * speed (within 2 % and 0.5 cm/s), the frames where the other foot's dip lifts it aside. */
+static void assert_rides_the_belt(const sw_joint_world *w, int f0, int f1, int foot, int toe, double slope,
+                                  double frame_time) {
+    const double a = slope * PI / 180.0;
+    double v0 = 0.0;
+    int nv = 0;
+    for (int f = f0; f < f1; f++) {
+        if (sole_low(w + (size_t)f * 21, foot, toe, slope) > 0.01 || sole_low(w + (size_t)(f + 1) * 21, foot, toe, slope) > 0.01)
+            continue; /* lifted by the other foot's dip: not riding the belt */
+        float h0[3][3], h1[3][3];
+        sole_points(w + (size_t)f * 21, foot, toe, h0);
+        sole_points(w + (size_t)(f + 1) * 21, foot, toe, h1);
+        int k = 0; /* the point on the belt at the step's end: the foot rolls over heel and ball */
+        for (int q = 1; q < 3; q++)
+            if (belt_height(h1[q], slope) < belt_height(h1[k], slope)) k = q;
+        double along = ((double)(h1[k][1] - h0[k][1]) * sin(a) + (double)(h1[k][2] - h0[k][2]) * cos(a)) / frame_time;
+        if (nv++ == 0) v0 = along;
+        ck_assert_double_lt(along, -30.0);                            /* backward, > 0.3 m/s */
+        ck_assert_double_lt(fabs(along - v0), 0.02 * fabs(v0) + 0.5); /* steady */
+    }
+}
+
 /*
  * Every person, uphill, level and downhill to the range ends (docs/generator.md, "Walks from
  * sagittal curves"). The root is placed so that the lowest sole point of either foot lies on
@@ -282,7 +306,7 @@ START_TEST(test_belt_contact) {
     double worst_below = 0.0, worst_low = 0.0, worst_float = 0.0, worst_share = 1.0;
     for (int p = 0; p < 6; p++) {
         for (size_t si = 0; si < sizeof slopes / sizeof slopes[0]; si++) {
-            double slope = slopes[si], a = slope * PI / 180.0;
+            double slope = slopes[si];
             sw_gen_contacts c;
             sw_bvh b = walk_of(&d, p, slope, &c);
             const sw_skeleton *s = &b.skeleton;
@@ -322,26 +346,9 @@ START_TEST(test_belt_contact) {
                                       p, slope, f, side, h);
                     }
                 }
-                /* the right foot alone on the belt: its lowest point's speed along the belt */
-                int f0 = c0 + (int)ceil(0.20 * n), f1 = c0 + (int)(0.40 * n);
-                double v0 = 0.0;
-                int nv = 0;
-                for (int f = f0; f < f1; f++) {
-                    if (sole_low(w + (size_t)f * 21, feet[1], toes[1], slope) > 0.01 ||
-                        sole_low(w + (size_t)(f + 1) * 21, feet[1], toes[1], slope) > 0.01)
-                        continue; /* lifted by the other foot's dip: not riding the belt */
-                    float h0[3][3], h1[3][3];
-                    sole_points(w + (size_t)f * 21, feet[1], toes[1], h0);
-                    sole_points(w + (size_t)(f + 1) * 21, feet[1], toes[1], h1);
-                    int k = 0; /* the point on the belt at the step's end: the foot rolls over heel and ball */
-                    for (int q = 1; q < 3; q++)
-                        if (belt_height(h1[q], slope) < belt_height(h1[k], slope)) k = q;
-                    double along = ((double)(h1[k][1] - h0[k][1]) * sin(a) + (double)(h1[k][2] - h0[k][2]) * cos(a)) /
-                                   b.frame_time;
-                    if (nv++ == 0) v0 = along;
-                    ck_assert_double_lt(along, -30.0);                         /* backward, > 0.3 m/s */
-                    ck_assert_double_lt(fabs(along - v0), 0.02 * fabs(v0) + 0.5); /* steady */
-                }
+                /* the right foot alone on the belt */
+                assert_rides_the_belt(w, c0 + (int)ceil(0.20 * n), c0 + (int)(0.40 * n), feet[1], toes[1], slope,
+                                      b.frame_time);
             }
             double share = frames ? (double)on / frames : 1.0;
             if (share < worst_share) worst_share = share;
@@ -361,6 +368,43 @@ END_TEST
 /* ------------------------------------------------------------------------------------------
  * The true contacts
  * ---------------------------------------------------------------------------------------- */
+
+/* The median interval between consecutive contacts, in frames; every interval within 10 % of
+ * it and the contacts increasing. */
+static double median_contact_interval(const sw_gen_contacts *c) {
+    int iv[64] = {0}, n = 0;
+    for (int i = 0; i + 1 < c->count && n < 64; i++) {
+        ck_assert_int_gt(c->frames[i + 1], c->frames[i]);
+        iv[n++] = c->frames[i + 1] - c->frames[i];
+    }
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && iv[j] < iv[j - 1]; j--) {
+            int t = iv[j];
+            iv[j] = iv[j - 1];
+            iv[j - 1] = t;
+        }
+    double median = iv[n / 2];
+    for (int i = 0; i < n; i++) ck_assert_double_lt(fabs(iv[i] - median), 0.10 * median);
+    return median;
+}
+
+/* The period of channel `knee`, in frames: its autocorrelation's peak between 0.6 s and 1.5
+ * contact spacings (the peaks at whole multiples of the period are as high as the first, the
+ * cycles' own offsets varying at random). */
+static int knee_period(const sw_bvh *b, int knee, double median) {
+    double mean = 0.0;
+    for (int f = 0; f < b->frame_count; f++) mean += b->values[(size_t)f * 66 + (size_t)knee] / b->frame_count;
+    int best = 0;
+    double best_r = -1e30;
+    for (int lag = (int)(0.6 / b->frame_time); lag <= (int)(1.5 * median); lag++) {
+        double r = 0.0;
+        for (int f = 0; f + lag < b->frame_count; f++)
+            r += (b->values[(size_t)f * 66 + (size_t)knee] - mean) * (b->values[(size_t)(f + lag) * 66 + (size_t)knee] - mean);
+        r /= (b->frame_count - lag);
+        if (r > best_r) best_r = r, best = lag;
+    }
+    return best;
+}
 
 /*
  * Spacing: the median contact interval agrees within 3 % with the period of the right knee
@@ -391,33 +435,8 @@ START_TEST(test_contacts) {
             int knee = rot_channel(s, "RightLeg", 0);
             int foot = sw_skeleton_find_joint(s, "RightFoot"), toe = sw_skeleton_find_joint(s, "RightToe");
             ck_assert_int_ge(c.count, 8);
-            int iv[64] = {0}, n = 0;
-            for (int i = 0; i + 1 < c.count && n < 64; i++) {
-                ck_assert_int_gt(c.frames[i + 1], c.frames[i]);
-                iv[n++] = c.frames[i + 1] - c.frames[i];
-            }
-            for (int i = 1; i < n; i++)
-                for (int j = i; j > 0 && iv[j] < iv[j - 1]; j--) {
-                    int t = iv[j];
-                    iv[j] = iv[j - 1];
-                    iv[j - 1] = t;
-                }
-            double median = iv[n / 2];
-            for (int i = 0; i < n; i++) ck_assert_double_lt(fabs(iv[i] - median), 0.10 * median);
-            /* autocorrelation period of the knee */
-            double mean = 0.0;
-            for (int f = 0; f < b.frame_count; f++) mean += b.values[(size_t)f * 66 + (size_t)knee] / b.frame_count;
-            int best = 0;
-            double best_r = -1e30;
-            /* between 0.6 s and 1.5 contact spacings: the peaks at whole multiples of the period
-             * are as high as the first, the cycles' own offsets varying at random */
-            for (int lag = (int)(0.6 / b.frame_time); lag <= (int)(1.5 * median); lag++) {
-                double r = 0.0;
-                for (int f = 0; f + lag < b.frame_count; f++)
-                    r += (b.values[(size_t)f * 66 + (size_t)knee] - mean) * (b.values[(size_t)(f + lag) * 66 + (size_t)knee] - mean);
-                r /= (b.frame_count - lag);
-                if (r > best_r) best_r = r, best = lag;
-            }
+            double median = median_contact_interval(&c);
+            int best = knee_period(&b, knee, median);
             ck_assert_msg(fabs(best - median) < 0.03 * median, "person %d slope %g: knee period %d frames, contacts %g",
                           p, slope, best, median);
             /* heel position around each contact */

@@ -795,19 +795,19 @@ static void write_example(const char *dir, const char *name, const sw_plot *plot
     free(svg);
 }
 
-START_TEST(test_report_figures) {
-    char tmp[64];
-    const char *dir = getenv("SW_SVG_EXAMPLES");
-    int keep = dir && dir[0];
-    if (keep) mkdir(dir, 0777);
-    else dir = sw_test_temp_dir(tmp, sizeof tmp);
-    ck_assert_ptr_nonnull(dir);
+/* The report's five figures drawn from made-up but shaped data (a person's scores, a
+ * geometric spectrum, correlations across the +-0.7 lines, a line through the averages, the
+ * cycle durations), each written and checked by write_example. */
+enum { PERSONS = 5, CYCLES = 12, SLOPES = 5, COMPONENTS = 10 };
+static const char *const persons[PERSONS] = {"person 1", "person 2", "person 3", "person 4", "person 5"};
+static const double slopes[SLOPES] = {-10, -5, 0, 5, 10};
+static const double fit_x[2] = {-10, 10};
 
-    enum { PERSONS = 5, CYCLES = 12, SLOPES = 5, COMPONENTS = 10 };
-    static const char *const persons[PERSONS] = {"person 1", "person 2", "person 3", "person 4",
-                                                 "person 5"};
-    static const double slopes[SLOPES] = {-10, -5, 0, 5, 10};
+static void component_numbers(double comp[COMPONENTS]) {
+    for (int k = 0; k < COMPONENTS; k++) comp[k] = k + 1;
+}
 
+static void figure_pca_scores(const char *dir) {
     /* 1. PCA scores, components 1 and 2, one series per person. */
     double px[PERSONS][CYCLES], py[PERSONS][CYCLES];
     sw_plot_series scatter[PERSONS];
@@ -822,10 +822,13 @@ START_TEST(test_report_figures) {
                     .y_label = "component 2 score", .series = scatter, .series_count = PERSONS};
     write_example(dir, "1_pca_scores", &fig1);
 
+}
+
+static void figure_contribution(const char *dir) {
     /* 2. Contribution and cumulative contribution per component. */
     double comp[COMPONENTS], contrib[COMPONENTS], cumul[COMPONENTS], sum = 0;
+    component_numbers(comp);
     for (int k = 0; k < COMPONENTS; k++) {
-        comp[k] = k + 1;
         contrib[k] = 100.0 * 0.38 * pow(0.62, k); /* a geometric spectrum: sums to 99.2 */
         sum += contrib[k];
         cumul[k] = sum;
@@ -840,6 +843,11 @@ START_TEST(test_report_figures) {
                     .x_integer_ticks = 1};
     write_example(dir, "2_contribution", &fig2);
 
+}
+
+static void figure_pearson_r(const char *dir) {
+    double comp[COMPONENTS];
+    component_numbers(comp);
     /* 3. Pearson r between slope and each component's score, with the +-0.7 thresholds. */
     static const double r[COMPONENTS] = {0.93, -0.41, 0.78, 0.12, -0.74, 0.05, -0.22, 0.31, -0.08, 0.15};
     static const double thresholds[] = {-0.7, 0.7};
@@ -851,6 +859,9 @@ START_TEST(test_report_figures) {
                     .y_min = -1, .y_max = 1};
     write_example(dir, "3_pearson_r", &fig3);
 
+}
+
+static void figure_score_vs_slope(const char *dir) {
     /* 4. Component 1 score against slope: each person, their average, the fitted line. */
     double score[PERSONS][SLOPES], avg[SLOPES] = {0};
     sw_plot_series fig4_series[PERSONS + 2];
@@ -862,7 +873,7 @@ START_TEST(test_report_figures) {
         fig4_series[p] = (sw_plot_series){.label = persons[p], .x = slopes, .y = score[p],
                                           .count = SLOPES};
     }
-    double fit_x[2] = {-10, 10}, fit_y[2];
+    double fit_y[2];
     {
         double mx = 0, my = 0, sxy = 0, sxx = 0;
         for (int k = 0; k < SLOPES; k++) mx += slopes[k] / SLOPES, my += avg[k] / SLOPES;
@@ -881,6 +892,9 @@ START_TEST(test_report_figures) {
                     .series_count = PERSONS + 2};
     write_example(dir, "4_score_vs_slope", &fig4);
 
+}
+
+static void figure_duration_vs_slope(const char *dir) {
     /* 5. Cycle duration against slope with its fitted line. */
     double sx[PERSONS * SLOPES], dur[PERSONS * SLOPES], dfit[2];
     for (int i = 0; i < PERSONS * SLOPES; i++) {
@@ -897,6 +911,20 @@ START_TEST(test_report_figures) {
                     .y_label = "cycle duration (s)", .series = fig5_series, .series_count = 2};
     write_example(dir, "5_duration_vs_slope", &fig5);
 
+}
+
+START_TEST(test_report_figures) {
+    char tmp[64];
+    const char *dir = getenv("SW_SVG_EXAMPLES");
+    int keep = dir && dir[0];
+    if (keep) mkdir(dir, 0777);
+    else dir = sw_test_temp_dir(tmp, sizeof tmp);
+    ck_assert_ptr_nonnull(dir);
+    figure_pca_scores(dir);
+    figure_contribution(dir);
+    figure_pearson_r(dir);
+    figure_score_vs_slope(dir);
+    figure_duration_vs_slope(dir);
     if (!keep) ck_assert_int_eq(sw_test_remove_dir(dir), 0);
 }
 END_TEST

@@ -154,6 +154,98 @@ static double expected_period(const sw_model *model, const sw_walk *walk, float 
     return wi.duration * ratio;
 }
 
+/* Character i of the soak: its stream kind, its binding (one in 100 binds its own cycle) and
+ * the options that stream exercises. Returns 0 when the runtime refuses it. */
+static int player_make(player *p, long i, const sw_model *model, sw_walk *walk, const sw_walk_desc *wd) {
+    p->kind = (int)(i % KIND_COUNT);
+    p->rng = 0x9E3779B97F4A7C15ull * (uint64_t)(i + 1);
+    p->slope = constant_slopes[(i / KIND_COUNT) % CONSTANT_SLOPES];
+    p->dt = p->kind == CONSTANT_144 ? 1.0f / 144.0f : 1.0f / 60.0f;
+    sw_character_desc cd = {0};
+    int constant = p->kind == CONSTANT_60 || p->kind == CONSTANT_144;
+    sw_walk_desc own = *wd;
+    if (i % 100 == 99) cd.bind = &own; /* its own binding */
+    else cd.walk = walk;
+    cd.smoothing_time = constant ? 0.0f : (i / KIND_COUNT) % 3 == 0 ? 0.0f : (i / KIND_COUNT) % 3 == 1 ? 0.2f : 5.0f;
+    cd.limits = (i / 3) % 2;
+    cd.extrapolation = (i / 5) % 3 == 0 ? 0.0f : (i / 5) % 3 == 1 ? 1.0f : 3.0f;
+    if (constant) cd.extrapolation = 0.0f; /* 27.5 is then within 1.5 x 20 */
+    cd.start_phase = (float)((i * 7919) % 1000) / 1000.0f;
+    cd.start_slope = constant ? p->slope : 0.0f;
+    cd.allocator = counting;
+    sw_result r = sw_character_create(model, &cd, &p->ch);
+    if (r != SW_OK) {
+        fprintf(stderr, "soak_runtime: sw_character_create %ld: %s\n", i, sw_result_string(r));
+        return 0;
+    }
+    p->start_phase = cd.start_phase;
+    p->last_phase = cd.start_phase;
+    return 1;
+}
+
+/* One frame of one character: update, every output checked; the quaternion and additive
+ * outputs when `extra`. pose and quat hold C and 4 J floats. */
+static void player_frame(player *p, long f, int extra, float *pose, size_t C, float *quat, size_t J, counts *n) {
+    float slope, dt;
+    frame_input(p, f, &slope, &dt);
+    if (sw_character_update(p->ch, dt, slope) != SW_OK) n->errors++;
+    if (sw_character_pose(p->ch, pose, C) != SW_OK) n->errors++;
+    n->non_finite += !finite_all(pose, C);
+    n->values += C;
+    sw_character_state st;
+    sw_character_get_state(p->ch, &st);
+    n->phase_out += !(st.phase >= 0.0f && st.phase < 1.0f);
+    n->state_bad += !(isfinite(st.slope) && isfinite(st.cycle_duration) && st.cycle_duration > 0.0f &&
+                      isfinite(st.time_scale) && st.time_scale > 0.0f && isfinite(st.root_speed));
+    p->wraps += st.phase < p->last_phase;
+    p->last_phase = st.phase;
+    if (extra) {
+        float root[3];
+        if (sw_character_pose_quat(p->ch, quat, 4 * J, root) != SW_OK) n->errors++;
+        n->non_finite += !finite_all(quat, 4 * J) + !finite_all(root, 3);
+        if (sw_character_pose_additive(p->ch, SW_ADDITIVE_PRE_MULTIPLY, quat, 4 * J, root) != SW_OK) n->errors++;
+        n->non_finite += !finite_all(quat, 4 * J) + !finite_all(root, 3);
+        n->quat_checks += 2;
+    }
+}
+
+/* The drift check of a constant stream after `frames` frames: its phase against the one the
+ * cycle line predicts. */
+static void player_check_drift(const player *p, const sw_model *model, const sw_walk *walk, long frames, counts *n) {
+    sw_character_state st;
+    sw_character_get_state(p->ch, &st);
+    double period = expected_period(model, walk, p->slope);
+    double cycles = p->start_phase + (double)frames * (double)p->dt / period;
+    double want = cycles - floor(cycles);
+    double error = fabs((double)st.phase - want);
+    if (error > 0.5) error = 1.0 - error; /* across the wrap */
+    n->drift_checked++;
+    if (error > n->drift_max) n->drift_max = error;
+    /* the float state.phase carries 6e-8; the double phase inside, ~1e-11 after 1e5 frames */
+    n->drift_failed += error > 1e-6;
+    n->wraps_failed += p->wraps != (long)floor(cycles) && fabs(cycles - floor(cycles + 0.5)) > 1e-6;
+}
+
+/* The soak's figures; returns 1 when every check is clean. */
+static int print_counts(const counts *n, double seconds, uint64_t loop_allocations) {
+    printf("character-frames:            %llu (%.1f s, %.0f ns each)\n", (unsigned long long)n->frames, seconds,
+           1e9 * seconds / (double)n->frames);
+    printf("channel values checked:      %llu, not finite: %llu\n", (unsigned long long)n->values,
+           (unsigned long long)n->non_finite);
+    printf("quaternion/additive poses:   %llu checked\n", (unsigned long long)n->quat_checks);
+    printf("phase outside [0, 1):        %llu\n", (unsigned long long)n->phase_out);
+    printf("state not finite or <= 0:    %llu\n", (unsigned long long)n->state_bad);
+    printf("calls that returned errors:  %llu\n", (unsigned long long)n->errors);
+    printf("drift, constant streams:     %llu checked, largest phase error %.2e cycles, %llu over 1e-6, "
+           "%llu wrap counts off\n", (unsigned long long)n->drift_checked, n->drift_max,
+           (unsigned long long)n->drift_failed, (unsigned long long)n->wraps_failed);
+    printf("allocations during the loop: %llu\n", (unsigned long long)loop_allocations);
+    int clean = n->non_finite == 0 && n->phase_out == 0 && n->state_bad == 0 && n->errors == 0 &&
+                n->drift_failed == 0 && n->wraps_failed == 0 && loop_allocations == 0 && n->drift_checked > 0;
+    printf("%s\n", clean ? "clean" : "NOT CLEAN");
+    return clean;
+}
+
 int main(int argc, char **argv) {
     long count = argc > 1 ? atol(argv[1]) : 10000, frames = argc > 2 ? atol(argv[2]) : 100000;
     if (count < KIND_COUNT || frames < 1) {
@@ -181,32 +273,8 @@ int main(int argc, char **argv) {
     player *players = calloc((size_t)count, sizeof *players);
     float *pose = malloc(C * sizeof *pose), *quat = malloc(4 * J * sizeof *quat);
     if (!players || !pose || !quat) return 1;
-    for (long i = 0; i < count; i++) {
-        player *p = &players[i];
-        p->kind = (int)(i % KIND_COUNT);
-        p->rng = 0x9E3779B97F4A7C15ull * (uint64_t)(i + 1);
-        p->slope = constant_slopes[(i / KIND_COUNT) % CONSTANT_SLOPES];
-        p->dt = p->kind == CONSTANT_144 ? 1.0f / 144.0f : 1.0f / 60.0f;
-        sw_character_desc cd = {0};
-        int constant = p->kind == CONSTANT_60 || p->kind == CONSTANT_144;
-        sw_walk_desc own = wd;
-        if (i % 100 == 99) cd.bind = &own; /* its own binding */
-        else cd.walk = walk;
-        cd.smoothing_time = constant ? 0.0f : (i / KIND_COUNT) % 3 == 0 ? 0.0f : (i / KIND_COUNT) % 3 == 1 ? 0.2f : 5.0f;
-        cd.limits = (i / 3) % 2;
-        cd.extrapolation = (i / 5) % 3 == 0 ? 0.0f : (i / 5) % 3 == 1 ? 1.0f : 3.0f;
-        if (constant) cd.extrapolation = 0.0f; /* 27.5 is then within 1.5 x 20 */
-        cd.start_phase = (float)((i * 7919) % 1000) / 1000.0f;
-        cd.start_slope = constant ? p->slope : 0.0f;
-        cd.allocator = counting;
-        r = sw_character_create(model, &cd, &p->ch);
-        if (r != SW_OK) {
-            fprintf(stderr, "soak_runtime: sw_character_create %ld: %s\n", i, sw_result_string(r));
-            return 1;
-        }
-        p->start_phase = cd.start_phase;
-        p->last_phase = cd.start_phase;
-    }
+    for (long i = 0; i < count; i++)
+        if (!player_make(&players[i], i, model, walk, &wd)) return 1;
     printf("soak: %ld characters x %ld frames, %zu channels, %zu joints; %d stream kinds:\n", count, frames, C, J, KIND_COUNT);
     for (int k = 0; k < KIND_COUNT; k++) printf("  %d: %s\n", k, kind_names[k]);
     fflush(stdout); /* stdout's buffer exists from here on: nothing allocates in the loop */
@@ -217,69 +285,16 @@ int main(int argc, char **argv) {
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     for (long f = 0; f < frames; f++) {
-        int extra = f % 64 == 0;
-        for (long i = 0; i < count; i++) {
-            player *p = &players[i];
-            float slope, dt;
-            frame_input(p, f, &slope, &dt);
-            if (sw_character_update(p->ch, dt, slope) != SW_OK) n.errors++;
-            if (sw_character_pose(p->ch, pose, C) != SW_OK) n.errors++;
-            n.non_finite += !finite_all(pose, C);
-            n.values += C;
-            sw_character_state st;
-            sw_character_get_state(p->ch, &st);
-            n.phase_out += !(st.phase >= 0.0f && st.phase < 1.0f);
-            n.state_bad += !(isfinite(st.slope) && isfinite(st.cycle_duration) && st.cycle_duration > 0.0f &&
-                             isfinite(st.time_scale) && st.time_scale > 0.0f && isfinite(st.root_speed));
-            p->wraps += st.phase < p->last_phase;
-            p->last_phase = st.phase;
-            if (extra) {
-                float root[3];
-                if (sw_character_pose_quat(p->ch, quat, 4 * J, root) != SW_OK) n.errors++;
-                n.non_finite += !finite_all(quat, 4 * J) + !finite_all(root, 3);
-                if (sw_character_pose_additive(p->ch, SW_ADDITIVE_PRE_MULTIPLY, quat, 4 * J, root) != SW_OK) n.errors++;
-                n.non_finite += !finite_all(quat, 4 * J) + !finite_all(root, 3);
-                n.quat_checks += 2;
-            }
-        }
+        for (long i = 0; i < count; i++) player_frame(&players[i], f, f % 64 == 0, pose, C, quat, J, &n);
         n.frames += (uint64_t)count;
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     uint64_t loop_allocations = allocations - allocations_before;
-
-    /* The drift check of the constant streams. */
-    for (long i = 0; i < count; i++) {
-        player *p = &players[i];
-        if (p->kind != CONSTANT_60 && p->kind != CONSTANT_144) continue;
-        sw_character_state st;
-        sw_character_get_state(p->ch, &st);
-        double period = expected_period(model, walk, p->slope);
-        double cycles = p->start_phase + (double)frames * (double)p->dt / period;
-        double want = cycles - floor(cycles);
-        double error = fabs((double)st.phase - want);
-        if (error > 0.5) error = 1.0 - error; /* across the wrap */
-        n.drift_checked++;
-        if (error > n.drift_max) n.drift_max = error;
-        /* the float state.phase carries 6e-8; the double phase inside, ~1e-11 after 1e5 frames */
-        n.drift_failed += error > 1e-6;
-        n.wraps_failed += p->wraps != (long)floor(cycles) && fabs(cycles - floor(cycles + 0.5)) > 1e-6;
-    }
+    for (long i = 0; i < count; i++)
+        if (players[i].kind == CONSTANT_60 || players[i].kind == CONSTANT_144)
+            player_check_drift(&players[i], model, walk, frames, &n);
     double seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    printf("character-frames:            %llu (%.1f s, %.0f ns each)\n", (unsigned long long)n.frames, seconds,
-           1e9 * seconds / (double)n.frames);
-    printf("channel values checked:      %llu, not finite: %llu\n", (unsigned long long)n.values,
-           (unsigned long long)n.non_finite);
-    printf("quaternion/additive poses:   %llu checked\n", (unsigned long long)n.quat_checks);
-    printf("phase outside [0, 1):        %llu\n", (unsigned long long)n.phase_out);
-    printf("state not finite or <= 0:    %llu\n", (unsigned long long)n.state_bad);
-    printf("calls that returned errors:  %llu\n", (unsigned long long)n.errors);
-    printf("drift, constant streams:     %llu checked, largest phase error %.2e cycles, %llu over 1e-6, "
-           "%llu wrap counts off\n", (unsigned long long)n.drift_checked, n.drift_max,
-           (unsigned long long)n.drift_failed, (unsigned long long)n.wraps_failed);
-    printf("allocations during the loop: %llu\n", (unsigned long long)loop_allocations);
-    int clean = n.non_finite == 0 && n.phase_out == 0 && n.state_bad == 0 && n.errors == 0 && n.drift_failed == 0 &&
-                n.wraps_failed == 0 && loop_allocations == 0 && n.drift_checked > 0;
-    printf("%s\n", clean ? "clean" : "NOT CLEAN");
+    int clean = print_counts(&n, seconds, loop_allocations);
 
     for (long i = 0; i < count; i++) sw_character_destroy(players[i].ch);
     free(players);
