@@ -16,9 +16,9 @@
  * - the foot IK's cost per character-frame on top of update + sw_character_pose_quat (both feet
  *   on a plane of the slope, the character moved by its root motion), and the contact query's
  *   (sw_character_contacts), for 100 characters sharing one walk bound with its feet.
- * Goals: <= 150 ns per character-frame with channel output (66 channels), >= 3x faster than
- * straightforward; the foot IK <= 100 ns on top of the pose. A checksum of every output is
- * printed so nothing is optimised away. */
+ * It prints whether the runtime's targets hold: <= 150 ns per character-frame with channel
+ * output (66 channels), >= 3x faster than straightforward, and the foot IK <= 100 ns on top of
+ * the pose. A checksum of every output is printed so nothing is optimised away. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -80,8 +80,8 @@ static sw_model *default_model(void) {
 }
 
 /* ---------------------------------------------------------------------------------------
- * The straightforward implementation: what one writes from METHOD.md without thinking about
- * cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
+ * The straightforward implementation: what one writes from docs/method.md#4-the-difference-vector
+ * and #5-timing without thinking about cost. Per frame: the phase from the cycle line; the own cycle interpolated; the reference
  * time found by a linear scan of tau from its start; for every channel the sum over the
  * selected components of slope_k x slope x e_k(r), each e_k interpolated between reference
  * frames.

@@ -3,12 +3,10 @@
  * significant digits by default), a hand-built skeleton with every channel layout and a
  * joint order that is not depth-first, the output's shape, argument checks and I/O errors.
  */
-#define _POSIX_C_SOURCE 200809L /* access, rmdir */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "test_util.h"
 
@@ -298,8 +296,7 @@ START_TEST(test_io_errors) {
     ck_assert_int_eq(sw_bvh_write_file(&in, path, NULL, &err), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_int_eq(sw_bvh_read_file(path, NULL, &back, &err), SW_OK);
     sw_bvh_free(&back);
-    remove(path);
-    rmdir(dir);
+    ck_assert_int_eq(sw_test_remove_dir(dir), 0);
     sw_bvh_free(&in);
 }
 END_TEST
@@ -308,8 +305,11 @@ Suite *sw_bvh_write_suite(void) {
     int files = 0;
     while (sw_test_cmu_all[files]) files++;
     Suite *s = suite_create("bvh_write");
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_add_loop_test(cmu, test_cmu_round_trip, 0, files);
+    suite_add_tcase(s, cmu);
     TCase *tc = tcase_create("write");
-    tcase_add_loop_test(tc, test_cmu_round_trip, 0, files);
     tcase_add_test(tc, test_hand_built_round_trip);
     tcase_add_test(tc, test_output_shape);
     tcase_add_test(tc, test_invalid_input);

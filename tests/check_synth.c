@@ -229,8 +229,8 @@ START_TEST(another_skeleton_is_refused) {
     snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightThigh");
     ck_assert_int_eq(sw_synth(g_model, &copy, &o, &out, &res, &err), SW_ERROR_LAYOUT_MISMATCH);
     ck_assert_msg(strstr(err.message, "joint 17 is named 'RightThigh', the model's 'RightUpLeg'"), "%s", err.message);
-    /* the same joints with one channel order changed: the channel is named (issue 10 saw
-     * "differs in name, parent or channels" for a difference in the channels alone) */
+    /* the same joints with one channel order changed: the channel is named, not only
+     * "differs in name, parent or channels" */
     snprintf(copy.skeleton.joints[17].name, SW_NAME_MAX, "RightUpLeg");
     sw_channel_type first = copy.skeleton.joints[17].channels[0];
     copy.skeleton.joints[17].channels[0] = copy.skeleton.joints[17].channels[1];
@@ -612,7 +612,6 @@ Suite *sw_synth_suite(void) {
     tcase_add_unchecked_fixture(tc, setup_model, teardown_model);
     tcase_add_test(tc, slope_0_reproduces_a_treadmill_walk);
     tcase_add_test(tc, slope_0_reproduces_an_overground_walk);
-    tcase_add_test(tc, another_skeleton_is_refused);
     tcase_add_test(tc, bad_options_are_refused);
     tcase_add_test(tc, frames_follow_the_cycle_and_the_root_travels_on);
     tcase_add_test(tc, extrapolation_is_clamped);
@@ -626,5 +625,11 @@ Suite *sw_synth_suite(void) {
     tcase_add_test(blender, per_joint_positions_pass_through_synth);
     tcase_add_test(blender, cli_synth_of_a_z_up_walk_writes_z_up);
     suite_add_tcase(s, blender);
+    TCase *cmu = tcase_create("cmu");
+    tcase_set_tags(cmu, SW_TEST_CMU_TAG);
+    tcase_set_timeout(cmu, 120);
+    tcase_add_unchecked_fixture(cmu, setup_model, teardown_model);
+    tcase_add_test(cmu, another_skeleton_is_refused);
+    suite_add_tcase(s, cmu);
     return s;
 }
