@@ -6,6 +6,7 @@
 
 #include "allocator.h"
 #include "desc.h"
+#include "loop.h"
 #include "walk_internal.h"
 
 /* The side a slope uses (downhill below 0), or NULL when the model lacks it. */
@@ -22,6 +23,15 @@ static double duration_ratio(const sw_model *model, float slope) {
     const sw_model_side *side = side_of(model, slope);
     if (!side || slope == 0.0f) return 1.0;
     double ratio = (side->cycle_intercept + side->cycle_slope * (double)slope) / side->cycle_intercept;
+    return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
+}
+
+/* stride(slope) / stride(0) from the model's stride line, kept within [1/4, 4] as the
+ * duration ratio is; 1 where the model carries no stride line. */
+static double stride_ratio(const sw_model *model, float slope) {
+    const sw__gait_lines *g = &model->gait[slope < 0.0f ? 1 : 0];
+    if (!g->known || slope == 0.0f) return 1.0;
+    double ratio = (g->lines.stride_intercept + g->lines.stride_slope * (double)slope) / g->lines.stride_intercept;
     return ratio < 0.25 ? 0.25 : ratio > 4.0 ? 4.0 : ratio;
 }
 
@@ -79,7 +89,7 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
     sw_character_desc d;
     sw_walk_desc bind;
     sw_result r = read_desc(model, desc, &d, &bind);
-    if (r == SW_OK && d.bind) r = sw__walk_check_values(&bind);
+    if (r == SW_OK && d.bind) r = sw__walk_check_values(model, &bind);
     if (r != SW_OK) return r;
     const int C = model->info.channel_count;
     sw_allocator a = sw__allocator_or_default(d.allocator);
@@ -118,7 +128,7 @@ sw_result sw_character_create(const sw_model *model, const sw_character_desc *de
             ch->hi[c] = hi + margin;
         }
     }
-    ch->phase = d.start_phase;
+    ch->phase = ch->phase_before = d.start_phase;
     float start = d.start_slope;
     ch->clamped = start > ch->slope_max || start < ch->slope_min;
     ch->requested = start;
@@ -162,6 +172,7 @@ static int step_slope(sw_character *ch, float dt, float slope) {
 
 /* Moves the phase by `cycles`, modulo 1, keeping it in [0, 1). */
 static void advance(sw_character *ch, double cycles) {
+    ch->phase_before = ch->phase;
     ch->phase += cycles;
     ch->phase -= floor(ch->phase);
     if (!(ch->phase >= 0.0 && ch->phase < 1.0)) ch->phase = 0.0;
@@ -169,12 +180,23 @@ static void advance(sw_character *ch, double cycles) {
 
 /* The whole update: the slope, then the phase by dt / T(slope). */
 static void update(sw_character *ch, float dt, float slope) {
-    if (step_slope(ch, dt, slope)) advance(ch, (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope)));
+    ch->last_step = 0.0;
+    ch->phase_before = ch->phase;
+    if (step_slope(ch, dt, slope)) {
+        ch->last_step = (double)dt / (ch->walk->duration * duration_ratio(ch->model, ch->slope));
+        advance(ch, ch->last_step);
+    }
 }
 
-static void set_phase(sw_character *ch, float phase) {
+/* Puts the phase at `phase` (modulo 1); the step it went is the difference taken the short
+ * way round, in [-1/2, 1/2). */
+static void set_phase(sw_character *ch, double phase) {
+    double before = ch->phase;
     ch->phase = 0.0;
-    advance(ch, (double)phase);
+    advance(ch, phase);
+    double step = ch->phase - before;
+    ch->last_step = step - floor(step + 0.5);
+    ch->phase_before = before;
 }
 
 sw_result sw_character_update(sw_character *ch, float dt, float slope) {
@@ -191,39 +213,43 @@ sw_result sw_character_update_slope(sw_character *ch, float dt, float slope) {
 
 sw_result sw_character_set_phase(sw_character *ch, float phase) {
     if (!ch || !isfinite(phase)) return SW_ERROR_INVALID_ARGUMENT;
-    set_phase(ch, phase);
+    set_phase(ch, (double)phase);
     return SW_OK;
 }
 
 sw_result sw_character_advance_phase(sw_character *ch, float delta) {
     if (!ch || !isfinite(delta)) return SW_ERROR_INVALID_ARGUMENT;
+    ch->last_step = (double)delta;
     advance(ch, (double)delta);
     return SW_OK;
 }
 
 sw_result sw_character_sync(sw_character *follower, const sw_character *leader) {
     if (!follower || !leader) return SW_ERROR_INVALID_ARGUMENT;
-    follower->phase = leader->phase;
+    set_phase(follower, leader->phase);
     return SW_OK;
 }
 
-/* The reference time (0..M-1) that own frame time t (0..N-1) stands for: tau^-1(t), starting
- * from the precomputed index of floor(t). */
-static double reference_time(const sw_walk *w, double t, int i) {
-    int m = w->ref_at[i];
-    const double *tau = w->tau;
-    while (m + 1 < w->ref_frames - 1 && tau[m + 1] <= t) m++;
-    double span = tau[m + 1] - tau[m];
-    double r = (double)m + (t - tau[m]) / span;
-    return r < 0.0 ? 0.0 : r > (double)(w->ref_frames - 1) ? (double)(w->ref_frames - 1) : r;
+/* The reference time (0..M-1) that own frame time t (0..N-1) stands for: w(t) = tau^-1(t),
+ * the monotone cubic Hermite through the walk's w(n) at frame i = floor(t). */
+static inline float reference_time(const sw_walk *w, float t, int i) {
+    float f = t - (float)i, f2 = f * f, f3 = f2 * f;
+    float h00 = 2.0f * f3 - 3.0f * f2 + 1.0f, h10 = f3 - 2.0f * f2 + f, h01 = 3.0f * f2 - 2.0f * f3, h11 = f3 - f2;
+    float r = h00 * w->ref_time[i] + h10 * w->ref_rate[i] + h01 * w->ref_time[i + 1] + h11 * w->ref_rate[i + 1];
+    float last = (float)(w->ref_frames - 1);
+    return r < 0.0f ? 0.0f : r > last ? last : r;
 }
 
-/* Where the pose at the current phase is sampled: the own frames around t = p (N - 1) and
- * the difference vector's reference frames around tau^-1(t), with their weights. */
+/* Where the pose at the current phase is sampled: four own frames around t = p (N - 1) and
+ * four reference frames of the difference vector around w(t), with their Catmull-Rom
+ * weights (the difference vector's already multiplied by the slope), so the pose is C1 in
+ * the phase, across frames and across the loop's seam. */
 typedef struct sample_at {
-    const float *a, *b;   /* own frames i and i + 1 */
-    const float *da, *db; /* D at reference frames m and m + 1; NULL when the slope adds nothing */
-    float f, g, slope;
+    const float *a;  /* own frame i - 1 (padded rows); frames i .. i + 2 follow at C apart */
+    const float *d;  /* D at reference frame m - 1 (padded rows); NULL when the slope adds nothing */
+    float wa[4], wd[4];
+    float lift;      /* added to the root's height: -ground(slope), so the pose's ground passes
+                        through the character's origin (sw_model_gait) */
 } sample_at;
 
 static inline void locate(const sw_character *ch, sample_at *s) {
@@ -232,43 +258,55 @@ static inline void locate(const sw_character *ch, sample_at *s) {
     double t = ch->phase * (double)(N - 1);
     int i = (int)t;
     if (i > N - 2) i = N - 2;
-    s->f = (float)(t - (double)i);
-    s->a = w->own + (size_t)i * (size_t)C;
-    s->b = s->a + C;
-    s->slope = ch->slope;
-    const float *dir = s->slope > 0.0f ? ch->model->direction[0] : s->slope < 0.0f ? ch->model->direction[1] : NULL;
-    s->da = s->db = NULL;
-    s->g = 0.0f;
-    if (dir) {
-        double r = reference_time(w, t, i);
+    sw__catmull_rom((float)(t - (double)i), s->wa);
+    s->a = w->own_padded + (size_t)i * (size_t)C;
+    const float slope = ch->slope;
+    const int side = slope > 0.0f ? 0 : slope < 0.0f ? 1 : -1;
+    s->d = NULL;
+    s->wd[0] = s->wd[1] = s->wd[2] = s->wd[3] = 0.0f;
+    s->lift = 0.0f;
+    if (side >= 0 && ch->model->gait[side].known) {
+        /* the curve is the data's within its range and extrapolates as far as the default
+         * extrapolation reaches (1.5 x), no farther: beyond, it holds its last value */
+        const sw_model_gait *g = &ch->model->gait[side].lines;
+        const sw_model_info *info = &ch->model->info;
+        double v = (double)slope, far = 1.5 * (side ? info->parameter_min : info->parameter_max);
+        if (side ? v < far : v > far) v = far;
+        s->lift = (float)(-(g->ground_linear * v + g->ground_square * v * v) * (double)w->ground_scale);
+    }
+    if (side >= 0 && ch->model->direction[side]) {
+        float r = reference_time(w, (float)t, i);
         int m = (int)r;
         if (m > w->ref_frames - 2) m = w->ref_frames - 2;
-        s->g = (float)(r - (double)m);
-        s->da = dir + (size_t)m * (size_t)C;
-        s->db = s->da + C;
+        sw__bspline(r - (float)m, s->wd);
+        for (int k = 0; k < 4; k++) s->wd[k] *= slope;
+        s->d = ch->model->direction_padded[side] + (size_t)m * (size_t)C;
     }
 }
 
 /* The level pose (the own cycle alone) of channels [c0, c0 + n) into out[0 .. n). */
-static inline void sample_level(const sample_at *s, int c0, int n, float *out) {
-    const float *a = s->a + c0, *b = s->b + c0;
-    const float f = s->f;
-    for (int k = 0; k < n; k++) out[k] = a[k] + f * (b[k] - a[k]);
+static inline void sample_level(const sw_character *ch, const sample_at *s, int c0, int n, float *out) {
+    const size_t C = (size_t)ch->walk->channels;
+    const float *a0 = s->a + c0, *a1 = a0 + C, *a2 = a1 + C, *a3 = a2 + C;
+    const float w0 = s->wa[0], w1 = s->wa[1], w2 = s->wa[2], w3 = s->wa[3];
+    for (int k = 0; k < n; k++) out[k] = w0 * a0[k] + w1 * a1[k] + w2 * a2[k] + w3 * a3[k];
 }
 
-/* The pose of channels [c0, c0 + n) into out[0 .. n): own(t) + slope D(tau^-1(t)), limited. */
+/* The pose of channels [c0, c0 + n) into out[0 .. n): own(t) + slope D(w(t)), limited. */
 static inline void sample_channels(const sw_character *ch, const sample_at *s, int c0, int n, float *out) {
-    if (!s->da) {
-        sample_level(s, c0, n, out);
+    if (!s->d) {
+        sample_level(ch, s, c0, n, out);
     } else {
-        const float *a = s->a + c0, *b = s->b + c0, *da = s->da + c0, *db = s->db + c0;
-        const float f = s->f, g = s->g, slope = s->slope;
-        for (int k = 0; k < n; k++) {
-            float own = a[k] + f * (b[k] - a[k]);
-            float delta = da[k] + g * (db[k] - da[k]);
-            out[k] = own + slope * delta;
-        }
+        const size_t C = (size_t)ch->walk->channels;
+        const float *a0 = s->a + c0, *a1 = a0 + C, *a2 = a1 + C, *a3 = a2 + C;
+        const float *d0 = s->d + c0, *d1 = d0 + C, *d2 = d1 + C, *d3 = d2 + C;
+        const float w0 = s->wa[0], w1 = s->wa[1], w2 = s->wa[2], w3 = s->wa[3];
+        const float g0 = s->wd[0], g1 = s->wd[1], g2 = s->wd[2], g3 = s->wd[3];
+        for (int k = 0; k < n; k++)
+            out[k] = (w0 * a0[k] + w1 * a1[k] + w2 * a2[k] + w3 * a3[k]) + (g0 * d0[k] + g1 * d1[k] + g2 * d2[k] + g3 * d3[k]);
     }
+    const int height = ch->model->root_height - c0;
+    if (height >= 0 && height < n) out[height] += s->lift;
     if (ch->limits) {
         const float *lo = ch->lo + c0, *hi = ch->hi + c0;
         for (int k = 0; k < n; k++) out[k] = fminf(fmaxf(out[k], lo[k]), hi[k]);
@@ -431,7 +469,7 @@ sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mo
     if (capacity / 4 < (size_t)J) return SW_ERROR_BUFFER_TOO_SMALL;
     sample_at s;
     locate(ch, &s);
-    if (!s.da) { /* the slope adds nothing: the full pose is the level pose */
+    if (!s.d) { /* the slope adds nothing: the full pose is the level pose */
         for (int j = 0; j < J; j++) {
             float *q = out_delta_rotations + 4 * (size_t)j;
             q[0] = q[1] = q[2] = 0.0f;
@@ -444,7 +482,7 @@ sw_result sw_character_pose_additive(const sw_character *ch, sw_additive_mode mo
     for (int j = 0, end, n; j < J; j = end) {
         int c0 = next_block(model, j, &end, &n);
         sample_channels(ch, &s, c0, n, full);
-        sample_level(&s, c0, n, level);
+        sample_level(ch, &s, c0, n, level);
         if (j == 0) {
             root_position(model, full, root_full);
             root_position(model, level, root_level);
@@ -471,8 +509,19 @@ sw_result sw_character_get_state(const sw_character *ch, sw_character_state *out
     out->slope = ch->slope;
     out->cycle_duration = (float)(ch->walk->duration * ratio);
     out->time_scale = (float)(1.0 / ratio);
-    out->root_speed = (float)((double)ch->walk->ground_speed / ratio);
+    out->root_speed = (float)((double)ch->walk->ground_speed * stride_ratio(ch->model, ch->slope) / ratio);
     out->clamped = ch->clamped;
+    return SW_OK;
+}
+
+sw_result sw_character_root_motion(const sw_character *ch, float out_displacement[3]) {
+    if (!ch || !out_displacement) return SW_ERROR_INVALID_ARGUMENT;
+    const sw_walk *w = ch->walk;
+    double stride = (double)w->ground_speed * w->duration * stride_ratio(ch->model, ch->slope);
+    double along = stride * ch->last_step, angle = (double)ch->slope * (3.14159265358979323846 / 180.0);
+    out_displacement[0] = 0.0f;
+    out_displacement[1] = (float)(along * sin(angle));
+    out_displacement[2] = (float)(along * cos(angle));
     return SW_OK;
 }
 
@@ -530,7 +579,7 @@ sw_result sw_pose_job_run(const sw_pose_job *job) {
         float slope = slopes ? slopes[i] : ch->requested;
         if (phases) {
             step_slope(ch, dt, slope);
-            set_phase(ch, phases[i]);
+            set_phase(ch, (double)phases[i]);
         } else {
             update(ch, dt, slope);
         }

@@ -4,6 +4,12 @@
 
 #include "slopewalk/slopewalk.h"
 
+/* The gait lines of one side (the GAIT section). */
+typedef struct sw__gait_lines {
+    int known; /* 0: the file has none for this side */
+    sw_model_gait lines;
+} sw__gait_lines;
+
 struct sw_model {
     sw_allocator allocator;      /* the one that allocated this block */
     sw_model_info info;
@@ -15,8 +21,12 @@ struct sw_model {
     float *ranges;               /* C x 2 */
     int side_count;
     sw_model_side sides[2];      /* in file order: uphill first */
-    float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k; or NULL */
+    float *direction[2];         /* by side number (0 up, 1 down): M x C, sum_k slope_k e_k closed at
+                                    the loop's seam (loop.h); or NULL */
+    float *direction_padded[2];  /* the same with a frame before and after ((M + 2) x C), for the cubic */
     int has_side[2];
+    sw__gait_lines gait[2];      /* by side number */
+    int root_height;             /* the root's Y position channel, or -1 */
 };
 
 /* The comparison behind sw_model_check_layout on a layout already read under the growth rule

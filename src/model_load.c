@@ -8,6 +8,7 @@
 #include "allocator.h"
 #include "crc32.h"
 #include "desc.h"
+#include "loop.h"
 #include "model_check.h"
 #include "model_format.h"
 #include "model_internal.h"
@@ -19,7 +20,7 @@ typedef struct section {
 } section;
 
 typedef struct parsed {
-    section meta, skel, refc, wght, mean, rang, side[2];
+    section meta, skel, refc, wght, mean, rang, side[2], gait;
     int side_seen[2];
     uint32_t channels, frames, joints, people, samples, side_count;
     double parameter_min, parameter_max, reference_duration, dtw_band, dtw_slope_factor;
@@ -96,6 +97,7 @@ static sw_result find_sections(const unsigned char *payload, uint64_t size, uint
         case SW_TAG_WGHT: slot = &m->wght; break;
         case SW_TAG_MEAN: slot = &m->mean; break;
         case SW_TAG_RANG: slot = &m->rang; break;
+        case SW_TAG_GAIT: slot = &m->gait; break;
         case SW_TAG_SIDE: {
             if (body < 4) return refuse(m, SW_ERROR_BAD_SECTION, "SIDE: %u bytes, too short for its side field", body);
             uint32_t side = sw__rd_u32(b);
@@ -382,6 +384,63 @@ static sw_result parse_arrays(parsed *m) {
     return SW_OK;
 }
 
+/* GAIT (optional): gait lines for sides the file has, each at most once; the ground curve
+ * at the largest slope a character may ask for within SW_MODEL_MAX_DELTA, as the difference
+ * vector is (the runtime lifts the pose by it). */
+static sw_result parse_gait(parsed *m) {
+    if (!m->gait.body) return SW_OK;
+    const unsigned char *b = m->gait.body;
+    if (m->gait.size < 4)
+        return refuse(m, SW_ERROR_BAD_SECTION, "GAIT: %u bytes, too short for its count field", m->gait.size);
+    uint32_t count = sw__rd_u32(b);
+    if (count < 1 || count > 2)
+        return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "GAIT, count: %u, a file has gait lines for 1 or 2 sides", count);
+    if (m->gait.size != 4u + count * SW_GAIT_PER_SIDE)
+        return refuse(m, SW_ERROR_BAD_SECTION, "GAIT: %u bytes, %u line%s take%s %u", m->gait.size, count,
+                      count == 1 ? "" : "s", count == 1 ? "s" : "", 4u + count * SW_GAIT_PER_SIDE);
+    static const char *const field[4] = {"stride_intercept", "stride_slope", "ground_linear", "ground_square"};
+    const double reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(m->parameter_min), fabs(m->parameter_max));
+    int seen[2] = {0, 0};
+    for (uint32_t i = 0; i < count; i++) {
+        const unsigned char *line = b + 4 + i * SW_GAIT_PER_SIDE;
+        uint32_t side = sw__rd_u32(line);
+        if (side > 1)
+            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "GAIT, line %u side: %u is neither 0 (uphill) nor 1 (downhill)",
+                          i, side);
+        if (!m->side_seen[side])
+            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "GAIT, line %u side: %u, and the file has no SIDE %u", i, side,
+                          side);
+        if (seen[side]++) return refuse(m, SW_ERROR_BAD_SECTION, "GAIT, line %u side: side %u appears twice", i, side);
+        double v[4];
+        for (int k = 0; k < 4; k++)
+            if (!isfinite(v[k] = sw__rd_f64(line + 4 + 8 * k)))
+                return refuse(m, SW_ERROR_NON_FINITE, "GAIT, side %u %s: %g", side, field[k], v[k]);
+        if (!(v[0] > 0.0))
+            return refuse(m, SW_ERROR_BAD_SECTION, "GAIT, side %u stride_intercept: %g, a stride must be > 0 at slope 0",
+                          side, v[0]);
+        double ground = fabs(v[2]) * reach + fabs(v[3]) * reach * reach;
+        if (!(ground <= SW_MODEL_MAX_DELTA))
+            return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "GAIT, side %u ground: %g at the largest slope a character may ask "
+                          "for (%g) passes %g", side, ground, reach, SW_MODEL_MAX_DELTA);
+    }
+    return SW_OK;
+}
+
+/* Copies the validated gait lines into the model. */
+static void read_gait(const parsed *m, sw_model *model) {
+    if (!m->gait.body) return;
+    uint32_t count = sw__rd_u32(m->gait.body);
+    for (uint32_t i = 0; i < count; i++) {
+        const unsigned char *line = m->gait.body + 4 + i * SW_GAIT_PER_SIDE;
+        sw__gait_lines *out = &model->gait[sw__rd_u32(line)];
+        out->known = 1;
+        out->lines.stride_intercept = sw__rd_f64(line + 4);
+        out->lines.stride_slope = sw__rd_f64(line + 12);
+        out->lines.ground_linear = sw__rd_f64(line + 20);
+        out->lines.ground_square = sw__rd_f64(line + 28);
+    }
+}
+
 static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (size < SW_MODEL_HEADER_SIZE)
         return refuse(m, SW_ERROR_TRUNCATED, "header: %zu bytes, shorter than the %u-byte header", size, SW_MODEL_HEADER_SIZE);
@@ -418,6 +477,7 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
                    (flags & SW_MODEL_FLAG_DOWNHILL) ? "set" : "clear", m->side_seen[1] ? "a" : "no");
     if (r == SW_OK) r = parse_skel(m, NULL, NULL, NULL, &m->name_bytes);
     if (r == SW_OK) r = parse_arrays(m);
+    if (r == SW_OK) r = parse_gait(m);
     return r;
 }
 
@@ -452,7 +512,7 @@ static size_t model_layout(const parsed *m, void *memory, model_pieces *out) {
     out->intercept = sw__layout_take(&l, k * sizeof(double));
     out->slope = sw__layout_take(&l, k * sizeof(double));
     out->components = sw__layout_take(&l, k * mc * sizeof(float));
-    out->directions = sw__layout_take(&l, 2 * mc * sizeof(float));
+    out->directions = sw__layout_take(&l, 2 * (mc + 2 * (size_t)m->channels) * sizeof(float));
     return l.size;
 }
 
@@ -544,16 +604,26 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
         }
         read_f32s(components + k_at * mc, c, (uint64_t)m.component_count[s] * mc);
         /* The difference vector per unit of the parameter, once, for every character. */
-        float *d = model->direction[s] = directions + (size_t)s * mc;
+        const size_t padded = mc + 2 * (size_t)m.channels;
+        float *d = model->direction[s] = directions + (size_t)s * padded + m.channels;
+        model->direction_padded[s] = d - m.channels;
         for (size_t i = 0; i < mc; i++) {
             double sum = 0.0;
             for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
             d[i] = (float)sum; /* finite: check_direction computed the same sums */
         }
+        /* Closed at the seam like every own cycle, so that a walk at a slope loops without a
+         * hitch too, and padded for the cubic. */
+        sw__loop_close(d, (int)m.frames, (int)m.channels, m.channels, NULL);
+        sw__loop_pad(d, (int)m.frames, (int)m.channels, model->direction_padded[s]);
         model->has_side[s] = 1;
         k_at += m.component_count[s];
     }
 
+    read_gait(&m, model);
+    model->root_height = -1;
+    for (int k = 0; k < model->joints[0].channel_count; k++)
+        if (model->joints[0].channels[k] == 1) model->root_height = k;
     sw_model_info *info = &model->info;
     info->format_version = SW_MODEL_FORMAT_VERSION;
     info->file_size = size;
@@ -644,6 +714,14 @@ sw_result sw_model_get_side(const sw_model *model, int side, sw_model_side *out)
         }
     }
     return SW_ERROR_INDEX_OUT_OF_RANGE;
+}
+
+sw_result sw_model_get_gait(const sw_model *model, int side, sw_model_gait *out) {
+    if (!model || !out) return SW_ERROR_INVALID_ARGUMENT;
+    if (side < 0 || side > 1 || !model->has_side[side]) return SW_ERROR_INDEX_OUT_OF_RANGE;
+    if (!model->gait[side].known) return SW_ERROR_MISSING_SECTION;
+    *out = model->gait[side].lines;
+    return SW_OK;
 }
 
 const float *sw_model_reference(const sw_model *model) { return model ? model->reference : NULL; }

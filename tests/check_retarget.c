@@ -469,7 +469,8 @@ END_TEST
 
 /* Onto its own skeleton a model comes back as itself: the same reference and difference vector
  * (to the float rounding of the file the model was loaded from, plus the Euler round trip, far
- * below 1e-4 degree), the same weights, and ranges that hold the model's own. */
+ * below 1e-4 degree; the difference vector as both models' loaders close it at its seam), the
+ * same weights, and ranges that hold the model's own. */
 START_TEST(onto_its_own_skeleton_the_model_is_itself) {
     sw_skeleton s;
     ck_assert_int_eq(sw_model_skeleton(g_model, &s), SW_OK);
@@ -482,20 +483,18 @@ START_TEST(onto_its_own_skeleton_the_model_is_itself) {
     const int M = info.frame_count, C = info.channel_count;
     const float *ref = sw_model_reference(g_model), *D = sw_model_direction(g_model, 0), *w = sw_model_weights(g_model);
     const float *ranges = sw_model_channel_ranges(g_model);
+    sw_model *looped;
+    ck_assert_int_eq(sw_model_from_data(&rt.data, NULL, &looped, &err), SW_OK);
+    const float *D_back = sw_model_direction(looped, 0);
     for (int i = 0; i < M * C; i++) {
         ck_assert_double_eq_tol(rt.reference[i], ref[i], 1e-9);
-        double d = 0;
-        for (int k = 0; k < rt.data.sides[0].component_count; k++)
-            d += rt.data.sides[0].slope[k] * rt.data.sides[0].components[(size_t)k * (size_t)(M * C) + (size_t)i];
-        ck_assert_double_eq_tol(d, D[i], 1e-4);
+        ck_assert_double_eq_tol(D_back[i], D[i], 1e-4);
     }
+    sw_model_destroy(looped);
     for (int c = 0; c < C; c++) {
         ck_assert_double_eq(rt.weights[c], w[c]);
         ck_assert(rt.ranges[2 * c] <= ranges[2 * c] + 1e-4 && rt.ranges[2 * c + 1] >= ranges[2 * c + 1] - 1e-4);
     }
-    sw_model *back;
-    ck_assert_int_eq(sw_model_from_data(&rt.data, NULL, &back, &err), SW_OK);
-    sw_model_destroy(back);
     sw_retarget_free(&rt);
     sw_skeleton_free(&s);
 }
@@ -723,8 +722,10 @@ static double mean_knee(const sw_bvh *bvh, int thigh, int shin, int foot) {
 }
 
 /* 35_01 and 131_01_max synthesize with a model of the standard character: on their own
- * skeletons, their own frames at slope 0, and at 10 degrees the knee bends more on average, by
- * about as much as the standard character's does (within a factor of 2 either way). */
+ * skeletons, their own frames at slope 0 (the mid-cycle frame, away from the seam's closing
+ * window), and at 10 degrees the knee bends more on average, by about as much as the standard
+ * character's does (within a factor of 2 either way). The method's pose, without the foot IK:
+ * the test is of the transferred change. */
 START_TEST(cmu_files_synthesize_with_the_standard_model) {
     static const char *const files[] = {"35_01", "131_01_max"};
     static const char *const knees[][3] = {{"rThigh", "rShin", "rFoot"}, {"RightHip", "RightKnee", "RightAnkle"}};
@@ -733,6 +734,7 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
     sw_bvh standard, s0, s10;
     ck_assert_int_eq(sw_gen_walk(&gen, 0, 0.0, &standard, NULL), SW_OK);
     sw_synth_options o = {0};
+    o.no_ik = 1;
     sw_synth_result res;
     sw_error err;
     ck_assert_int_eq(sw_synth(g_model, &standard, &o, &s0, &res, &err), SW_OK);
@@ -754,6 +756,7 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
         ck_assert_int_eq(sw_bvh_read_file(path, NULL, &level, &err), SW_OK);
         sw_synth_options so = {0};
         so.name = path;
+        so.no_ik = 1;
         ck_assert_msg(sw_synth(g_model, &level, &so, &out0, &res, &err) == SW_OK, "%s", err.message);
         ck_assert_int_eq(res.retargeted, 1);
         ck_assert_int_ge(res.roles, 19);
@@ -765,10 +768,11 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
         sw_level_cycle lc;
         ck_assert_int_eq(sw_level_cycle_from_bvh(&level, &co, 1.0, &lc, &err), SW_OK);
         const sw_skeleton *s = &level.skeleton;
+        const size_t mid = (size_t)(lc.frame_count - 1) / 2, C = (size_t)s->channel_count;
         for (int j = 1; j < s->joint_count; j++)
             for (int c = 0; c < s->joints[j].channel_count; c++) {
                 int ch = s->joints[j].first_channel + c;
-                double a = out0.values[ch], b = level.values[(size_t)lc.first_frame * (size_t)s->channel_count + (size_t)ch];
+                double a = out0.values[mid * C + (size_t)ch], b = level.values[((size_t)lc.first_frame + mid) * C + (size_t)ch];
                 ck_assert_msg(fabs(remainder(a - b, 360.0)) < 1e-3, "%s: channel %d %g vs %g", files[i], ch, a, b);
             }
         sw_level_cycle_free(&lc);
@@ -790,8 +794,12 @@ END_TEST
  * the channels alone must not read "differs in name, parent or channels"), written as Blender
  * exports it: each position channel holds its OFFSET component, which it replaces (docs/bvh.md).
  * It synthesizes, its rotations equal the 66-channel walk's (to the float rounding of the two
- * models) and its joints' position channels stay at their OFFSETs (the runtime's floats: bones
- * under 50 cm round by less than 4e-6 cm). */
+ * models; the method's pose, without the foot IK, which check_feet measures: with it the two
+ * differ by up to 0.03 degree, its thresholds on the sole's height meeting that rounding) and
+ * its joints' position
+ * channels stay at their OFFSETs (the runtime's floats: the own cycle's cubic through four
+ * frames rounds up to seven times and its weights sum to 1 to a few 2^-24, so bones under
+ * 50 cm stay within 2e-5 cm). */
 START_TEST(joints_with_position_channels) {
     sw_gen_desc gen = sw_test_small_set(5);
     sw_bvh plain;
@@ -822,6 +830,7 @@ START_TEST(joints_with_position_channels) {
             for (int k = 0; j > 0 && k < 3; k++) six.values[(size_t)f * 126 + (size_t)(b->first_channel + k)] = b->offset[k];
         }
     sw_synth_options o = {0};
+    o.no_ik = 1;
     o.slope = 10;
     sw_synth_result res;
     sw_error err;
@@ -838,7 +847,7 @@ START_TEST(joints_with_position_channels) {
                 double y = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + 3 + c)];
                 ck_assert_msg(fabs(remainder(x - y, 360.0)) < 2e-3, "frame %d joint %d: %g vs %g", f, j, x, y);
                 double at = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + c)];
-                ck_assert_msg(fabs(at - b->offset[c]) < 4e-6, "frame %d joint %d: position %g, OFFSET %g", f, j, at,
+                ck_assert_msg(fabs(at - b->offset[c]) < 2e-5, "frame %d joint %d: position %.9g, OFFSET %.9g", f, j, at,
                               b->offset[c]);
             }
         }

@@ -19,6 +19,7 @@ static const struct {
     {"retarget", sw_cmd_retarget, "move a model onto another character's skeleton (--dry-run: the roles)"},
     {"convert", sw_cmd_convert, "re-write a BVH: up axis, rotation order, units, frames"},
     {"eval", sw_cmd_eval, "leave one person out: the method against baselines, per slope"},
+    {"feet", sw_cmd_feet, "the feet against the slope's plane, without and with the foot IK"},
     {"compare", sw_cmd_compare, "a model's walks against real ramp walking (the realism table)"},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])

@@ -26,6 +26,8 @@ typedef struct sw_synth_options {
     const char *name;       /* the input's name for messages */
     const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
     int right_contact_count;
+    int no_ik;              /* 1: the pose as the method makes it; 0 (the default): the feet
+                               planted on the slope's plane by the runtime's foot IK */
     /* A walk on another skeleton than the model's: 0 (the default) retargets the model onto
      * it in process (sw_retarget_model, with the maps and rest pose below); 1 refuses it with
      * SW_ERROR_LAYOUT_MISMATCH. */
@@ -42,6 +44,9 @@ typedef struct sw_synth_result {
     double own_duration;    /* the input's level cycle, seconds */
     double cycle_duration;  /* T(slope) */
     int frames;
+    double ground_speed;    /* the walk's speed along the ground (the runtime's root speed, in
+                               the input's units per second): a treadmill walk's belt speed */
+    int planted;            /* 1 when the foot IK planted the feet */
     int retargeted;         /* 1 when the model was retargeted onto the walk's skeleton */
     int roles;              /* then: the walk's joints that took the model's change */
 } sw_synth_result;
@@ -51,11 +56,16 @@ typedef struct sw_synth_result {
  * (sw_character_create: DTW to the model's reference), and plays `cycles` cycles at `slope`
  * through sw_character_update/pose at the input's frame rate, the root travelling continuously
  * along the input's heading (the stride kept, so the ground speed falls as the cycle
- * lengthens). out: a BVH on the input's skeleton. At slope 0 the frames are the input cycle's
- * own frames. A walk in the model's layout (same joints, parents and channels; bone lengths may
- * differ, the root's translation is scaled by the ratio of leg lengths) binds to the model
- * itself; a walk on any other humanoid skeleton binds to the model retargeted onto it
- * (slopewalk/offline/retarget.h), unless options->strict_layout.
+ * lengthens) and, for a walk that travels (not a treadmill walk), rising along the slope.
+ * Unless no_ik, each frame's feet are then planted on the slope's plane (the plane y = z
+ * tan(slope) of the heading frame, travelling with a treadmill walk's belt) by
+ * sw_character_foot_ik: the walk's legs are bound with the input's feet and bone lengths
+ * (scaled as the root is). out: a BVH on the input's skeleton. At slope 0 without the IK the
+ * frames are the input cycle's own frames (closed at the seam). A walk in the model's layout
+ * (same joints, parents and channels; bone lengths may differ, the root's translation is
+ * scaled by the ratio of leg lengths) binds to the model itself; a walk on any other humanoid
+ * skeleton binds to the model retargeted onto it (slopewalk/offline/retarget.h), unless
+ * options->strict_layout.
  * Errors: SW_ERROR_LAYOUT_MISMATCH (strict_layout and a skeleton that differs from the model's:
  * *err names the first joint or channel that differs), those of sw_retarget_model (*err names
  * the joint), SW_ERROR_INVALID_ARGUMENT (options out of range), those of sw_level_cycle_from_bvh
