@@ -289,9 +289,24 @@ static void crowd_free(crowd *cr) {
 }
 
 /* The straightforward pose against the runtime's, to show both compute the same thing. */
-static double naive_agreement(const sw_model *model, const sw_walk *walk, const float *own, const naive_model *nm) {
+/* The largest difference between the runtime's and the straightforward channel output over 97
+ * phases at 17 degrees, apart for rotation channels (degrees, worst[0]) and position channels
+ * (cm, worst[1]). The two differ by design where the runtime closes the level cycle at its
+ * seam and interpolates it C1 (docs/runtime.md) and the straightforward version reads the raw
+ * cycle linearly; the figures say how far. */
+static void naive_agreement(const sw_model *model, const sw_walk *walk, const float *own, const naive_model *nm,
+                            double worst[2]) {
     float *a = malloc((size_t)nm->C * sizeof *a), *b = malloc((size_t)nm->C * sizeof *b);
-    double worst = 0.0;
+    uint8_t *is_position = calloc((size_t)nm->C, 1);
+    if (!a || !b || !is_position) fail("malloc", SW_ERROR_OUT_OF_MEMORY, NULL);
+    sw_model_info info;
+    sw_model_get_info(model, &info);
+    for (int j = 0; j < info.joint_count; j++) {
+        sw_model_joint joint;
+        sw_model_get_joint(model, j, &joint);
+        for (int k = 0; k < joint.channel_count; k++) is_position[joint.first_channel + k] = joint.channels[k] < 3;
+    }
+    worst[0] = worst[1] = 0.0;
     for (int j = 0; j < 97; j++) {
         sw_character_desc cd = {0};
         cd.walk = walk;
@@ -304,12 +319,15 @@ static double naive_agreement(const sw_model *model, const sw_walk *walk, const 
         naive_character n = {cd.start_phase, cd.start_slope, own, wi.time_map};
         sw_character_pose(ch, a, (size_t)nm->C);
         naive_pose(nm, &n, b);
-        for (int c = 0; c < nm->C; c++) worst = fmax(worst, fabs((double)a[c] - (double)b[c]));
+        for (int c = 0; c < nm->C; c++) {
+            double *w = &worst[is_position[c]];
+            *w = fmax(*w, fabs((double)a[c] - (double)b[c]));
+        }
         sw_character_destroy(ch);
     }
+    free(is_position);
     free(a);
     free(b);
-    return worst;
 }
 
 /* Binding (sw_walk_create) timed 200 times: best and median. Returns the last walk (its
@@ -533,8 +551,11 @@ int main(int argc, char **argv) {
     sw_walk_info wi;
     sw_walk_get_info(walk, &wi);
     naive_model nm = {info.channel_count, info.frame_count, cycle.frame_count, wi.duration, side};
-    printf("straightforward vs runtime: max |difference| %.2g deg (the same method)\n",
-           naive_agreement(model, walk, cycle.values, &nm));
+    double agreement[2];
+    naive_agreement(model, walk, cycle.values, &nm, agreement);
+    printf("straightforward vs runtime: max |difference| %.2g deg on rotations, %.2g cm on positions (the runtime "
+           "closes the cycle at its seam and interpolates it C1, the straightforward version reads it linearly)\n",
+           agreement[0], agreement[1]);
     bench_frames(model, walk, &cycle, &nm);
     bench_feet(model, &cycle);
     printf("checksum %.6e\n", checksum);
