@@ -1069,6 +1069,9 @@ END_TEST
  * 6. Limits
  * ------------------------------------------------------------------------------------- */
 
+/* The limits at slope 1000 (extrapolated 100x): every channel within the fitted range and the
+ * character's own, widened by the default margin of 10 degrees; without limits the same poses
+ * go far outside (the setup does test something). */
 START_TEST(test_limits) {
     const int C = fx.C, N = fx.own.frames;
     const float *ranges = sw_model_channel_ranges(fx.up), *own = sw_walk_cycle(fx.up_walk);
@@ -1121,8 +1124,18 @@ START_TEST(test_limits) {
     ck_assert_msg(excess_on <= 1e-4, "limits on: a channel %g outside its range", excess_on);
     ck_assert_msg(outside_off > 0 && excess_off > 100.0, "the setup does not exceed the range (%g)", excess_off);
     ck_assert(at_bound_on > 0);
-    /* Within the fitted range the limits leave the pose alone: the 20-degree walk of a person
-     * in the set stays within the data's range plus 10 degrees. */
+    free(lo);
+    free(hi);
+    free(on);
+    free(off);
+}
+END_TEST
+
+/* Within the fitted range the limits leave the pose alone: the 20-degree walk of a person in
+ * the set stays within the data's range plus 10 degrees. */
+START_TEST(test_limits_leave_in_range) {
+    const int C = fx.C;
+    float *on = malloc((size_t)C * sizeof *on), *off = malloc((size_t)C * sizeof *off);
     double changed = 0.0;
     for (int j = 0; j < 50; j++) {
         sw_character_desc cd = {0};
@@ -1141,9 +1154,19 @@ START_TEST(test_limits) {
         sw_character_destroy(b);
     }
     ck_assert_msg(changed == 0.0, "limits changed an in-range 20-degree pose by %g", changed);
-    /* The character's own range counts too: a character that holds an arm 60 degrees further
-     * out than anyone in the data (channel 9 is Spine, unweighted; 50: an arm channel) keeps
-     * its level walk exactly under limits. */
+    free(on);
+    free(off);
+}
+END_TEST
+
+/* The character's own range counts too: a character that holds an arm 60 degrees further out
+ * than anyone in the data (channel 9 is Spine, unweighted; 50: an arm channel) keeps its level
+ * walk exactly under limits. */
+START_TEST(test_limits_keep_own_range) {
+    const int C = fx.C, N = fx.own.frames;
+    const float *ranges = sw_model_channel_ranges(fx.up), *own = sw_walk_cycle(fx.up_walk);
+    const double margin = 10.0; /* the default limit_margin */
+    float *on = malloc((size_t)C * sizeof *on);
     float *odd = malloc((size_t)N * C * sizeof *odd);
     memcpy(odd, fx.own.values, (size_t)N * C * sizeof *odd);
     int shifted[2] = {9, 50};
@@ -1169,10 +1192,7 @@ START_TEST(test_limits) {
     }
     sw_character_destroy(ch);
     free(odd);
-    free(lo);
-    free(hi);
     free(on);
-    free(off);
 }
 END_TEST
 
@@ -1295,8 +1315,19 @@ START_TEST(test_no_allocation_per_frame) {
     ck_assert_int_eq(walk_count.frees, 2);
     free(pose);
     free(q);
+}
+END_TEST
 
-    /* A failing allocator: out of memory at either allocation, nothing leaked. */
+/* A failing allocator: out of memory at either allocation of a character binding its own walk
+ * and of a shared walk, the handle reset to NULL and everything handed out given back. */
+START_TEST(test_create_out_of_memory) {
+    sw_walk_desc bind = bind_desc(&fx.own);
+    sw_character_desc cd = {0};
+    cd.bind = &bind;
+    cd.limits = 1;
+    cd.smoothing_time = 0.1f;
+    sw_walk_desc wd = bind_desc(&fx.own);
+    wd.ground_speed = 100.0f;
     for (long fail = 1; fail <= 2; fail++) {
         counting c = {0, 0, fail};
         cd.allocator = (sw_allocator){count_alloc, count_free, &c};
@@ -2110,7 +2141,10 @@ Suite *sw_character_suite(void) {
     tcase_add_test(tc, test_policy_downhill);
     tcase_add_test(tc, test_policy_extreme_inputs_finite);
     tcase_add_test(tc, test_limits);
+    tcase_add_test(tc, test_limits_leave_in_range);
+    tcase_add_test(tc, test_limits_keep_own_range);
     tcase_add_test(tc, test_no_allocation_per_frame);
+    tcase_add_test(tc, test_create_out_of_memory);
     tcase_add_test(tc, test_threads_bit_identical);
     tcase_add_test(tc, test_job_equals_single_calls);
     tcase_add_loop_test(tc, test_pose_quat, 0, 2);
