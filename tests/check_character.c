@@ -1516,7 +1516,21 @@ START_TEST(test_job_equals_single_calls) {
     free(out);
     free(pose);
 
-    /* Validation. */
+    for (int i = 0; i < COUNT; i++) {
+        sw_character_destroy(job_chars[i]);
+        sw_character_destroy(single[i]);
+    }
+}
+END_TEST
+
+/* The job's validation: each bad field refused with its code, a rejected job changing nothing,
+ * and the two jobs that are allowed with nothing to write. */
+START_TEST(test_job_validation) {
+    enum { COUNT = 16 };
+    const int C = fx.C;
+    sw_character *job_chars[COUNT];
+    make_crowd(job_chars, COUNT);
+    float slopes[COUNT] = {0};
     sw_character *other = make_character(fx.up, fx.up_walk, 0.0f, 0.0f);
     sw_character *mixed[2] = {job_chars[0], other}, *with_null[2] = {job_chars[0], NULL};
     float buf[2 * 80];
@@ -1581,10 +1595,7 @@ START_TEST(test_job_equals_single_calls) {
     j = make_job(job_chars, COUNT, NULL, 0.016f, NULL, 0, 0);
     ck_assert_int_eq(sw_pose_job_run(&j), SW_OK);
     sw_character_destroy(other);
-    for (int i = 0; i < COUNT; i++) {
-        sw_character_destroy(job_chars[i]);
-        sw_character_destroy(single[i]);
-    }
+    for (int i = 0; i < COUNT; i++) sw_character_destroy(job_chars[i]);
 }
 END_TEST
 
@@ -2147,6 +2158,7 @@ Suite *sw_character_suite(void) {
     tcase_add_test(tc, test_create_out_of_memory);
     tcase_add_test(tc, test_threads_bit_identical);
     tcase_add_test(tc, test_job_equals_single_calls);
+    tcase_add_test(tc, test_job_validation);
     tcase_add_loop_test(tc, test_pose_quat, 0, 2);
     tcase_add_loop_test(tc, test_bad_character_desc, 0, BAD_COUNT);
     tcase_add_test(tc, test_bad_walk_desc);
