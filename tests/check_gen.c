@@ -640,24 +640,12 @@ static char *slurp(const char *path) {
     return buf;
 }
 
-START_TEST(test_write_set) {
-    char dir[256], sub[512], path[1024];
-    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
-    snprintf(sub, sizeof sub, "%s/a/b", dir); /* created with its parents */
-    static const double slopes[] = {-5, 0, 12.5};
-    sw_gen_desc d = {0};
-    d.seed = 3;
-    d.people = 2;
-    d.slope_count = 3;
-    d.slopes_deg = slopes;
-    d.duration_s = 2.0;
-    d.fps = 60.0;
-    d.extra_people = 1;
-    d.write_contacts = 1;
+/* The set written by test_write_set into sub: its manifest (a comment with the seed, the
+ * header, the six rows) read by the project's manifest reader, and extra.tsv. */
+static void check_set_manifests(const char *sub) {
+    char path[1024];
     sw_error err;
-    sw_result r = sw_gen_write_set(&d, sub, NULL, &err);
-    ck_assert_msg(r == SW_OK, "sw_gen_write_set: %s", err.message);
-
+    sw_result r;
     snprintf(path, sizeof path, "%s/manifest.tsv", sub);
     char *m = slurp(path);
     ck_assert_ptr_nonnull(m);
@@ -686,40 +674,69 @@ START_TEST(test_write_set) {
     ck_assert_ptr_nonnull(strstr(m, "\nsubject\tslope_deg\tpath\nx1\t0\tx1_0.bvh\n"));
     free(m);
 
+}
+
+/* One walk of that set: it reads back with 66 channels and 120 frames, equals the generator's
+ * walk to the digits written, and its .contacts file lists the walk's known contacts. */
+static void check_set_walk(const char *sub, const sw_gen_desc *d, const char *file, int person, double slope) {
+    char path[1024];
+    sw_error err;
+    sw_result r;
+    snprintf(path, sizeof path, "%s/%s.bvh", sub, file);
+    sw_bvh got;
+    r = sw_bvh_read_file(path, NULL, &got, &err);
+    ck_assert_msg(r == SW_OK, "%s: %s", path, err.message);
+    sw_gen_contacts c;
+    sw_bvh want = walk_of(d, person, slope, &c);
+    ck_assert_int_eq(got.skeleton.channel_count, 66);
+    ck_assert_int_eq(got.frame_count, 120);
+    ck_assert_int_eq(got.frame_count, want.frame_count);
+    ck_assert_double_eq_tol(got.frame_time, 1.0 / 60.0, 1e-12);
+    for (size_t k = 0; k < (size_t)want.frame_count * 66; k++)
+        ck_assert_double_eq_tol(got.values[k], want.values[k], 1e-7 * (fabs(want.values[k]) + 1.0));
+    /* contacts beside the file */
+    snprintf(path, sizeof path, "%s/%s.bvh.contacts", sub, file);
+    char *text = slurp(path);
+    ck_assert_ptr_nonnull(text);
+    ck_assert(text[0] == '#');
+    const char *q = strchr(text, '\n');
+    for (int k = 0; k < c.count; k++) {
+        ck_assert_ptr_nonnull(q);
+        ck_assert_int_eq((int)strtol(q + 1, NULL, 10), c.frames[k]);
+        q = strchr(q + 1, '\n');
+    }
+    ck_assert(q && q[1] == '\0');
+    free(text);
+    sw_bvh_free(&got);
+    sw_bvh_free(&want);
+    sw_gen_contacts_free(&c);
+}
+
+START_TEST(test_write_set) {
+    char dir[256], sub[512], path[1024];
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(sub, sizeof sub, "%s/a/b", dir); /* created with its parents */
+    static const double slopes[] = {-5, 0, 12.5};
+    sw_gen_desc d = {0};
+    d.seed = 3;
+    d.people = 2;
+    d.slope_count = 3;
+    d.slopes_deg = slopes;
+    d.duration_s = 2.0;
+    d.fps = 60.0;
+    d.extra_people = 1;
+    d.write_contacts = 1;
+    sw_error err;
+    sw_result r = sw_gen_write_set(&d, sub, NULL, &err);
+    ck_assert_msg(r == SW_OK, "sw_gen_write_set: %s", err.message);
+
+    check_set_manifests(sub);
+
     /* every file reads back, 66 channels, and equals the walk to the digits written */
     static const char *const files[] = {"p1_-5", "p1_0", "p1_12.5", "p2_-5", "p2_0", "p2_12.5", "x1_0"};
     static const int person[] = {0, 0, 0, 1, 1, 1, 2};
     static const double slope[] = {-5, 0, 12.5, -5, 0, 12.5, 0};
-    for (int i = 0; i < 7; i++) {
-        snprintf(path, sizeof path, "%s/%s.bvh", sub, files[i]);
-        sw_bvh got;
-        r = sw_bvh_read_file(path, NULL, &got, &err);
-        ck_assert_msg(r == SW_OK, "%s: %s", path, err.message);
-        sw_gen_contacts c;
-        sw_bvh want = walk_of(&d, person[i], slope[i], &c);
-        ck_assert_int_eq(got.skeleton.channel_count, 66);
-        ck_assert_int_eq(got.frame_count, 120);
-        ck_assert_int_eq(got.frame_count, want.frame_count);
-        ck_assert_double_eq_tol(got.frame_time, 1.0 / 60.0, 1e-12);
-        for (size_t k = 0; k < (size_t)want.frame_count * 66; k++)
-            ck_assert_double_eq_tol(got.values[k], want.values[k], 1e-7 * (fabs(want.values[k]) + 1.0));
-        /* contacts beside the file */
-        snprintf(path, sizeof path, "%s/%s.bvh.contacts", sub, files[i]);
-        char *text = slurp(path);
-        ck_assert_ptr_nonnull(text);
-        ck_assert(text[0] == '#');
-        const char *q = strchr(text, '\n');
-        for (int k = 0; k < c.count; k++) {
-            ck_assert_ptr_nonnull(q);
-            ck_assert_int_eq((int)strtol(q + 1, NULL, 10), c.frames[k]);
-            q = strchr(q + 1, '\n');
-        }
-        ck_assert(q && q[1] == '\0');
-        free(text);
-        sw_bvh_free(&got);
-        sw_bvh_free(&want);
-        sw_gen_contacts_free(&c);
-    }
+    for (int i = 0; i < 7; i++) check_set_walk(sub, &d, files[i], person[i], slope[i]);
 
     /* the same desc writes the same bytes */
     char dir2[256];
