@@ -74,8 +74,12 @@ set(SW_RUNTIME_SOURCES
   src/dtw_core.c
   src/gait_events.c
   src/registration.c
+  src/loop.c
+  src/legs.c
   src/walk.c
-  src/character.c)
+  src/character.c
+  src/contacts.c
+  src/foot_ik.c)
 add_library(slopewalk SHARED ${SW_RUNTIME_SOURCES})
 add_library(slopewalk_static STATIC ${SW_RUNTIME_SOURCES})
 # While the major version is 0 every minor version may break the ABI, so the soname carries
@@ -96,9 +100,9 @@ foreach(t slopewalk slopewalk_static)
   target_include_directories(${t} PRIVATE src src/shared)
   set_target_properties(${t} PROPERTIES C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
-# The per-frame loops (character.c) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
+# The per-frame loops (character.c, the foot IK) vectorise at -O3 and not at -O2 with GCC 12: about 1.6x
 # fewer ns per character-frame in bench_runtime.
-set_source_files_properties(src/character.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+set_source_files_properties(src/character.c src/foot_ik.c src/legs.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 # The PCA's Krylov products (offline/fit/pca.c) vectorise at -O3: about 1.5x faster at 300
 # samples. -O3 keeps IEEE semantics (no reassociation, no contraction in ISO C mode), so the
 # dense path's results are bit-identical to -O2's.
@@ -114,8 +118,8 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-  set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit
-    synth derive eval stages realism report)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit
+  synth derive eval stages realism report feet)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -167,6 +171,8 @@ add_library(slopewalk_offline STATIC
   offline/fit/clip_cycle.c
   offline/fit/align.c
   offline/eval/synth.c
+  offline/eval/plant.c
+  offline/eval/feet.c
   offline/eval/derive.c
   offline/eval/eval.c
   offline/eval/eval_shape.c
@@ -204,6 +210,7 @@ if(SW_BUILD_CLI)
     offline/cli/cmd_inspect.c
     offline/cli/cmd_synth.c
     offline/cli/cmd_eval.c
+  offline/cli/cmd_feet.c
     offline/cli/cmd_compare.c
     offline/cli/cmd_convert.c
     offline/cli/cmd_retarget.c

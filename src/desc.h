@@ -9,7 +9,7 @@
  * When a field is appended to one of these structs, the struct's previous layout is kept here
  * as a frozen copy (sw__walk_desc_0_2, ...) and its sizeof becomes a known size: the sizes are
  * then right on every platform's padding. Until then the first layout is the current one.
- * sw_walk_desc has grown once (events); the others have their first layout. */
+ * sw_walk_desc has grown once (the feet's fields and events); the others have their first layout. */
 #ifndef SW_DESC_H
 #define SW_DESC_H
 
@@ -18,7 +18,8 @@
 
 #include "slopewalk/slopewalk.h"
 
-/* sw_walk_desc as 0.2 laid it out, before `events` was appended: the layout a size of 0 means. */
+/* sw_walk_desc as 0.2 laid it out, before the feet's fields and `events` were appended: the
+ * layout a size of 0 means; a caller built against it sets size to 0 or this struct's sizeof. */
 typedef struct sw__walk_desc_0_2 {
     uint32_t size;
     const float *cycle;

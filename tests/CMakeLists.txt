@@ -16,13 +16,13 @@ set(SW_REALDATA_DIR_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/camargo2021")
 
 # Every suite lives in check_<area>.c and exports Suite *sw_<area>_suite(void); one runner
 # links them all and runs the one named on its command line; one CTest entry per suite.
-set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi alignment eval cmu_pipeline cli retarget curves realdata faults limits threads)
+set(SW_SUITES rotation bvh bvh_cmu bvh_write fk convert manifest gen cycle prepare dtw pca model svg_plot fit synth character layout abi alignment eval cmu_pipeline cli retarget curves realdata feet faults limits threads)
 set(SW_SUITE_SOURCES)
 foreach(suite ${SW_SUITES})
   list(APPEND SW_SUITE_SOURCES check_${suite}.c)
 endforeach()
 
-add_executable(sw_tests check_main.c test_util.c individual_study.c ${SW_SUITE_SOURCES})
+add_executable(sw_tests check_main.c test_util.c bvh_bad_cases.c individual_study.c ${SW_SUITE_SOURCES})
 sw_target_defaults(sw_tests)
 target_link_libraries(sw_tests PRIVATE slopewalk_offline slopewalk_offline_internal PkgConfig::CHECK)
 # Check's float assertions promote to long double inside its macros; tests also use POSIX
@@ -33,6 +33,7 @@ target_compile_definitions(sw_tests PRIVATE
   SW_CMU_DIR_DEFAULT="${SW_CMU_DIR_DEFAULT}"
   SW_REALDATA_DIR_DEFAULT="${SW_REALDATA_DIR_DEFAULT}"
   SW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SW_PROJECT_VERSION="${PROJECT_VERSION}"
   SW_CLI_PATH="$<TARGET_FILE:slopewalk_cli>"
   SW_FAULT_SHIM_PATH="$<TARGET_FILE:sw_fault_shim>")
 add_dependencies(sw_tests slopewalk_cli sw_fault_shim)
@@ -54,8 +55,15 @@ foreach(suite ${SW_SUITES})
   # Check forks each test; CK_DEFAULT_TIMEOUT is per test case, in seconds.
   set_tests_properties(${suite} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900)
 endforeach()
-# The suite on the real ramp-walking data exits 77 (skipped) when the data are absent.
-set_tests_properties(realdata PROPERTIES SKIP_RETURN_CODE 77)
+# The suites whose every test needs data beside the project exit 77 (skipped) without it.
+set_tests_properties(realdata bvh_cmu cmu_pipeline PROPERTIES SKIP_RETURN_CODE 77)
+# The suites' test cases on the CMU captures (tagged "cmu") run as entries of their own, which
+# exit 77 (skipped) when the captures are absent; the suite's own entry runs the rest.
+set(SW_CMU_CASE_SUITES bvh_write cli convert cycle fk layout prepare retarget synth)
+foreach(suite ${SW_CMU_CASE_SUITES})
+  add_test(NAME ${suite}_cmu COMMAND sw_tests ${suite} cmu)
+  set_tests_properties(${suite}_cmu PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=120" TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
 
 # The individual-differences study on a curves file prints its table (docs/evaluation.md).
 add_executable(study_individual study_individual.c individual_study.c)

@@ -2,6 +2,7 @@
  * result named, the desc size rule, outputs that need float alignment only and carry their
  * capacity, the memory queries, the zero-default options. The export list and the soname
  * are checked on the built library by tests/abi_exports.sh. */
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -57,7 +58,11 @@ START_TEST(test_version) {
     char want[32];
     snprintf(want, sizeof want, "%d.%d.%d", SW_VERSION_MAJOR, SW_VERSION_MINOR, SW_VERSION_PATCH);
     ck_assert_str_eq(sw_version_string(), want);
-    ck_assert_str_eq(sw_version_string(), "0.2.0");
+    /* the header's macros are the project's version (CMake's project(VERSION)) */
+    ck_assert_str_eq(sw_version_string(), SW_PROJECT_VERSION);
+    int major = -1, minor = -1, patch = -1;
+    ck_assert_int_eq(sscanf(sw_version_string(), "%d.%d.%d", &major, &minor, &patch), 3);
+    ck_assert_int_eq(major * 10000 + minor * 100 + patch, sw_version());
 }
 END_TEST
 
@@ -66,6 +71,7 @@ START_TEST(test_enums_are_32_bits) {
     ck_assert_uint_eq(sizeof(sw_rotation_order), 4);
     ck_assert_uint_eq(sizeof(sw_layout_difference), 4);
     ck_assert_uint_eq(sizeof(sw_additive_mode), 4);
+    ck_assert_uint_eq(sizeof(sw_contact_event), 4);
     ck_assert_uint_eq(sizeof(SW_ERROR_SYNTAX), sizeof(sw_result)); /* the offline codes are sw_result */
     /* the offline placements are plain floats, whatever cglm's alignment settings */
     ck_assert_uint_eq(sizeof(sw_joint_world), 10 * sizeof(float));
@@ -73,7 +79,8 @@ START_TEST(test_enums_are_32_bits) {
 END_TEST
 
 /* Every code by its macro's name, runtime and offline, so a renumbering or a missing name
- * shows; values nobody defined are "unknown". */
+ * shows; each name is "MACRO: description", the descriptions distinct, so no two codes read
+ * alike; values nobody defined are "unknown". */
 #define NAMED(code) {code, #code}
 static const struct {
     sw_result code;
@@ -98,8 +105,15 @@ START_TEST(test_result_names) {
         ck_assert_int_eq((int)every_code[i].code, (int)i);
         const char *s = sw_result_string(every_code[i].code);
         size_t len = strlen(every_code[i].name);
-        ck_assert_msg(strncmp(s, every_code[i].name, len) == 0 && s[len] == ':', "%d is named '%s'",
-                      (int)every_code[i].code, s);
+        ck_assert_msg(strncmp(s, every_code[i].name, len) == 0 && s[len] == ':' && s[len + 1] == ' ',
+                      "%d is named '%s'", (int)every_code[i].code, s);
+        /* a description in words ("success", "the data ends early"), not the macro again */
+        const char *what = s + len + 2;
+        ck_assert_msg(strlen(what) >= 5 && islower((unsigned char)what[0]) && strstr(what, "SW_") == NULL,
+                      "%s: the description '%s' says little", every_code[i].name, what);
+        for (size_t j = 0; j < i; j++)
+            ck_assert_msg(strcmp(what, strchr(sw_result_string(every_code[j].code), ':') + 2) != 0,
+                          "%s and %s read alike: '%s'", every_code[j].name, every_code[i].name, what);
     }
     const int unknown[] = {28, -1, 1000, 0x7FFFFFFF};
     for (size_t i = 0; i < sizeof unknown / sizeof unknown[0]; i++)

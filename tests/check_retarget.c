@@ -469,7 +469,8 @@ END_TEST
 
 /* Onto its own skeleton a model comes back as itself: the same reference and difference vector
  * (to the float rounding of the file the model was loaded from, plus the Euler round trip, far
- * below 1e-4 degree), the same weights, and ranges that hold the model's own. */
+ * below 1e-4 degree; the difference vector as both models' loaders close it at its seam), the
+ * same weights, and ranges that hold the model's own. */
 START_TEST(onto_its_own_skeleton_the_model_is_itself) {
     sw_skeleton s;
     ck_assert_int_eq(sw_model_skeleton(g_model, &s), SW_OK);
@@ -482,20 +483,18 @@ START_TEST(onto_its_own_skeleton_the_model_is_itself) {
     const int M = info.frame_count, C = info.channel_count;
     const float *ref = sw_model_reference(g_model), *D = sw_model_direction(g_model, 0), *w = sw_model_weights(g_model);
     const float *ranges = sw_model_channel_ranges(g_model);
+    sw_model *looped;
+    ck_assert_int_eq(sw_model_from_data(&rt.data, NULL, &looped, &err), SW_OK);
+    const float *D_back = sw_model_direction(looped, 0);
     for (int i = 0; i < M * C; i++) {
         ck_assert_double_eq_tol(rt.reference[i], ref[i], 1e-9);
-        double d = 0;
-        for (int k = 0; k < rt.data.sides[0].component_count; k++)
-            d += rt.data.sides[0].slope[k] * rt.data.sides[0].components[(size_t)k * (size_t)(M * C) + (size_t)i];
-        ck_assert_double_eq_tol(d, D[i], 1e-4);
+        ck_assert_double_eq_tol(D_back[i], D[i], 1e-4);
     }
+    sw_model_destroy(looped);
     for (int c = 0; c < C; c++) {
         ck_assert_double_eq(rt.weights[c], w[c]);
         ck_assert(rt.ranges[2 * c] <= ranges[2 * c] + 1e-4 && rt.ranges[2 * c + 1] >= ranges[2 * c + 1] - 1e-4);
     }
-    sw_model *back;
-    ck_assert_int_eq(sw_model_from_data(&rt.data, NULL, &back, &err), SW_OK);
-    sw_model_destroy(back);
     sw_retarget_free(&rt);
     sw_skeleton_free(&s);
 }
@@ -648,7 +647,7 @@ END_TEST
 /* The measured transfer on every layout, at a small scale: people 1-4 fit on the standard
  * character (the source model) and natively on the layout; people 5 and 6 are held out; slopes
  * on both sides of level, every walk with its known heel strikes. The retargeted model's leg
- * error must stay within 1.25 times the native fit's (the issue's bar; the full-size tables in
+ * error must stay within 1.25 times the native fit's (the bar docs/retarget.md sets; the full-size tables in
  * the README show 0.90-1.04 over all slopes), and far below the unchanged walk's. */
 START_TEST(measured_transfer_on_every_layout) {
     static const double slopes[] = {-10, 0, 10, 20};
@@ -738,8 +737,10 @@ static double mean_knee(const sw_bvh *bvh, int thigh, int shin, int foot) {
 }
 
 /* 35_01 and 131_01_max synthesize with a model of the standard character: on their own
- * skeletons, their own frames at slope 0, and at 10 degrees the knee bends more on average, by
- * about as much as the standard character's does (within a factor of 2 either way). */
+ * skeletons, their own frames at slope 0 (the mid-cycle frame, away from the seam's closing
+ * window), and at 10 degrees the knee bends more on average, by about as much as the standard
+ * character's does (within a factor of 2 either way). The method's pose, without the foot IK:
+ * the test is of the transferred change. */
 START_TEST(cmu_files_synthesize_with_the_standard_model) {
     static const char *const files[] = {"35_01", "131_01_max"};
     static const char *const knees[][3] = {{"rThigh", "rShin", "rFoot"}, {"RightHip", "RightKnee", "RightAnkle"}};
@@ -748,6 +749,7 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
     sw_bvh standard, s0, s10;
     ck_assert_int_eq(sw_gen_walk(&gen, 0, 0.0, &standard, NULL), SW_OK);
     sw_synth_options o = {0};
+    o.no_ik = 1;
     sw_synth_result res;
     sw_error err;
     ck_assert_int_eq(sw_synth(g_model, &standard, &o, &s0, &res, &err), SW_OK);
@@ -769,6 +771,7 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
         ck_assert_int_eq(sw_bvh_read_file(path, NULL, &level, &err), SW_OK);
         sw_synth_options so = {0};
         so.name = path;
+        so.no_ik = 1;
         ck_assert_msg(sw_synth(g_model, &level, &so, &out0, &res, &err) == SW_OK, "%s", err.message);
         ck_assert_int_eq(res.retargeted, 1);
         ck_assert_int_ge(res.roles, 19);
@@ -780,10 +783,11 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
         sw_level_cycle lc;
         ck_assert_int_eq(sw_level_cycle_from_bvh(&level, &co, 1.0, &lc, &err), SW_OK);
         const sw_skeleton *s = &level.skeleton;
+        const size_t mid = (size_t)(lc.frame_count - 1) / 2, C = (size_t)s->channel_count;
         for (int j = 1; j < s->joint_count; j++)
             for (int c = 0; c < s->joints[j].channel_count; c++) {
                 int ch = s->joints[j].first_channel + c;
-                double a = out0.values[ch], b = level.values[(size_t)lc.first_frame * (size_t)s->channel_count + (size_t)ch];
+                double a = out0.values[mid * C + (size_t)ch], b = level.values[((size_t)lc.first_frame + mid) * C + (size_t)ch];
                 ck_assert_msg(fabs(remainder(a - b, 360.0)) < 1e-3, "%s: channel %d %g vs %g", files[i], ch, a, b);
             }
         sw_level_cycle_free(&lc);
@@ -801,12 +805,16 @@ START_TEST(cmu_files_synthesize_with_the_standard_model) {
 }
 END_TEST
 
-/* A walk whose every joint carries position channels besides its rotations (issue 10 saw
- * "differs in name, parent or channels" when only the channels differed), written as Blender
+/* A walk whose every joint carries position channels besides its rotations (a difference in
+ * the channels alone must not read "differs in name, parent or channels"), written as Blender
  * exports it: each position channel holds its OFFSET component, which it replaces (docs/bvh.md).
  * It synthesizes, its rotations equal the 66-channel walk's (to the float rounding of the two
- * models) and its joints' position channels stay at their OFFSETs (the runtime's floats: bones
- * under 50 cm round by less than 4e-6 cm). */
+ * models; the method's pose, without the foot IK, which check_feet measures: with it the two
+ * differ by up to 0.03 degree, its thresholds on the sole's height meeting that rounding) and
+ * its joints' position
+ * channels stay at their OFFSETs (the runtime's floats: the own cycle's cubic through four
+ * frames rounds up to seven times and its weights sum to 1 to a few 2^-24, so bones under
+ * 50 cm stay within 2e-5 cm). */
 START_TEST(joints_with_position_channels) {
     sw_gen_desc gen = sw_test_small_set(5);
     sw_bvh plain;
@@ -837,6 +845,7 @@ START_TEST(joints_with_position_channels) {
             for (int k = 0; j > 0 && k < 3; k++) six.values[(size_t)f * 126 + (size_t)(b->first_channel + k)] = b->offset[k];
         }
     sw_synth_options o = {0};
+    o.no_ik = 1;
     o.slope = 10;
     sw_synth_result res;
     sw_error err;
@@ -853,7 +862,7 @@ START_TEST(joints_with_position_channels) {
                 double y = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + 3 + c)];
                 ck_assert_msg(fabs(remainder(x - y, 360.0)) < 2e-3, "frame %d joint %d: %g vs %g", f, j, x, y);
                 double at = out_six.values[(size_t)f * 126 + (size_t)(b->first_channel + c)];
-                ck_assert_msg(fabs(at - b->offset[c]) < 4e-6, "frame %d joint %d: position %g, OFFSET %g", f, j, at,
+                ck_assert_msg(fabs(at - b->offset[c]) < 2e-5, "frame %d joint %d: position %.9g, OFFSET %.9g", f, j, at,
                               b->offset[c]);
             }
         }
@@ -1060,12 +1069,28 @@ START_TEST(cli_retarget) {
     ck_assert_int_eq(sw_bvh_detect_up(&written, &d), SW_OK);
     ck_assert_int_eq(d.axis, SW_UP_Z);
     sw_bvh_free(&written);
+    /* usage errors */
+    snprintf(args, sizeof args, "retarget '%s'", model);
+    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
+    ck_assert_int_eq(sw_test_run_cli("gen --skeleton bogus -o /tmp/never", out, sizeof out), 2);
+    ck_assert_msg(strstr(out, "--skeleton 'bogus' is not one of the layouts"), "%s", out);
+    sw_test_remove_dir(dir);
+}
+END_TEST
+
+/* The tool on CMU's 35_01: the roles it finds and how, a model for the rig, a map naming an
+ * absent joint, and synth through the retargeted model (read back by assimp when it is there). */
+START_TEST(cli_retarget_on_a_cmu_file) {
+    char dir[256], model[512], args[2048], out[16384];
     char cmu[1024];
     if (!sw_test_cmu_path("35_01", cmu, sizeof cmu)) {
         sw_test_skip("slopewalk retarget on a CMU file", "../shared/data/cmu is absent");
-        sw_test_remove_dir(dir);
         return;
     }
+    ck_assert_ptr_nonnull(sw_test_temp_dir(dir, sizeof dir));
+    snprintf(model, sizeof model, "%s/model.swm", dir);
+    sw_gen_desc gen = sw_test_small_set(5);
+    write_model_file(&gen, model);
     snprintf(args, sizeof args, "retarget --dry-run '%s' '%s'", model, cmu);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "  names: the CMU Daz convention"), "%s", out);
@@ -1092,11 +1117,6 @@ START_TEST(cli_retarget) {
     snprintf(args, sizeof args, "retarget --dry-run --map '%s/bad.map' '%s' '%s'", dir, model, cmu);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
     ck_assert_msg(strstr(out, "bad.map:2: no joint named 'lAnkle'"), "%s", out);
-    /* usage errors */
-    snprintf(args, sizeof args, "retarget '%s'", model);
-    ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 2);
-    ck_assert_int_eq(sw_test_run_cli("gen --skeleton bogus -o /tmp/never", out, sizeof out), 2);
-    ck_assert_msg(strstr(out, "--skeleton 'bogus' is not one of the layouts"), "%s", out);
     /* synth says it retargeted; the output is read by assimp, when it is installed */
     snprintf(args, sizeof args, "synth '%s' '%s' --slope 20 -o '%s/out.bvh'", model, cmu, dir);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 0);
@@ -1122,7 +1142,6 @@ Suite *sw_retarget_suite(void) {
     tcase_add_test(tc, roles_of_the_standard_character);
     tcase_add_loop_test(tc, roles_by_name_in_every_convention, 0, (int)(sizeof renamings / sizeof renamings[0]));
     tcase_add_test(tc, roles_by_topology);
-    tcase_add_test(tc, roles_of_the_cmu_files);
     tcase_add_test(tc, map_file_overrides_and_says_none);
     tcase_add_loop_test(tc, bad_map_files, 0, (int)(sizeof bad_maps / sizeof bad_maps[0]));
     tcase_add_test(tc, map_file_too_large_and_missing);
@@ -1141,15 +1160,28 @@ Suite *sw_retarget_suite(void) {
     tcase_add_test(tc, retarget_agrees_with_the_generators_layouts);
     tcase_add_test(tc, clip_onto_the_standard_skeleton);
     tcase_add_loop_test(tc, measured_transfer_on_every_layout, 0, 3);
-    tcase_add_test(tc, cmu_files_synthesize_with_the_standard_model);
     tcase_add_test(tc, joints_with_position_channels);
     tcase_add_test(tc, cli_retarget);
     suite_add_tcase(s, tc);
     tc = tcase_create("two-sided");
     tcase_add_unchecked_fixture(tc, setup_two_sided, teardown_two_sided);
     tcase_set_timeout(tc, 600);
-    tcase_add_test(tc, cmu_files_uphill_and_downhill);
     tcase_add_test(tc, realism_through_the_retarget);
+    suite_add_tcase(s, tc);
+    /* the CMU files: the same fixtures, tagged, run apart (a CTest entry that skips without them) */
+    tc = tcase_create("cmu");
+    tcase_set_tags(tc, SW_TEST_CMU_TAG);
+    tcase_add_unchecked_fixture(tc, setup_model, teardown_model);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, roles_of_the_cmu_files);
+    tcase_add_test(tc, cmu_files_synthesize_with_the_standard_model);
+    tcase_add_test(tc, cli_retarget_on_a_cmu_file);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("cmu two-sided");
+    tcase_set_tags(tc, SW_TEST_CMU_TAG);
+    tcase_add_unchecked_fixture(tc, setup_two_sided, teardown_two_sided);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, cmu_files_uphill_and_downhill);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -15,6 +15,12 @@ const char *sw_test_cmu_dir(void);
  * ../shared/data/camargo2021 beside the project), or NULL when it or its two files are absent. */
 const char *sw_test_realdata_dir(void);
 
+/* The Check tag of the test cases that need the CMU folder. `sw_tests NAME` runs suite NAME's
+ * other cases; `sw_tests NAME cmu` runs these alone and exits with CTest's skip code, 77, when
+ * the folder is absent (each is a CTest entry of its own, NAME_cmu). A case so tagged still
+ * skips inside (sw_test_skip) when the whole runner runs without the data. */
+#define SW_TEST_CMU_TAG "cmu"
+
 /* Full path of a file in the CMU folder into buf; returns buf, or NULL when the folder is
  * absent. */
 const char *sw_test_cmu_path(const char *file, char *buf, size_t size);
@@ -31,12 +37,32 @@ extern const char *const sw_test_cmu_all[];
  * (sw_model_from_data); aborts the test on failure. Destroy with sw_model_destroy. */
 sw_model *sw_test_fit_manifest(const char *manifest);
 
-/* A fresh empty directory under /tmp, for tests that write files; writes its path into buf. */
+/* A fresh empty directory for a test that writes files: under the run's root (below) when
+ * there is one, else under /tmp. Writes its path into buf and returns buf; NULL when it cannot
+ * (or the path does not fit in size). */
 const char *sw_test_temp_dir(char *buf, size_t size);
+
+/* The run's root for temporary directories: the runner makes one (/tmp/sw_tests_XXXXXX) before
+ * the suites run and names it in SW_TEST_TMP, which the tests' forked processes inherit, and
+ * removes it with everything in it after they ran. A test whose assertion fails ends its
+ * process before its own clean-up; what it left is removed with the root. NULL or nonzero:
+ * the root could not be made or removed. */
+const char *sw_test_temp_root_begin(void);
+int sw_test_temp_root_end(void);
 
 /* Removes a directory tree the test made (like rm -rf; nothing for "" or NULL). Returns 0 on
  * success, and prints what it could not remove. */
 int sw_test_remove_dir(const char *dir);
+
+/* A whole file as a NUL-terminated string (free it), or NULL when it cannot be read. */
+char *sw_test_read_text(const char *path);
+
+/* Asserts that dir holds the report sw_report_write makes of `fit`, by its content:
+ * report.json names the fit's parameter, frames, channels, people and reference, its first
+ * eigenvalue as written (%.10g), one object per sample, and its brackets balance; each of the
+ * six figures is a closed <svg> with the fit's data in it (Fig. 6 a marker per sample, Fig. 8
+ * a bar per component and side); index.html shows every figure and links report.json. */
+void sw_test_check_report(const sw_fit *fit, const char *dir);
 
 /* Runs the slopewalk tool with the given argument string (passed to /bin/sh), capturing its
  * stdout and stderr together into out (NUL-terminated, cut to size). Returns its exit status,

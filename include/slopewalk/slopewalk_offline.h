@@ -46,6 +46,8 @@
  *             slopewalk/offline/eval.h                   leave-one-person-out evaluation
  *             slopewalk/offline/stages.h                 where the slope change's structure is lost
  *             slopewalk/offline/realism.h                a model's walks against real curves
+ *             slopewalk/offline/feet.h                   the feet against the slope's plane,
+ *                                                        without and with the foot IK
  *     report  slopewalk/offline/report.h   offline/report  the fit's figures and numbers, the
  *                                                        realism table's figures
  *
@@ -85,6 +87,7 @@
 #include "offline/eval.h"
 #include "offline/stages.h"
 #include "offline/realism.h"
+#include "offline/feet.h"
 #include "offline/report.h"
 
 #endif /* SLOPEWALK_OFFLINE_H */

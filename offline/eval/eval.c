@@ -350,6 +350,7 @@ static sw_result predict(const fold_context *fc, const sw_model *model, const le
     so.rest_pose = in->rest_pose;
     so.slope = value;
     so.cycles = 2;
+    so.no_ik = 1; /* the method's pose: what the fit predicts, the feet as it leaves them */
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
     so.name = name;
     so.cycle = in->cycle;
@@ -643,6 +644,18 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
     }
     double *phase = out->has_phase ? fc->predicted + (size_t)M * (size_t)C : NULL;
     const level_input in = fold_level(fc);
+    /* The change each predictor adds is measured from the level walk as the runtime plays it
+     * (its slope-0 prediction: the own cycle closed at its seam, docs/runtime.md), so the
+     * closing, which is no part of any slope's change, stays out of the change's shape. */
+    double *played = malloc(((size_t)M + 2 * SW_EVAL_PHASES) * (size_t)C * sizeof *played), *played_phases = NULL,
+           *changed = NULL;
+    if (r == SW_OK && !played) r = SW_ERROR_OUT_OF_MEMORY;
+    if (played) {
+        played_phases = played + (size_t)M * (size_t)C;
+        changed = played_phases + SW_EVAL_PHASES * (size_t)C;
+    }
+    double t_played = 0;
+    if (r == SW_OK) r = predict(fc, fc->method, &in, 0.0, played, NULL, played_phases, &t_played, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
         if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, &in, value, fc->predicted, phase, predicted, &t, err);
@@ -655,14 +668,19 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
         compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
         if (phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
         if (truth_path) {
-            out->truth_legs_deg[k] = sw__eval_rms(predicted, truth, SW_EVAL_PHASES, C, fc->leg_channels, fc->leg_count);
-            sw__eval_shape(predicted, level_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
+            /* the predicted change put on the captured level walk, against the truth (the same
+             * walk changed exactly): what the predictor misses of the slope's effect */
+            for (size_t i = 0; i < SW_EVAL_PHASES * (size_t)C; i++)
+                changed[i] = level_phases[i] + sw__angle_wrap(predicted[i] - played_phases[i]);
+            out->truth_legs_deg[k] = sw__eval_rms(changed, truth, SW_EVAL_PHASES, C, fc->leg_channels, fc->leg_count);
+            sw__eval_shape(predicted, played_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
                            fc->leg_count, out->shape[k]);
         } else {
-            sw__eval_shape(fc->predicted, fc->level, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
+            sw__eval_shape(fc->predicted, played, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
                            out->shape[k]);
         }
     }
+    free(played);
     if (r == SW_OK && out->has_oracle) {
         const size_t mc = (size_t)M * (size_t)C;
         for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];

@@ -223,6 +223,26 @@ static void training_stages(const fold_state *s, sw_eval_stage_table *t) {
     }
 }
 
+/* The runtime's synthesis of `level` at `value` (the method's pose, no foot IK), one cycle
+ * sampled at P phases into out (P x C). */
+static sw_result runtime_phases(const sw_model *model, const sw_bvh *level, double value, int P, double *out,
+                                sw_error *err) {
+    sw_synth_options so = {0};
+    so.no_ik = 1;
+    so.slope = value;
+    so.cycles = 2;
+    so.extrapolation = 10.0;
+    sw_bvh pred;
+    sw_synth_result res;
+    sw_result r = sw_synth(model, level, &so, &pred, &res, err);
+    if (r != SW_OK) return r;
+    int last = (int)lround(res.cycle_duration / level->frame_time);
+    if (last > pred.frame_count - 1) last = pred.frame_count - 1;
+    sw__eval_phase_sample(&pred, 0, last, P, out);
+    sw_bvh_free(&pred);
+    return SW_OK;
+}
+
 /* Stages on the left-out person: the model's change against the person's true change on the
  * reference (through the binding's map), the runtime's output on the person's own phase, and
  * the evaluation's DTW comparison of the captured and of the predicted change. */
@@ -248,14 +268,18 @@ static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_e
     sw_walk_get_info(walk, &info);
     const float *direction = sw_model_direction(s->model, 0);
     enum { P = SW_EVAL_PHASES };
-    double *phases = malloc(3 * P * (size_t)C * sizeof *phases);
+    double *phases = malloc(4 * P * (size_t)C * sizeof *phases);
     if (!phases) r = SW_ERROR_OUT_OF_MEMORY;
-    double *level_ph = phases, *truth_ph = phases + P * (size_t)C, *pred_ph = truth_ph + P * (size_t)C;
+    double *level_ph = phases, *truth_ph = phases + P * (size_t)C, *pred_ph = truth_ph + P * (size_t)C,
+           *played_ph = pred_ph + P * (size_t)C;
     double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
     if (r == SW_OK) {
         sw__eval_phase_sample(&pc->level, first, last, P, level_ph);
         r = eval_align(fit, s->means, &pc->level, first, last, s->a, NULL, err);
     }
+    /* the level walk as the runtime plays it (closed at its seam): the output's change is
+     * measured from it, as eval measures the change's shape */
+    if (r == SW_OK) r = runtime_phases(s->model, &pc->level, 0.0, P, played_ph, err);
     for (int k = 1; r == SW_OK && k < s->slope_count; k++) {
         const double value = s->slopes[k];
         for (int q = 0; q < s->channel_count; q++) {
@@ -268,6 +292,7 @@ static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_e
         }
         /* the runtime's output on the person's phase */
         sw_synth_options so = {0};
+        so.no_ik = 1; /* the method's pose, as eval measures it: the feet as the fit leaves them */
         so.slope = value;
         so.cycles = 2;
         so.extrapolation = 10.0;
@@ -282,7 +307,7 @@ static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_e
         for (int q = 0; q < s->channel_count; q++) {
             int c = s->channels[q];
             for (int p = 0; p < P; p++) {
-                got[p] = sw__angle_wrap(pred_ph[(size_t)p * (size_t)C + (size_t)c] - level_ph[(size_t)p * (size_t)C + (size_t)c]);
+                got[p] = sw__angle_wrap(pred_ph[(size_t)p * (size_t)C + (size_t)c] - played_ph[(size_t)p * (size_t)C + (size_t)c]);
                 want[p] = sw__angle_wrap(truth_ph[(size_t)p * (size_t)C + (size_t)c] - level_ph[(size_t)p * (size_t)C + (size_t)c]);
             }
             add(t, SW_EVAL_STAGE_OUTPUT, q, got, want, P);

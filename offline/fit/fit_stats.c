@@ -70,7 +70,7 @@ static sw_result side_values(const sw_fit *fit, sw_fit_side *side, int sign, sw_
 }
 
 /* Steps 5-6 per component: the people-averaged score per value (the average over people
- * removes the people's own variation, METHOD.md 3), Pearson's r and the least-squares line
+ * removes the people's own variation, docs/method.md#3-slope-components), Pearson's r and the least-squares line
  * against the values, and the selection |r| >= min_corr. column: value_count doubles of
  * scratch. Returns the component of largest |r| (-1 without components). */
 static int correlate_components(const sw_fit *fit, sw_fit_side *side, double *column) {
@@ -110,6 +110,33 @@ static void cycle_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x
     side->cycle_r = sw__pearson(x, y, m);
 }
 
+/* Step 7 too: stride length along the ground (the ground speed preparation measured, times the
+ * cycle's duration, on the common character) against the parameter, over every sample of the
+ * side. Preparation measures the speed in the horizontal plane; along a slope (a parameter
+ * named slope_deg) the ground is longer by 1 / cos(slope). A sample without a ground speed (a
+ * walk that neither travels nor stands on a moving belt) leaves the side without a line
+ * (intercept 0), so the runtime keeps each character's own stride at every slope. x, y:
+ * sample_count doubles of scratch. */
+static void stride_line(const sw_fit *fit, sw_fit_side *side, int sign, double *x, double *y) {
+    int m = 0;
+    const int on_slope = strcmp(fit->parameter, "slope_deg") == 0;
+    side->stride_intercept = side->stride_slope = side->stride_r = 0.0;
+    for (int i = 0; i < fit->sample_count; i++) {
+        if (fit->samples[i].value * sign < 0) continue;
+        if (!(fit->samples[i].travel.ground_speed > 0.0)) return;
+        x[m] = fit->samples[i].value;
+        double along = on_slope ? 1.0 / cos(fit->samples[i].value * 3.14159265358979323846 / 180.0) : 1.0;
+        y[m] = fit->samples[i].travel.ground_speed * along * fit->samples[i].duration;
+        m++;
+    }
+    double intercept, slope;
+    sw__line_fit(x, y, m, &intercept, &slope);
+    if (!(intercept > 0.0) || !isfinite(intercept) || !isfinite(slope)) return;
+    side->stride_intercept = intercept;
+    side->stride_slope = slope;
+    side->stride_r = sw__pearson(x, y, m);
+}
+
 /* The selected components, their r, intercepts and slopes, packed for the model. */
 static sw_result pack_selected(const sw_fit *fit, sw_fit_side *side, sw_error *err) {
     const size_t mc = (size_t)fit->frames * (size_t)fit->channels;
@@ -132,6 +159,36 @@ static sw_result pack_selected(const sw_fit *fit, sw_fit_side *side, sw_error *e
     return SW_OK;
 }
 
+/* Step 7 too: the ground's height under the prepared frame's origin (see sw_fit_side) against
+ * the parameter, least squares through 0 with a linear and a square term: each sample's floor
+ * less its person's level floor. A side with one value (no square term to tell apart) gets a
+ * line through 0. */
+static void ground_curve(const sw_fit *fit, sw_fit_side *side, int sign) {
+    double s2 = 0, s3 = 0, s4 = 0, sy = 0, s2y = 0;
+    side->ground_linear = side->ground_square = 0.0;
+    for (int i = 0; i < fit->sample_count; i++) {
+        const sw_fit_sample *a = &fit->samples[i];
+        if (a->value * sign <= 0 || !isfinite(a->floor)) continue;
+        double level = NAN;
+        for (int k = 0; k < fit->sample_count; k++)
+            if (fit->samples[k].person == a->person && fit->samples[k].value == 0.0) level = fit->samples[k].floor;
+        if (!isfinite(level)) continue;
+        double v = a->value, y = a->floor - level;
+        s2 += v * v;
+        s3 += v * v * v;
+        s4 += v * v * v * v;
+        sy += v * y;
+        s2y += v * v * y;
+    }
+    double det = s2 * s4 - s3 * s3;
+    if (det > 1e-9 * s2 * s4) {
+        side->ground_linear = (sy * s4 - s2y * s3) / det;
+        side->ground_square = (s2 * s2y - s3 * sy) / det;
+    } else if (s2 > 0.0) {
+        side->ground_linear = sy / s2;
+    }
+}
+
 sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error *err) {
     const int k_count = fit->pca.component_count, n = fit->sample_count;
     sw_result r = side_values(fit, side, sign, err);
@@ -152,6 +209,8 @@ sw_result sw__fit_side(const sw_fit *fit, sw_fit_side *side, int sign, sw_error 
     }
     int best = correlate_components(fit, side, column);
     cycle_line(fit, side, sign, x, y);
+    stride_line(fit, side, sign, x, y);
+    ground_curve(fit, side, sign);
     free(column);
     free(x);
     free(y);

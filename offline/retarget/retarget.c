@@ -198,21 +198,26 @@ static sw_result move_weights(job *b, sw_retarget *rt, sw_error *err) {
 }
 
 /* How far a channel's fitted range reaches beyond the source reference and its change at the
- * sides' extremes: the spread of the people around the reference. */
+ * sides' extremes: the spread of the people around the reference. The change is the sum of the
+ * components times their slopes, as move_ranges sums the moved ones (not the loader's
+ * difference vector, which is closed at its seam), so that on the model's own skeleton the
+ * moved ranges hold the model's. */
 static double source_spread(const job *b, int channel) {
     const float *ref = sw_model_reference(b->model), *ranges = sw_model_channel_ranges(b->model);
+    const size_t mc = (size_t)b->M * (size_t)b->C;
     double lo = INFINITY, hi = -INFINITY;
     for (int s = -1; s < b->info.side_count; s++) {
-        const float *d = s >= 0 ? sw_model_direction(b->model, s) : NULL;
+        sw_model_side side = {0};
         double theta = 0;
         if (s >= 0) {
-            sw_model_side side;
             sw_model_get_side(b->model, s, &side);
             theta = side_extreme(b, side.side);
         }
         for (int m = 0; m < b->M; m++) {
             size_t i = (size_t)m * (size_t)b->C + (size_t)channel;
-            double v = (double)ref[i] + (d ? theta * (double)d[i] : 0.0);
+            double d = 0.0;
+            for (int k = 0; k < side.component_count; k++) d += side.slope[k] * (double)side.components[(size_t)k * mc + i];
+            double v = (double)ref[i] + theta * d;
             lo = fmin(lo, v);
             hi = fmax(hi, v);
         }

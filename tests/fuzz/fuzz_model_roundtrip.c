@@ -107,6 +107,17 @@ static void compare(const sw_model *model, const sw_model_data *d) {
             same_f64(r.slope[q], w->slope[q], "slope");
         }
         same_f32(r.components, w->components, (size_t)w->component_count * mc, "components");
+        sw_model_gait g;
+        sw_result gr = sw_model_get_gait(model, w->side, &g);
+        if (w->stride_intercept == 0.0) {
+            if (gr != SW_ERROR_MISSING_SECTION) FAIL("side %d: gait lines read that were not written", s);
+        } else {
+            if (gr != SW_OK) FAIL("side %d: the gait lines are missing", s);
+            same_f64(g.stride_intercept, w->stride_intercept, "stride_intercept");
+            same_f64(g.stride_slope, w->stride_slope, "stride_slope");
+            same_f64(g.ground_linear, w->ground_linear, "ground_linear");
+            same_f64(g.ground_square, w->ground_square, "ground_square");
+        }
         const float *dir = sw_model_direction(model, w->side);
         for (size_t i = 0; dir && i < mc; i++)
             if (!isfinite(dir[i])) FAIL("side %d: direction[%zu] is not finite", s, i);
@@ -191,6 +202,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         side->components = side_arrays[s][3] = values(&in, (size_t)K * mc, 0.01);
         side->cycle_intercept = value(&in, 1.1);
         side->cycle_slope = value(&in, 0.01);
+        side->stride_intercept = small(&in, 4, 1) ? value(&in, 1.3) : 0.0; /* 0: no gait lines */
+        side->stride_slope = value(&in, 0.005);
+        side->ground_linear = value(&in, -0.002);
+        side->ground_square = value(&in, -0.0001);
     }
 
     unsigned char *file = NULL, *again = NULL;

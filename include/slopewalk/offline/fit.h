@@ -112,6 +112,10 @@ typedef struct sw_fit_sample {
     double shift, stretch;     /* own-level slope walks: the phase shift found (frames) and the
                                   stretch, sample frames per level frame at the cycle's start
                                   (its mean over the cycle is the ratio of their lengths) */
+    double floor;              /* the feet's lowest point (feet and toes, joints and End Sites)
+                                  over the prepared cycle, as a height over the plane of the
+                                  sample's slope through the prepared frame's origin (level for a
+                                  parameter other than slope_deg) */
 } sw_fit_sample;
 
 /* The fit of one side: uphill (values >= 0) or downhill (values <= 0). */
@@ -128,6 +132,15 @@ typedef struct sw_fit_side {
      * intercepts and slopes. */
     double *selected_components, *selected_r, *selected_intercept, *selected_slope;
     double cycle_intercept, cycle_slope, cycle_r; /* cycle duration (s) against the parameter */
+    /* stride length (units per cycle: ground speed x cycle duration, on the common character)
+     * against the parameter; intercept 0 when a sample's ground speed is unknown */
+    double stride_intercept, stride_slope, stride_r;
+    /* the ground's height at the prepared frame's origin against the parameter, through 0 (the
+     * level walk's floor is y = 0): ground(v) = ground_linear v + ground_square v^2, from every
+     * sample's floor less its person's level floor. On a treadmill it is where the walker
+     * stands on the belt: up a slope the hips stay behind the belt's origin, so the prepared
+     * root stands over a ground that is lower */
+    double ground_linear, ground_square;
 } sw_fit_side;
 
 typedef struct sw_fit {
