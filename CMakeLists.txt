@@ -72,6 +72,8 @@ set(SW_RUNTIME_SOURCES
   src/model_load.c
   src/layout.c
   src/dtw_core.c
+  src/gait_events.c
+  src/registration.c
   src/loop.c
   src/legs.c
   src/walk.c
@@ -116,8 +118,8 @@ target_include_directories(slopewalk_internal INTERFACE ${PROJECT_SOURCE_DIR}/sr
 
 # --- the offline library: may link the runtime, never the other way round ----------------
 # Its public headers: one per area, under the umbrella include/slopewalk/slopewalk_offline.h.
-set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit synth
-  derive eval realism report feet)
+set(SW_OFFLINE_HEADER_NAMES error bvh manifest model_write model_check json curves motion convert retarget gen dtw pca fit
+  synth derive eval stages realism report feet)
 set(SW_OFFLINE_HEADERS)
 foreach(h ${SW_OFFLINE_HEADER_NAMES})
   list(APPEND SW_OFFLINE_HEADERS ${PROJECT_SOURCE_DIR}/include/slopewalk/offline/${h}.h)
@@ -166,11 +168,16 @@ add_library(slopewalk_offline STATIC
   offline/fit/fit.c
   offline/fit/reference.c
   offline/fit/fit_stats.c
+  offline/fit/clip_cycle.c
+  offline/fit/align.c
   offline/eval/synth.c
   offline/eval/plant.c
   offline/eval/feet.c
   offline/eval/derive.c
   offline/eval/eval.c
+  offline/eval/eval_shape.c
+  offline/eval/eval_variants.c
+  offline/eval/eval_stages.c
   offline/eval/transfer_eval.c
   offline/eval/level_walk.c
   offline/eval/realism.c

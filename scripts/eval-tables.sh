@@ -1,12 +1,14 @@
 #!/bin/sh
 # Prints, in Markdown, the tables docs/evaluation.md carries ("Results"): the evaluation
 # of the default generated set (slopewalk gen defaults: 6 people x -20..20 deg x 20 s) and of
-# the CMU-derived set (4 real walkers, slope walks derived by offline/eval/derive.c); with the
-# real ramp-walking curves beside the project (../shared/data/camargo2021), the evaluation on
-# the ten real people with its oracle floor, the default model's realism table, and the
-# individual-differences study. The first lines name the CPU, the system, the compiler and the
-# commit, and say what the slope walks of the sets are.
-# usage: scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR] [CURVES_DIR]
+# the CMU-derived set (4 real walkers, slope walks derived by offline/eval/derive.c) with its
+# truth walks, for the documented response and the second one; with the real ramp-walking
+# curves beside the project (../shared/data/camargo2021), the evaluation on the ten real people
+# with its oracle floor, the default model's realism table, and the individual-differences
+# study. With VARIANTS=1 also every alignment variant side by side (docs/alignment.md; some
+# minutes more). The first lines name the CPU, the system, the compiler and the commit, and
+# say what the slope walks of the sets are.
+# usage: [VARIANTS=1] scripts/eval-tables.sh [BUILD_DIR] [CMU_DIR] [CURVES_DIR]
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$root/build"}
@@ -35,15 +37,30 @@ echo
 echo "### Default generated set (6 people, -20..20 deg, 20 s each)"
 echo
 "$tool" eval --quiet --markdown "$work/gen/manifest.tsv"
+if [ "${VARIANTS:-0}" = 1 ]; then
+  echo
+  "$tool" eval --quiet --markdown --variants "$work/gen/manifest.tsv"
+fi
 
 if [ -d "$cmu" ]; then
   "$tool" eval --derive-cmu "$cmu" "$work/cmu" 2>/dev/null
+  "$tool" eval --derive-cmu "$cmu" "$work/cmu2" --second-response 2>/dev/null
   echo
   echo "### CMU-derived set (real level walks of CMU subjects 35, 37, 38, 39; slope walks derived)"
   echo
-  "$tool" eval --quiet --markdown "$work/cmu/manifest.tsv"
+  "$tool" eval --quiet --markdown --truth "$work/cmu/truth.tsv" "$work/cmu/manifest.tsv"
+  echo
+  echo "### CMU-derived set, the second response (mid-stance and early swing)"
+  echo
+  "$tool" eval --quiet --markdown --truth "$work/cmu2/truth.tsv" "$work/cmu2/manifest.tsv"
+  if [ "${VARIANTS:-0}" = 1 ]; then
+    for set in cmu cmu2; do
+      echo
+      "$tool" eval --quiet --markdown --variants --truth "$work/$set/truth.tsv" "$work/$set/manifest.tsv"
+    done
+  fi
 else
-  echo "eval-tables.sh: $cmu is absent; the CMU-derived table is skipped" >&2
+  echo "eval-tables.sh: $cmu is absent; the CMU-derived tables are skipped" >&2
 fi
 
 if [ -f "$curves/people.json" ] && [ -f "$curves/curves.csv" ]; then
@@ -53,9 +70,14 @@ if [ -f "$curves/people.json" ] && [ -f "$curves/curves.csv" ]; then
   echo
   "$tool" eval --quiet --markdown "$work/real/manifest.tsv"
   echo
-  echo "The same with the fits' DTW kept linear (band 0.001: time normalised between the heel strikes):"
+  echo "The same with the paper's alignment (DTW, slope walks direct, the medoid cycle):"
   echo
-  "$tool" eval --quiet --markdown --band 0.001 "$work/real/manifest.tsv" | sed -n '/In true phase/,$p' | sed 1,2d
+  "$tool" eval --quiet --markdown --alignment dtw --slope-walks direct --cycles medoid "$work/real/manifest.tsv" |
+    sed -n '/In true phase/,/the oracle adds/p' | sed 1,2d
+  if [ "${VARIANTS:-0}" = 1 ]; then
+    echo
+    "$tool" eval --quiet --markdown --variants --no-extrapolation "$work/real/manifest.tsv"
+  fi
   "$tool" fit --quiet "$work/gen/manifest.tsv" -o "$work/default.swm"
   echo
   echo "### The default model against real ramp walking (slopewalk compare)"

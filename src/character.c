@@ -278,7 +278,7 @@ static inline void locate(const sw_character *ch, sample_at *s) {
         float r = reference_time(w, (float)t, i);
         int m = (int)r;
         if (m > w->ref_frames - 2) m = w->ref_frames - 2;
-        sw__bspline(r - (float)m, s->wd);
+        sw__catmull_rom(r - (float)m, s->wd);
         for (int k = 0; k < 4; k++) s->wd[k] *= slope;
         s->d = ch->model->direction_padded[side] + (size_t)m * (size_t)C;
     }

@@ -2,6 +2,7 @@
 #ifndef SW_MODEL_INTERNAL_H
 #define SW_MODEL_INTERNAL_H
 
+#include "gait_events.h"
 #include "slopewalk/slopewalk.h"
 
 /* The gait lines of one side (the GAIT section). */
@@ -25,6 +26,10 @@ struct sw_model {
                                     the loop's seam (loop.h); or NULL */
     float *direction_padded[2];  /* the same with a frame before and after ((M + 2) x C), for the cubic */
     int has_side[2];
+    /* the alignment section (docs/model-format.md, ALGN); without it: DTW and no events */
+    sw_model_alignment alignment;
+    double reference_events[SW__EVENT_COUNT];
+    sw__chain chains[2];         /* root to the right foot, root to the left foot */
     sw__gait_lines gait[2];      /* by side number */
     int root_height;             /* the root's Y position channel, or -1 */
 };

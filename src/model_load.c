@@ -12,6 +12,7 @@
 #include "model_check.h"
 #include "model_format.h"
 #include "model_internal.h"
+#include "registration.h"
 
 /* A known section found in the payload: where its body is. */
 typedef struct section {
@@ -20,7 +21,7 @@ typedef struct section {
 } section;
 
 typedef struct parsed {
-    section meta, skel, refc, wght, mean, rang, side[2], gait;
+    section meta, skel, refc, wght, mean, rang, side[2], algn, gait;
     int side_seen[2];
     uint32_t channels, frames, joints, people, samples, side_count;
     double parameter_min, parameter_max, reference_duration, dtw_band, dtw_slope_factor;
@@ -28,6 +29,10 @@ typedef struct parsed {
     const unsigned char *name;
     uint32_t component_count[2];
     uint64_t name_bytes; /* all joint names with their NULs */
+    uint32_t method, feet[2], smoothing;
+    double events[SW__EVENT_COUNT], events_band;
+    int no_events;       /* ALGN's events all 0: the reference has none */
+    sw__chain chains[2]; /* ALGN's feet, root to toe tip */
     char *why;           /* sw__model_check's sentence, or NULL when loading */
     size_t why_size;
 } parsed;
@@ -97,6 +102,7 @@ static sw_result find_sections(const unsigned char *payload, uint64_t size, uint
         case SW_TAG_WGHT: slot = &m->wght; break;
         case SW_TAG_MEAN: slot = &m->mean; break;
         case SW_TAG_RANG: slot = &m->rang; break;
+        case SW_TAG_ALGN: slot = &m->algn; break;
         case SW_TAG_GAIT: slot = &m->gait; break;
         case SW_TAG_SIDE: {
             if (body < 4) return refuse(m, SW_ERROR_BAD_SECTION, "SIDE: %u bytes, too short for its side field", body);
@@ -384,6 +390,105 @@ static sw_result parse_arrays(parsed *m) {
     return SW_OK;
 }
 
+/* Where each joint of a validated SKEL starts, and its first channel: sw__chain_build reads
+ * joints out of order. */
+typedef struct skel_index {
+    const unsigned char *skel;
+    uint32_t at[SW_MODEL_MAX_JOINTS];
+    uint32_t first_channel[SW_MODEL_MAX_JOINTS];
+} skel_index;
+
+static void index_skel(const parsed *m, skel_index *ix) {
+    const unsigned char *b = m->skel.body;
+    uint32_t at = 0, channels = 0;
+    ix->skel = b;
+    for (uint32_t j = 0; j < m->joints; j++) {
+        ix->at[j] = at;
+        ix->first_channel[j] = channels;
+        uint32_t len = b[at], count = b[at + 1 + len + 4 + 24];
+        at += 1 + len + 4 + 24 + 1 + count;
+        at += 1 + (b[at] ? 24u : 0u);
+        channels += count;
+    }
+}
+
+/* Joint j of a validated SKEL (sw__joint_reader over a skel_index). */
+static void read_skel_joint(const void *index, int j, sw__skeleton_joint *out) {
+    const skel_index *ix = index;
+    const unsigned char *b = ix->skel + ix->at[j];
+    uint32_t len = *b++;
+    b += len;
+    out->parent = (int32_t)sw__rd_u32(b);
+    b += 4;
+    for (int k = 0; k < 3; k++) out->offset[k] = sw__rd_f64(b + 8 * k);
+    b += 24;
+    out->channel_count = *b++;
+    /* validated: at most 6; the bound keeps the copy inside regardless */
+    for (int c = 0; c < out->channel_count && c < 6; c++) out->channels[c] = b[c];
+    b += out->channel_count;
+    out->first_channel = (int)ix->first_channel[j];
+    out->has_end_site = *b++;
+    for (int k = 0; k < 3; k++) out->end_site[k] = out->has_end_site ? sw__rd_f64(b + 8 * k) : 0.0;
+}
+
+/* ALGN's feet: each one's chain from the root down to its toe tip (the runtime's event
+ * detection), at most SW__CHAIN_MAX joints. */
+static sw_result build_chains(parsed *m) {
+    static const char *const foot_names[2] = {"right foot", "left foot"};
+    skel_index ix;
+    index_skel(m, &ix);
+    for (int f = 0; f < 2; f++)
+        if (!sw__chain_build(&ix, read_skel_joint, (int)m->joints, (int)m->feet[f], &m->chains[f]))
+            return refuse(m, SW_ERROR_LIMIT_EXCEEDED,
+                          "ALGN, %s: the chain from the root to joint %u and on to its toe tip is longer than %d joints",
+                          foot_names[f], m->feet[f], SW__CHAIN_MAX);
+    return SW_OK;
+}
+
+/* ALGN (optional): the alignment method, the feet and the reference's gait events. */
+static sw_result parse_algn(parsed *m) {
+    static const char *const event_names[SW__EVENT_COUNT] = {"left toe-off", "left heel strike", "right toe-off"};
+    static const char *const foot_names[2] = {"right foot", "left foot"};
+    const unsigned char *b = m->algn.body;
+    if (!b) return SW_OK;
+    if (m->algn.size != SW_ALGN_SIZE)
+        return refuse(m, SW_ERROR_BAD_SECTION, "ALGN: %u bytes, not %u", m->algn.size, SW_ALGN_SIZE);
+    m->method = sw__rd_u32(b);
+    m->feet[0] = sw__rd_u32(b + 4);
+    m->feet[1] = sw__rd_u32(b + 8);
+    for (int k = 0; k < SW__EVENT_COUNT; k++) m->events[k] = sw__rd_f64(b + 12 + 8 * k);
+    m->events_band = sw__rd_f64(b + 12 + 8 * SW__EVENT_COUNT);
+    m->smoothing = sw__rd_u32(b + 20 + 8 * SW__EVENT_COUNT);
+    if (m->method >= SW__ALIGN_COUNT)
+        return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, method: %u is not 0..%d", m->method, SW__ALIGN_COUNT - 1);
+    for (int f = 0; f < 2; f++)
+        if (m->feet[f] < 1 || m->feet[f] >= m->joints)
+            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, %s: joint %u is outside 1..%u", foot_names[f], m->feet[f],
+                          m->joints - 1);
+    if (m->feet[0] == m->feet[1])
+        return refuse(m, SW_ERROR_BAD_SECTION, "ALGN, left foot: joint %u is the right foot too", m->feet[1]);
+    for (int k = 0; k < SW__EVENT_COUNT; k++)
+        if (!isfinite(m->events[k]))
+            return refuse(m, SW_ERROR_NON_FINITE, "ALGN, %s: %g is not finite", event_names[k], m->events[k]);
+    if (!isfinite(m->events_band))
+        return refuse(m, SW_ERROR_NON_FINITE, "ALGN, band: %g is not finite", m->events_band);
+    /* all zeros: the reference has no events, allowed where the method does not align on them */
+    m->no_events = m->events[0] == 0.0 && m->events[1] == 0.0 && m->events[2] == 0.0;
+    if (m->no_events && (m->method == SW__ALIGN_EVENTS || m->method == SW__ALIGN_EVENTS_DTW))
+        return refuse(m, SW_ERROR_BAD_SECTION, "ALGN, events: all 0 (none), and method %u aligns on them", m->method);
+    if (!m->no_events && !sw__gait_events_valid(m->events))
+        return refuse(m, SW_ERROR_BAD_SECTION,
+                      "ALGN, events: left toe-off %g, left heel strike %g, right toe-off %g are not in walking order "
+                      "within (0, 1), %g apart",
+                      m->events[0], m->events[1], m->events[2], SW__EVENT_MIN_GAP);
+    if (!(m->events_band > 0.0 && m->events_band <= 1.0))
+        return refuse(m, SW_ERROR_BAD_SECTION, "ALGN, band: %g is outside (0, 1]", m->events_band);
+    if (m->smoothing > SW_ALGN_MAX_SMOOTHING)
+        return refuse(m, SW_ERROR_BAD_SECTION, "ALGN, smoothing: %u passes, more than %u", m->smoothing,
+                      SW_ALGN_MAX_SMOOTHING);
+    return SW_OK;
+}
+
 /* GAIT (optional): gait lines for sides the file has, each at most once; the ground curve
  * at the largest slope a character may ask for within SW_MODEL_MAX_DELTA, as the difference
  * vector is (the runtime lifts the pose by it). */
@@ -447,8 +552,9 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
     if (memcmp(p, sw__model_magic, sizeof sw__model_magic) != 0)
         return refuse(m, SW_ERROR_BAD_MAGIC, "header, magic: not a slopewalk model file");
     uint32_t version = sw__rd_u32(p + 8);
-    if (version < SW_MODEL_FORMAT_VERSION)
-        return refuse(m, SW_ERROR_VERSION_TOO_OLD, "header, format_version: %u, older than %u", version, SW_MODEL_FORMAT_VERSION);
+    if (version < SW_MODEL_FORMAT_MIN_VERSION)
+        return refuse(m, SW_ERROR_VERSION_TOO_OLD, "header, format_version: %u, older than %u", version,
+                      SW_MODEL_FORMAT_MIN_VERSION);
     if (version > SW_MODEL_FORMAT_VERSION)
         return refuse(m, SW_ERROR_VERSION_TOO_NEW, "header, format_version: %u, newer than this library's %u", version,
                       SW_MODEL_FORMAT_VERSION);
@@ -477,6 +583,8 @@ static sw_result validate(const unsigned char *p, size_t size, parsed *m) {
                    (flags & SW_MODEL_FLAG_DOWNHILL) ? "set" : "clear", m->side_seen[1] ? "a" : "no");
     if (r == SW_OK) r = parse_skel(m, NULL, NULL, NULL, &m->name_bytes);
     if (r == SW_OK) r = parse_arrays(m);
+    if (r == SW_OK) r = parse_algn(m);
+    if (r == SW_OK && m->algn.body) r = build_chains(m);
     if (r == SW_OK) r = parse_gait(m);
     return r;
 }
@@ -574,6 +682,10 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     float *components = pc.components, *directions = pc.directions;
 
     parse_skel(&m, model, names, types, NULL); /* validated above: cannot fail */
+    if (m.algn.body) {
+        memcpy(model->chains, m.chains, sizeof m.chains);
+        for (int k = 0; k < SW__EVENT_COUNT; k++) model->reference_events[k] = m.events[k];
+    }
     read_f32s(model->reference, m.refc.body, mc);
     read_f32s(model->mean, m.mean.body, mc);
     read_f32s(model->weights, m.wght.body, m.channels);
@@ -612,9 +724,9 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
             for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
             d[i] = (float)sum; /* finite: check_direction computed the same sums */
         }
-        /* Closed at the seam like every own cycle, so that a walk at a slope loops without a
-         * hitch too, and padded for the cubic. */
-        sw__loop_close(d, (int)m.frames, (int)m.channels, m.channels, NULL);
+        /* Padded for the cubic, its values as the fit made them: both ends are the reference's
+         * right heel strike, so D nearly closes by itself, and closing it moved the change's
+         * shape near the seam (docs/runtime.md, "Seamless loops"). */
         sw__loop_pad(d, (int)m.frames, (int)m.channels, model->direction_padded[s]);
         model->has_side[s] = 1;
         k_at += m.component_count[s];
@@ -625,7 +737,7 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     for (int k = 0; k < model->joints[0].channel_count; k++)
         if (model->joints[0].channels[k] == 1) model->root_height = k;
     sw_model_info *info = &model->info;
-    info->format_version = SW_MODEL_FORMAT_VERSION;
+    info->format_version = (int)sw__rd_u32((const unsigned char *)data + 8);
     info->file_size = size;
     info->channel_count = (int)m.channels;
     info->frame_count = (int)m.frames;
@@ -640,6 +752,17 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     info->dtw_band = m.dtw_band;
     info->dtw_slope_factor = m.dtw_slope_factor;
     info->dtw_max_run = (int)m.dtw_max_run;
+    sw_model_alignment *al = &model->alignment;
+    al->method = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
+    al->has_gait_events = m.algn.body != NULL && !m.no_events;
+    al->right_foot = m.algn.body ? (int)m.feet[0] : -1;
+    al->left_foot = m.algn.body ? (int)m.feet[1] : -1;
+    al->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
+    al->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
+    if (al->has_gait_events)
+        al->reference_events = (sw_gait_events){0.0f, (float)m.events[SW__EVENT_LEFT_TOE_OFF],
+                                                (float)m.events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                                (float)m.events[SW__EVENT_RIGHT_TOE_OFF]};
     *out = model;
     return SW_OK;
 }
@@ -730,4 +853,14 @@ const float *sw_model_weights(const sw_model *model) { return model ? model->wei
 const float *sw_model_channel_ranges(const sw_model *model) { return model ? model->ranges : NULL; }
 const float *sw_model_direction(const sw_model *model, int side) {
     return model && (side == 0 || side == 1) ? model->direction[side] : NULL;
+}
+
+sw_result sw_model_get_alignment(const sw_model *model, sw_model_alignment *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    if (!model) {
+        *out = (sw_model_alignment){0};
+        return SW_ERROR_INVALID_ARGUMENT;
+    }
+    *out = model->alignment;
+    return SW_OK;
 }

@@ -38,6 +38,7 @@ static const struct {
     {SW_ERROR_INDEX_OUT_OF_RANGE, "SW_ERROR_INDEX_OUT_OF_RANGE: an index is out of range"},
     {SW_ERROR_LAYOUT_MISMATCH, "SW_ERROR_LAYOUT_MISMATCH: the cycle's channel layout is not the model's"},
     {SW_ERROR_BUFFER_TOO_SMALL, "SW_ERROR_BUFFER_TOO_SMALL: an output buffer is too small"},
+    {SW_ERROR_GAIT_EVENTS, "SW_ERROR_GAIT_EVENTS: the cycle's gait events are missing or out of order"},
 };
 
 const char *sw_result_string(sw_result result) {

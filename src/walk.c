@@ -1,5 +1,5 @@
-/* Binding a character's level cycle to a model: the fit's DTW onto the model's reference,
- * done once, so that every frame only interpolates. */
+/* Binding a character's level cycle to a model: the fit's registration onto the model's
+ * reference (docs/alignment.md), done once, so that every frame only interpolates. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -8,6 +8,7 @@
 #include "desc.h"
 #include "dtw_core.h"
 #include "loop.h"
+#include "registration.h"
 #include "walk_internal.h"
 
 /* A walk's block (sw__layout): the struct, then own padded ((N + 2) x C), tau (M), ref_time
@@ -37,13 +38,12 @@ static size_t walk_layout(const sw_model *model, int frames, void *memory) {
 
 size_t sw__walk_size(const sw_model *model, int frames) { return walk_layout(model, frames, NULL); }
 
-/* The binding's scratch block (sw__layout): the DTW core's work, the reference and the own
- * cycle in double ((M + N) x C), the weights (C), the path (2 (M + N)), lo_n and hi_n (M each).
- * With memory NULL it only measures. Returns the block's size. */
+/* The binding's scratch block (sw__layout): the registration's work (src/registration.c),
+ * the reference and the own cycle in double ((M + N) x C), the weights (C) and the events'
+ * signal (N). With memory NULL it only measures. Returns the block's size. */
 typedef struct bind_scratch {
     void *work;
-    double *ref, *own, *weights;
-    int *path, *lo_n, *hi_n;
+    double *ref, *own, *weights, *signal;
 } bind_scratch;
 
 static size_t scratch_layout(int M, int N, int C, size_t work, void *memory, bind_scratch *out) {
@@ -53,26 +53,32 @@ static size_t scratch_layout(int M, int N, int C, size_t work, void *memory, bin
     out->ref = sw__layout_take(&l, (m + n) * c * sizeof(double));
     out->own = out->ref ? out->ref + m * c : NULL;
     out->weights = sw__layout_take(&l, c * sizeof(double));
-    out->path = sw__layout_take(&l, 2 * (m + n) * sizeof(int));
-    out->lo_n = sw__layout_take(&l, 2 * m * sizeof(int));
-    out->hi_n = out->lo_n ? out->lo_n + m : NULL;
+    out->signal = sw__layout_take(&l, n * sizeof(double));
     return l.size;
 }
 
-/* The alignment's limits and scratch size for N own frames. */
+/* The model's registration problem (the reference and weights set at binding). */
+static sw__registration registration_of(const sw_model *model) {
+    const sw_model_info *info = &model->info;
+    const sw_model_alignment *al = &model->alignment;
+    sw__registration reg = {al->method,         NULL, info->frame_count,     info->channel_count,
+                            NULL,               model->reference_events, info->dtw_band, info->dtw_slope_factor,
+                            info->dtw_max_run,  al->events_band,         al->events_smoothing};
+    return reg;
+}
+
+/* The alignment's scratch size for N own frames. */
 typedef struct scratch_plan {
-    sw__dtw_limits limits;
     size_t work, total;
 } scratch_plan;
 
 static int plan_scratch(const sw_model *model, int N, scratch_plan *out) {
     const int C = model->info.channel_count, M = model->info.frame_count;
-    if (!sw__dtw_limits_resolve(M, N, model->info.dtw_band, model->info.dtw_slope_factor, model->info.dtw_max_run,
-                                &out->limits))
-        return 0; /* the run limit cannot stretch M onto N frames */
     int W = 0;
     for (int c = 0; c < C; c++) W += model->weights[c] > 0.0f;
-    out->work = sw__dtw_work_size(M, N, W, &out->limits);
+    sw__registration reg = registration_of(model);
+    out->work = sw__registration_work_size(&reg, N, W);
+    if (out->work == 0) return 0; /* the run limit cannot stretch M onto N frames */
     bind_scratch unused;
     out->total = scratch_layout(M, N, C, out->work, NULL, &unused);
     return 1;
@@ -106,10 +112,18 @@ sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw
         return SW_ERROR_INVALID_ARGUMENT;
     size_t scratch;
     if (!sw__walk_scratch_size(model, out->frame_count, &scratch)) return SW_ERROR_INVALID_ARGUMENT;
+    if (out->events) {
+        const sw_gait_events *e = out->events;
+        if (!isfinite(e->right_heel_strike) || !isfinite(e->left_toe_off) || !isfinite(e->left_heel_strike) ||
+            !isfinite(e->right_toe_off))
+            return SW_ERROR_NON_FINITE;
+        if (e->right_heel_strike != 0.0f) return SW_ERROR_INVALID_ARGUMENT;
+    }
     return SW_OK;
 }
 
-/* The feet the walk uses: the desc's, else the model's (none yet: 0). */
+/* The feet the walk uses: the desc's (0: none). The feet a model's ALGN section names serve
+ * its alignment only; a walk has legs for the IK and contacts when its desc names them. */
 static void feet_of(const sw_model *model, const sw_walk_desc *desc, int feet[2]) {
     (void)model;
     feet[0] = desc->right_foot;
@@ -137,6 +151,21 @@ sw_result sw__walk_check_values(const sw_model *model, const sw_walk_desc *desc)
         (desc->left_foot && !sw__leg_build(model, offsets, desc->left_foot, &leg)))
         return SW_ERROR_INVALID_ARGUMENT;
     return SW_OK;
+}
+
+/* The own cycle's events: the desc's, else detected from the feet (models with gait events).
+ * Returns SW_ERROR_GAIT_EVENTS when they are not in walking order (or cannot be found). */
+static sw_result own_events(const sw_model *model, const sw_walk_desc *desc, const double *own, double *signal,
+                            double out[SW__EVENT_COUNT]) {
+    if (desc->events) {
+        out[SW__EVENT_LEFT_TOE_OFF] = desc->events->left_toe_off;
+        out[SW__EVENT_LEFT_HEEL_STRIKE] = desc->events->left_heel_strike;
+        out[SW__EVENT_RIGHT_TOE_OFF] = desc->events->right_toe_off;
+        return sw__gait_events_valid(out) ? SW_OK : SW_ERROR_GAIT_EVENTS;
+    }
+    int ok = sw__gait_events_detect(&model->chains[0], &model->chains[1], own, desc->frame_count,
+                                    model->info.channel_count, signal, out);
+    return ok ? SW_OK : SW_ERROR_GAIT_EVENTS;
 }
 
 /* The joint offsets and, when both feet are known, the legs with their sole's contact points
@@ -251,6 +280,9 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allo
     bind_scratch sc;
     scratch_layout(M, N, C, plan.work, s, &sc);
     double *ref = sc.ref, *own = sc.own, *weights = sc.weights;
+    sw__registration reg = registration_of(model);
+    reg.ref = ref;
+    reg.weights = weights;
     for (size_t i = 0; i < (size_t)M * (size_t)C; i++) ref[i] = model->reference[i];
     for (size_t i = 0; i < (size_t)N * (size_t)C; i++) own[i] = desc->cycle[i];
     for (int c = 0; c < C; c++) weights[c] = model->weights[c];
@@ -265,13 +297,30 @@ sw_result sw__walk_bind(const sw_model *model, const sw_walk_desc *desc, sw_allo
             sw__angles_to_branch(own + c, N, (size_t)C, mean / M);
         }
     }
-    int length = 0;
-    double total = 0.0;
-    int status = sw__dtw_core(ref, M, own, N, C, weights, &plan.limits, sc.work, sc.path, &length, walk->tau, sc.lo_n,
-                              sc.hi_n, &total);
+    /* The events: a desc's must be valid for any model; detected ones only where the model
+     * aligns on them (DTW and time normalisation bind a cycle without events). */
+    sw_result r = SW_OK;
+    walk->has_events = model->alignment.has_gait_events;
+    if (walk->has_events) {
+        r = own_events(model, desc, own, sc.signal, walk->events);
+        for (int k = 0; k < SW__EVENT_COUNT; k++) walk->reference_events[k] = model->reference_events[k];
+        int needs_events = reg.method == SW__ALIGN_EVENTS || reg.method == SW__ALIGN_EVENTS_DTW;
+        if (r != SW_OK && !desc->events && !needs_events) {
+            walk->has_events = 0;
+            r = SW_OK;
+        }
+    } else if (desc->events) {
+        double given[SW__EVENT_COUNT];
+        r = own_events(model, desc, own, sc.signal, given);
+    }
+    double cost = 0.0;
+    if (r == SW_OK) {
+        int status = sw__register(&reg, own, N, walk->events, sc.work, walk->tau, &cost);
+        if (status != SW__DTW_OK) r = status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
+    }
     a.free(s, a.user);
-    if (status != SW__DTW_OK) return status == SW__DTW_OVERFLOW ? SW_ERROR_NON_FINITE : SW_ERROR_INVALID_ARGUMENT;
-    walk->dtw_cost = total / (double)(M + N - 1);
+    if (r != SW_OK) return r;
+    walk->dtw_cost = cost;
     inverse_time_map(walk);
     return SW_OK;
 }
@@ -323,5 +372,21 @@ sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out) {
     out->duration = walk->duration;
     out->dtw_cost = walk->dtw_cost;
     out->time_map = walk->tau;
+    return SW_OK;
+}
+
+sw_result sw_walk_get_events(const sw_walk *walk, sw_walk_events *out) {
+    if (!out) return SW_ERROR_INVALID_ARGUMENT;
+    *out = (sw_walk_events){0};
+    if (!walk) return SW_ERROR_INVALID_ARGUMENT;
+    out->has_events = walk->has_events;
+    if (walk->has_events) {
+        out->events = (sw_gait_events){0.0f, (float)walk->events[SW__EVENT_LEFT_TOE_OFF],
+                                       (float)walk->events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                       (float)walk->events[SW__EVENT_RIGHT_TOE_OFF]};
+        out->reference_events = (sw_gait_events){0.0f, (float)walk->reference_events[SW__EVENT_LEFT_TOE_OFF],
+                                                 (float)walk->reference_events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                                 (float)walk->reference_events[SW__EVENT_RIGHT_TOE_OFF]};
+    }
     return SW_OK;
 }

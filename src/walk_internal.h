@@ -20,6 +20,11 @@ struct sw_walk {
     float *ref_time;         /* N: w(n) = tau^-1(n), the reference time own frame n stands for */
     float *ref_rate;         /* N: dw/dn at frame n (monotone cubic Hermite slopes) */
     float *own_range;        /* C x 2: min, max of the own cycle */
+    /* gait events (models with gait events, or given in the desc): phases of the own cycle and
+     * of the reference, in SW__EVENT_* order; the right heel strike is phase 0 of both */
+    int has_events;
+    double events[SW__EVENT_COUNT];
+    double reference_events[SW__EVENT_COUNT];
     float *offsets;          /* J x 3: the character's joint offsets (the desc's, else the model's) */
     float ground_scale;      /* the character's size over the model's (right leg over right leg;
                                 1 without legs): scales the model's ground curve */

@@ -54,7 +54,7 @@ static void remove_dir(const char *dir) {
     rmdir(dir);
 }
 
-static sw_model *default_model(void) {
+static sw_model *default_model(const sw_fit_options *options) {
     char dir[] = "/tmp/sw_bench_runtime_XXXXXX", manifest[512];
     if (!mkdtemp(dir)) fail("mkdtemp", SW_ERROR_IO, NULL);
     sw_gen_desc gen = {0}; /* the default set */
@@ -64,7 +64,7 @@ static sw_model *default_model(void) {
     if (r != SW_OK) fail("sw_gen_write_set", r, &err);
     snprintf(manifest, sizeof manifest, "%s/manifest.tsv", dir);
     sw_fit fit;
-    r = sw_fit_run(manifest, NULL, &fit, &err);
+    r = sw_fit_run(manifest, options, &fit, &err);
     if (r != SW_OK) fail("sw_fit_run", r, &err);
     sw_model_data data;
     sw_fit_model_data(&fit, &data);
@@ -330,9 +330,9 @@ static void naive_agreement(const sw_model *model, const sw_walk *walk, const fl
     free(b);
 }
 
-/* Binding (sw_walk_create) timed 200 times: best and median. Returns the last walk (its
- * allocations counted into *walk_bytes). */
-static sw_walk *bench_bind(const sw_model *model, const sw_level_cycle *cycle, counting *walk_bytes) {
+/* Binding (sw_walk_create) timed 200 times: best and median (into *median, optional). Returns
+ * the last walk (its allocations counted into *walk_bytes). */
+static sw_walk *bench_bind(const sw_model *model, const sw_level_cycle *cycle, counting *walk_bytes, double *median) {
     sw_model_info info;
     sw_model_get_info(model, &info);
     sw_walk_desc wd = sw_level_cycle_walk_desc(cycle);
@@ -358,8 +358,11 @@ static sw_walk *bench_bind(const sw_model *model, const sw_level_cycle *cycle, c
             bind[j] = bind[j - 1];
             bind[j - 1] = t;
         }
-    printf("bind (sw_walk_create, N = %d onto M = %d): best %.1f us, median %.1f us\n", cycle->frame_count,
-           info.frame_count, bind[0], bind[BINDS / 2]);
+    sw_model_alignment al;
+    sw_model_get_alignment(model, &al);
+    printf("bind (sw_walk_create, N = %d onto M = %d, %s): best %.1f us, median %.1f us\n", cycle->frame_count,
+           info.frame_count, sw_alignment_name((sw_alignment)al.method), bind[0], bind[BINDS / 2]);
+    if (median) *median = bind[BINDS / 2];
     return walk;
 }
 
@@ -525,13 +528,17 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: bench_runtime [MODEL.swm]\n");
         return 2;
     }
-    sw_model *model = NULL;
+    sw_model *model = NULL, *paper = NULL;
     if (argc == 2) {
         sw_result r = sw_model_load_file(argv[1], NULL, &model);
         if (r != SW_OK) fail(argv[1], r, NULL);
         printf("model: %s\n", argv[1]);
     } else {
-        model = default_model();
+        model = default_model(NULL);
+        /* the paper's alignment, to time binding against: DTW of the whole cycle */
+        sw_fit_options o = {0};
+        o.alignment = SW_FIT_ALIGNMENT_DTW;
+        paper = default_model(&o);
     }
     sw_model_info info;
     sw_model_get_info(model, &info);
@@ -545,7 +552,13 @@ int main(int argc, char **argv) {
     printf("cycle: N = %d frames at %g Hz\n", cycle.frame_count, cycle.frame_rate);
 
     counting walk_bytes = {{0, 0}, 0};
-    sw_walk *walk = bench_bind(model, &cycle, &walk_bytes);
+    double median[2];
+    sw_walk *walk = bench_bind(model, &cycle, &walk_bytes, &median[0]);
+    if (paper) {
+        counting paper_bytes = {{0, 0}, 0};
+        sw_walk_destroy(bench_bind(paper, &cycle, &paper_bytes, &median[1]));
+        printf("bind: the default alignment takes %.2fx the paper's DTW\n", median[0] / median[1]);
+    }
     bench_memory(model, walk, &cycle, &walk_bytes);
     /* The straightforward implementation's view of the same walk. */
     sw_walk_info wi;
@@ -563,5 +576,6 @@ int main(int argc, char **argv) {
     sw_walk_destroy(walk);
     sw_level_cycle_free(&cycle);
     sw_model_destroy(model);
+    sw_model_destroy(paper);
     return EXIT_SUCCESS;
 }

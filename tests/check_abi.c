@@ -94,14 +94,14 @@ static const struct {
     NAMED(SW_ERROR_VERSION_TOO_OLD), NAMED(SW_ERROR_VERSION_TOO_NEW), NAMED(SW_ERROR_BAD_HEADER),
     NAMED(SW_ERROR_CHECKSUM_MISMATCH), NAMED(SW_ERROR_BAD_SECTION), NAMED(SW_ERROR_MISSING_SECTION),
     NAMED(SW_ERROR_NON_FINITE), NAMED(SW_ERROR_INDEX_OUT_OF_RANGE), NAMED(SW_ERROR_LAYOUT_MISMATCH),
-    NAMED(SW_ERROR_BUFFER_TOO_SMALL),
+    NAMED(SW_ERROR_BUFFER_TOO_SMALL), NAMED(SW_ERROR_GAIT_EVENTS),
 };
 
 START_TEST(test_result_names) {
     const size_t n = sizeof every_code / sizeof every_code[0];
-    ck_assert_uint_eq(n, 27);
+    ck_assert_uint_eq(n, 28);
     for (size_t i = 0; i < n; i++) {
-        /* the values are 0.1's, with 0.2's two codes (25 and 26) after them */
+        /* the values are the ones 0.1 had, and the new codes appended */
         ck_assert_int_eq((int)every_code[i].code, (int)i);
         const char *s = sw_result_string(every_code[i].code);
         size_t len = strlen(every_code[i].name);
@@ -115,7 +115,7 @@ START_TEST(test_result_names) {
             ck_assert_msg(strcmp(what, strchr(sw_result_string(every_code[j].code), ':') + 2) != 0,
                           "%s and %s read alike: '%s'", every_code[j].name, every_code[i].name, what);
     }
-    const int unknown[] = {27, -1, 1000, 0x7FFFFFFF};
+    const int unknown[] = {28, -1, 1000, 0x7FFFFFFF};
     for (size_t i = 0; i < sizeof unknown / sizeof unknown[0]; i++)
         ck_assert_str_eq(sw_result_string((sw_result)unknown[i]), "SW_ERROR_UNKNOWN: unknown result code");
 }

@@ -222,9 +222,9 @@ static double reference_time_at(const sw_walk *walk, int M, int N, double t) {
 
 /* The independent computation of docs/method.md#4-the-difference-vector and #5-timing in double
  * from the public data, evaluated as docs/runtime.md says: the walk's cycle (closed at its seam) as a Catmull-Rom spline at
- * t = p (N - 1), plus slope x the model's difference vector (closed too) as a uniform cubic
- * B-spline at the reference time w(t) (reference_time_at), both periodic across the seam. No
- * clamping of the slope, no limits. */
+ * t = p (N - 1), plus slope x the model's difference vector (as the fit made it) as a
+ * Catmull-Rom spline at the reference time w(t) (reference_time_at), both periodic across the
+ * seam. No clamping of the slope, no limits. */
 static void reference_pose(const sw_model *model, const sw_walk *walk, double phase, double slope, double *out) {
     sw_model_info info;
     sw_model_get_info(model, &info);
@@ -255,11 +255,10 @@ static void reference_pose(const sw_model *model, const sw_walk *walk, double ph
     double r = reference_time_at(walk, M, N, t);
     int m = (int)floor(r);
     if (m > M - 2) m = M - 2;
-    double g = r - m, h = 1.0 - g;
-    double bs[4] = {h * h * h / 6.0, (3 * g * g * g - 6 * g * g + 4) / 6.0, (-3 * g * g * g + 3 * g * g + 3 * g + 1) / 6.0,
-                    g * g * g / 6.0};
+    double g = r - m, cd[4] = {0.5 * (-g * g * g + 2 * g * g - g), 0.5 * (3 * g * g * g - 5 * g * g + 2),
+                               0.5 * (-3 * g * g * g + 4 * g * g + g), 0.5 * (g * g * g - g * g)};
     for (int c = 0; c < C; c++)
-        for (int k = 0; k < 4; k++) out[c] += slope * bs[k] * periodic_row(D, M, C, m - 1 + k, c);
+        for (int k = 0; k < 4; k++) out[c] += slope * cd[k] * periodic_row(D, M, C, m - 1 + k, c);
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -370,8 +369,8 @@ START_TEST(test_cycle_closed_at_seam) {
     ck_assert_msg(max_abs_diff(sw_walk_cycle(w2), closed, N * C) < 1e-4, "closing a closed cycle moved it");
     sw_walk_destroy(w2);
     free(again.values);
-    /* The difference vector: the sum of the side's lines and components away from its ends,
-     * closed at them. */
+    /* The difference vector: the sum of the side's lines and components, not closed (its ends
+     * are the reference's right heel strike both; docs/runtime.md, "Seamless loops"). */
     sw_model_side side;
     ck_assert_int_eq(sw_model_get_side(fx.up, 0, &side), SW_OK);
     float *sum = malloc((size_t)M * C * sizeof *sum);
@@ -380,10 +379,8 @@ START_TEST(test_cycle_closed_at_seam) {
         for (int k = 0; k < side.component_count; k++) d += side.slope[k] * side.components[(size_t)k * M * C + i];
         sum[i] = (float)d;
     }
-    unsigned char none[256] = {0};
-    /* The load sums in double in the same order and rounds once, as here: away from the ends
-     * the two are the same floats. */
-    expect_closed(sum, sw_model_direction(fx.up, 0), M, C, none);
+    /* The load sums in double in the same order and rounds once, as here: the same floats. */
+    ck_assert_msg(max_abs_diff(sum, sw_model_direction(fx.up, 0), M * C) == 0.0, "the difference vector moved at load");
     free(sum);
 }
 END_TEST

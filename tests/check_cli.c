@@ -143,7 +143,8 @@ START_TEST(refused_model_names_section_and_field) {
     ck_assert_uint_eq(fwrite(bytes, 1, n, f), n);
     fclose(f);
     char expected[256];
-    snprintf(expected, sizeof expected, "%s: header, format_version: 9, newer than this library's 1 (SW_ERROR_VERSION_TOO_NEW", path);
+    snprintf(expected, sizeof expected, "%s: header, format_version: 9, newer than this library's %d (SW_ERROR_VERSION_TOO_NEW",
+             path, SW_MODEL_FORMAT_VERSION);
     snprintf(args, sizeof args, "inspect %s", path);
     ck_assert_int_eq(sw_test_run_cli(args, out, sizeof out), 1);
     ck_assert_msg(strstr(out, expected), "printed: %s", out);

@@ -315,7 +315,9 @@ START_TEST(default_like_set_selection_and_lines) {
     ck_assert_double_ge(s->cycle_intercept, 0.92);
     ck_assert_double_le(s->cycle_intercept, 1.11);
     ck_assert_double_gt(s->cycle_r, 0.0);
-    /* every sample's cycle is one contact-to-contact span of about a second */
+    /* every sample's duration is its representative cycle's, a contact-to-contact span of about
+     * a second (its pose is the mean of the clip's cycles, the default) */
+    ck_assert_int_eq(f->cycles, SW_FIT_CYCLES_MEAN);
     for (int i = 0; i < f->sample_count; i++) {
         ck_assert_double_eq_tol(f->samples[i].duration, (f->samples[i].last_frame - f->samples[i].first_frame) / 120.0,
                                 1e-9);

@@ -27,6 +27,7 @@ Suite *sw_svg_plot_suite(void);
 Suite *sw_fit_suite(void);
 Suite *sw_synth_suite(void);
 Suite *sw_character_suite(void);
+Suite *sw_alignment_suite(void);
 Suite *sw_layout_suite(void);
 Suite *sw_abi_suite(void);
 Suite *sw_eval_suite(void);
@@ -52,6 +53,7 @@ static const struct {
     {"dtw", sw_dtw_suite}, {"pca", sw_pca_suite},
     {"model", sw_model_suite}, {"svg_plot", sw_svg_plot_suite}, {"fit", sw_fit_suite},
     {"synth", sw_synth_suite}, {"character", sw_character_suite}, {"layout", sw_layout_suite}, {"abi", sw_abi_suite},
+    {"alignment", sw_alignment_suite},
     {"eval", sw_eval_suite}, {"cmu_pipeline", sw_cmu_pipeline_suite, sw_test_cmu_dir}, {"feet", sw_feet_suite},
     {"cli", sw_cli_suite},
     {"retarget", sw_retarget_suite},

@@ -92,12 +92,12 @@ static unsigned char *write_test_model(int downhill, size_t *size) {
 
 /* Every value the loader returns equals the written double rounded to float (or the double
  * itself for the f64 fields): exact comparisons. */
-static void check_loaded(const sw_model *model, int downhill, size_t file_size) {
+static void check_loaded(const sw_model *model, int downhill, size_t file_size, int version) {
     test_model t;
     make_test_model(&t, downhill);
     sw_model_info info;
     sw_model_get_info(model, &info);
-    ck_assert_int_eq(info.format_version, 1);
+    ck_assert_int_eq(info.format_version, version);
     ck_assert_uint_eq(info.file_size, file_size);
     ck_assert_int_eq(info.channel_count, TC);
     ck_assert_int_eq(info.frame_count, TM);
@@ -164,7 +164,7 @@ START_TEST(round_trip_and_determinism) {
     ck_assert_int_eq(memcmp(a, b, size), 0);
     sw_model *model;
     ck_assert_int_eq(sw_model_load_memory(a, size, NULL, &model), SW_OK);
-    check_loaded(model, _i, size);
+    check_loaded(model, _i, size, SW_MODEL_FORMAT_VERSION);
     sw_model_destroy(model);
     free(a);
     free(b);
@@ -181,12 +181,17 @@ START_TEST(committed_v1_fixture_loads) {
     fseek(f, 0, SEEK_END);
     size_t size = (size_t)ftell(f);
     fclose(f);
-    check_loaded(model, 1, size);
+    check_loaded(model, 1, size, 1);
+    sw_model_alignment al;
+    ck_assert_int_eq(sw_model_get_alignment(model, &al), SW_OK);
+    ck_assert_int_eq(al.method, 0); /* no ALGN section: the paper's DTW, no gait events */
+    ck_assert_int_eq(al.has_gait_events, 0);
     sw_model_destroy(model);
 }
 END_TEST
 
-/* While the writer writes version 1, it writes the fixture's very bytes. */
+/* Given the fixture's data (no ALGN section), the writer writes the fixture's very bytes but
+ * for the format version (the header's, outside the payload's CRC). */
 START_TEST(writer_reproduces_the_fixture) {
     size_t size;
     unsigned char *bytes = write_test_model(1, &size);
@@ -196,6 +201,9 @@ START_TEST(writer_reproduces_the_fixture) {
     size_t got = fread(fixture, 1, size + 1, f);
     fclose(f);
     ck_assert_uint_eq(got, size);
+    ck_assert_uint_eq(sw__rd_u32(fixture + 8), 1);
+    ck_assert_uint_eq(sw__rd_u32(bytes + 8), SW_MODEL_FORMAT_VERSION);
+    sw__wr_u32(fixture + 8, SW_MODEL_FORMAT_VERSION);
     ck_assert_int_eq(memcmp(fixture, bytes, size), 0);
     free(fixture);
     free(bytes);
@@ -223,7 +231,7 @@ static const struct {
     {"magic", 0, 0x4D4F4443u, SW_ERROR_BAD_MAGIC, "header, magic: not a slopewalk model file"},
     {"magic line ending", 4, 0x0A1A0A0Au, SW_ERROR_BAD_MAGIC, "header, magic"},
     {"version 0", 8, 0, SW_ERROR_VERSION_TOO_OLD, "header, format_version: 0, older than 1"},
-    {"version 2", 8, 2, SW_ERROR_VERSION_TOO_NEW, "header, format_version: 2, newer than this library's 1"},
+    {"version after the newest", 8, SW_MODEL_FORMAT_VERSION + 1, SW_ERROR_VERSION_TOO_NEW, "newer than this library's"},
     {"version huge", 8, 0xFFFFFFFFu, SW_ERROR_VERSION_TOO_NEW, "header, format_version: 4294967295"},
     {"header size", 12, 48, SW_ERROR_BAD_HEADER, "header, header_size: 48, not 40"},
     {"header size 0", 12, 0, SW_ERROR_BAD_HEADER, "header, header_size: 0"},
@@ -640,6 +648,240 @@ START_TEST(writer_refuses_what_the_loader_would) {
 }
 END_TEST
 
+/* ---- the alignment section (ALGN) --------------------------------------------------------- */
+
+/* The test model with an alignment section: events on joints 2 (right) and 1 (left). */
+static unsigned char *write_aligned_model(size_t *size) {
+    test_model t;
+    make_test_model(&t, 0);
+    t.data.has_alignment = 1;
+    t.data.alignment = SW_ALIGN_EVENTS_DTW;
+    t.data.right_foot = 2;
+    t.data.left_foot = 1;
+    t.data.reference_events[SW_GAIT_LEFT_TOE_OFF] = 0.125;
+    t.data.reference_events[SW_GAIT_LEFT_HEEL_STRIKE] = 0.5;
+    t.data.reference_events[SW_GAIT_RIGHT_TOE_OFF] = 0.625;
+    t.data.events_band = 0.0625;
+    t.data.events_smoothing = 3;
+    unsigned char *bytes;
+    sw_error err;
+    ck_assert_msg(sw_model_write_memory(&t.data, &bytes, size, &err) == SW_OK, "%s", err.message);
+    return bytes;
+}
+
+START_TEST(alignment_section_round_trip) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_OK);
+    sw_model_alignment al;
+    ck_assert_int_eq(sw_model_get_alignment(model, &al), SW_OK);
+    ck_assert_int_eq(al.method, SW_ALIGN_EVENTS_DTW);
+    ck_assert_int_eq(al.has_gait_events, 1);
+    ck_assert_int_eq(al.right_foot, 2);
+    ck_assert_int_eq(al.left_foot, 1);
+    ck_assert_double_eq(al.events_band, 0.0625);
+    ck_assert_int_eq(al.events_smoothing, 3);
+    ck_assert_float_eq(al.reference_events.right_heel_strike, 0.0f);
+    ck_assert_float_eq(al.reference_events.left_toe_off, 0.125f);
+    ck_assert_float_eq(al.reference_events.left_heel_strike, 0.5f);
+    ck_assert_float_eq(al.reference_events.right_toe_off, 0.625f);
+    ck_assert_int_eq(sw_model_get_alignment(NULL, &al), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(al.has_gait_events, 0);
+    ck_assert_int_eq(sw_model_get_alignment(model, NULL), SW_ERROR_INVALID_ARGUMENT);
+    check_loaded(model, 0, size, SW_MODEL_FORMAT_VERSION); /* the rest is as without the section */
+    sw_model_destroy(model);
+    /* without the section: DTW and no events (the files of format version 1) */
+    unsigned char *plain = write_test_model(0, &size);
+    ck_assert_int_eq(sw_model_load_memory(plain, size, NULL, &model), SW_OK);
+    ck_assert_int_eq(sw_model_get_alignment(model, &al), SW_OK);
+    ck_assert_int_eq(al.method, SW_ALIGN_DTW);
+    ck_assert_int_eq(al.has_gait_events, 0);
+    ck_assert_int_eq(al.right_foot, -1);
+    sw_model_destroy(model);
+    free(plain);
+    free(b);
+}
+END_TEST
+
+/* Each ALGN field wrong, behind a valid CRC: offsets into its body (docs/model-format.md). */
+static const struct {
+    const char *what;
+    size_t offset;
+    edit_kind kind;
+    double value;
+    sw_result expected;
+    const char *says; /* in sw_model_check_memory's message */
+} algn_cases[] = {
+    {"method past the last", 0, SET_U32, SW_ALIGN_COUNT, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, method: 4 is not 0..3"},
+    {"right foot the root", 4, SET_U32, 0, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, right foot: joint 0 is outside 1.."},
+    {"right foot past the joints", 4, SET_U32, TJ, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, right foot: joint "},
+    {"left foot huge", 8, SET_U32, 4294967295.0, SW_ERROR_INDEX_OUT_OF_RANGE, "ALGN, left foot: joint 4294967295 is outside 1.."},
+    {"both feet one joint", 8, SET_U32, 2, SW_ERROR_BAD_SECTION, "ALGN, left foot: joint 2 is the right foot too"},
+    {"left toe-off NaN", 12, SET_F64, NAN, SW_ERROR_NON_FINITE, "ALGN, left toe-off: nan is not finite"},
+    {"left toe-off at the heel strike", 12, SET_F64, 0.0, SW_ERROR_BAD_SECTION, "ALGN, events: left toe-off 0, left heel strike 0.5, right toe-off 0.625 are not in walking order"},
+    {"left heel strike before the toe-off", 20, SET_F64, 0.1, SW_ERROR_BAD_SECTION, "ALGN, events: left toe-off 0.125, left heel strike 0.1,"},
+    {"right toe-off after the cycle", 28, SET_F64, 1.0, SW_ERROR_BAD_SECTION, "right toe-off 1 are not in walking order"},
+    {"right toe-off infinite", 28, SET_F64, INFINITY, SW_ERROR_NON_FINITE, "ALGN, right toe-off: inf is not finite"},
+    {"band 0", 36, SET_F64, 0.0, SW_ERROR_BAD_SECTION, "ALGN, band: 0 is outside (0, 1]"},
+    {"band above 1", 36, SET_F64, 1.5, SW_ERROR_BAD_SECTION, "ALGN, band: 1.5 is outside (0, 1]"},
+    {"band NaN", 36, SET_F64, NAN, SW_ERROR_NON_FINITE, "ALGN, band: nan is not finite"},
+    {"smoothing 65 passes", 44, SET_U32, 65, SW_ERROR_BAD_SECTION, "ALGN, smoothing: 65 passes, more than 64"},
+};
+
+START_TEST(alignment_section_corruptions) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    size_t at = find_section(b, size, SW_TAG_ALGN) + algn_cases[_i].offset;
+    switch (algn_cases[_i].kind) {
+    case SET_U32: sw__wr_u32(b + at, (uint32_t)algn_cases[_i].value); break;
+    case SET_F64: sw__wr_f64(b + at, algn_cases[_i].value); break;
+    case SET_BYTE: b[at] = (unsigned char)algn_cases[_i].value; break;
+    }
+    fix_crc(b, size);
+    sw_model *model = (sw_model *)b;
+    sw_result r = sw_model_load_memory(b, size, NULL, &model);
+    ck_assert_msg(r == algn_cases[_i].expected, "%s: got %s", algn_cases[_i].what, sw_result_string(r));
+    ck_assert_ptr_null(model);
+    assert_explained(b, size, r, algn_cases[_i].says);
+    free(b);
+}
+END_TEST
+
+/* A section of the wrong size, and the section twice. */
+START_TEST(alignment_section_size_and_repeat) {
+    size_t size;
+    unsigned char *b = write_aligned_model(&size);
+    size_t body = find_section(b, size, SW_TAG_ALGN);
+    sw_model *model;
+    /* 4 bytes shorter, the rest moved up and the payload shortened: a consistent file whose
+     * ALGN body is not 48 bytes */
+    unsigned char *c = malloc(size);
+    memcpy(c, b, size);
+    sw__wr_u32(c + body - 4, SW_ALGN_SIZE - 4);
+    memmove(c + body + SW_ALGN_SIZE - 4, c + body + SW_ALGN_SIZE, size - body - SW_ALGN_SIZE);
+    sw__wr_u64(c + 24, size - 4 - SW_MODEL_HEADER_SIZE);
+    fix_crc(c, size - 4);
+    ck_assert_int_eq(sw_model_load_memory(c, size - 4, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size - 4, SW_ERROR_BAD_SECTION, "ALGN: 44 bytes, not 48");
+    free(c);
+    /* the section twice: append a copy and count it */
+    size_t section = 8 + SW_ALGN_SIZE;
+    c = malloc(size + section);
+    memcpy(c, b, size);
+    memcpy(c + size, b + body - 8, section);
+    sw__wr_u32(c + 20, sw__rd_u32(b + 20) + 1);
+    sw__wr_u64(c + 24, size + section - SW_MODEL_HEADER_SIZE);
+    fix_crc(c, size + section);
+    ck_assert_int_eq(sw_model_load_memory(c, size + section, NULL, &model), SW_ERROR_BAD_SECTION);
+    assert_explained(c, size + section, SW_ERROR_BAD_SECTION, "ALGN: the section appears twice");
+    free(c);
+    free(b);
+}
+END_TEST
+
+/* A foot deeper than the runtime's chains (SW__CHAIN_MAX = 32 entries from the root down to
+ * the toe tip, which follows first children to an End Site): on a line of 31 joints ending in
+ * an End Site, the right foot at joint 29 makes exactly 32 entries (30, joint 30, the End
+ * Site); on a line of 40 joints the right foot at joint 35 makes 36 before its toe. */
+START_TEST(alignment_foot_chain_too_deep) {
+    enum { J = 40, C = 6 + 3 * (J - 1) };
+    static sw_joint joints[J];
+    static double reference[TM * C], mean[TM * C], weights[C], ranges[2 * C], components[TM * C];
+    memset(joints, 0, sizeof joints);
+    for (int j = 0; j < J; j++) {
+        snprintf(joints[j].name, sizeof joints[j].name, "J%d", j);
+        joints[j].parent = j - 1;
+        joints[j].channel_count = j == 0 ? 6 : 3;
+        joints[j].first_channel = j == 0 ? 0 : 3 + 3 * j;
+        for (int k = 0; k < joints[j].channel_count; k++) joints[j].channels[k] = (sw_channel_type)(j == 0 ? k : 5 - k);
+        joints[j].offset[1] = -1.0;
+    }
+    for (int i = 0; i < TM * C; i++) {
+        reference[i] = formula(1, i);
+        mean[i] = formula(2, i);
+        components[i] = formula(5, i) / 100.0;
+    }
+    for (int c = 0; c < C; c++) {
+        weights[c] = 1.0;
+        ranges[2 * c] = -90.0;
+        ranges[2 * c + 1] = 90.0;
+    }
+    int pca_index = 0;
+    double r = 0.9, intercept = 0.5, slope = 0.1;
+    sw_skeleton skeleton = {J, C, joints};
+    sw_model_data d = {0};
+    d.skeleton = &skeleton;
+    d.frame_count = TM;
+    d.people_count = 1;
+    d.sample_count = 2;
+    d.parameter = "slope_deg";
+    d.parameter_max = 20.0;
+    d.reference_duration = 1.0;
+    d.dtw_band = 0.25;
+    d.dtw_slope_factor = 2.0;
+    d.reference = reference;
+    d.mean = mean;
+    d.weights = weights;
+    d.ranges = ranges;
+    d.side_count = 1;
+    d.sides[0] = (sw_model_side_data){0, 1, &pca_index, &r, &intercept, &slope, components, 1.1, 0.004};
+    d.has_alignment = 1;
+    d.alignment = SW_ALIGN_EVENTS;
+    d.left_foot = 1;
+    d.reference_events[SW_GAIT_LEFT_TOE_OFF] = 0.125;
+    d.reference_events[SW_GAIT_LEFT_HEEL_STRIKE] = 0.5;
+    d.reference_events[SW_GAIT_RIGHT_TOE_OFF] = 0.625;
+    d.events_band = 0.0625;
+    unsigned char *bytes;
+    size_t size;
+    sw_error err;
+    sw_model *model;
+    skeleton.joint_count = 31;
+    skeleton.channel_count = 6 + 3 * 30;
+    joints[30].has_end_site = 1;
+    d.right_foot = 29;
+    ck_assert_msg(sw_model_write_memory(&d, &bytes, &size, &err) == SW_OK, "%s", err.message);
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_OK);
+    sw_model_destroy(model);
+    free(bytes);
+    skeleton = (sw_skeleton){J, C, joints};
+    joints[30].has_end_site = 0;
+    joints[J - 1].has_end_site = 1;
+    d.right_foot = 35;
+    ck_assert_msg(sw_model_write_memory(&d, &bytes, &size, &err) == SW_OK, "%s", err.message);
+    ck_assert_int_eq(sw_model_load_memory(bytes, size, NULL, &model), SW_ERROR_LIMIT_EXCEEDED);
+    ck_assert_ptr_null(model);
+    assert_explained(bytes, size, SW_ERROR_LIMIT_EXCEEDED,
+                     "ALGN, right foot: the chain from the root to joint 35 and on to its toe tip is longer than 32 joints");
+    free(bytes);
+}
+END_TEST
+
+START_TEST(writer_refuses_a_bad_alignment) {
+    test_model t;
+    unsigned char *bytes;
+    size_t size;
+    sw_error err;
+    for (int k = 0; k < 5; k++) {
+        make_test_model(&t, 0);
+        t.data.has_alignment = 1;
+        t.data.alignment = SW_ALIGN_EVENTS;
+        t.data.right_foot = 2;
+        t.data.left_foot = 1;
+        double events[3] = {0.1, 0.5, 0.6};
+        memcpy(t.data.reference_events, events, sizeof events);
+        t.data.events_band = 0.05;
+        if (k == 0) t.data.alignment = 9;
+        if (k == 1) t.data.left_foot = 2;
+        if (k == 2) t.data.reference_events[1] = 0.05;
+        if (k == 3) t.data.events_band = 0.0;
+        if (k == 4) t.data.events_smoothing = 100;
+        ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+    }
+}
+END_TEST
+
 /* What the writer -> loader fuzz target found the writer letting through, though the loader
  * refuses it (the inputs are in tests/data/fuzz/model_roundtrip, replayed by fuzz_model_roundtrip). */
 START_TEST(writer_refuses_the_fuzz_findings) {
@@ -737,6 +979,11 @@ Suite *sw_model_suite(void) {
     tcase_add_test(tc, writer_refuses_the_fuzz_findings);
     tcase_add_test(tc, difference_vector_too_large_for_any_pose);
     tcase_add_test(tc, crc32_known_value);
+    tcase_add_test(tc, alignment_section_round_trip);
+    tcase_add_loop_test(tc, alignment_section_corruptions, 0, (int)(sizeof algn_cases / sizeof algn_cases[0]));
+    tcase_add_test(tc, alignment_section_size_and_repeat);
+    tcase_add_test(tc, alignment_foot_chain_too_deep);
+    tcase_add_test(tc, writer_refuses_a_bad_alignment);
     suite_add_tcase(s, tc);
     return s;
 }

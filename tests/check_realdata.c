@@ -289,11 +289,13 @@ static const sw_eval_row *summary_at(const sw_eval_report *r, double value) {
  * half a frame (0.4 % of the stride) from the heel strikes, which at the knee's 400 deg/s moves
  * a point by up to 1.7 deg; measured 0.02-0.12 deg of RMS; within 0.5 points of cycle error
  * for the same reason); the method removes most of the slope's effect (under
- * 0.65 of the unchanged walk's error in true phase); and with the fits' DTW kept linear
- * (band 0.001: time normalised between the heel strikes) the method lies within 1.1 times the
- * floor over the legs (measured 1.01 up, 1.05 down), which says that what stands between the
- * default (DTW band 0.2: 1.6 times the floor, docs/evaluation.md) and the goal is the
- * alignment, not the rest of the pipeline.
+ * 0.65 of the unchanged walk's error in true phase); and with the default alignment (time
+ * normalisation between the heel strikes, the slope walks direct as their heel strikes are
+ * known; docs/alignment.md) the method lies within 1.1 times the floor over the legs (measured
+ * 1.00 up, 1.01 down), as it does with the paper's DTW kept linear (band 0.001, slope walks
+ * direct: measured 1.01 and 1.05), against 1.5-1.6 times with the paper's DTW at its band 0.2:
+ * what stood between the paper's alignment and the floor was the alignment, not the rest of the
+ * pipeline.
  */
 START_TEST(real_people_evaluated_against_the_floor) {
     char dir[256], set[300], m[400];
@@ -308,7 +310,11 @@ START_TEST(real_people_evaluated_against_the_floor) {
     for (int pass = 0; pass < 2; pass++) {
         sw_eval_options o = {0};
         o.no_extrapolation = 1;
-        if (pass) o.fit.dtw_band = 0.001;
+        if (pass) {
+            o.fit.alignment = SW_FIT_ALIGNMENT_DTW;
+            o.fit.slope_walks = SW_FIT_SLOPE_WALKS_DIRECT;
+            o.fit.dtw_band = 0.001;
+        }
         sw_eval_report r;
         ck_assert_msg(sw_eval_run(m, &o, &r, &err) == SW_OK, "%s", err.message);
         ck_assert_int_eq(r.fold_count, 10);
@@ -319,9 +325,9 @@ START_TEST(real_people_evaluated_against_the_floor) {
             double floor_rms, floor_cyc;
             curve_floor(side ? SW_RAMP_DECLINE : SW_RAMP_INCLINE, &floor_rms, &floor_cyc);
             const sw_eval_errors *me = &row->phase[SW_EVAL_METHOD], *un = &row->phase[SW_EVAL_UNCHANGED];
-            printf("realdata: band %s at %+g: floor from the curves %.2f deg %.1f %%, oracle %.2f deg %.1f %%; method "
+            printf("realdata: %s at %+g: floor from the curves %.2f deg %.1f %%, oracle %.2f deg %.1f %%; method "
                    "%.2f / %.2f (legs / sagittal, %.2fx / %.2fx), unchanged %.2f / %.2f\n",
-                   pass ? "0.001" : "default", v, floor_rms, floor_cyc, row->oracle.rms_sagittal_deg,
+                   pass ? "DTW band 0.001" : "default", v, floor_rms, floor_cyc, row->oracle.rms_sagittal_deg,
                    row->oracle.cycle_err_pct, me->rms_legs_deg, me->rms_sagittal_deg,
                    me->rms_legs_deg / row->oracle.rms_legs_deg, me->rms_sagittal_deg / row->oracle.rms_sagittal_deg,
                    un->rms_legs_deg, un->rms_sagittal_deg);
@@ -329,7 +335,7 @@ START_TEST(real_people_evaluated_against_the_floor) {
             ck_assert_double_lt(fabs(row->oracle.cycle_err_pct - floor_cyc), 0.5);
             ck_assert_double_lt(me->rms_legs_deg, 0.65 * un->rms_legs_deg);
             ck_assert_double_lt(me->rms_sagittal_deg, 0.65 * un->rms_sagittal_deg);
-            if (pass) ck_assert_double_le(me->rms_legs_deg, 1.1 * row->oracle.rms_legs_deg);
+            ck_assert_double_le(me->rms_legs_deg, 1.1 * row->oracle.rms_legs_deg);
         }
         sw_eval_report_free(&r);
     }
@@ -339,12 +345,12 @@ END_TEST
 
 /*
  * The default model (the generator's default set, 8-second walks here, the
- * default fit) against the real curves: at level its walks are the people's own, within the
- * real SD over the whole stride; on the ramps its change from level follows the real change
- * in shape (correlation over 0.6). The goals (75 % within the SD and a change within
- * 4.5 deg RMS, up and down) are not met with the fit's default DTW (docs/evaluation.md,
- * "Against real ramp walking": the DTW moves the swing's timing, the decline knee most); the
- * figures are printed.
+ * default fit) against the real curves: the goals, 75 % of the stride within the real SD in
+ * every condition and a change from level within 4.5 deg RMS up and down, with the change
+ * following the real one in shape (correlation over 0.9). Measured on the 20-second default set
+ * (docs/evaluation.md, "Against real ramp walking"): 1.00 of the stride everywhere, changes of
+ * 0.3-0.7 deg RMS, r = 1.00; the paper's alignment had 0.41-0.84 and up to 10.3 deg, its DTW
+ * moving the swing's timing. The figures are printed.
  */
 START_TEST(default_model_realism) {
     char dir[256], set[300], m[400];
@@ -362,7 +368,11 @@ START_TEST(default_model_realism) {
     sw_realism_print_text(&real, stdout);
     for (int j = 0; j < 3; j++) {
         ck_assert_double_ge(real.figures[SW_RAMP_LEVEL][j].share_within_sd, 0.9);
-        for (int c = 1; c < 3; c++) ck_assert_double_gt(real.figures[c][j].change_corr, 0.6);
+        for (int c = 1; c < 3; c++) {
+            ck_assert_double_ge(real.figures[c][j].share_within_sd, 0.75);
+            ck_assert_double_le(real.figures[c][j].change_rms_deg, 4.5);
+            ck_assert_double_gt(real.figures[c][j].change_corr, 0.9);
+        }
     }
     sw_realism_free(&real);
     sw_model_destroy(model);

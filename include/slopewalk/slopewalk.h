@@ -110,6 +110,7 @@ typedef enum sw_result {
     SW_ERROR_INDEX_OUT_OF_RANGE = 24, /* an index (parent, channel type, side) out of its range */
     SW_ERROR_LAYOUT_MISMATCH = 25,   /* a cycle whose channel layout is not the model's (sw_model_check_layout names the difference) */
     SW_ERROR_BUFFER_TOO_SMALL = 26,  /* an output buffer's capacity is below what the call writes */
+    SW_ERROR_GAIT_EVENTS = 27,       /* a cycle's gait events are missing, out of walking order or too close */
     SW_RESULT_FORCE_U32 = 0x7FFFFFFF /* not a result: keeps the enum 32 bits wide on every compiler */
 } sw_result;
 
@@ -181,7 +182,7 @@ typedef struct sw_allocator {
 #define SW_MODEL_MAX_COMPONENTS 64
 #define SW_MODEL_MAX_SECTIONS 64
 #define SW_MODEL_MAX_SIZE ((size_t)1 << 30)
-#define SW_MODEL_FORMAT_VERSION 1
+#define SW_MODEL_FORMAT_VERSION 2
 
 /* A fitted model: one allocation, read-only after load, shareable by any number of threads. */
 typedef struct sw_model sw_model;
@@ -363,10 +364,12 @@ SW_API sw_result sw_model_check_layout(const sw_model *model, size_t channel_cou
 /* ---------------------------------------------------------------------------------------
  * Walks: a character's own level cycle, bound to a model
  *
- * Binding aligns the cycle to the model's reference with the fit's own DTW (same weights,
- * band and slope limit) and keeps the character's gradual time transformation function. A
- * bound walk is read-only and may be shared by any number of characters and threads: ten
- * thousand instances of one clip need one walk.
+ * Binding aligns the cycle to the model's reference the way the fit aligned its level walks
+ * (sw_model_alignment: the paper's DTW, landmark registration on the gait events, DTW around
+ * that, or time normalisation; the same weights, band and slope limit; docs/alignment.md) and
+ * keeps the character's gradual time transformation function. A bound walk is read-only and may
+ * be shared by any number of characters and threads: ten thousand instances of one clip need
+ * one walk.
  * ------------------------------------------------------------------------------------- */
 
 #define SW_WALK_MAX_FRAMES 4096
@@ -377,6 +380,35 @@ SW_API sw_result sw_model_check_layout(const sw_model *model, size_t channel_cou
 #define SW_WALK_MAX_VALUE 1e30f
 
 typedef struct sw_walk sw_walk;
+
+/*
+ * The gait events of one cycle as phases of it, each in [0, 1): a cycle runs from a right heel
+ * strike (phase 0) to the next. In walking: 0 = right heel strike < left toe-off < left heel
+ * strike < right toe-off < 1, each at least 0.02 from the next and from the cycle's ends.
+ */
+typedef struct sw_gait_events {
+    float right_heel_strike; /* 0 by the cycle's definition (the engine's cycle must start there) */
+    float left_toe_off;
+    float left_heel_strike;
+    float right_toe_off;
+} sw_gait_events;
+
+/* How a model aligns a level cycle at binding, and the gait events it knows: written whole by
+ * sw_model_get_alignment. */
+typedef struct sw_model_alignment {
+    /* 0 DTW (the paper), 1 landmark registration on the gait events, 2 DTW in a narrow band
+     * around that, 3 time normalisation (uniform from heel strike to heel strike); files
+     * without an alignment section (format version 1): 0 */
+    int method;
+    int has_gait_events;   /* 1: the model knows the reference's events */
+    int right_foot, left_foot; /* the feet's joints (models with an alignment section), else -1 */
+    double events_band;    /* method 2: the band around the landmark map, fraction of the cycle */
+    int events_smoothing;  /* method 2: passes of the [1 2 1]/4 kernel over the time map */
+    sw_gait_events reference_events; /* the reference's (has_gait_events), else zeros */
+} sw_model_alignment;
+
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
+SW_API sw_result sw_model_get_alignment(const sw_model *model, sw_model_alignment *out);
 
 typedef struct sw_walk_desc {
     uint32_t size;         /* 0 or sizeof(sw_walk_desc) */
@@ -401,6 +433,10 @@ typedef struct sw_walk_desc {
                                    model's skeleton */
     int right_foot, left_foot;  /* the foot (ankle) joints; 0: the model's, when its fit knew
                                    them. With both known the walk has legs for the foot IK */
+    /* Optional, appended after 0.2.0's first layout like the feet's fields: the cycle's gait events from
+     * the engine (its clips' foot-sync markers), which override the ones binding detects from
+     * the feet's motion; NULL: detected (models with gait events). */
+    const sw_gait_events *events;
 } sw_walk_desc;
 
 /*
@@ -412,12 +448,18 @@ typedef struct sw_walk_desc {
  * meets the first (rotation channels to whole turns) and the curvature across the seam is
  * that of its neighbours; a cycle that closes already keeps its values (sw_walk_cycle gives
  * the copy).
+ * Alignment: as the model's fit did (sw_model_alignment). On a model with gait events, the
+ * cycle's events are desc->events, else detected by forward kinematics of the feet (each
+ * foot's heel strike where it is furthest forward of the root, its toe-off where its toe tip
+ * is furthest behind), and the walk keeps them with the reference's (sw_walk_get_events).
  * Errors: SW_ERROR_INVALID_ARGUMENT (NULL, a desc or layout size this library does not know,
  * counts out of range, a rate or ground speed out of range, a cycle longer than
  * SW_WALK_MAX_DURATION, a value beyond +-SW_WALK_MAX_VALUE, half an allocator, a DTW run limit
- * that cannot stretch the model's M frames onto N), SW_ERROR_LAYOUT_MISMATCH (channel_count or
- * the layout is not the model's), SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle),
- * SW_ERROR_OUT_OF_MEMORY.
+ * that cannot stretch the model's M frames onto N, desc->events with a right_heel_strike other
+ * than 0), SW_ERROR_LAYOUT_MISMATCH (channel_count or the layout is not the model's),
+ * SW_ERROR_NON_FINITE (a NaN or infinite value in the cycle or in desc->events),
+ * SW_ERROR_GAIT_EVENTS (desc->events not in walking order, or, on a model that aligns on events,
+ * the detected ones), SW_ERROR_OUT_OF_MEMORY.
  * Allocation: the walk's block and a scratch block freed before return, both through the
  * desc's allocator; sw_walk_memory_size gives their sizes. Time: one DTW of M x N cells
  * (about 0.2 ms for 40 x 132 with 66 channels on one core; bench_runtime measures it).
@@ -451,6 +493,16 @@ typedef struct sw_walk_info {
 /* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
 SW_API sw_result sw_walk_get_info(const sw_walk *walk, sw_walk_info *out);
 
+/* A bound walk's gait events, for what needs the feet (written whole). */
+typedef struct sw_walk_events {
+    int has_events;                  /* 1: the model has gait events and the cycle's were found
+                                        or given (a model aligning on events always has them) */
+    sw_gait_events events;           /* the cycle's own, phases of it */
+    sw_gait_events reference_events; /* the same events on the reference's phase, 0..1 */
+} sw_walk_events;
+
+/* Errors: SW_ERROR_INVALID_ARGUMENT (NULL; *out is zeroed when out is not NULL). */
+SW_API sw_result sw_walk_get_events(const sw_walk *walk, sw_walk_events *out);
 /* The cycle the walk plays: N x C floats, frame-major, the desc's cycle closed at its seam
  * (see sw_walk_create); at slope 0 a character's pose at own frame n is row n. Points into
  * the walk; NULL for NULL. */
@@ -464,9 +516,9 @@ SW_API const float *sw_walk_cycle(const sw_walk *walk);
  * at the phase p: the own level walk at p plus slope * D(w(p)), where w(p) = tau^-1(p (N - 1))
  * is the reference time the own frame stands for (the inverse time warp: the character keeps
  * its own timing inside the cycle). Every piece is smooth in the phase, across frames and
- * across the loop's seam (docs/runtime.md, "Every frame"): the own cycle (closed at its
- * seam) is a Catmull-Rom spline through its frames, w a monotone cubic through the inverse
- * time map, D (closed at its seam too) a uniform cubic B-spline over its reference frames.
+ * across frames (docs/runtime.md, "Every frame"): the own cycle (closed at its seam) is a
+ * Catmull-Rom spline through its frames, w a monotone cubic through the inverse time map, D a
+ * Catmull-Rom spline through its reference frames (its ends as the fit made them).
  *
  * An engine whose own graph owns time drives the phase instead: sw_character_update_slope
  * each frame (the slope filter alone), then sw_character_set_phase or

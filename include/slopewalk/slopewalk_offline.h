@@ -44,6 +44,7 @@
  *     eval    slopewalk/offline/synth.h    offline/eval  a level walk to a slope walk
  *             slopewalk/offline/derive.h                 slope walks derived from level walks
  *             slopewalk/offline/eval.h                   leave-one-person-out evaluation
+ *             slopewalk/offline/stages.h                 where the slope change's structure is lost
  *             slopewalk/offline/realism.h                a model's walks against real curves
  *             slopewalk/offline/feet.h                   the feet against the slope's plane,
  *                                                        without and with the foot IK
@@ -84,6 +85,7 @@
 #include "offline/synth.h"
 #include "offline/derive.h"
 #include "offline/eval.h"
+#include "offline/stages.h"
 #include "offline/realism.h"
 #include "offline/feet.h"
 #include "offline/report.h"

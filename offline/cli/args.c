@@ -84,6 +84,28 @@ const char *sw_arg_value(const char *cmd, int argc, char **argv, int *i) {
     return argv[*i];
 }
 
+int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o) {
+    const char *a = argv[*i], *v;
+    int is_alignment = strcmp(a, "--alignment") == 0, is_reference = strcmp(a, "--reference-walk") == 0,
+        is_slopes = strcmp(a, "--slope-walks") == 0, is_cycles = strcmp(a, "--cycles") == 0;
+    if (!is_alignment && !is_reference && !is_slopes && !is_cycles) return 0;
+    if (!(v = sw_arg_value(cmd, argc, argv, i))) return -1;
+    int ok = is_alignment   ? sw_fit_alignment_parse(v, &o->alignment)
+             : is_reference ? sw_fit_reference_parse(v, &o->reference)
+             : is_slopes    ? sw_fit_slope_walks_parse(v, &o->slope_walks)
+                            : sw_fit_cycles_parse(v, &o->cycles);
+    if (!ok) {
+        fprintf(stderr, "slopewalk %s: %s takes %s, not '%s'\n", cmd, a,
+                is_alignment   ? "dtw, events, events-dtw or linear"
+                : is_reference ? "medoid or mean"
+                : is_slopes    ? "direct, own-level or auto"
+                               : "medoid or mean",
+                v);
+        return -1;
+    }
+    return 1;
+}
+
 int sw_arg_positional(const char *cmd, const char *arg, const char **args, int max, int *count) {
     if (arg[0] == '-' && arg[1] != '\0') {
         fprintf(stderr, "slopewalk %s: unknown option '%s' (see slopewalk %s --help)\n", cmd, arg, cmd);
@@ -103,6 +125,19 @@ int sw_arg_formats(const char *cmd, int json, int markdown) {
         return 0;
     }
     return 1;
+}
+
+void sw_arg_alignment_help(FILE *out) {
+    fprintf(out,
+            "  --alignment NAME     level walks onto the reference (binding repeats it): dtw (the paper),\n"
+            "                       events (landmark registration), events-dtw, linear  default %s\n"
+            "  --reference-walk NAME  the reference walk: medoid (the paper) or mean   default %s\n"
+            "  --slope-walks NAME   slope walks onto it: direct (the paper), own-level (through the\n"
+            "                       person's level walk) or auto (own-level where a walk's heel\n"
+            "                       strikes are detected, direct where known)          default %s\n"
+            "  --cycles NAME        a clip's cycle: medoid (the paper) or mean (of all)   default %s\n",
+            sw_fit_alignment_name(SW_FIT_DEFAULT_ALIGNMENT), sw_fit_reference_name(SW_FIT_DEFAULT_REFERENCE),
+            sw_fit_slope_walks_name(SW_FIT_DEFAULT_SLOPE_WALKS), sw_fit_cycles_name(SW_FIT_DEFAULT_CYCLES));
 }
 
 sw_model *sw_arg_load_model(const char *path) {

@@ -42,6 +42,13 @@ sw_model *sw_arg_load_model(const char *path);
  * (ok 0) or stdout cannot be flushed. */
 int sw_arg_flush(const char *cmd, int ok);
 
+/* The alignment options of the fit (--alignment, --reference-walk, --slope-walks, --cycles) at argv[*i]:
+ * 1 when argv[*i] was one (its value read into *o, *i advanced), 0 when it is another argument,
+ * -1 on a bad or missing value (with a message). */
+int sw_arg_alignment(const char *cmd, int argc, char **argv, int *i, sw_fit_options *o);
+
+/* Prints the help lines of those options, with the defaults. */
+void sw_arg_alignment_help(FILE *out);
 /* --up's value: auto (SW_UP_UNKNOWN: detect), y or z. */
 int sw_arg_up(const char *cmd, const char *option, const char *text, sw_up_axis *out);
 

@@ -7,11 +7,11 @@
 static void help(FILE *out) {
     fprintf(out,
             "usage: slopewalk fit MANIFEST.tsv -o MODEL.swm [options]\n\n"
-            "Fits the slope model (docs/fit.md): one gait cycle per clip, DTW onto a reference\n"
-            "level walk, PCA, the components whose people-averaged scores correlate with the\n"
-            "parameter, a line per component and a line of cycle duration; writes the model.\n"
-            "A clip's right heel strikes are detected, or read from FILE.bvh.contacts beside it\n"
-            "when that file exists (slopewalk gen --contacts writes them).\n\n"
+            "Fits the slope model (docs/fit.md): one gait cycle per clip, each on the timing of a\n"
+            "reference level walk (docs/alignment.md), PCA, the components whose people-averaged\n"
+            "scores correlate with the parameter, a line per component and a line of cycle duration;\n"
+            "writes the model. A clip's right heel strikes are detected, or read from\n"
+            "FILE.bvh.contacts beside it when that file exists (slopewalk gen --contacts writes them).\n\n"
             "  -o, --output MODEL   the model file to write                           required\n"
             "  --report DIR         also write report.json, SVG figures and index.html\n"
             "  --reference CSV      with --report: also the realism table against these real curves\n"
@@ -23,9 +23,10 @@ static void help(FILE *out) {
             "  --frames N           frames of the time-aligned cycle, 8..1024          default %d\n"
             "  --components N       PCA components kept, 1..64                         default %d\n"
             "  --min-corr R         keep components with |r| >= R, (0, 1]              default %.1f\n"
-            "  --band F             DTW band, fraction of the cycle, (0, 1]             default 0.2\n"
-            "  --quiet              no progress on stderr\n",
+            "  --band F             DTW band, fraction of the cycle, (0, 1]             default 0.2\n",
             SW_FIT_DEFAULT_FRAMES, SW_PCA_DEFAULT_COMPONENTS, SW_FIT_DEFAULT_MIN_CORR);
+    sw_arg_alignment_help(out);
+    fprintf(out, "  --quiet              no progress on stderr\n");
 }
 
 /* --reference: the realism table of the fitted model into the report's directory (before the
@@ -64,6 +65,9 @@ static int parse_args(int argc, char **argv, fit_args *f) {
     o->progress = stderr;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
+        int alignment = sw_arg_alignment("fit", argc, argv, &i, o);
+        if (alignment < 0) return SW_EXIT_USAGE;
+        if (alignment > 0) continue;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;

@@ -27,6 +27,19 @@ static void print_text(const sw_model *m, const char *path) {
     printf("reference:      a level cycle of %.4f s\n", in.reference_duration);
     printf("DTW:            band %.3g, slope factor %.3g, run limit %d%s\n", in.dtw_band, in.dtw_slope_factor,
            in.dtw_max_run, in.dtw_max_run ? "" : " (from the slope factor)");
+    sw_model_alignment al;
+    sw_model_get_alignment(m, &al);
+    printf("alignment:      %s", sw_alignment_name((sw_alignment)al.method));
+    if (al.method == SW_ALIGN_EVENTS_DTW) printf(" (band %.3g, %d smoothing passes)", al.events_band, al.events_smoothing);
+    if (al.has_gait_events) {
+        sw_model_joint r, l;
+        sw_model_get_joint(m, al.right_foot, &r);
+        sw_model_get_joint(m, al.left_foot, &l);
+        printf("; gait events on %s and %s", r.name, l.name);
+    } else {
+        printf("; no gait events");
+    }
+    printf("\n");
     for (int s = 0; s < 2; s++) {
         sw_model_side side;
         if (sw_model_get_side(m, s, &side) != SW_OK) continue;
@@ -50,6 +63,12 @@ static void print_json(const sw_model *m) {
            in.joint_count, in.channel_count, in.frame_count, in.reference_duration);
     printf("  \"dtw\": {\"band\": %.10g, \"slope_factor\": %.10g, \"max_run\": %d},\n", in.dtw_band,
            in.dtw_slope_factor, in.dtw_max_run);
+    sw_model_alignment al;
+    sw_model_get_alignment(m, &al);
+    printf("  \"alignment\": {\"method\": \"%s\", \"gait_events\": %s, \"events_band\": %.10g, "
+           "\"events_smoothing\": %d},\n",
+           sw_alignment_name((sw_alignment)al.method), al.has_gait_events ? "true" : "false", al.events_band,
+           al.events_smoothing);
     printf("  \"components\": [");
     int first = 1;
     for (int s = 0; s < 2; s++) {

@@ -12,6 +12,7 @@
 #include "slopewalk/offline/json.h"
 #include "slopewalk/offline/synth.h"
 #include "angle.h"
+#include "eval/eval_shape.h"
 #include "io/atomic_file.h"
 #include "io/error_internal.h"
 
@@ -34,6 +35,8 @@ void sw_eval_report_free(sw_eval_report *report) {
 typedef struct eval_run {
     const sw_eval_options *options;
     sw_manifest manifest;
+    sw_manifest truth;     /* the truth walks (options->truth), or no rows */
+    sw_eval_report *report;
     char dir[4096];        /* the temporary directory of the subset manifests */
     char subset[4200];     /* its manifest */
     char **absolute;       /* every row's path, absolute */
@@ -195,12 +198,26 @@ static sw_result load_mean_delta(const sw_fit *fit, double value, sw_model **out
 
 struct sw_eval_fold {
     const sw_fit *fit;
-    double *reference_means; /* C */
+    double *reference_means; /* C, of the medoid reference, which every comparison aligns onto */
     int *rotation;           /* C: 1 on rotation channels */
     double *legs;            /* C: sw_leg_weights of the common character */
+    int leg_count;           /* the leg rotation channels, for the change's shape */
+    int leg_channels[SW_EVAL_MAX_LEGS];
     double *captured;        /* M x C: the captured cycle, aligned */
     double *predicted;       /* M x C scratch */
+    double *phases;          /* 3 x SW_EVAL_PHASES x C: level, truth and prediction on the level's phase */
     sw_model *method, *all;  /* the fit's model, and with every component (baseline 3) */
+    /* the person's level walk (sw_eval_fold_set_level): the walk, its known right-foot contacts
+     * (none: detected), its cycle as sw_synth binds it, that cycle aligned (M x C) and on its
+     * own phase (the first block of phases), and in true phase when its contacts are known */
+    const sw_bvh *level_walk;
+    const char *level_name;
+    int *level_contacts, level_contact_count;
+    sw_level_cycle level_cycle;
+    int level_first, level_last;
+    double *level;
+    int level_phase_ok;      /* phase_level and level_duration are set */
+    double level_duration;
     int *sagittal;           /* C: 1 on the X rotations of both hips, knees and ankles */
     int phase_ready;         /* the true-phase means below are computed (0: not yet; -1: cannot) */
     double *phase_captured;  /* M x C: the captured cycle in true phase */
@@ -232,8 +249,8 @@ static sw_result prepared_cycle(const fold_context *fc, const sw_bvh *bvh, int f
     return SW_OK;
 }
 
-/* Frames first..last of a clip, prepared and aligned onto the fit's reference with the fit's
- * weights and DTW options. */
+/* Frames first..last of a clip, prepared and aligned onto the fit's medoid reference (the
+ * same for every alignment option of the fit) with the fit's weights and DTW options. */
 static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int first, int last, const char *name,
                              double *out, sw_error *err) {
     const sw_fit *fit = fc->fit;
@@ -242,7 +259,7 @@ static sw_result align_cycle(const fold_context *fc, const sw_bvh *bvh, int firs
     sw_result r = prepared_cycle(fc, bvh, first, last, name, &cycle, err);
     if (r == SW_OK) {
         sw_dtw_result d;
-        r = sw_dtw_align(fit->reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
+        r = sw_dtw_align(fit->medoid_reference, fit->frames, cycle, n, C, fit->weights, &fit->dtw, &d, err);
         if (r == SW_OK) memcpy(out, d.aligned, (size_t)fit->frames * (size_t)C * sizeof *out);
         sw_dtw_result_free(&d);
     }
@@ -302,30 +319,51 @@ typedef struct sw_gait_known {
     int count;
 } sw_gait_known;
 
-/* A prediction through the runtime: the first synthesized cycle, contact to contact, aligned,
- * and in true phase into out_phase when it is not NULL. rest_pose: the level walk's rest pose
- * for a model on another skeleton (NULL: zero). */
-static sw_result predict(const fold_context *fc, const sw_model *model, const sw_bvh *level, const sw_gait_known *known,
-                         const double *rest_pose, double value, const char *name, double *out_aligned, double *out_phase,
-                         double *out_duration, sw_error *err) {
+/* The level walk a prediction starts from: the walk, its name for messages, its known
+ * right-foot contacts (none: detected), its cycle as found before (NULL: sw_synth finds it) and
+ * its rest pose for a model on another skeleton (NULL: its BVH rest). */
+typedef struct level_input {
+    const sw_bvh *walk;
+    const char *name;
+    const int *contacts;
+    int contact_count;
+    const sw_level_cycle *cycle;
+    const double *rest_pose;
+} level_input;
+
+/* The fold's own level walk (sw_eval_fold_set_level). */
+static level_input fold_level(const fold_context *fc) {
+    return (level_input){fc->level_walk, fc->level_name, fc->level_contacts, fc->level_contact_count, &fc->level_cycle,
+                         NULL};
+}
+
+/* A prediction through the runtime from a level walk: the first synthesized cycle, contact to
+ * contact, aligned; in true phase (out_phase, optional) and at SW_EVAL_PHASES phases
+ * (out_phases, optional). */
+static sw_result predict(const fold_context *fc, const sw_model *model, const level_input *in, double value,
+                         double *out_aligned, double *out_phase, double *out_phases, double *out_duration, sw_error *err) {
+    const sw_bvh *level = in->walk;
+    const char *name = in->name;
     sw_synth_options so = {0};
-    so.right_contacts = known->frames;
-    so.right_contact_count = known->count;
-    so.rest_pose = rest_pose;
+    so.right_contacts = in->contacts;
+    so.right_contact_count = in->contact_count;
+    so.rest_pose = in->rest_pose;
     so.slope = value;
     so.cycles = 2;
     so.no_ik = 1; /* the method's pose: what the fit predicts, the feet as it leaves them */
     so.extrapolation = 10.0; /* never clamp here: the extrapolation is what is measured */
     so.name = name;
+    so.cycle = in->cycle;
     sw_bvh walk;
     sw_synth_result res;
     sw_result r = sw_synth(model, level, &so, &walk, &res, err);
     if (r != SW_OK) return r;
-    /* the character starts at the right contact (phase 0); phase 1 is T(value) later */
+    /* cycle 0 of the synthesized walk: frames 0 .. one cycle later, the next contact */
     int last = (int)lround(res.cycle_duration / level->frame_time);
     if (last > walk.frame_count - 1) last = walk.frame_count - 1;
     r = align_cycle(fc, &walk, 0, last, name, out_aligned, err);
     if (r == SW_OK && out_phase) r = phase_cycle(fc, &walk, 0, last, name, out_phase, err);
+    if (r == SW_OK && out_phases) sw__eval_phase_sample(&walk, 0, last, SW_EVAL_PHASES, out_phases);
     *out_duration = res.cycle_duration;
     sw_bvh_free(&walk);
     return r;
@@ -384,6 +422,10 @@ void sw_eval_fold_free(sw_eval_fold *fc) {
     free(fc->phase_captured);
     free(fc->phase_level);
     free(fc->phase_delta);
+    free(fc->level);
+    free(fc->phases);
+    free(fc->level_contacts);
+    sw_level_cycle_free(&fc->level_cycle);
     sw_model_destroy(fc->method);
     sw_model_destroy(fc->all);
     free(fc);
@@ -409,13 +451,16 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     fc->phase_captured = malloc(mc * sizeof *fc->phase_captured);
     fc->phase_level = malloc(mc * sizeof *fc->phase_level);
     fc->phase_delta = malloc(mc * sizeof *fc->phase_delta);
+    fc->level = malloc(mc * sizeof *fc->level);
+    fc->phases = malloc(3 * SW_EVAL_PHASES * (size_t)C * sizeof *fc->phases);
     if (!fc->reference_means || !fc->rotation || !fc->legs || !fc->captured || !fc->predicted || !fc->sagittal ||
-        !fc->phase_captured || !fc->phase_level || !fc->phase_delta) {
+        !fc->phase_captured || !fc->phase_level || !fc->phase_delta || !fc->level || !fc->phases) {
         sw_eval_fold_free(fc);
         return set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
     }
     for (int m = 0; m < fit->frames; m++)
-        for (int c = 0; c < C; c++) fc->reference_means[c] += fit->reference[(size_t)m * (size_t)C + (size_t)c] / fit->frames;
+        for (int c = 0; c < C; c++)
+            fc->reference_means[c] += fit->medoid_reference[(size_t)m * (size_t)C + (size_t)c] / fit->frames;
     const sw_skeleton *s = &fit->skeleton;
     for (int j = 0; j < s->joint_count; j++)
         for (int k = 0; k < s->joints[j].channel_count; k++)
@@ -424,6 +469,7 @@ sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, 
     int left = fo.left_foot ? sw_skeleton_find_joint(s, fo.left_foot) : sw_skeleton_find_foot(s, 0);
     sw_result r = sw_leg_weights(s, right, left, fc->legs);
     if (r != SW_OK) r = set_error(err, r, "eval", "no leg channels: the feet of the common character are not found");
+    else fc->leg_count = sw__eval_leg_channels(s, fc->legs, fc->leg_channels, NULL);
     for (int foot = 0; r == SW_OK && foot < 2; foot++) /* the foot, its parent (knee), grandparent (hip) */
         for (int j = foot ? right : left, up = 0; j > 0 && up < 3; j = s->joints[j].parent, up++)
             for (int k = 0; k < s->joints[j].channel_count; k++)
@@ -522,48 +568,124 @@ static sw_result training_phase_delta(fold_context *fc, double value, int *ready
     return SW_OK;
 }
 
-sw_result sw_eval_fold_predict(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, const char *captured_path,
-                               double value, sw_eval_row *out, sw_error *err) {
+sw_result sw_eval_fold_set_level(sw_eval_fold *fc, const sw_bvh *level, const char *level_name, sw_error *err) {
     sw__error_clear(err);
-    if (!fc || !level || !captured_path || !out || !isfinite(value) || value == 0.0)
-        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold, a level walk, a captured walk and a value other than 0");
+    if (!fc || !level) return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval", "a fold and a level walk");
+    sw_level_cycle_free(&fc->level_cycle);
+    free(fc->level_contacts);
+    fc->level_contacts = NULL;
+    fc->level_contact_count = 0;
+    fc->level_walk = NULL;
+    fc->level_phase_ok = 0;
     const char *name = level_name ? level_name : "<level walk>";
+    int foot = sw_skeleton_find_foot(&level->skeleton, 1);
+    if (foot <= 0) return set_error(err, SW_ERROR_INVALID_ARGUMENT, name, "no right foot joint found");
+    /* the walk's known contacts, read from the file it came from (level_name) */
+    sw_result r = level_name ? sw_gait_contacts_read(level_name, &fc->level_contacts, &fc->level_contact_count, err)
+                             : SW_OK;
+    if (r != SW_OK) return r;
+    sw_cycle_options co = {NULL, NULL, 0, name, fc->level_contacts, fc->level_contact_count};
+    r = sw_level_cycle_from_bvh(level, &co, sw_root_scale_to_model(fc->method, &level->skeleton, foot),
+                                &fc->level_cycle, err);
+    if (r != SW_OK) return r;
+    fc->level_first = fc->level_cycle.first_frame;
+    fc->level_last = fc->level_first + fc->level_cycle.frame_count - 1;
+    r = align_cycle(fc, level, fc->level_first, fc->level_last, name, fc->level, err);
+    if (r != SW_OK) return r;
+    sw__eval_phase_sample(level, fc->level_first, fc->level_last, SW_EVAL_PHASES, fc->phases);
+    if (fc->level_contact_count > 0) {
+        sw_gait_known known = {fc->level_contacts, fc->level_contact_count};
+        r = level_phase(fc, level, name, &known, &fc->level_duration, err);
+        if (r != SW_OK) return r;
+        fc->level_phase_ok = 1;
+    }
+    fc->level_walk = level;
+    fc->level_name = name;
+    return SW_OK;
+}
+
+/* The truth walk's frames over the level cycle's, at the level's phases. */
+static sw_result truth_phases(const sw_bvh *level, const char *truth_path, int first, int last, double *out,
+                              sw_error *err) {
+    sw_bvh truth;
+    sw_result r = sw_bvh_read_file_oriented(truth_path, NULL, SW_UP_UNKNOWN, &truth, NULL, err);
+    if (r != SW_OK) return r;
+    if (truth.frame_count != level->frame_count || truth.skeleton.channel_count != level->skeleton.channel_count)
+        r = set_error(err, SW_ERROR_INVALID_ARGUMENT, truth_path,
+                      "a truth walk has the level walk's frames and channels, frame for frame");
+    else sw__eval_phase_sample(&truth, first, last, SW_EVAL_PHASES, out);
+    sw_bvh_free(&truth);
+    return r;
+}
+
+sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, const char *truth_path, double value,
+                               sw_eval_row *out, sw_error *err) {
+    sw__error_clear(err);
+    if (!fc || !fc->level_walk || !captured_path || !out || !isfinite(value) || value == 0.0)
+        return set_error(err, SW_ERROR_INVALID_ARGUMENT, "eval",
+                         "a fold with its level walk set, a captured walk and a value other than 0");
+    const int C = fc->fit->channels, M = fc->fit->frames;
     memset(out, 0, sizeof *out);
     out->value = value;
     out->count = 1;
-    double t_captured = 0, t = 0, t_level = 0;
-    sw_gait_known known = {NULL, 0};
+    out->truth_count = truth_path != NULL;
+    double *level_phases = fc->phases, *truth = level_phases + SW_EVAL_PHASES * (size_t)C,
+           *predicted = truth + SW_EVAL_PHASES * (size_t)C;
+    double t_captured = 0, t = 0;
     int captured_known = 0;
-    sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
-    if (r == SW_OK) r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
+    sw_result r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
+    if (r == SW_OK && truth_path) r = truth_phases(fc->level_walk, truth_path, fc->level_first, fc->level_last, truth, err);
     /* true phase: the level cycle of known contacts, the training people's mean difference */
-    if (r == SW_OK && captured_known && known.count > 0) {
-        r = level_phase(fc, level, name, &known, &t_level, err);
+    if (r == SW_OK && captured_known && fc->level_phase_ok) {
         int ready = 0;
-        if (r == SW_OK) r = training_phase_delta(fc, value, &ready, err);
+        r = training_phase_delta(fc, value, &ready, err);
         out->has_phase = r == SW_OK;
         out->has_oracle = r == SW_OK && ready;
     }
-    double *phase = out->has_phase ? fc->predicted + (size_t)fc->fit->frames * (size_t)fc->fit->channels : NULL;
+    double *phase = out->has_phase ? fc->predicted + (size_t)M * (size_t)C : NULL;
+    const level_input in = fold_level(fc);
+    /* The change each predictor adds is measured from the level walk as the runtime plays it
+     * (its slope-0 prediction: the own cycle closed at its seam, docs/runtime.md), so the
+     * closing, which is no part of any slope's change, stays out of the change's shape. */
+    double *played = malloc(((size_t)M + 2 * SW_EVAL_PHASES) * (size_t)C * sizeof *played), *played_phases = NULL,
+           *changed = NULL;
+    if (r == SW_OK && !played) r = SW_ERROR_OUT_OF_MEMORY;
+    if (played) {
+        played_phases = played + (size_t)M * (size_t)C;
+        changed = played_phases + SW_EVAL_PHASES * (size_t)C;
+    }
+    double t_played = 0;
+    if (r == SW_OK) r = predict(fc, fc->method, &in, 0.0, played, NULL, played_phases, &t_played, err);
     for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
-        else if (k == SW_EVAL_UNCHANGED)
-            r = predict(fc, fc->method, level, &known, NULL, 0.0, name, fc->predicted, phase, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS)
-            r = predict(fc, fc->all, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, &in, value, fc->predicted, phase, predicted, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, &in, 0.0, fc->predicted, phase, predicted, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, &in, value, fc->predicted, phase, predicted, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, level, &known, NULL, value, name, fc->predicted, phase, &t, err);
+            r = predict(fc, mean, &in, value, fc->predicted, phase, predicted, &t, err);
         sw_model_destroy(mean);
-        if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
-        if (r == SW_OK && phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
+        if (r != SW_OK) break;
+        compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+        if (phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
+        if (truth_path) {
+            /* the predicted change put on the captured level walk, against the truth (the same
+             * walk changed exactly): what the predictor misses of the slope's effect */
+            for (size_t i = 0; i < SW_EVAL_PHASES * (size_t)C; i++)
+                changed[i] = level_phases[i] + sw__angle_wrap(predicted[i] - played_phases[i]);
+            out->truth_legs_deg[k] = sw__eval_rms(changed, truth, SW_EVAL_PHASES, C, fc->leg_channels, fc->leg_count);
+            sw__eval_shape(predicted, played_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
+                           fc->leg_count, out->shape[k]);
+        } else {
+            sw__eval_shape(fc->predicted, played, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
+                           out->shape[k]);
+        }
     }
+    free(played);
     if (r == SW_OK && out->has_oracle) {
-        const size_t mc = (size_t)fc->fit->frames * (size_t)fc->fit->channels;
+        const size_t mc = (size_t)M * (size_t)C;
         for (size_t e = 0; e < mc; e++) fc->predicted[e] = fc->phase_level[e] + fc->phase_delta[e];
-        compare(fc, fc->predicted, fc->phase_captured, t_level * fc->phase_ratio, t_captured, &out->oracle);
+        compare(fc, fc->predicted, fc->phase_captured, fc->level_duration * fc->phase_ratio, t_captured, &out->oracle);
     }
-    free(known.frames);
     return r;
 }
 
@@ -579,9 +701,9 @@ sw_result sw_eval_fold_predict_model(sw_eval_fold *fc, const sw_model *model, co
     int captured_known = 0;
     sw_result r = level_name ? sw_gait_contacts_read(level_name, &known.frames, &known.count, err) : SW_OK;
     if (r == SW_OK) r = captured(fc, captured_path, fc->captured, fc->phase_captured, &captured_known, &t_captured, err);
-    if (r == SW_OK)
-        r = predict(fc, model, level, &known, rest_pose, value, level_name ? level_name : "<level walk>", fc->predicted,
-                    NULL, &t, err);
+    /* the cycle is found by sw_synth: the model may be another skeleton's, retargeted there */
+    const level_input in = {level, level_name ? level_name : "<level walk>", known.frames, known.count, NULL, rest_pose};
+    if (r == SW_OK) r = predict(fc, model, &in, value, fc->predicted, NULL, NULL, &t, err);
     if (r == SW_OK) compare(fc, fc->predicted, fc->captured, t, t_captured, out);
     free(known.frames);
     return r;
@@ -622,11 +744,23 @@ static sw_result run_fold(eval_run *run, const char *person, int drop, double dr
     sw_bvh level = {0};
     r = sw_eval_fold_create(&fit, &fo, &fold, err);
     if (r == SW_OK) r = sw_bvh_read_file_oriented(level_path, NULL, SW_UP_UNKNOWN, &level, NULL, err);
+    if (r == SW_OK) r = sw_eval_fold_set_level(fold, &level, level_path, err);
+    if (r == SW_OK && run->report->leg_count == 0) {
+        int channels[SW_EVAL_MAX_LEGS];
+        run->report->leg_count = sw__eval_leg_channels(&fit.skeleton, fit.weights, channels, run->report->leg_names);
+        run->report->alignment = fit.alignment;
+        run->report->reference = fit.reference_kind;
+        run->report->slope_walks = fit.slope_walks;
+    }
     for (int i = 0; r == SW_OK && i < run->manifest.row_count; i++) {
         const sw_manifest_row *row = &run->manifest.rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0 || (drop && row->value != drop_value)) continue;
         sw_eval_row out;
-        r = sw_eval_fold_predict(fold, &level, level_path, row->path, row->value, &out, err);
+        const char *truth = NULL;
+        for (int t = 0; t < run->truth.row_count; t++)
+            if (strcmp(run->truth.rows[t].subject, person) == 0 && run->truth.rows[t].value == row->value)
+                truth = run->truth.rows[t].path;
+        r = sw_eval_fold_predict(fold, row->path, truth, row->value, &out, err);
         if (r != SW_OK) break;
         snprintf(out.person, sizeof out.person, "%s", person);
         if (append_row(table, &out) != SW_OK) r = set_error(err, SW_ERROR_OUT_OF_MEMORY, "eval", "out of memory");
@@ -678,17 +812,32 @@ static sw_result summarize(sw_eval_table *t) {
         sum->has_phase = sum->count == 0 ? row->has_phase : sum->has_phase && row->has_phase;
         sum->has_oracle = sum->count == 0 ? row->has_oracle : sum->has_oracle && row->has_oracle;
         sum->count++;
+        sum->truth_count += row->truth_count;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
             add_errors(&sum->errors[k], &row->errors[k]);
             add_errors(&sum->phase[k], &row->phase[k]);
+            sum->truth_legs_deg[k] += row->truth_legs_deg[k];
+            for (int c = 0; c < SW_EVAL_MAX_LEGS; c++) {
+                if (!row->shape[k][c].count) continue;
+                sum->shape[k][c].count++;
+                sum->shape[k][c].r += row->shape[k][c].r;
+                sum->shape[k][c].amplitude += row->shape[k][c].amplitude;
+            }
         }
         add_errors(&sum->oracle, &row->oracle);
     }
     for (int s = 0; s < t->summary_count; s++) {
-        double n = t->summary[s].count;
+        sw_eval_row *sum = &t->summary[s];
+        double n = sum->count;
         for (int k = 0; k < SW_EVAL_KIND_COUNT; k++) {
-            scale_errors(&t->summary[s].errors[k], 1.0 / n);
-            scale_errors(&t->summary[s].phase[k], 1.0 / n);
+            scale_errors(&sum->errors[k], 1.0 / n);
+            scale_errors(&sum->phase[k], 1.0 / n);
+            if (sum->truth_count) sum->truth_legs_deg[k] /= sum->truth_count;
+            for (int c = 0; c < SW_EVAL_MAX_LEGS; c++) {
+                if (!sum->shape[k][c].count) continue;
+                sum->shape[k][c].r /= sum->shape[k][c].count;
+                sum->shape[k][c].amplitude /= sum->shape[k][c].count;
+            }
         }
         scale_errors(&t->summary[s].oracle, 1.0 / n);
     }
@@ -775,8 +924,13 @@ sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options,
     eval_run run = {0};
     run.options = &o;
     run.err = err;
+    run.report = out;
     sw_result r = sw_manifest_read(manifest_path, &run.manifest, err);
     if (r != SW_OK) return r;
+    if (o.truth && (r = sw_manifest_read(o.truth, &run.truth, err)) != SW_OK) {
+        sw_manifest_free(&run.manifest);
+        return r;
+    }
     snprintf(out->parameter, sizeof out->parameter, "%s", run.manifest.parameter);
     char(*people)[SW_NAME_MAX] = calloc((size_t)run.manifest.row_count, sizeof *people);
     int person_count = 0;
@@ -828,6 +982,7 @@ sw_result sw_eval_run(const char *manifest_path, const sw_eval_options *options,
     free(run.absolute);
     free(people);
     sw_manifest_free(&run.manifest);
+    sw_manifest_free(&run.truth);
     if (r != SW_OK) sw_eval_report_free(out);
     return r;
 }
@@ -872,9 +1027,12 @@ static void phase_rows(FILE *f, const sw_eval_row *rows, int count, int summary)
 }
 
 int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
-    fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected.\n", r->fold_count,
-            r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max, r->component_count);
-    fprintf(f, "Errors against the captured walk, both cycles DTW-aligned onto the fit's reference:\n"
+    fprintf(f, "Leave one person out: %d fold%s, %s; %d-%d of %d components selected; alignment %s, %s\n"
+               "reference, slope walks %s.\n",
+            r->fold_count, r->fold_count == 1 ? "" : "s", r->parameter, r->selected_min, r->selected_max,
+            r->component_count, sw_alignment_name(r->alignment), sw_fit_reference_name(r->reference),
+            sw_fit_slope_walks_name(r->slope_walks));
+    fprintf(f, "Errors against the captured walk, both cycles DTW-aligned onto the fit's medoid level walk:\n"
                "RMS joint-angle error in degrees over every rotation channel (all) and the legs, and the\n"
                "cycle-duration error in percent. Lower is better.\n\n");
     fprintf(f, "%11s %-10s", r->parameter, "person");
@@ -903,6 +1061,8 @@ int sw_eval_print_text(const sw_eval_report *r, FILE *f) {
         fputc('\n', f);
         phase_rows(f, r->interpolation.summary, r->interpolation.summary_count, 1);
     }
+    sw__eval_print_truth(r, 0, f);
+    sw__eval_print_shape(r, 0, f);
     return !ferror(f);
 }
 
@@ -950,6 +1110,8 @@ int sw_eval_print_markdown(const sw_eval_report *r, FILE *f) {
         fprintf(f, "\nRMS over the legs / over the hip, knee and ankle X rotations (degrees) / cycle-duration error (%%);\n"
                    "the oracle adds the other people's mean difference with perfect alignment.\n");
     }
+    sw__eval_print_truth(r, 1, f);
+    sw__eval_print_shape(r, 1, f);
     return !ferror(f);
 }
 
@@ -987,9 +1149,11 @@ static void json_rows(FILE *f, const sw_eval_row *rows, int count, int summary) 
 int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
     fprintf(f, "{\n  \"parameter\": ");
     sw_json_write_string(f, r->parameter);
-    fprintf(f, ",\n  \"alignment\": \"each cycle DTW-aligned onto the fit's reference with the fit's weights\",\n"
+    fprintf(f, ",\n  \"comparison\": \"each cycle DTW-aligned onto the fit's medoid level walk with the fit's weights\",\n"
+               "  \"alignment\": \"%s\",\n  \"reference\": \"%s\",\n  \"slope_walks\": \"%s\",\n"
                "  \"folds\": %d,\n  \"components\": %d,\n  \"selected_min\": %d,\n  \"selected_max\": %d,\n"
                "  \"rows\": ",
+            sw_alignment_name(r->alignment), sw_fit_reference_name(r->reference), sw_fit_slope_walks_name(r->slope_walks),
             r->fold_count, r->component_count, r->selected_min, r->selected_max);
     json_rows(f, r->interpolation.rows, r->interpolation.row_count, 0);
     fprintf(f, ",\n  \"summary\": ");
@@ -1003,6 +1167,7 @@ int sw_eval_print_json(const sw_eval_report *r, FILE *f) {
         json_rows(f, r->extrapolation.summary, r->extrapolation.summary_count, 1);
         fputc('}', f);
     }
+    sw__eval_json_truth_shape(r, f);
     fprintf(f, "\n}\n");
     return !ferror(f);
 }

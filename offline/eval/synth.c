@@ -186,24 +186,31 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
      * onto it, and back on the way out. */
     tb.scale = sw_root_scale_to_model(model, s, feet[0]);
     sw_cycle_options co = {o.right_foot, o.left_foot, 0, name, o.right_contacts, o.right_contact_count};
-    sw_level_cycle cycle;
-    r = sw_level_cycle_from_bvh(level, &co, tb.scale, &cycle, err);
+    sw_level_cycle found = {0};
+    const sw_level_cycle *cycle = o.cycle;
+    if (!cycle) {
+        r = sw_level_cycle_from_bvh(level, &co, tb.scale, &found, err);
+        cycle = &found;
+    } else if (cycle->frame_count < 3 || !cycle->values) {
+        sw__error_set(err, SW_ERROR_INVALID_ARGUMENT, name, 0, 0, "the given level cycle is empty");
+        r = SW_ERROR_INVALID_ARGUMENT;
+    }
     sw_character *ch = NULL;
-    if (r == SW_OK) r = bind(model, &cycle, s, feet, tb.scale, &o, name, &ch, err);
+    if (r == SW_OK) r = bind(model, cycle, s, feet, tb.scale, &o, name, &ch, err);
     sw__plant plant = {0};
     if (r == SW_OK && !o.no_ik && (r = sw__plant_init(s, feet[0], feet[1], name, &plant, err)) != SW_OK)
         sw_character_destroy(ch);
     if (r != SW_OK) {
-        sw_level_cycle_free(&cycle);
+        sw_level_cycle_free(&found);
         sw_model_destroy(own_model);
         return r;
     }
     sw_character_state state;
     sw_character_get_state(ch, &state);
-    double own = (cycle.frame_count - 1) / cycle.frame_rate, period = state.cycle_duration;
+    double own = (cycle->frame_count - 1) / cycle->frame_rate, period = state.cycle_duration;
     /* Whole cycles without the closing frame, so the clip loops seamlessly: at slope 0 the
      * frames are the input cycle's frames 0..N-2, cycles times over. */
-    int frames = (int)floor(o.cycles * period * cycle.frame_rate + 0.5);
+    int frames = (int)floor(o.cycles * period * cycle->frame_rate + 0.5);
     if (frames < 2) frames = 2;
     if (frames > SW_BVH_MAX_FRAMES) frames = SW_BVH_MAX_FRAMES;
     r = sw_bvh_create(s, frames, level->frame_time, out);
@@ -213,16 +220,16 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         sw__plant_free(&plant);
         sw_bvh_free(out);
         sw_character_destroy(ch);
-        sw_level_cycle_free(&cycle);
+        sw_level_cycle_free(&found);
         sw_model_destroy(own_model);
         sw__error_set(err, SW_ERROR_OUT_OF_MEMORY, name, 0, 0, "out of memory for %d frames", frames);
         return SW_ERROR_OUT_OF_MEMORY;
     }
-    tb.travel = &cycle.travel;
+    tb.travel = &cycle->travel;
     tb.speed_ratio = own / period;
     tb.frame_time = level->frame_time;
-    const double pi = 3.14159265358979323846, heading = cycle.travel.heading_deg;
-    tb.rise = cycle.travel.treadmill ? 0.0 : tan((double)state.slope * pi / 180.0);
+    const double pi = 3.14159265358979323846, heading = cycle->travel.heading_deg;
+    tb.rise = cycle->travel.treadmill ? 0.0 : tan((double)state.slope * pi / 180.0);
     tb.cos_h = cos(heading * pi / 180.0);
     tb.sin_h = sin(heading * pi / 180.0);
     double yaw[3] = {0.0, heading, 0.0};
@@ -238,7 +245,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         if (!o.no_ik) {
             double origin[3];
             travel_at(&tb, f, origin);
-            if (cycle.travel.treadmill) {
+            if (cycle->travel.treadmill) {
                 float step[3];
                 sw_character_root_motion(ch, step);
                 for (int k = 0; k < 3; k++) origin[k] = belt[k] += (double)step[k];
@@ -254,7 +261,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
         free(pose);
         sw_bvh_free(out);
         sw_character_destroy(ch);
-        sw_level_cycle_free(&cycle);
+        sw_level_cycle_free(&found);
         sw_model_destroy(own_model);
         return r;
     }
@@ -272,7 +279,7 @@ sw_result sw_synth(const sw_model *model, const sw_bvh *level, const sw_synth_op
     }
     free(pose);
     sw_character_destroy(ch);
-    sw_level_cycle_free(&cycle);
+    sw_level_cycle_free(&found);
     sw_model_destroy(own_model);
     return SW_OK;
 }

@@ -82,12 +82,13 @@ static sw_result run_person(sw_eval_fold *fold, const sw_manifest *m, const char
     const double *rest;
     sw_result r = sw__level_walk_read(level_path, o->has_rest_frame, o->rest_frame, &level, &rest, err);
     if (r != SW_OK) return r;
+    r = sw_eval_fold_set_level(fold, &level, level_path, err);
     for (int i = 0; r == SW_OK && i < m->row_count; i++) {
         const sw_manifest_row *row = &m->rows[i];
         if (strcmp(row->subject, person) != 0 || row->value == 0.0) continue;
         sw_eval_row native;
         sw_transfer_row t = {0};
-        r = sw_eval_fold_predict(fold, &level, level_path, row->path, row->value, &native, err);
+        r = sw_eval_fold_predict(fold, row->path, NULL, row->value, &native, err);
         if (r == SW_OK)
             r = sw_eval_fold_predict_model(fold, model, rest, &level, level_path, row->path, row->value, &t.retargeted, err);
         if (r != SW_OK) break;

@@ -7,10 +7,11 @@
 
 #include "slopewalk/offline/convert.h"
 #include "slopewalk/offline/fit.h"
-#include "angle.h"
-#include "io/error_internal.h"
+#include "fit/align.h"
+#include "fit/clip_cycle.h"
 #include "fit/fit_stats.h"
-#include "fit/reference.h"
+#include "io/error_internal.h"
+#include "registration.h"
 
 #define PROGRESS(fit_options, ...)                                            \
     do {                                                                      \
@@ -27,6 +28,8 @@ void sw_fit_free(sw_fit *fit) {
     free(fit->weights);
     free(fit->aligned);
     free(fit->time_maps);
+    free(fit->events);
+    free(fit->medoid_reference);
     free(fit->ranges);
     sw_pca_free(&fit->pca);
     for (int s = 0; s < 2; s++) {
@@ -302,60 +305,30 @@ static sw_result load_sample(sw_fit *fit, const sw_fit_options *o, int index, in
     }
     sample->value = row->value;
     sample->path = row->path;
+    sample->known_contacts = known_count > 0;
     sample->cycle_count = gait.contact_count - 1;
     sample->first_frame = gait.contacts[chosen];
     sample->last_frame = gait.contacts[chosen + 1];
     sample->duration = (sample->last_frame - sample->first_frame) * bvh.frame_time;
+    double *cycle = NULL;
+    int frames = 0;
+    r = sw__clip_cycle(&fit->skeleton, &bvh, &gait, chosen, fit->cycles == SW_FIT_CYCLES_MEAN, &co, &cycle, &frames,
+                       &sample->travel, err);
     const int feet[2] = {gait.right_foot, gait.left_foot};
     sw_gait_free(&gait);
-
-    int frames = sample->last_frame - sample->first_frame + 1;
-    size_t n = (size_t)frames * (size_t)fit->channels;
-    double *cycle = malloc(n * sizeof *cycle);
-    if (!cycle) {
-        sw_bvh_free(&bvh);
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    memcpy(cycle, bvh.values + (size_t)sample->first_frame * (size_t)fit->channels, n * sizeof *cycle);
-    r = sw_cycle_prepare(&fit->skeleton, cycle, frames, bvh.frame_time, NULL, &co, cycle, &sample->travel, err);
     sw_bvh_free(&bvh);
     if (r == SW_OK) r = sample_floor(fit, cycle, frames, feet, sample, err);
     if (r != SW_OK) {
         free(cycle);
         return r;
     }
-    PROGRESS(o, "[%d/%d] %s: %d cycle%s, using %d-%d (%.3f s)\n", index + 1, fit->sample_count, row->path,
-             sample->cycle_count, sample->cycle_count == 1 ? "" : "s", sample->first_frame, sample->last_frame,
-             sample->duration);
+    PROGRESS(o, "[%d/%d] %s: %d cycle%s, %s %d-%d (%.3f s)\n", index + 1, fit->sample_count, row->path,
+             sample->cycle_count, sample->cycle_count == 1 ? "" : "s",
+             fit->cycles == SW_FIT_CYCLES_MEAN && sample->cycle_count > 1 ? "their mean on" : "using",
+             sample->first_frame, sample->last_frame, sample->duration);
     *cycle_out = cycle;
     *frames_out = frames;
     return SW_OK;
-}
-
-/* Puts every rotation channel of a prepared cycle on the reference's branch (sw_cycle_prepare
- * did this against 0): the rule the runtime's binding applies to a character's cycle
- * (shared/angle.h), so both align the same numbers. */
-static void to_reference_branch(const sw_skeleton *s, double *cycle, int frames, const double *reference_means) {
-    for (int j = 0; j < s->joint_count; j++) {
-        const sw_joint *joint = &s->joints[j];
-        for (int k = 0; k < joint->channel_count; k++) {
-            if (joint->channels[k] < SW_CHANNEL_XROTATION) continue;
-            int c = joint->first_channel + k;
-            sw__angles_to_branch(cycle + c, frames, (size_t)s->channel_count, reference_means[c]);
-        }
-    }
-}
-
-/* The reference: the level walk nearest to the mean level walk (fit/reference.h). */
-static sw_result choose_reference(sw_fit *fit, double **cycles, const int *frames, const sw_dtw_options *dopt,
-                                  sw_error *err) {
-    unsigned char *level = malloc((size_t)fit->sample_count);
-    if (!level) return SW_ERROR_OUT_OF_MEMORY;
-    for (int i = 0; i < fit->sample_count; i++) level[i] = fit->samples[i].value == 0.0;
-    sw_result r = sw__fit_choose_reference(cycles, frames, level, fit->sample_count, fit->channels, fit->weights, dopt,
-                                           &fit->reference_sample, err);
-    free(level);
-    return r;
 }
 
 static sw_result fit_sides(sw_fit *fit, const char *manifest_path, sw_error *err) {
@@ -387,7 +360,9 @@ static int resolve_options(const sw_fit_options *options, sw_fit_options *o) {
     return !(o->frames < 8 || o->frames > SW_MODEL_MAX_FRAMES || o->components < 1 ||
              o->components > SW_MODEL_MAX_COMPONENTS || !(o->min_corr > 0 && o->min_corr <= 1) ||
              !(o->dtw_band >= 0 && o->dtw_band <= 1) || o->dtw_max_run < 0 ||
-             !(o->dtw_slope_factor == 0 || (o->dtw_slope_factor >= 1 && o->dtw_slope_factor <= 1000)));
+             !(o->dtw_slope_factor == 0 || (o->dtw_slope_factor >= 1 && o->dtw_slope_factor <= 1000)) ||
+             (unsigned)o->alignment > SW_FIT_ALIGNMENT_LINEAR || (unsigned)o->reference > SW_FIT_REFERENCE_MEAN ||
+             (unsigned)o->slope_walks > SW_FIT_SLOPE_WALKS_AUTO || (unsigned)o->cycles > SW_FIT_CYCLES_MEAN);
 }
 
 /* The manifest, its design checked, and room for one sample per row. */
@@ -405,7 +380,7 @@ static sw_result read_design(sw_fit *fit, const sw_fit_options *o, const char *m
 
 /* The common character (--skeleton, or the first file), its feet and the DTW weights. */
 static sw_result read_common_character(sw_fit *fit, const sw_fit_options *o, const char *manifest_path,
-                                       int *out_right, sw_error *err) {
+                                       int *out_right, int *out_left, sw_error *err) {
     const char *path = o->skeleton_path ? o->skeleton_path : fit->manifest.rows[0].path;
     sw_bvh first;
     sw_result r = sw_bvh_read_file_oriented(path, NULL, SW_UP_UNKNOWN, &first, NULL, err);
@@ -428,48 +403,33 @@ static sw_result read_common_character(sw_fit *fit, const sw_fit_options *o, con
         return SW_ERROR_OUT_OF_MEMORY;
     }
     *out_right = right;
+    *out_left = left;
     return o->weights ? parse_weights(&fit->skeleton, o->weights, fit->weights, err)
                       : sw_leg_weights(&fit->skeleton, right, left, fit->weights);
 }
 
-/* Step 3: the reference (the medoid level walk, resampled to M frames), then every sample on
- * the reference's branch and aligned onto it. */
-static sw_result align_samples(sw_fit *fit, const sw_fit_options *o, double **cycles, const int *frames,
-                               sw_error *err) {
-    /* The DTW defaults resolved here, so the model stores what was used and the runtime's
-     * binding repeats exactly this alignment. */
-    sw_dtw_options dopt = {o->dtw_band > 0 ? o->dtw_band : 0.2, o->dtw_slope_factor > 0 ? o->dtw_slope_factor : 2.0,
-                           o->dtw_max_run, SW_DTW_MERGE_DEFAULT};
-    fit->dtw = dopt;
-    PROGRESS(o, "choosing the reference level walk\n");
-    sw_result r = choose_reference(fit, cycles, frames, &dopt, err);
-    if (r != SW_OK) return r;
-    size_t mc = (size_t)fit->frames * (size_t)fit->channels;
-    fit->reference = malloc(mc * sizeof *fit->reference);
-    fit->aligned = malloc((size_t)fit->sample_count * mc * sizeof *fit->aligned);
-    fit->time_maps = malloc((size_t)fit->sample_count * (size_t)fit->frames * sizeof *fit->time_maps);
-    double *means = calloc((size_t)fit->channels, sizeof *means);
-    if (!fit->reference || !fit->aligned || !fit->time_maps || !means) {
-        free(means);
-        return SW_ERROR_OUT_OF_MEMORY;
-    }
-    int ref = fit->reference_sample;
-    r = sw_resample_cycle(cycles[ref], frames[ref], fit->channels, fit->frames, fit->reference);
-    for (int f = 0; f < fit->frames; f++)
-        for (int c = 0; c < fit->channels; c++) means[c] += fit->reference[(size_t)f * (size_t)fit->channels + (size_t)c] / fit->frames;
-    PROGRESS(o, "aligning %d samples to %s (DTW, %d frames)\n", fit->sample_count, fit->samples[ref].path, fit->frames);
-    for (int i = 0; i < fit->sample_count && r == SW_OK; i++) {
-        to_reference_branch(&fit->skeleton, cycles[i], frames[i], means);
-        sw_dtw_result d;
-        r = sw_dtw_align(fit->reference, fit->frames, cycles[i], frames[i], fit->channels, fit->weights, &dopt, &d, err);
-        if (r != SW_OK) break;
-        memcpy(fit->aligned + (size_t)i * mc, d.aligned, mc * sizeof *d.aligned);
-        memcpy(fit->time_maps + (size_t)i * (size_t)fit->frames, d.time_map, (size_t)fit->frames * sizeof *d.time_map);
-        fit->samples[i].dtw_cost = d.cost;
-        sw_dtw_result_free(&d);
-    }
-    free(means);
-    return r;
+/* Step 3 (offline/fit/align.c, docs/alignment.md): the reference, every sample on its branch
+ * and on the reference's timing. The DTW defaults and the alignment are resolved here, so the
+ * model stores what was used and the runtime's binding repeats exactly this alignment. */
+static sw_result align_samples(sw_fit *fit, const sw_fit_options *o, double **cycles, const int *frames, int right,
+                               int left, sw_error *err) {
+    fit->dtw = (sw_dtw_options){o->dtw_band > 0 ? o->dtw_band : 0.2, o->dtw_slope_factor > 0 ? o->dtw_slope_factor : 2.0,
+                                o->dtw_max_run, SW_DTW_MERGE_DEFAULT};
+    fit->alignment = (sw_alignment)((o->alignment ? o->alignment : SW_FIT_DEFAULT_ALIGNMENT) - 1);
+    fit->reference_kind = o->reference ? o->reference : SW_FIT_DEFAULT_REFERENCE;
+    fit->slope_walks = o->slope_walks ? o->slope_walks : SW_FIT_DEFAULT_SLOPE_WALKS;
+    fit->events_band = SW__EVENTS_DTW_BAND;
+    fit->events_smoothing = SW__EVENTS_DTW_SMOOTHING;
+    fit->right_foot = right;
+    fit->left_foot = left;
+    int detected = 0; /* slope walks whose heel strikes the detector found: auto's own-level ones */
+    for (int i = 0; i < fit->sample_count; i++) detected += fit->samples[i].value != 0.0 && !fit->samples[i].known_contacts;
+    char how[64] = "";
+    if (fit->slope_walks == SW_FIT_SLOPE_WALKS_AUTO) snprintf(how, sizeof how, ": %d own-level", detected);
+    PROGRESS(o, "aligning %d samples (%s, %s reference, slope walks %s%s, %d frames)\n", fit->sample_count,
+             sw_alignment_name(fit->alignment), sw_fit_reference_name(fit->reference_kind),
+             sw_fit_slope_walks_name(fit->slope_walks), how, fit->frames);
+    return sw__fit_align(fit, cycles, frames, err);
 }
 
 /* The PCA's data matrix is the largest thing the fit holds (with the cycles, about twice its
@@ -497,18 +457,19 @@ static sw_result check_pca_caps(const sw_fit *fit, const char *manifest_path, sw
 /* Steps 1-3: one prepared cycle per clip (load_sample), aligned onto the reference. The
  * cycles live only for these steps. */
 static sw_result prepare_and_align(sw_fit *fit, const sw_fit_options *o, const char *manifest_path, int right,
-                                   sw_error *err) {
+                                   int left, sw_error *err) {
     double common_leg = sw_skeleton_leg_length(&fit->skeleton, right);
     double **cycles = calloc((size_t)fit->sample_count, sizeof *cycles);
     int *frames = calloc((size_t)fit->sample_count, sizeof *frames);
     sw_result r = cycles && frames ? SW_OK : SW_ERROR_OUT_OF_MEMORY;
     for (int i = 0; i < fit->sample_count && r == SW_OK; i++)
         r = load_sample(fit, o, i, right, common_leg, &cycles[i], &frames[i], err);
-    if (r == SW_OK) r = align_samples(fit, o, cycles, frames, err);
+    if (r == SW_OK) r = align_samples(fit, o, cycles, frames, right, left, err);
     for (int i = 0; cycles && i < fit->sample_count; i++) free(cycles[i]);
     free(cycles);
     free(frames);
     if (r == SW_ERROR_OUT_OF_MEMORY) sw__error_set(err, r, manifest_path, 0, 0, "out of memory");
+    else if (r != SW_OK && err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", manifest_path);
     return r;
 }
 
@@ -560,15 +521,16 @@ sw_result sw_fit_run(const char *manifest_path, const sw_fit_options *options, s
     if (!resolve_options(options, &o))
         return fail(out, err, SW_ERROR_INVALID_ARGUMENT, "slopewalk fit",
                     "an option is out of range (frames 8..1024, components 1..64, min-corr (0, 1], band [0, 1], "
-                    "slope factor [1, 1000])");
+                    "slope factor [1, 1000], alignment, reference, slope walks and cycles one of their enums)");
     sw_fit *fit = out;
     fit->frames = o.frames;
+    fit->cycles = o.cycles ? o.cycles : SW_FIT_DEFAULT_CYCLES;
     fit->min_corr = o.min_corr;
-    int right = 0;
+    int right = 0, left = 0;
     sw_result r = read_design(fit, &o, manifest_path, err);
-    if (r == SW_OK) r = read_common_character(fit, &o, manifest_path, &right, err);
+    if (r == SW_OK) r = read_common_character(fit, &o, manifest_path, &right, &left, err);
     if (r == SW_OK) r = check_pca_caps(fit, manifest_path, err);
-    if (r == SW_OK) r = prepare_and_align(fit, &o, manifest_path, right, err);
+    if (r == SW_OK) r = prepare_and_align(fit, &o, manifest_path, right, left, err);
     if (r == SW_OK) r = channel_ranges(fit, manifest_path, err);
     if (r == SW_OK) {
         /* 4. PCA */
@@ -598,6 +560,15 @@ void sw_fit_model_data(const sw_fit *fit, sw_model_data *out) {
     out->mean = fit->pca.mean;
     out->weights = fit->weights;
     out->ranges = fit->ranges;
+    /* DTW without events is what a file without the section means; every other method is
+     * written, with zeros for the events when the reference has none (they are then unused) */
+    out->has_alignment = fit->has_events || fit->alignment != SW_ALIGN_DTW;
+    out->alignment = fit->alignment;
+    out->right_foot = fit->right_foot;
+    out->left_foot = fit->left_foot;
+    if (fit->has_events) memcpy(out->reference_events, fit->reference_events, sizeof out->reference_events);
+    out->events_band = fit->events_band;
+    out->events_smoothing = fit->events_smoothing;
     out->side_count = fit->side_count;
     for (int s = 0; s < fit->side_count; s++) {
         const sw_fit_side *side = &fit->sides[s];

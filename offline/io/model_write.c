@@ -6,6 +6,7 @@
 
 #include "slopewalk/offline/model_write.h"
 #include "crc32.h"
+#include "gait_events.h"
 #include "model_format.h"
 #include "io/atomic_file.h"
 #include "io/error_internal.h"
@@ -185,6 +186,21 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             BAD("side %d: the difference vector (up to %g per unit) times the largest slope a character may ask for "
                 "(%g) passes %g, so a pose could overflow", i, largest, reach, SW_MODEL_MAX_DELTA);
     }
+    if (d->has_alignment) {
+        if ((unsigned)d->alignment >= SW_ALIGN_COUNT) BAD("alignment %d is not an sw_alignment", d->alignment);
+        if (d->right_foot < 1 || d->right_foot >= s->joint_count || d->left_foot < 1 ||
+            d->left_foot >= s->joint_count || d->right_foot == d->left_foot)
+            BAD("the feet must be two joints below the root");
+        /* all zeros: no events, which only the methods that do not align on them allow */
+        int none = d->reference_events[0] == 0.0 && d->reference_events[1] == 0.0 && d->reference_events[2] == 0.0;
+        int on_events = d->alignment == SW_ALIGN_EVENTS || d->alignment == SW_ALIGN_EVENTS_DTW;
+        if (!(none && !on_events) &&
+            (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events)))
+            BAD("the reference's gait events are not in walking order");
+        if (!(d->events_band > 0.0 && d->events_band <= 1.0)) BAD("the events band must be in (0, 1]");
+        if (d->events_smoothing < 0 || d->events_smoothing > (int)SW_ALGN_MAX_SMOOTHING)
+            BAD("the events smoothing must be 0 to %u passes", SW_ALGN_MAX_SMOOTHING);
+    }
     return SW_OK;
 }
 
@@ -244,6 +260,18 @@ static void put_side(bytes *b, const sw_model_side_data *side, size_t mc) {
     close_section(b, at);
 }
 
+/* ALGN (docs/model-format.md): the alignment method, the feet, the reference's events. */
+static void put_alignment(bytes *b, const sw_model_data *d) {
+    size_t at = open_section(b, SW_TAG_ALGN);
+    put_u32(b, (uint32_t)d->alignment);
+    put_u32(b, (uint32_t)d->right_foot);
+    put_u32(b, (uint32_t)d->left_foot);
+    for (int k = 0; k < SW_GAIT_EVENT_COUNT; k++) put_f64(b, d->reference_events[k]);
+    put_f64(b, d->events_band);
+    put_u32(b, (uint32_t)d->events_smoothing);
+    close_section(b, at);
+}
+
 /* The sides that carry gait lines. */
 static int gait_lines(const sw_model_data *d) {
     int n = 0;
@@ -277,8 +305,8 @@ static void put_header(bytes *b, const sw_model_data *d) {
     sw__wr_u32(h + 8, SW_MODEL_FORMAT_VERSION);
     sw__wr_u32(h + 12, SW_MODEL_HEADER_SIZE);
     sw__wr_u32(h + 16, downhill ? SW_MODEL_FLAG_DOWNHILL : 0u);
-    /* META, SKEL, 4 arrays, the sides, GAIT when a side has gait lines */
-    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (gait_lines(d) > 0)));
+    /* META, SKEL, 4 arrays, the sides, ALGN, GAIT when a side has gait lines */
+    sw__wr_u32(h + 20, (uint32_t)(6 + d->side_count + (d->has_alignment ? 1 : 0) + (gait_lines(d) > 0)));
     sw__wr_u64(h + 24, (uint64_t)(b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 32, sw__crc32(0, h + SW_MODEL_HEADER_SIZE, b->size - SW_MODEL_HEADER_SIZE));
     sw__wr_u32(h + 36, 0);
@@ -321,6 +349,7 @@ sw_result sw_model_write_memory(const sw_model_data *d, unsigned char **out_byte
         close_section(&b, at);
     }
     for (int i = 0; i < d->side_count; i++) put_side(&b, &d->sides[i], mc);
+    if (d->has_alignment) put_alignment(&b, d);
     if (gait_lines(d) > 0) put_gait(&b, d);
     if (b.failed) {
         free(b.data);

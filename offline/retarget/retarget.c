@@ -320,6 +320,22 @@ static void fill_data(const job *b, sw_retarget *rt) {
     d->weights = rt->weights;
     d->ranges = rt->ranges;
     d->side_count = b->info.side_count;
+    /* the fit's alignment (ALGN) on the character's feet: binding repeats it there; the
+     * reference's events are phases of the reference's cycle, which the retarget keeps */
+    sw_model_alignment al;
+    if (sw_model_get_alignment(b->model, &al) == SW_OK && al.right_foot > 0) {
+        d->has_alignment = 1;
+        d->alignment = al.method;
+        d->right_foot = b->to.roles.joint[SW_ROLE_RIGHT_FOOT];
+        d->left_foot = b->to.roles.joint[SW_ROLE_LEFT_FOOT];
+        if (al.has_gait_events) {
+            d->reference_events[SW_GAIT_LEFT_TOE_OFF] = al.reference_events.left_toe_off;
+            d->reference_events[SW_GAIT_LEFT_HEEL_STRIKE] = al.reference_events.left_heel_strike;
+            d->reference_events[SW_GAIT_RIGHT_TOE_OFF] = al.reference_events.right_toe_off;
+        }
+        d->events_band = al.events_band;
+        d->events_smoothing = al.events_smoothing;
+    }
 }
 
 sw_result sw_retarget_model(const sw_model *model, const sw_skeleton *character, const sw_retarget_options *options,

@@ -44,6 +44,22 @@ typedef struct sw_eval_errors {
                                 ankles (the sagittal axis of the built-in and CMU characters) */
 } sw_eval_errors;
 
+/* The shape of the predicted change through the cycle on the legs (docs/evaluation.md, "Shape
+ * of the change"): the change is prediction minus the level walk, compared with the truth's
+ * change (truth minus the level walk, at the same phase of the level cycle) where a truth walk
+ * is given, else with the captured change (captured minus level walk, both DTW-aligned onto
+ * the medoid reference). A leg channel takes part where that reference change varies through
+ * the cycle by a standard deviation of at least SW_EVAL_SHAPE_MIN_STD degrees. */
+#define SW_EVAL_PHASES 100         /* phases of the truth comparison, both ends included */
+#define SW_EVAL_MAX_LEGS 96        /* leg channels scored */
+#define SW_EVAL_SHAPE_MIN_STD 0.5  /* degrees */
+
+typedef struct sw_eval_shape {
+    int count;         /* rows in which the channel took part (1 or 0 in a person's row) */
+    double r;          /* Pearson's r of the predicted change against the reference change */
+    double amplitude;  /* std of the predicted change / std of the reference change */
+} sw_eval_shape;
+
 /* One left-out person at one value, or (summary) the mean over the people at one value. */
 typedef struct sw_eval_row {
     char person[SW_NAME_MAX]; /* "" in a summary */
@@ -61,6 +77,11 @@ typedef struct sw_eval_row {
     sw_eval_errors phase[SW_EVAL_KIND_COUNT];
     int has_oracle;           /* also every training walk at this value: not in extrapolation */
     sw_eval_errors oracle;
+    /* Against the truth walk (rows with one): RMS over the legs' rotation channels and
+     * SW_EVAL_PHASES phases of the level cycle; truth_count: rows averaged. */
+    int truth_count;
+    double truth_legs_deg[SW_EVAL_KIND_COUNT];
+    sw_eval_shape shape[SW_EVAL_KIND_COUNT][SW_EVAL_MAX_LEGS]; /* by the report's leg channel */
 } sw_eval_row;
 
 typedef struct sw_eval_table {
@@ -80,13 +101,20 @@ typedef struct sw_eval_fold sw_eval_fold;
 sw_result sw_eval_fold_create(const sw_fit *fit, const sw_fit_options *options, sw_eval_fold **out, sw_error *err);
 void sw_eval_fold_free(sw_eval_fold *fold);
 
-/* Predicts a person's walk at `value` (not 0) from their level walk with the method and the
+/* Sets the person's level walk the fold predicts from (the walk must outlive the fold's use of
+ * it): its cycle is found once, as sw_synth would, and aligned. Errors: SW_ERROR_INVALID_ARGUMENT,
+ * those of sw_level_cycle_from_bvh and sw_dtw_align; *err names the walk. */
+sw_result sw_eval_fold_set_level(sw_eval_fold *fold, const sw_bvh *level, const char *level_name, sw_error *err);
+
+/* Predicts the person's walk at `value` (not 0) from the level walk set with the method and the
  * three baselines, through sw_synth, and compares each with the captured walk in the file
- * captured_path. out: person "" (the caller names it), value, count 1, the errors.
- * Errors: SW_ERROR_INVALID_ARGUMENT, those of sw_bvh_read_file, sw_gait_find, sw_synth,
- * sw_dtw_align; *err names the file. Allocates only scratch memory, freed before returning. */
-sw_result sw_eval_fold_predict(sw_eval_fold *fold, const sw_bvh *level, const char *level_name,
-                               const char *captured_path, double value, sw_eval_row *out, sw_error *err);
+ * captured_path, and with the truth walk in truth_path (optional: NULL for none; it has the
+ * level walk's frames). out: person "" (the caller names it), value, count 1, the errors, the
+ * truth errors and the change's shape. Errors: SW_ERROR_INVALID_ARGUMENT (no level walk set, a
+ * truth walk of other frames), those of sw_bvh_read_file, sw_gait_find, sw_synth, sw_dtw_align;
+ * *err names the file. */
+sw_result sw_eval_fold_predict(sw_eval_fold *fold, const char *captured_path, const char *truth_path, double value,
+                               sw_eval_row *out, sw_error *err);
 
 /* The same comparison for one given model: `model` predicts the person's walk at `value` from
  * their level walk through sw_synth (retargeted onto the walk's skeleton when it is another,
@@ -104,6 +132,9 @@ typedef struct sw_eval_options {
     int no_extrapolation;     /* 1: skip the extrapolation part */
     sw_fit_options fit;       /* for every fit (progress is ignored) */
     FILE *progress;           /* one line per fold and prediction; NULL: silent */
+    /* A manifest of truth walks (subject, value, path): for a row, the walk a perfect method
+     * makes of the person's level walk, frame for frame (derive.c's truth.tsv); NULL: none. */
+    const char *truth;
 } sw_eval_options;
 
 typedef struct sw_eval_report {
@@ -113,6 +144,11 @@ typedef struct sw_eval_report {
     int component_count;            /* PCA components of the fits times their sides (uphill and
                                        downhill each select from every component) */
     sw_eval_table interpolation;    /* every captured non-zero value of each left-out person */
+    sw_alignment alignment;         /* the fits' alignment, reference and slope walks, as used */
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+    int leg_count;                  /* leg channels scored for shape, and their names */
+    char leg_names[SW_EVAL_MAX_LEGS][SW_NAME_MAX + 4];
     int has_extrapolation;          /* 0 when there are fewer than 2 non-zero values on the side */
     double extrapolation_value;     /* the steepest value, left out of the fit and predicted */
     sw_eval_table extrapolation;
@@ -196,6 +232,25 @@ void sw_transfer_report_free(sw_transfer_report *report);
 /* The per-value means and the overall mean as a Markdown table (native, retargeted, the ratio
  * of their leg errors, unchanged), written to out. Returns 1, or 0 on a stream error. */
 int sw_transfer_print_markdown(const sw_transfer_report *report, FILE *out);
+
+/* The alignment variants `slopewalk eval --variants` compares (docs/alignment.md). */
+typedef struct sw_eval_variant {
+    const char *name;
+    sw_fit_alignment alignment;
+    sw_fit_reference reference;
+    sw_fit_slope_walks slope_walks;
+} sw_eval_variant;
+extern const sw_eval_variant sw_eval_variants[];
+extern const int sw_eval_variant_count;
+
+/* Runs sw_eval_run once per variant (options' alignment fields replaced; holdout ignored) and
+ * prints the variants side by side: the method / unchanged leg ratio against the captured walks,
+ * the same against the truth walks (options->truth), the method / oracle floor in true phase
+ * (walks with known contacts), and the shape of the predicted change (mean and worst r over the
+ * channels), per value and extrapolated; a table without any figure is left out. Errors: those of
+ * sw_eval_run, SW_ERROR_IO when the stream fails. */
+sw_result sw_eval_variants_run(const char *manifest_path, const sw_eval_options *options, int markdown, FILE *out,
+                               sw_error *err);
 
 #ifdef __cplusplus
 }

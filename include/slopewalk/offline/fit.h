@@ -1,6 +1,6 @@
 /*
- * slopewalk/offline/fit.h - the fit: manifest -> cycles -> DTW -> PCA -> slope components ->
- * model (offline/fit/fit.c, fit_stats.c; docs/fit.md).
+ * slopewalk/offline/fit.h - the fit: manifest -> cycles -> alignment -> PCA -> slope components
+ * -> model (offline/fit/fit.c, align.c, clip_cycle.c, fit_stats.c; docs/fit.md, docs/alignment.md).
  *
  * Part of the offline API; slopewalk_offline.h includes every part and states the conventions
  * on errors, threads and allocation that hold here too.
@@ -27,6 +27,57 @@ extern "C" {
 #define SW_FIT_DEFAULT_MIN_CORR 0.7   /* the paper's threshold on |r| */
 #define SW_FIT_MAX_SIDE_VALUES 256
 
+/* How the fit puts cycles on the reference's timing (docs/alignment.md). */
+typedef enum sw_fit_alignment {
+    SW_FIT_ALIGNMENT_DEFAULT = 0, /* the measured default (docs/alignment.md) */
+    SW_FIT_ALIGNMENT_DTW,         /* the paper's DTW */
+    SW_FIT_ALIGNMENT_EVENTS,      /* landmark registration on the gait events */
+    SW_FIT_ALIGNMENT_EVENTS_DTW,  /* DTW in a narrow band around the landmark map, smoothed */
+    SW_FIT_ALIGNMENT_LINEAR       /* time normalisation between the heel strikes */
+} sw_fit_alignment;
+
+typedef enum sw_fit_reference {
+    SW_FIT_REFERENCE_DEFAULT = 0,
+    SW_FIT_REFERENCE_MEDOID, /* the paper: the level walk most like the other level walks */
+    SW_FIT_REFERENCE_MEAN    /* the mean of the aligned level walks, built iteratively from the medoid */
+} sw_fit_reference;
+
+typedef enum sw_fit_slope_walks {
+    SW_FIT_SLOPE_WALKS_DEFAULT = 0,
+    SW_FIT_SLOPE_WALKS_DIRECT,   /* the paper: each slope walk onto the reference like a level walk */
+    SW_FIT_SLOPE_WALKS_OWN_LEVEL, /* each slope walk onto the same person's level walk (a phase shift
+                                     and a periodic stretch, against that walk plus the change at its
+                                     slope, iterated), then through that walk's map onto the reference */
+    SW_FIT_SLOPE_WALKS_AUTO       /* own-level for a slope walk whose heel strikes were detected, direct
+                                     for one whose heel strikes are known (FILE.contacts): the shift
+                                     corrects the detector's phase error, and a known contact has none */
+} sw_fit_slope_walks;
+
+/* The cycle that stands for a clip. */
+typedef enum sw_fit_cycles {
+    SW_FIT_CYCLES_DEFAULT = 0,
+    SW_FIT_CYCLES_MEDOID, /* the paper's one cycle: the clip's medoid (sw_gait_representative) */
+    SW_FIT_CYCLES_MEAN    /* the mean of the clip's cycles, each time-normalised onto the medoid */
+} sw_fit_cycles;
+
+/* What the zeroed options ask for: chosen by measurement (docs/alignment.md). */
+#define SW_FIT_DEFAULT_ALIGNMENT SW_FIT_ALIGNMENT_LINEAR
+#define SW_FIT_DEFAULT_REFERENCE SW_FIT_REFERENCE_MEDOID
+#define SW_FIT_DEFAULT_SLOPE_WALKS SW_FIT_SLOPE_WALKS_AUTO
+#define SW_FIT_DEFAULT_CYCLES SW_FIT_CYCLES_MEAN
+
+/* "dtw", "events", "events-dtw", "linear" / "medoid", "mean" / "direct", "own-level", "auto" /
+ * "medoid", "mean"; parse returns 0 for an unknown name (and writes nothing). "default" is not
+ * a name. */
+const char *sw_fit_alignment_name(sw_fit_alignment alignment);
+int sw_fit_alignment_parse(const char *name, sw_fit_alignment *out);
+const char *sw_fit_reference_name(sw_fit_reference reference);
+int sw_fit_reference_parse(const char *name, sw_fit_reference *out);
+const char *sw_fit_slope_walks_name(sw_fit_slope_walks slope_walks);
+int sw_fit_slope_walks_parse(const char *name, sw_fit_slope_walks *out);
+const char *sw_fit_cycles_name(sw_fit_cycles cycles);
+int sw_fit_cycles_parse(const char *name, sw_fit_cycles *out);
+
 /* Options; a zeroed struct asks for the defaults. */
 typedef struct sw_fit_options {
     const char *skeleton_path; /* the common character; NULL: the manifest's first file */
@@ -41,6 +92,10 @@ typedef struct sw_fit_options {
     double dtw_slope_factor;   /* 0: the DTW default */
     int dtw_max_run;           /* 0: from the slope factor */
     FILE *progress;            /* one line per step and file; NULL: silent */
+    sw_fit_alignment alignment;   /* level walks onto the reference (binding repeats it) */
+    sw_fit_reference reference;   /* the reference */
+    sw_fit_slope_walks slope_walks; /* slope walks onto the reference (the fit only) */
+    sw_fit_cycles cycles;         /* the cycle that stands for a clip */
 } sw_fit_options;
 
 /* One sample: the cycle that represents one clip. */
@@ -49,14 +104,18 @@ typedef struct sw_fit_sample {
     double value;              /* the parameter */
     const char *path;          /* the clip (points into the manifest) */
     int cycle_count;           /* complete cycles found in the clip */
-    int first_frame, last_frame; /* the chosen cycle: contact to contact, inclusive */
-    double duration;           /* seconds */
+    int first_frame, last_frame; /* the representative cycle: contact to contact, inclusive */
+    double duration;           /* seconds, of the representative cycle */
     sw_cycle_travel travel;    /* what preparation removed */
+    double dtw_cost;           /* mean weighted pose distance to the reference along the map */
+    int known_contacts;        /* 1: its heel strikes came from FILE.contacts, not the detector */
+    double shift, stretch;     /* own-level slope walks: the phase shift found (frames) and the
+                                  stretch, sample frames per level frame at the cycle's start
+                                  (its mean over the cycle is the ratio of their lengths) */
     double floor;              /* the feet's lowest point (feet and toes, joints and End Sites)
                                   over the prepared cycle, as a height over the plane of the
                                   sample's slope through the prepared frame's origin (level for a
                                   parameter other than slope_deg) */
-    double dtw_cost;
 } sw_fit_sample;
 
 /* The fit of one side: uphill (values >= 0) or downhill (values <= 0). */
@@ -102,6 +161,20 @@ typedef struct sw_fit {
     sw_pca pca;
     double min_corr;
     sw_dtw_options dtw;         /* as used, defaults resolved */
+    /* The alignment as used, defaults resolved (docs/alignment.md). */
+    sw_alignment alignment;
+    sw_fit_reference reference_kind;
+    sw_fit_slope_walks slope_walks;
+    sw_fit_cycles cycles;
+    double events_band;         /* SW_ALIGN_EVENTS_DTW's band and smoothing passes */
+    int events_smoothing;
+    int right_foot, left_foot;  /* the common character's feet */
+    int has_events;             /* 1 when the gait events of every sample registered on them
+                                   were found (the level walks; the slope walks too when direct) */
+    double *events;             /* sample_count x SW_GAIT_EVENT_COUNT: each sample's own, phases */
+    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's (when has_events) */
+    double *medoid_reference;   /* M x C: the medoid level walk resampled (= reference for the
+                                   medoid); the evaluation compares on it whatever the fit */
     int side_count;
     sw_fit_side sides[2];
     double parameter_min, parameter_max;

@@ -18,6 +18,23 @@
 extern "C" {
 #endif
 
+/* How a level cycle is put on the reference's timing (docs/alignment.md). The values are the
+ * model file's (ALGN) and sw_model_alignment.method's. */
+typedef enum sw_alignment {
+    SW_ALIGN_DTW = 0,     /* the paper: DTW of the cycle onto the reference */
+    SW_ALIGN_EVENTS,      /* landmark registration: a monotone cubic through the gait events */
+    SW_ALIGN_EVENTS_DTW,  /* DTW in a narrow band around the landmark map, smoothed */
+    SW_ALIGN_LINEAR,      /* time normalisation: uniform from heel strike to heel strike */
+    SW_ALIGN_COUNT
+} sw_alignment;
+
+/* "dtw", "events", "events-dtw", "linear" (the tool's names); "?" outside the enum. */
+const char *sw_alignment_name(sw_alignment alignment);
+
+/* Gait events of a cycle as phases of it (the cycle runs from a right heel strike), in this
+ * order, which is walking order: left toe-off, left heel strike, right toe-off. */
+enum { SW_GAIT_LEFT_TOE_OFF = 0, SW_GAIT_LEFT_HEEL_STRIKE, SW_GAIT_RIGHT_TOE_OFF, SW_GAIT_EVENT_COUNT };
+
 /* One side of a fitted model, as the fit hands it to the writer. */
 typedef struct sw_model_side_data {
     int side;                 /* 0 uphill (or the only side), 1 downhill */
@@ -53,6 +70,15 @@ typedef struct sw_model_data {
     const double *ranges;        /* C x 2: min, max */
     int side_count;              /* 1 or 2 */
     sw_model_side_data sides[2];
+    /* How binding aligns a level cycle (docs/alignment.md), the ALGN section; has_alignment 0
+     * writes none (binding then uses DTW and knows no gait events). */
+    int has_alignment;
+    int alignment;               /* SW_ALIGN_DTW, SW_ALIGN_EVENTS, SW_ALIGN_EVENTS_DTW, SW_ALIGN_LINEAR */
+    int right_foot, left_foot;   /* joint indices, > 0, distinct */
+    double reference_events[SW_GAIT_EVENT_COUNT]; /* the reference's, in walking order; all 0: none
+                                                     (DTW and time normalisation only) */
+    double events_band;          /* (0, 1] */
+    int events_smoothing;        /* 0..64 */
 } sw_model_data;
 
 /* Serialises a model: *out_bytes (malloc'ed; free()) of *out_size bytes, deterministic (the same

@@ -11,6 +11,7 @@
 #include "../slopewalk.h"
 #include "bvh.h"
 #include "error.h"
+#include "motion.h"
 #include "retarget.h"
 
 #ifdef __cplusplus
@@ -26,6 +27,10 @@ typedef struct sw_synth_options {
     const char *name;       /* the input's name for messages */
     const int *right_contacts; /* known right-foot contacts of the input, as sw_cycle_options's */
     int right_contact_count;
+    /* Optional: the level walk's cycle, made before by sw_level_cycle_from_bvh of this very
+     * walk with the root scale sw_root_scale_to_model gives (the right foot as above), so that
+     * several syntheses of one walk find its cycle once; NULL: found here. */
+    const sw_level_cycle *cycle;
     int no_ik;              /* 1: the pose as the method makes it; 0 (the default): the feet
                                planted on the slope's plane by the runtime's foot IK */
     /* A walk on another skeleton than the model's: 0 (the default) retargets the model onto
