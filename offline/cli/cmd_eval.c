@@ -120,121 +120,167 @@ static int transfer(const char *train, const char *model_path, const char *test,
     return status;
 }
 
-int sw_cmd_eval(int argc, char **argv) {
-    sw_eval_options o = {0};
-    o.progress = stderr;
-    const char *manifest = NULL, *output = NULL, *transfer_model = NULL, *test = NULL;
-    int json = 0, markdown = 0, variants = 0, rest_frame = -1;
+typedef enum eval_mode { EVAL_LEAVE_ONE_OUT, EVAL_DERIVE_CMU, EVAL_STAGES } eval_mode;
+
+typedef struct eval_args {
+    sw_eval_options o;
+    const char *manifest, *output, *transfer_model, *test;
+    int json, markdown, variants, rest_frame; /* rest_frame -1: none given */
+    eval_mode mode;
+    int mode_arg; /* the index of --derive-cmu or --stages in argv */
+} eval_args;
+
+/* Reads the arguments into *a; returns -1 to go on, else the exit status (help shown, or a
+ * usage error already reported). --derive-cmu and --stages end the reading: they take the rest
+ * of the line themselves. */
+static int parse_args(int argc, char **argv, eval_args *a) {
+    memset(a, 0, sizeof *a);
+    sw_eval_options *o = &a->o;
+    o->progress = stderr;
+    a->rest_frame = -1;
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = NULL;
-        int alignment = sw_arg_alignment("eval", argc, argv, &i, &o.fit);
+        const char *arg = argv[i], *v = NULL;
+        int alignment = sw_arg_alignment("eval", argc, argv, &i, &o->fit);
         if (alignment < 0) return SW_EXIT_USAGE;
         if (alignment > 0) continue;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             help(stdout);
             return SW_EXIT_OK;
-        } else if (strcmp(a, "--derive-cmu") == 0) {
-            return derive_cmu(argc, argv, i);
-        } else if (strcmp(a, "--stages") == 0) {
-            return stages(argc, argv, i);
-        } else if (strcmp(a, "--quiet") == 0) {
-            o.progress = NULL;
-        } else if (strcmp(a, "--json") == 0) {
-            json = 1;
-        } else if (strcmp(a, "--markdown") == 0) {
-            markdown = 1;
-        } else if (strcmp(a, "--no-extrapolation") == 0) {
-            o.no_extrapolation = 1;
-        } else if (strcmp(a, "--variants") == 0) {
-            variants = 1;
-        } else if (strcmp(a, "--truth") == 0) {
-            if (!(o.truth = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--transfer") == 0) {
-            if (!(transfer_model = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--test") == 0) {
-            if (!(test = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--rest-frame") == 0) {
-            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_int("eval", a, v, 0, SW_BVH_MAX_FRAMES - 1, &rest_frame))
-                return SW_EXIT_USAGE;
-        } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
-            if (!(output = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--holdout") == 0) {
-            if (!(o.holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--frames") == 0) {
+        } else if (strcmp(arg, "--derive-cmu") == 0 || strcmp(arg, "--stages") == 0) {
+            a->mode = strcmp(arg, "--derive-cmu") == 0 ? EVAL_DERIVE_CMU : EVAL_STAGES;
+            a->mode_arg = i;
+            return -1;
+        } else if (strcmp(arg, "--quiet") == 0) {
+            o->progress = NULL;
+        } else if (strcmp(arg, "--json") == 0) {
+            a->json = 1;
+        } else if (strcmp(arg, "--markdown") == 0) {
+            a->markdown = 1;
+        } else if (strcmp(arg, "--no-extrapolation") == 0) {
+            o->no_extrapolation = 1;
+        } else if (strcmp(arg, "--variants") == 0) {
+            a->variants = 1;
+        } else if (strcmp(arg, "--truth") == 0) {
+            if (!(o->truth = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--transfer") == 0) {
+            if (!(a->transfer_model = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--test") == 0) {
+            if (!(a->test = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--rest-frame") == 0) {
             if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
-                !sw_arg_int("eval", a, v, 8, SW_MODEL_MAX_FRAMES, &o.fit.frames))
+                !sw_arg_int("eval", arg, v, 0, SW_BVH_MAX_FRAMES - 1, &a->rest_frame))
                 return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--components") == 0) {
+        } else if (strcmp(arg, "-o") == 0 || strcmp(arg, "--output") == 0) {
+            if (!(a->output = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--holdout") == 0) {
+            if (!(o->holdout = sw_arg_value("eval", argc, argv, &i))) return SW_EXIT_USAGE;
+        } else if (strcmp(arg, "--frames") == 0) {
             if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
-                !sw_arg_int("eval", a, v, 1, SW_MODEL_MAX_COMPONENTS, &o.fit.components))
+                !sw_arg_int("eval", arg, v, 8, SW_MODEL_MAX_FRAMES, &o->fit.frames))
                 return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--min-corr") == 0) {
-            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_double("eval", a, v, 1e-9, 1.0, &o.fit.min_corr))
+        } else if (strcmp(arg, "--components") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
+                !sw_arg_int("eval", arg, v, 1, SW_MODEL_MAX_COMPONENTS, &o->fit.components))
                 return SW_EXIT_USAGE;
-        } else if (strcmp(a, "--band") == 0) {
-            if (!(v = sw_arg_value("eval", argc, argv, &i)) || !sw_arg_double("eval", a, v, 1e-3, 1.0, &o.fit.dtw_band))
+        } else if (strcmp(arg, "--min-corr") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
+                !sw_arg_double("eval", arg, v, 1e-9, 1.0, &o->fit.min_corr))
                 return SW_EXIT_USAGE;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "slopewalk eval: unknown option '%s' (see slopewalk eval --help)\n", a);
+        } else if (strcmp(arg, "--band") == 0) {
+            if (!(v = sw_arg_value("eval", argc, argv, &i)) ||
+                !sw_arg_double("eval", arg, v, 1e-3, 1.0, &o->fit.dtw_band))
+                return SW_EXIT_USAGE;
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            fprintf(stderr, "slopewalk eval: unknown option '%s' (see slopewalk eval --help)\n", arg);
             return SW_EXIT_USAGE;
-        } else if (!manifest) {
-            manifest = a;
+        } else if (!a->manifest) {
+            a->manifest = arg;
         } else {
-            fprintf(stderr, "slopewalk eval: unexpected argument '%s'\n", a);
+            fprintf(stderr, "slopewalk eval: unexpected argument '%s'\n", arg);
             return SW_EXIT_USAGE;
         }
     }
-    if (!manifest) {
-        fprintf(stderr, "slopewalk eval: MANIFEST is required (see slopewalk eval --help)\n");
-        return SW_EXIT_USAGE;
-    }
-    if (!transfer_model != !test) {
+    return -1;
+}
+
+/* The combinations of options that --transfer rules out; returns -1 to go on, else the exit
+ * status. */
+static int check_transfer_args(const eval_args *a) {
+    if (!a->transfer_model != !a->test) {
         fprintf(stderr, "slopewalk eval: --transfer and --test go together\n");
         return SW_EXIT_USAGE;
     }
-    if (transfer_model && (output || variants || o.truth)) {
+    if (a->transfer_model && (a->output || a->variants || a->o.truth)) {
         fprintf(stderr, "slopewalk eval: --transfer prints its table on stdout; -o, --variants and --truth are for the "
                         "leave-one-out table\n");
         return SW_EXIT_USAGE;
     }
-    if (transfer_model) return transfer(manifest, transfer_model, test, &o, rest_frame);
-    if (json && markdown) {
-        fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
+    return -1;
+}
+
+/* eval MANIFEST --variants: every alignment variant in one table on stdout. */
+static int run_variants(const eval_args *a) {
+    if (a->json || a->o.holdout || a->output) {
+        fprintf(stderr, "slopewalk eval: --variants prints one table to the standard output; it takes neither "
+                        "--json, --holdout nor --output\n");
         return SW_EXIT_USAGE;
     }
     sw_error err;
-    if (variants) {
-        if (json || o.holdout || output) {
-            fprintf(stderr, "slopewalk eval: --variants prints one table to the standard output; it takes neither "
-                            "--json, --holdout nor --output\n");
-            return SW_EXIT_USAGE;
-        }
-        if (sw_eval_variants_run(manifest, &o, markdown, stdout, &err) != SW_OK) {
-            sw_error_print(&err, stderr);
-            return SW_EXIT_FAILURE;
-        }
-        return fflush(stdout) == 0 ? SW_EXIT_OK : SW_EXIT_FAILURE;
-    }
-    sw_eval_report report;
-    if (sw_eval_run(manifest, &o, &report, &err) != SW_OK) {
+    if (sw_eval_variants_run(a->manifest, &a->o, a->markdown, stdout, &err) != SW_OK) {
         sw_error_print(&err, stderr);
         return SW_EXIT_FAILURE;
     }
-    sw_eval_format format = json ? SW_EVAL_JSON : markdown ? SW_EVAL_MARKDOWN : SW_EVAL_TEXT;
-    int status = SW_EXIT_OK;
-    if (output) {
-        if (sw_eval_write_file(&report, format, output, &err) != SW_OK) {
+    return fflush(stdout) == 0 ? SW_EXIT_OK : SW_EXIT_FAILURE;
+}
+
+/* Writes the leave-one-out report into -o's file, or prints it on stdout. */
+static int write_report(const eval_args *a, const sw_eval_report *report) {
+    if (a->output) {
+        sw_eval_format format = a->json ? SW_EVAL_JSON : a->markdown ? SW_EVAL_MARKDOWN : SW_EVAL_TEXT;
+        sw_error err;
+        if (sw_eval_write_file(report, format, a->output, &err) != SW_OK) {
             sw_error_print(&err, stderr);
-            status = SW_EXIT_FAILURE;
+            return SW_EXIT_FAILURE;
         }
-    } else {
-        int ok = json ? sw_eval_print_json(&report, stdout)
-                      : markdown ? sw_eval_print_markdown(&report, stdout) : sw_eval_print_text(&report, stdout);
-        if (!ok || fflush(stdout) != 0) {
-            fprintf(stderr, "slopewalk eval: cannot write the output\n");
-            status = SW_EXIT_FAILURE;
-        }
+        return SW_EXIT_OK;
     }
+    int ok = a->json ? sw_eval_print_json(report, stdout)
+                     : a->markdown ? sw_eval_print_markdown(report, stdout) : sw_eval_print_text(report, stdout);
+    if (!ok || fflush(stdout) != 0) {
+        fprintf(stderr, "slopewalk eval: cannot write the output\n");
+        return SW_EXIT_FAILURE;
+    }
+    return SW_EXIT_OK;
+}
+
+/* eval MANIFEST: the leave-one-out table. */
+static int run_leave_one_out(const eval_args *a) {
+    sw_eval_report report;
+    sw_error err;
+    if (sw_eval_run(a->manifest, &a->o, &report, &err) != SW_OK) {
+        sw_error_print(&err, stderr);
+        return SW_EXIT_FAILURE;
+    }
+    int status = write_report(a, &report);
     sw_eval_report_free(&report);
     return status;
+}
+
+int sw_cmd_eval(int argc, char **argv) {
+    eval_args a;
+    int status = parse_args(argc, argv, &a);
+    if (status >= 0) return status;
+    if (a.mode == EVAL_DERIVE_CMU) return derive_cmu(argc, argv, a.mode_arg);
+    if (a.mode == EVAL_STAGES) return stages(argc, argv, a.mode_arg);
+    if (!a.manifest) {
+        fprintf(stderr, "slopewalk eval: MANIFEST is required (see slopewalk eval --help)\n");
+        return SW_EXIT_USAGE;
+    }
+    if ((status = check_transfer_args(&a)) >= 0) return status;
+    if (a.transfer_model) return transfer(a.manifest, a.transfer_model, a.test, &a.o, a.rest_frame);
+    if (a.json && a.markdown) {
+        fprintf(stderr, "slopewalk eval: --json and --markdown exclude each other\n");
+        return SW_EXIT_USAGE;
+    }
+    return a.variants ? run_variants(&a) : run_leave_one_out(&a);
 }
