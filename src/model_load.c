@@ -196,83 +196,122 @@ static sw_result parse_meta(parsed *m) {
     return SW_OK;
 }
 
+/* One SKEL joint as the file holds it: the name and channel types point into the file. */
+typedef struct skel_joint {
+    const unsigned char *name, *chan;
+    uint32_t len, count, has_end;
+    int32_t parent;
+    double offset[3], end_site[3];
+} skel_joint;
+
+/* Joint j's name: its length byte and printable bytes. Advances *b past it. */
+static sw_result parse_joint_name(parsed *m, const unsigned char **b, const unsigned char *end, uint32_t j, skel_joint *o) {
+    if (end - *b < 1) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: ends before joint %u of %u", j, m->joints);
+    uint32_t len = *(*b)++;
+    if (len < 1 || len > SW_MODEL_NAME_MAX)
+        return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: a name of %u bytes, outside 1..%u", j, len, SW_MODEL_NAME_MAX);
+    if ((uint64_t)(end - *b) < (uint64_t)len + 4 + 24 + 1)
+        return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint", j);
+    const unsigned char *name = *b;
+    for (uint32_t i = 0; i < len; i++)
+        if (name[i] < 0x21 || name[i] > 0x7e)
+            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u name: byte %u (0x%02x) is not a printable character", j, i,
+                          name[i]);
+    o->name = name;
+    o->len = len;
+    *b += len;
+    return SW_OK;
+}
+
+/* Joint j's end site flag and, when set, its finite offset. Advances *b past them. */
+static sw_result parse_joint_end_site(parsed *m, const unsigned char **b, const unsigned char *end, uint32_t j,
+                                      skel_joint *o) {
+    int len = (int)o->len;
+    uint32_t has_end = *(*b)++;
+    if (has_end > 1)
+        return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u (%.*s) has_end_site: %u is neither 0 nor 1", j, len, o->name,
+                      has_end);
+    o->has_end = has_end;
+    o->end_site[0] = o->end_site[1] = o->end_site[2] = 0;
+    if (!has_end) return SW_OK;
+    if (end - *b < 24) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the end site", j);
+    for (int k = 0; k < 3; k++) {
+        o->end_site[k] = sw__rd_f64(*b + 8 * k);
+        if (!isfinite(o->end_site[k]))
+            return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) end_site[%d]: %g is not finite", j, len, o->name, k,
+                          o->end_site[k]);
+    }
+    *b += 24;
+    return SW_OK;
+}
+
+/* Joint j of SKEL at *b: name, parent, offset, channels, end site, each checked. Advances *b
+ * past the joint. */
+static sw_result parse_joint(parsed *m, const unsigned char **b, const unsigned char *end, uint32_t j, skel_joint *o) {
+    sw_result r = parse_joint_name(m, b, end, j, o);
+    if (r != SW_OK) return r;
+    int len = (int)o->len;
+    o->parent = (int32_t)sw__rd_u32(*b);
+    *b += 4;
+    if ((j == 0 && o->parent != -1) || (j > 0 && (o->parent < 0 || (uint32_t)o->parent >= j)))
+        return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) parent: %d is not %s", j, len, o->name,
+                      (int)o->parent, j == 0 ? "-1 (the root)" : "an earlier joint");
+    for (int k = 0; k < 3; k++) {
+        o->offset[k] = sw__rd_f64(*b + 8 * k);
+        if (!isfinite(o->offset[k]))
+            return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) offset[%d]: %g is not finite", j, len, o->name, k,
+                          o->offset[k]);
+    }
+    *b += 24;
+    uint32_t count = *(*b)++;
+    if (count > 6)
+        return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "SKEL, joint %u (%.*s) channel count: %u is more than 6", j, len, o->name,
+                      count);
+    if ((uint64_t)(end - *b) < (uint64_t)count + 1)
+        return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint's channels", j);
+    const unsigned char *chan = *b;
+    for (uint32_t c = 0; c < count; c++)
+        if (chan[c] > 5)
+            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) channel %u type: %u is not 0..5", j, len,
+                          o->name, c, chan[c]);
+    o->chan = chan;
+    o->count = count;
+    *b += count;
+    return parse_joint_end_site(m, b, end, j, o);
+}
+
+/* Copies a validated joint into the model: its name and channel types at the running offsets
+ * into the model's names and types. */
+static void fill_joint(const skel_joint *in, sw_model_joint *out, char *names, uint64_t name_bytes, unsigned char *types,
+                       uint32_t channels) {
+    memcpy(names + name_bytes, in->name, in->len);
+    names[name_bytes + in->len] = '\0';
+    out->name = names + name_bytes;
+    out->parent = in->parent;
+    memcpy(out->offset, in->offset, sizeof in->offset);
+    memcpy(types + channels, in->chan, in->count);
+    out->channels = types + channels;
+    out->channel_count = (int)in->count;
+    out->first_channel = (int)channels;
+    out->has_end_site = (int)in->has_end;
+    memcpy(out->end_site, in->end_site, sizeof in->end_site);
+}
+
 /* Walks SKEL once to validate it; `fill` (optional) receives the joints. */
 static sw_result parse_skel(parsed *m, sw_model *fill, char *names, unsigned char *types, uint64_t *out_name_bytes) {
     const unsigned char *b = m->skel.body, *end = b + m->skel.size;
     uint32_t channels = 0;
     uint64_t name_bytes = 0;
     for (uint32_t j = 0; j < m->joints; j++) {
-        if (end - b < 1) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: ends before joint %u of %u", j, m->joints);
-        uint32_t len = *b++;
-        if (len < 1 || len > SW_MODEL_NAME_MAX)
-            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: a name of %u bytes, outside 1..%u", j, len, SW_MODEL_NAME_MAX);
-        if ((uint64_t)(end - b) < (uint64_t)len + 4 + 24 + 1)
-            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint", j);
-        const unsigned char *name = b;
-        for (uint32_t i = 0; i < len; i++)
-            if (name[i] < 0x21 || name[i] > 0x7e)
-                return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u name: byte %u (0x%02x) is not a printable character", j,
-                              i, name[i]);
-        b += len;
-        int32_t parent = (int32_t)sw__rd_u32(b);
-        b += 4;
-        if ((j == 0 && parent != -1) || (j > 0 && (parent < 0 || (uint32_t)parent >= j)))
-            return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) parent: %d is not %s", j, (int)len, name,
-                          (int)parent, j == 0 ? "-1 (the root)" : "an earlier joint");
-        double offset[3];
-        for (int k = 0; k < 3; k++) {
-            offset[k] = sw__rd_f64(b + 8 * k);
-            if (!isfinite(offset[k]))
-                return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) offset[%d]: %g is not finite", j, (int)len, name, k,
-                              offset[k]);
-        }
-        b += 24;
-        uint32_t count = *b++;
-        if (count > 6)
-            return refuse(m, SW_ERROR_LIMIT_EXCEEDED, "SKEL, joint %u (%.*s) channel count: %u is more than 6", j, (int)len, name,
-                          count);
-        if ((uint64_t)(end - b) < (uint64_t)count + 1)
-            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the joint's channels", j);
-        const unsigned char *chan = b;
-        for (uint32_t c = 0; c < count; c++)
-            if (chan[c] > 5)
-                return refuse(m, SW_ERROR_INDEX_OUT_OF_RANGE, "SKEL, joint %u (%.*s) channel %u type: %u is not 0..5", j, (int)len,
-                              name, c, chan[c]);
-        b += count;
-        uint32_t has_end = *b++;
-        if (has_end > 1)
-            return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u (%.*s) has_end_site: %u is neither 0 nor 1", j, (int)len, name,
-                          has_end);
-        double end_site[3] = {0, 0, 0};
-        if (has_end) {
-            if (end - b < 24) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: ends inside the end site", j);
-            for (int k = 0; k < 3; k++) {
-                end_site[k] = sw__rd_f64(b + 8 * k);
-                if (!isfinite(end_site[k]))
-                    return refuse(m, SW_ERROR_NON_FINITE, "SKEL, joint %u (%.*s) end_site[%d]: %g is not finite", j, (int)len,
-                                  name, k, end_site[k]);
-            }
-            b += 24;
-        }
-        if (channels + count > m->channels)
+        skel_joint joint = {0}; /* zeroed: GCC -O3 cannot see that refuse never returns SW_OK */
+        sw_result r = parse_joint(m, &b, end, j, &joint);
+        if (r != SW_OK) return r;
+        if (channels + joint.count > m->channels)
             return refuse(m, SW_ERROR_BAD_SECTION, "SKEL, joint %u: the joints' channels pass META's channel_count %u", j,
                           m->channels);
-        if (fill) {
-            sw_model_joint *out = &fill->joints[j];
-            memcpy(names + name_bytes, name, len);
-            names[name_bytes + len] = '\0';
-            out->name = names + name_bytes;
-            out->parent = parent;
-            memcpy(out->offset, offset, sizeof offset);
-            memcpy(types + channels, chan, count);
-            out->channels = types + channels;
-            out->channel_count = (int)count;
-            out->first_channel = (int)channels;
-            out->has_end_site = (int)has_end;
-            memcpy(out->end_site, end_site, sizeof end_site);
-        }
-        channels += count;
-        name_bytes += len + 1;
+        if (fill) fill_joint(&joint, &fill->joints[j], names, name_bytes, types, channels);
+        channels += joint.count;
+        name_bytes += joint.len + 1;
     }
     if (b != end) return refuse(m, SW_ERROR_BAD_SECTION, "SKEL: %lld bytes after joint %u", (long long)(end - b), m->joints - 1);
     if (channels != m->channels)
@@ -650,6 +689,112 @@ static void read_f32s(float *out, const unsigned char *p, uint64_t count) {
     for (uint64_t i = 0; i < count; i++) out[i] = sw__rd_f32(p + 4 * i);
 }
 
+/* Side s's fitted components into the model, at component k_at of the pieces' arrays. */
+static void read_side(const parsed *m, int s, const model_pieces *pc, size_t k_at, sw_model_side *side) {
+    const size_t mc = (size_t)m->frames * m->channels;
+    const unsigned char *b = m->side[s].body;
+    side->side = s;
+    side->component_count = (int)m->component_count[s];
+    side->cycle_intercept = sw__rd_f64(b + 8);
+    side->cycle_slope = sw__rd_f64(b + 16);
+    side->pca_index = pc->pca_index + k_at;
+    side->r = pc->r + k_at;
+    side->intercept = pc->intercept + k_at;
+    side->slope = pc->slope + k_at;
+    side->components = pc->components + k_at * mc;
+    const unsigned char *c = b + SW_SIDE_FIXED_SIZE;
+    for (uint32_t i = 0; i < m->component_count[s]; i++, c += SW_SIDE_PER_COMPONENT) {
+        pc->pca_index[k_at + i] = (int)sw__rd_u32(c);
+        pc->r[k_at + i] = sw__rd_f64(c + 4);
+        pc->intercept[k_at + i] = sw__rd_f64(c + 12);
+        pc->slope[k_at + i] = sw__rd_f64(c + 20);
+    }
+    read_f32s(pc->components + k_at * mc, c, (uint64_t)m->component_count[s] * mc);
+}
+
+/* The difference vector per unit of the parameter of side s, once, for every character. */
+static void build_direction(const parsed *m, int s, const sw_model_side *side, const model_pieces *pc, sw_model *model) {
+    const size_t mc = (size_t)m->frames * m->channels;
+    const size_t padded = mc + 2 * (size_t)m->channels;
+    float *d = model->direction[s] = pc->directions + (size_t)s * padded + m->channels;
+    model->direction_padded[s] = d - m->channels;
+    for (size_t i = 0; i < mc; i++) {
+        double sum = 0.0;
+        for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
+        d[i] = (float)sum; /* finite: check_direction computed the same sums */
+    }
+    /* Padded for the cubic, its values as the fit made them: both ends are the reference's
+     * right heel strike, so D nearly closes by itself, and closing it moved the change's
+     * shape near the seam (docs/runtime.md, "Seamless loops"). */
+    sw__loop_pad(d, (int)m->frames, (int)m->channels, model->direction_padded[s]);
+}
+
+/* Points the model at its pieces and copies the validated file into them. */
+static void fill_model(parsed *m, const model_pieces *pc, sw_allocator a, sw_model *model) {
+    const size_t mc = (size_t)m->frames * m->channels;
+    model->allocator = a;
+    model->joints = pc->joints;
+    model->reference = pc->reference;
+    model->mean = pc->mean;
+    model->weights = pc->weights;
+    model->ranges = pc->ranges;
+    parse_skel(m, model, pc->names, pc->types, NULL); /* validated by sw_model_load_memory: cannot fail */
+    if (m->algn.body) {
+        memcpy(model->chains, m->chains, sizeof m->chains);
+        for (int k = 0; k < SW__EVENT_COUNT; k++) model->reference_events[k] = m->events[k];
+    }
+    read_f32s(model->reference, m->refc.body, mc);
+    read_f32s(model->mean, m->mean.body, mc);
+    read_f32s(model->weights, m->wght.body, m->channels);
+    read_f32s(model->ranges, m->rang.body, 2ull * m->channels);
+    memcpy(model->parameter, m->name, m->name_len);
+    model->parameter[m->name_len] = '\0';
+    size_t k_at = 0;
+    for (int s = 0; s < 2; s++) {
+        if (!m->side_seen[s]) continue;
+        sw_model_side *side = &model->sides[model->side_count++];
+        read_side(m, s, pc, k_at, side);
+        build_direction(m, s, side, pc, model);
+        model->has_side[s] = 1;
+        k_at += m->component_count[s];
+    }
+    read_gait(m, model);
+    model->root_height = -1;
+    for (int k = 0; k < model->joints[0].channel_count; k++)
+        if (model->joints[0].channels[k] == 1) model->root_height = k;
+}
+
+/* What sw_model_get_info and sw_model_get_alignment report. */
+static void fill_info(const parsed *m, const void *data, size_t size, sw_model *model) {
+    sw_model_info *info = &model->info;
+    info->format_version = (int)sw__rd_u32((const unsigned char *)data + 8);
+    info->file_size = size;
+    info->channel_count = (int)m->channels;
+    info->frame_count = (int)m->frames;
+    info->joint_count = (int)m->joints;
+    info->people_count = (int)m->people;
+    info->sample_count = (int)m->samples;
+    info->side_count = (int)m->side_count;
+    info->parameter = model->parameter;
+    info->parameter_min = m->parameter_min;
+    info->parameter_max = m->parameter_max;
+    info->reference_duration = m->reference_duration;
+    info->dtw_band = m->dtw_band;
+    info->dtw_slope_factor = m->dtw_slope_factor;
+    info->dtw_max_run = (int)m->dtw_max_run;
+    sw_model_alignment *al = &model->alignment;
+    al->method = m->algn.body ? (int)m->method : SW__ALIGN_DTW;
+    al->has_gait_events = m->algn.body != NULL && !m->no_events;
+    al->right_foot = m->algn.body ? (int)m->feet[0] : -1;
+    al->left_foot = m->algn.body ? (int)m->feet[1] : -1;
+    al->events_band = m->algn.body ? m->events_band : SW__EVENTS_DTW_BAND;
+    al->events_smoothing = m->algn.body ? (int)m->smoothing : SW__EVENTS_DTW_SMOOTHING;
+    if (al->has_gait_events)
+        al->reference_events = (sw_gait_events){0.0f, (float)m->events[SW__EVENT_LEFT_TOE_OFF],
+                                                (float)m->events[SW__EVENT_LEFT_HEEL_STRIKE],
+                                                (float)m->events[SW__EVENT_RIGHT_TOE_OFF]};
+}
+
 sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_desc *desc, sw_model **out) {
     if (!out) return SW_ERROR_INVALID_ARGUMENT;
     *out = NULL;
@@ -663,107 +808,14 @@ sw_result sw_model_load_memory(const void *data, size_t size, const sw_model_des
     if (r != SW_OK) return r;
 
     model_pieces pc;
-    size_t total = model_layout(&m, NULL, &pc), mc = (size_t)m.frames * m.channels;
+    size_t total = model_layout(&m, NULL, &pc);
     void *block = a.alloc(total, a.user);
     if (!block) return SW_ERROR_OUT_OF_MEMORY;
     memset(block, 0, total);
     model_layout(&m, block, &pc);
-    sw_model *model = pc.model;
-    model->allocator = a;
-    model->joints = pc.joints;
-    char *names = pc.names;
-    unsigned char *types = pc.types;
-    model->reference = pc.reference;
-    model->mean = pc.mean;
-    model->weights = pc.weights;
-    model->ranges = pc.ranges;
-    int *pca_index = pc.pca_index;
-    double *rs = pc.r, *intercepts = pc.intercept, *slopes = pc.slope;
-    float *components = pc.components, *directions = pc.directions;
-
-    parse_skel(&m, model, names, types, NULL); /* validated above: cannot fail */
-    if (m.algn.body) {
-        memcpy(model->chains, m.chains, sizeof m.chains);
-        for (int k = 0; k < SW__EVENT_COUNT; k++) model->reference_events[k] = m.events[k];
-    }
-    read_f32s(model->reference, m.refc.body, mc);
-    read_f32s(model->mean, m.mean.body, mc);
-    read_f32s(model->weights, m.wght.body, m.channels);
-    read_f32s(model->ranges, m.rang.body, 2ull * m.channels);
-    memcpy(model->parameter, m.name, m.name_len);
-    model->parameter[m.name_len] = '\0';
-
-    size_t k_at = 0;
-    for (int s = 0; s < 2; s++) {
-        if (!m.side_seen[s]) continue;
-        const unsigned char *b = m.side[s].body;
-        sw_model_side *side = &model->sides[model->side_count++];
-        side->side = s;
-        side->component_count = (int)m.component_count[s];
-        side->cycle_intercept = sw__rd_f64(b + 8);
-        side->cycle_slope = sw__rd_f64(b + 16);
-        side->pca_index = pca_index + k_at;
-        side->r = rs + k_at;
-        side->intercept = intercepts + k_at;
-        side->slope = slopes + k_at;
-        side->components = components + k_at * mc;
-        const unsigned char *c = b + SW_SIDE_FIXED_SIZE;
-        for (uint32_t i = 0; i < m.component_count[s]; i++, c += SW_SIDE_PER_COMPONENT) {
-            pca_index[k_at + i] = (int)sw__rd_u32(c);
-            rs[k_at + i] = sw__rd_f64(c + 4);
-            intercepts[k_at + i] = sw__rd_f64(c + 12);
-            slopes[k_at + i] = sw__rd_f64(c + 20);
-        }
-        read_f32s(components + k_at * mc, c, (uint64_t)m.component_count[s] * mc);
-        /* The difference vector per unit of the parameter, once, for every character. */
-        const size_t padded = mc + 2 * (size_t)m.channels;
-        float *d = model->direction[s] = directions + (size_t)s * padded + m.channels;
-        model->direction_padded[s] = d - m.channels;
-        for (size_t i = 0; i < mc; i++) {
-            double sum = 0.0;
-            for (int q = 0; q < side->component_count; q++) sum += side->slope[q] * (double)side->components[(size_t)q * mc + i];
-            d[i] = (float)sum; /* finite: check_direction computed the same sums */
-        }
-        /* Padded for the cubic, its values as the fit made them: both ends are the reference's
-         * right heel strike, so D nearly closes by itself, and closing it moved the change's
-         * shape near the seam (docs/runtime.md, "Seamless loops"). */
-        sw__loop_pad(d, (int)m.frames, (int)m.channels, model->direction_padded[s]);
-        model->has_side[s] = 1;
-        k_at += m.component_count[s];
-    }
-
-    read_gait(&m, model);
-    model->root_height = -1;
-    for (int k = 0; k < model->joints[0].channel_count; k++)
-        if (model->joints[0].channels[k] == 1) model->root_height = k;
-    sw_model_info *info = &model->info;
-    info->format_version = (int)sw__rd_u32((const unsigned char *)data + 8);
-    info->file_size = size;
-    info->channel_count = (int)m.channels;
-    info->frame_count = (int)m.frames;
-    info->joint_count = (int)m.joints;
-    info->people_count = (int)m.people;
-    info->sample_count = (int)m.samples;
-    info->side_count = (int)m.side_count;
-    info->parameter = model->parameter;
-    info->parameter_min = m.parameter_min;
-    info->parameter_max = m.parameter_max;
-    info->reference_duration = m.reference_duration;
-    info->dtw_band = m.dtw_band;
-    info->dtw_slope_factor = m.dtw_slope_factor;
-    info->dtw_max_run = (int)m.dtw_max_run;
-    sw_model_alignment *al = &model->alignment;
-    al->method = m.algn.body ? (int)m.method : SW__ALIGN_DTW;
-    al->has_gait_events = m.algn.body != NULL && !m.no_events;
-    al->right_foot = m.algn.body ? (int)m.feet[0] : -1;
-    al->left_foot = m.algn.body ? (int)m.feet[1] : -1;
-    al->events_band = m.algn.body ? m.events_band : SW__EVENTS_DTW_BAND;
-    al->events_smoothing = m.algn.body ? (int)m.smoothing : SW__EVENTS_DTW_SMOOTHING;
-    if (al->has_gait_events)
-        al->reference_events = (sw_gait_events){0.0f, (float)m.events[SW__EVENT_LEFT_TOE_OFF],
-                                                (float)m.events[SW__EVENT_LEFT_HEEL_STRIKE],
-                                                (float)m.events[SW__EVENT_RIGHT_TOE_OFF]};
-    *out = model;
+    fill_model(&m, &pc, a, pc.model);
+    fill_info(&m, data, size, pc.model);
+    *out = pc.model;
     return SW_OK;
 }
 
