@@ -109,13 +109,19 @@ static size_t direction_overflow(const sw_model_side_data *side, size_t mc, doub
         return SW_ERROR_INVALID_ARGUMENT;                                          \
     } while (0)
 
-static sw_result check(const sw_model_data *d, sw_error *err) {
+/* The skeleton's presence and the counts that size every array. */
+static sw_result check_counts(const sw_model_data *d, sw_error *err) {
     const sw_skeleton *s = d->skeleton;
     if (!s || !s->joints || s->joint_count < 1 || s->joint_count > SW_MODEL_MAX_JOINTS)
         BAD("the skeleton is missing or has no joints");
     int c = s->channel_count, m = d->frame_count;
     if (c < 1 || c > SW_MODEL_MAX_CHANNELS) BAD("%d channels, the format allows 1 to %d", c, SW_MODEL_MAX_CHANNELS);
     if (m < 4 || m > SW_MODEL_MAX_FRAMES) BAD("%d frames, the format allows 4 to %d", m, SW_MODEL_MAX_FRAMES);
+    return SW_OK;
+}
+
+/* Every joint as SKEL can hold it, its channels laid out in order and adding up. */
+static sw_result check_joints(const sw_skeleton *s, sw_error *err) {
     int channels = 0;
     for (int j = 0; j < s->joint_count; j++) {
         const sw_joint *joint = &s->joints[j];
@@ -130,7 +136,12 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
             if ((unsigned)joint->channels[k] > 5) BAD("joint %s has a bad channel type", joint->name);
         channels += joint->channel_count;
     }
-    if (channels != c) BAD("the joints have %d channels, the skeleton says %d", channels, c);
+    if (channels != s->channel_count) BAD("the joints have %d channels, the skeleton says %d", channels, s->channel_count);
+    return SW_OK;
+}
+
+/* META's scalars: the parameter, the sample counts, the reference's duration, the DTW options. */
+static sw_result check_meta(const sw_model_data *d, sw_error *err) {
     if (!name_ok(d->parameter)) BAD("the parameter name must be 1 to 63 printable characters without spaces");
     if (d->sample_count < 1 || (unsigned)d->sample_count > SW_MODEL_MAX_SAMPLES || d->people_count < 0 ||
         d->people_count > d->sample_count)
@@ -141,7 +152,12 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
     if (!(d->dtw_band > 0.0 && d->dtw_band <= 1.0)) BAD("the DTW band must be in (0, 1]");
     if (!(d->dtw_slope_factor >= 1.0 && d->dtw_slope_factor <= 1000.0)) BAD("the DTW slope factor must be in [1, 1000]");
     if (d->dtw_max_run < 0 || d->dtw_max_run > SW_MODEL_MAX_FRAMES) BAD("the DTW run limit must be 0 to %d", SW_MODEL_MAX_FRAMES);
-    size_t mc = (size_t)m * (size_t)c;
+    return SW_OK;
+}
+
+/* The reference, mean, DTW weights and channel ranges: present, finite, and usable. */
+static sw_result check_arrays(const sw_model_data *d, size_t mc, sw_error *err) {
+    int c = d->skeleton->channel_count;
     if (!d->reference || !d->mean || !d->weights || !d->ranges) BAD("an array is missing");
     if (!finite_all(d->reference, mc) || !finite_all(d->mean, mc) || !finite_all(d->weights, (size_t)c) ||
         !finite_all(d->ranges, 2 * (size_t)c))
@@ -153,55 +169,77 @@ static sw_result check(const sw_model_data *d, sw_error *err) {
         if ((float)d->ranges[2 * k] > (float)d->ranges[2 * k + 1]) BAD("channel %d's range is inverted", k);
     }
     if (!any) BAD("every DTW weight is 0");
-    if (d->side_count < 1 || d->side_count > 2) BAD("%d sides, a model has 1 or 2", d->side_count);
-    for (int i = 0; i < d->side_count; i++) {
-        const sw_model_side_data *side = &d->sides[i];
-        if (side->side != i && !(d->side_count == 1 && side->side == 0))
-            BAD("side %d must be %s", i, i ? "downhill (1)" : "uphill (0)");
-        int k = side->component_count;
-        if (k < 1 || k > SW_MODEL_MAX_COMPONENTS) BAD("side %d keeps %d components, 1 to %d allowed", i, k, SW_MODEL_MAX_COMPONENTS);
-        if (!side->pca_index || !side->r || !side->intercept || !side->slope || !side->components)
-            BAD("side %d misses an array", i);
-        for (int q = 0; q < k; q++) {
-            if (side->pca_index[q] < 0 || side->pca_index[q] >= d->sample_count) BAD("side %d: bad PCA index", i);
-            if (!(side->r[q] >= -1.0 && side->r[q] <= 1.0)) BAD("side %d: r out of [-1, 1]", i);
-        }
-        if (!finite_all(side->intercept, (size_t)k) || !finite_all(side->slope, (size_t)k) ||
-            !finite_all(side->components, (size_t)k * mc))
-            BAD("side %d holds a non-finite value", i);
-        if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
-            BAD("side %d: the cycle duration line must be finite and positive at 0", i);
-        if (side->stride_intercept != 0.0 &&
-            (!(side->stride_intercept > 0.0) || !isfinite(side->stride_intercept) || !isfinite(side->stride_slope) ||
-             !isfinite(side->ground_linear) || !isfinite(side->ground_square)))
-            BAD("side %d: the gait lines must be finite, the stride positive at 0 (or absent, intercept 0)", i);
-        double largest, reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(d->parameter_min), fabs(d->parameter_max));
-        if (side->stride_intercept != 0.0 &&
-            !(fabs(side->ground_linear) * reach + fabs(side->ground_square) * reach * reach <= SW_MODEL_MAX_DELTA))
-            BAD("side %d: the ground curve at the largest slope a character may ask for (%g) passes %g", i, reach,
-                SW_MODEL_MAX_DELTA);
-        size_t at = direction_overflow(side, mc, &largest);
-        if (at < mc) BAD("side %d: the difference vector overflows a float at value %zu", i, at);
-        if (largest * reach > SW_MODEL_MAX_DELTA)
-            BAD("side %d: the difference vector (up to %g per unit) times the largest slope a character may ask for "
-                "(%g) passes %g, so a pose could overflow", i, largest, reach, SW_MODEL_MAX_DELTA);
-    }
-    if (d->has_alignment) {
-        if ((unsigned)d->alignment >= SW_ALIGN_COUNT) BAD("alignment %d is not an sw_alignment", d->alignment);
-        if (d->right_foot < 1 || d->right_foot >= s->joint_count || d->left_foot < 1 ||
-            d->left_foot >= s->joint_count || d->right_foot == d->left_foot)
-            BAD("the feet must be two joints below the root");
-        /* all zeros: no events, which only the methods that do not align on them allow */
-        int none = d->reference_events[0] == 0.0 && d->reference_events[1] == 0.0 && d->reference_events[2] == 0.0;
-        int on_events = d->alignment == SW_ALIGN_EVENTS || d->alignment == SW_ALIGN_EVENTS_DTW;
-        if (!(none && !on_events) &&
-            (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events)))
-            BAD("the reference's gait events are not in walking order");
-        if (!(d->events_band > 0.0 && d->events_band <= 1.0)) BAD("the events band must be in (0, 1]");
-        if (d->events_smoothing < 0 || d->events_smoothing > (int)SW_ALGN_MAX_SMOOTHING)
-            BAD("the events smoothing must be 0 to %u passes", SW_ALGN_MAX_SMOOTHING);
-    }
     return SW_OK;
+}
+
+/* Side i's components and lines, and that what the runtime adds at the largest slope a
+ * character may ask for stays far from a float's overflow. */
+static sw_result check_side(const sw_model_data *d, int i, size_t mc, sw_error *err) {
+    const sw_model_side_data *side = &d->sides[i];
+    if (side->side != i && !(d->side_count == 1 && side->side == 0))
+        BAD("side %d must be %s", i, i ? "downhill (1)" : "uphill (0)");
+    int k = side->component_count;
+    if (k < 1 || k > SW_MODEL_MAX_COMPONENTS) BAD("side %d keeps %d components, 1 to %d allowed", i, k, SW_MODEL_MAX_COMPONENTS);
+    if (!side->pca_index || !side->r || !side->intercept || !side->slope || !side->components)
+        BAD("side %d misses an array", i);
+    for (int q = 0; q < k; q++) {
+        if (side->pca_index[q] < 0 || side->pca_index[q] >= d->sample_count) BAD("side %d: bad PCA index", i);
+        if (!(side->r[q] >= -1.0 && side->r[q] <= 1.0)) BAD("side %d: r out of [-1, 1]", i);
+    }
+    if (!finite_all(side->intercept, (size_t)k) || !finite_all(side->slope, (size_t)k) ||
+        !finite_all(side->components, (size_t)k * mc))
+        BAD("side %d holds a non-finite value", i);
+    if (!(side->cycle_intercept > 0.0) || !isfinite(side->cycle_intercept) || !isfinite(side->cycle_slope))
+        BAD("side %d: the cycle duration line must be finite and positive at 0", i);
+    if (side->stride_intercept != 0.0 &&
+        (!(side->stride_intercept > 0.0) || !isfinite(side->stride_intercept) || !isfinite(side->stride_slope) ||
+         !isfinite(side->ground_linear) || !isfinite(side->ground_square)))
+        BAD("side %d: the gait lines must be finite, the stride positive at 0 (or absent, intercept 0)", i);
+    double largest, reach = SW_MODEL_MAX_EXTRAPOLATION * fmax(fabs(d->parameter_min), fabs(d->parameter_max));
+    if (side->stride_intercept != 0.0 &&
+        !(fabs(side->ground_linear) * reach + fabs(side->ground_square) * reach * reach <= SW_MODEL_MAX_DELTA))
+        BAD("side %d: the ground curve at the largest slope a character may ask for (%g) passes %g", i, reach,
+            SW_MODEL_MAX_DELTA);
+    size_t at = direction_overflow(side, mc, &largest);
+    if (at < mc) BAD("side %d: the difference vector overflows a float at value %zu", i, at);
+    if (largest * reach > SW_MODEL_MAX_DELTA)
+        BAD("side %d: the difference vector (up to %g per unit) times the largest slope a character may ask for "
+            "(%g) passes %g, so a pose could overflow", i, largest, reach, SW_MODEL_MAX_DELTA);
+    return SW_OK;
+}
+
+/* ALGN's fields, when the model has them. */
+static sw_result check_alignment(const sw_model_data *d, sw_error *err) {
+    if (!d->has_alignment) return SW_OK;
+    const sw_skeleton *s = d->skeleton;
+    if ((unsigned)d->alignment >= SW_ALIGN_COUNT) BAD("alignment %d is not an sw_alignment", d->alignment);
+    if (d->right_foot < 1 || d->right_foot >= s->joint_count || d->left_foot < 1 || d->left_foot >= s->joint_count ||
+        d->right_foot == d->left_foot)
+        BAD("the feet must be two joints below the root");
+    /* all zeros: no events, which only the methods that do not align on them allow */
+    int none = d->reference_events[0] == 0.0 && d->reference_events[1] == 0.0 && d->reference_events[2] == 0.0;
+    int on_events = d->alignment == SW_ALIGN_EVENTS || d->alignment == SW_ALIGN_EVENTS_DTW;
+    if (!(none && !on_events) &&
+        (!finite_all(d->reference_events, SW_GAIT_EVENT_COUNT) || !sw__gait_events_valid(d->reference_events)))
+        BAD("the reference's gait events are not in walking order");
+    if (!(d->events_band > 0.0 && d->events_band <= 1.0)) BAD("the events band must be in (0, 1]");
+    if (d->events_smoothing < 0 || d->events_smoothing > (int)SW_ALGN_MAX_SMOOTHING)
+        BAD("the events smoothing must be 0 to %u passes", SW_ALGN_MAX_SMOOTHING);
+    return SW_OK;
+}
+
+/* Everything the format and the runtime's limits require of d, in the order a reader meets it. */
+static sw_result check(const sw_model_data *d, sw_error *err) {
+    sw_result r;
+    if ((r = check_counts(d, err)) != SW_OK || (r = check_joints(d->skeleton, err)) != SW_OK ||
+        (r = check_meta(d, err)) != SW_OK)
+        return r;
+    size_t mc = (size_t)d->frame_count * (size_t)d->skeleton->channel_count;
+    if ((r = check_arrays(d, mc, err)) != SW_OK) return r;
+    if (d->side_count < 1 || d->side_count > 2) BAD("%d sides, a model has 1 or 2", d->side_count);
+    for (int i = 0; i < d->side_count; i++)
+        if ((r = check_side(d, i, mc, err)) != SW_OK) return r;
+    return check_alignment(d, err);
 }
 
 /* The META section: counts, the parameter's range, the reference's duration, the DTW options,
