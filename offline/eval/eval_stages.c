@@ -223,24 +223,123 @@ static void training_stages(const fold_state *s, sw_eval_stage_table *t) {
     }
 }
 
-/* The runtime's synthesis of `level` at `value` (the method's pose, no foot IK), one cycle
- * sampled at P phases into out (P x C). */
-static sw_result runtime_phases(const sw_model *model, const sw_bvh *level, double value, int P, double *out,
-                                sw_error *err) {
+/* The runtime's synthesis of `level` at `value` (the method's pose, as eval measures it: no
+ * foot IK, the feet as the fit leaves them) into *pred; *last is the frame that closes its first
+ * cycle. */
+static sw_result runtime_cycle(const sw_model *model, const sw_bvh *level, double value, sw_bvh *pred, int *last,
+                               sw_error *err) {
     sw_synth_options so = {0};
     so.no_ik = 1;
     so.slope = value;
     so.cycles = 2;
     so.extrapolation = 10.0;
-    sw_bvh pred;
     sw_synth_result res;
-    sw_result r = sw_synth(model, level, &so, &pred, &res, err);
+    sw_result r = sw_synth(model, level, &so, pred, &res, err);
     if (r != SW_OK) return r;
-    int last = (int)lround(res.cycle_duration / level->frame_time);
-    if (last > pred.frame_count - 1) last = pred.frame_count - 1;
+    *last = (int)lround(res.cycle_duration / level->frame_time);
+    if (*last > pred->frame_count - 1) *last = pred->frame_count - 1;
+    return SW_OK;
+}
+
+/* The runtime's synthesis of `level` at `value`, one cycle sampled at P phases into out (P x C). */
+static sw_result runtime_phases(const sw_model *model, const sw_bvh *level, double value, int P, double *out,
+                                sw_error *err) {
+    sw_bvh pred;
+    int last;
+    sw_result r = runtime_cycle(model, level, value, &pred, &last, err);
+    if (r != SW_OK) return r;
     sw__eval_phase_sample(&pred, 0, last, P, out);
     sw_bvh_free(&pred);
     return SW_OK;
+}
+
+/* The left-out person's level walk bound to the model by the runtime; *walk and *info on success. */
+static sw_result bind_person(const fold_state *s, sw_walk **walk, sw_walk_info *info, sw_error *err) {
+    const person_clips *pc = &s->clips[s->left_out];
+    sw_level_cycle cycle;
+    sw_result r = sw_level_cycle_from_bvh(&pc->level, NULL, 1.0, &cycle, err);
+    if (r != SW_OK) return r;
+    sw_walk_desc wd = sw_level_cycle_walk_desc(&cycle);
+    *walk = NULL;
+    r = sw_walk_create(s->model, &wd, walk);
+    sw_level_cycle_free(&cycle);
+    if (r != SW_OK) {
+        sw__error_set(err, r, sw_derive_cmu_sources[s->left_out].subject, 0, 0, "the runtime cannot bind the level walk");
+        return r;
+    }
+    sw_walk_get_info(*walk, info);
+    return SW_OK;
+}
+
+/* The model's change at slope k against the person's true change on the reference, through the
+ * binding's time map. */
+static void person_model_stage(const fold_state *s, sw_eval_stage_table *t, int k, int first, const double *time_map) {
+    const person_clips *pc = &s->clips[s->left_out];
+    const int M = s->fit->frames, C = s->fit->channels;
+    const float *direction = sw_model_direction(s->model, 0);
+    double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
+    for (int q = 0; q < s->channel_count; q++) {
+        int c = s->channels[q];
+        for (int m = 0; m < M; m++) {
+            got[m] = s->slopes[k] * (double)direction[(size_t)m * (size_t)C + (size_t)c];
+            want[m] = change_at(&pc->truth[k], &pc->level, c, first + time_map[m]);
+        }
+        add(t, SW_EVAL_STAGE_PERSON, q, got, want, M);
+    }
+}
+
+/* One cycle of a walk and of the walk it changes, each sampled at SW_EVAL_PHASES phases (P x C). */
+typedef struct phase_pair {
+    const double *changed, *base;
+} phase_pair;
+
+/* The runtime's output change (pred from played) against the true change (truth from level),
+ * phase by phase. */
+static void output_stage(const fold_state *s, sw_eval_stage_table *t, phase_pair output, phase_pair truth) {
+    enum { P = SW_EVAL_PHASES };
+    const size_t C = (size_t)s->fit->channels;
+    double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
+    for (int q = 0; q < s->channel_count; q++) {
+        int c = s->channels[q];
+        for (int p = 0; p < P; p++) {
+            got[p] = sw__angle_wrap(output.changed[(size_t)p * C + (size_t)c] - output.base[(size_t)p * C + (size_t)c]);
+            want[p] = sw__angle_wrap(truth.changed[(size_t)p * C + (size_t)c] - truth.base[(size_t)p * C + (size_t)c]);
+        }
+        add(t, SW_EVAL_STAGE_OUTPUT, q, got, want, P);
+    }
+}
+
+/* The evaluation's view at slope k: the captured walk and its level counterpart, and the
+ * prediction (frames 0..pred_last of pred) and the level walk (s->a, aligned by the caller),
+ * each DTW-aligned onto the medoid on its own. */
+static sw_result eval_view_stage(const fold_state *s, sw_eval_stage_table *t, int k, const sw_bvh *pred, int pred_last,
+                                 sw_error *err) {
+    const sw_fit *fit = s->fit;
+    const int M = fit->frames, C = fit->channels;
+    const person_clips *pc = &s->clips[s->left_out];
+    int cf, cl;
+    double tau[SW_MODEL_MAX_FRAMES];
+    sw_result r = representative(&pc->captured[k], &cf, &cl, err);
+    if (r == SW_OK) r = eval_align(fit, s->means, &pc->captured[k], cf, cl, s->b, NULL, err);
+    if (r == SW_OK) r = eval_align(fit, s->means, &pc->counterpart[k], cf, cl, s->c, tau, err);
+    double *pred_aligned = malloc((size_t)M * (size_t)C * sizeof *pred_aligned);
+    if (r == SW_OK && !pred_aligned) r = SW_ERROR_OUT_OF_MEMORY;
+    if (r == SW_OK) r = eval_align(fit, s->means, pred, 0, pred_last, pred_aligned, NULL, err);
+    double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
+    for (int q = 0; r == SW_OK && q < s->channel_count; q++) {
+        int c = s->channels[q];
+        double seen[SW_MODEL_MAX_FRAMES];
+        for (int m = 0; m < M; m++) {
+            seen[m] = s->b[(size_t)m * (size_t)C + (size_t)c] - s->c[(size_t)m * (size_t)C + (size_t)c];
+            /* the true change where the counterpart's alignment puts each reference frame */
+            want[m] = change_at(&pc->captured[k], &pc->counterpart[k], c, cf + tau[m]);
+            got[m] = pred_aligned[(size_t)m * (size_t)C + (size_t)c] - s->a[(size_t)m * (size_t)C + (size_t)c];
+        }
+        add(t, SW_EVAL_STAGE_EVAL_CAPTURED, q, seen, want, M);
+        add(t, SW_EVAL_STAGE_EVAL_PREDICTED, q, got, seen, M);
+    }
+    free(pred_aligned);
+    return r;
 }
 
 /* Stages on the left-out person: the model's change against the person's true change on the
@@ -248,31 +347,19 @@ static sw_result runtime_phases(const sw_model *model, const sw_bvh *level, doub
  * the evaluation's DTW comparison of the captured and of the predicted change. */
 static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_error *err) {
     const sw_fit *fit = s->fit;
-    const int M = fit->frames, C = fit->channels;
+    const int C = fit->channels;
     const person_clips *pc = &s->clips[s->left_out];
     int first, last;
     sw_result r = representative(&pc->level, &first, &last, err);
     if (r != SW_OK) return r;
-    sw_level_cycle cycle;
-    r = sw_level_cycle_from_bvh(&pc->level, NULL, 1.0, &cycle, err);
-    if (r != SW_OK) return r;
-    sw_walk_desc wd = sw_level_cycle_walk_desc(&cycle);
-    sw_walk *walk = NULL;
-    r = sw_walk_create(s->model, &wd, &walk);
-    sw_level_cycle_free(&cycle);
-    if (r != SW_OK) {
-        sw__error_set(err, r, sw_derive_cmu_sources[s->left_out].subject, 0, 0, "the runtime cannot bind the level walk");
-        return r;
-    }
+    sw_walk *walk;
     sw_walk_info info;
-    sw_walk_get_info(walk, &info);
-    const float *direction = sw_model_direction(s->model, 0);
+    if ((r = bind_person(s, &walk, &info, err)) != SW_OK) return r;
     enum { P = SW_EVAL_PHASES };
     double *phases = malloc(4 * P * (size_t)C * sizeof *phases);
     if (!phases) r = SW_ERROR_OUT_OF_MEMORY;
     double *level_ph = phases, *truth_ph = phases + P * (size_t)C, *pred_ph = truth_ph + P * (size_t)C,
            *played_ph = pred_ph + P * (size_t)C;
-    double got[SW_EVAL_MAX_FRAMES], want[SW_EVAL_MAX_FRAMES];
     if (r == SW_OK) {
         sw__eval_phase_sample(&pc->level, first, last, P, level_ph);
         r = eval_align(fit, s->means, &pc->level, first, last, s->a, NULL, err);
@@ -281,61 +368,16 @@ static sw_result person_stages(const fold_state *s, sw_eval_stage_table *t, sw_e
      * measured from it, as eval measures the change's shape */
     if (r == SW_OK) r = runtime_phases(s->model, &pc->level, 0.0, P, played_ph, err);
     for (int k = 1; r == SW_OK && k < s->slope_count; k++) {
-        const double value = s->slopes[k];
-        for (int q = 0; q < s->channel_count; q++) {
-            int c = s->channels[q];
-            for (int m = 0; m < M; m++) {
-                got[m] = value * (double)direction[(size_t)m * (size_t)C + (size_t)c];
-                want[m] = change_at(&pc->truth[k], &pc->level, c, first + info.time_map[m]);
-            }
-            add(t, SW_EVAL_STAGE_PERSON, q, got, want, M);
-        }
-        /* the runtime's output on the person's phase */
-        sw_synth_options so = {0};
-        so.no_ik = 1; /* the method's pose, as eval measures it: the feet as the fit leaves them */
-        so.slope = value;
-        so.cycles = 2;
-        so.extrapolation = 10.0;
+        person_model_stage(s, t, k, first, info.time_map);
         sw_bvh pred;
-        sw_synth_result res;
-        r = sw_synth(s->model, &pc->level, &so, &pred, &res, err);
+        int pred_last;
+        r = runtime_cycle(s->model, &pc->level, s->slopes[k], &pred, &pred_last, err);
         if (r != SW_OK) break;
-        int pred_last = (int)lround(res.cycle_duration / pc->level.frame_time);
-        if (pred_last > pred.frame_count - 1) pred_last = pred.frame_count - 1;
         sw__eval_phase_sample(&pred, 0, pred_last, P, pred_ph);
         sw__eval_phase_sample(&pc->truth[k], first, last, P, truth_ph);
-        for (int q = 0; q < s->channel_count; q++) {
-            int c = s->channels[q];
-            for (int p = 0; p < P; p++) {
-                got[p] = sw__angle_wrap(pred_ph[(size_t)p * (size_t)C + (size_t)c] - played_ph[(size_t)p * (size_t)C + (size_t)c]);
-                want[p] = sw__angle_wrap(truth_ph[(size_t)p * (size_t)C + (size_t)c] - level_ph[(size_t)p * (size_t)C + (size_t)c]);
-            }
-            add(t, SW_EVAL_STAGE_OUTPUT, q, got, want, P);
-        }
-        /* the evaluation's view: the captured walk and its level counterpart, and the
-         * prediction and the level walk, each DTW-aligned onto the medoid on its own */
-        int cf, cl;
-        double tau[SW_MODEL_MAX_FRAMES];
-        r = representative(&pc->captured[k], &cf, &cl, err);
-        if (r == SW_OK) r = eval_align(fit, s->means, &pc->captured[k], cf, cl, s->b, NULL, err);
-        if (r == SW_OK) r = eval_align(fit, s->means, &pc->counterpart[k], cf, cl, s->c, tau, err);
-        double *pred_aligned = malloc((size_t)M * (size_t)C * sizeof *pred_aligned);
-        if (r == SW_OK && !pred_aligned) r = SW_ERROR_OUT_OF_MEMORY;
-        if (r == SW_OK) r = eval_align(fit, s->means, &pred, 0, pred_last, pred_aligned, NULL, err);
+        output_stage(s, t, (phase_pair){pred_ph, played_ph}, (phase_pair){truth_ph, level_ph});
+        r = eval_view_stage(s, t, k, &pred, pred_last, err);
         sw_bvh_free(&pred);
-        for (int q = 0; r == SW_OK && q < s->channel_count; q++) {
-            int c = s->channels[q];
-            double seen[SW_MODEL_MAX_FRAMES];
-            for (int m = 0; m < M; m++) {
-                seen[m] = s->b[(size_t)m * (size_t)C + (size_t)c] - s->c[(size_t)m * (size_t)C + (size_t)c];
-                /* the true change where the counterpart's alignment puts each reference frame */
-                want[m] = change_at(&pc->captured[k], &pc->counterpart[k], c, cf + tau[m]);
-                got[m] = pred_aligned[(size_t)m * (size_t)C + (size_t)c] - s->a[(size_t)m * (size_t)C + (size_t)c];
-            }
-            add(t, SW_EVAL_STAGE_EVAL_CAPTURED, q, seen, want, M);
-            add(t, SW_EVAL_STAGE_EVAL_PREDICTED, q, got, seen, M);
-        }
-        free(pred_aligned);
     }
     free(phases);
     sw_walk_destroy(walk);
