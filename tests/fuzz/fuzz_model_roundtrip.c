@@ -130,103 +130,127 @@ static double *values(bytes_in *in, size_t n, double dflt) {
     return v;
 }
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-    bytes_in in = {data, size};
-    sw_joint joints[8];
-    memset(joints, 0, sizeof joints);
-    int joint_count = 1 + small(&in, 8, 1);
+/* Joint j from the input: sometimes a bad name, parent, channel layout or value. `channels` is
+ * the count of the joints before it. */
+static void make_joint(bytes_in *in, int j, int channels, sw_joint *jt) {
+    int naming = small(in, 16, 0);
+    if (naming == 13) snprintf(jt->name, sizeof jt->name, "bad name");
+    else if (naming == 14) memset(jt->name, 'n', SW_NAME_MAX - 1);
+    else if (naming == 15) jt->name[0] = '\0';
+    else snprintf(jt->name, sizeof jt->name, "joint%d", naming == 12 ? 0 : j);
+    int parenting = small(in, 16, 0);
+    jt->parent = j == 0 ? (parenting == 15 ? 0 : -1) : parenting < 12 ? parenting % j : parenting == 12 ? -1 : parenting == 13 ? -5 : j;
+    for (int k = 0; k < 3; k++) jt->offset[k] = value(in, 1.0);
+    jt->channel_count = small(in, 8, 3);
+    if (jt->channel_count > 6) jt->channel_count = j == 0 ? 6 : 0;
+    for (int c = 0; c < jt->channel_count; c++) jt->channels[c] = (sw_channel_type)small(in, 7, c % 6);
+    jt->first_channel = small(in, 32, 0) == 31 ? channels + 1 : channels;
+    jt->has_end_site = small(in, 2, 0);
+    for (int k = 0; jt->has_end_site && k < 3; k++) jt->end_site[k] = value(in, 2.0);
+}
+
+/* Up to 8 joints into joints[], and the skeleton over them (its channel count sometimes off by one). */
+static sw_skeleton make_skeleton(bytes_in *in, sw_joint joints[8]) {
+    memset(joints, 0, 8 * sizeof *joints);
+    int joint_count = 1 + small(in, 8, 1);
     int channels = 0;
     for (int j = 0; j < joint_count; j++) {
-        sw_joint *jt = &joints[j];
-        int naming = small(&in, 16, 0);
-        if (naming == 13) snprintf(jt->name, sizeof jt->name, "bad name");
-        else if (naming == 14) memset(jt->name, 'n', SW_NAME_MAX - 1);
-        else if (naming == 15) jt->name[0] = '\0';
-        else snprintf(jt->name, sizeof jt->name, "joint%d", naming == 12 ? 0 : j);
-        int parenting = small(&in, 16, 0);
-        jt->parent = j == 0 ? (parenting == 15 ? 0 : -1) : parenting < 12 ? parenting % j : parenting == 12 ? -1 : parenting == 13 ? -5 : j;
-        for (int k = 0; k < 3; k++) jt->offset[k] = value(&in, 1.0);
-        jt->channel_count = small(&in, 8, 3);
-        if (jt->channel_count > 6) jt->channel_count = j == 0 ? 6 : 0;
-        for (int c = 0; c < jt->channel_count; c++) jt->channels[c] = (sw_channel_type)small(&in, 7, c % 6);
-        jt->first_channel = small(&in, 32, 0) == 31 ? channels + 1 : channels;
-        jt->has_end_site = small(&in, 2, 0);
-        for (int k = 0; jt->has_end_site && k < 3; k++) jt->end_site[k] = value(&in, 2.0);
-        channels += jt->channel_count;
+        make_joint(in, j, channels, &joints[j]);
+        channels += joints[j].channel_count;
     }
     sw_skeleton skeleton = {joint_count, channels, joints};
-    if (small(&in, 32, 0) == 31) skeleton.channel_count++;
-    int C = skeleton.channel_count;
+    if (small(in, 32, 0) == 31) skeleton.channel_count++;
+    return skeleton;
+}
 
-    sw_model_data d;
-    memset(&d, 0, sizeof d);
-    d.skeleton = &skeleton;
-    d.frame_count = 2 + small(&in, 10, 4);
-    d.sample_count = 1 + small(&in, 16, 5);
-    if (small(&in, 64, 0) == 63) d.sample_count = 2000000;
-    d.people_count = small(&in, 8, 2);
-    d.parameter = small(&in, 16, 0) == 15 ? "a parameter" : "slope_deg";
-    d.parameter_min = value(&in, 0.0);
-    d.parameter_max = value(&in, 20.0);
-    d.reference_duration = value(&in, 1.1);
-    d.dtw_band = value(&in, 0.2);
-    d.dtw_slope_factor = value(&in, 2.0);
-    d.dtw_max_run = small(&in, 64, 0) == 63 ? 5000 : small(&in, 8, 0);
-    size_t mc = (size_t)d.frame_count * (size_t)(C > 0 ? C : 0);
-    double *reference = values(&in, mc, 1.0), *mean = values(&in, mc, 0.5);
-    double *weights = values(&in, (size_t)(C > 0 ? C : 0), 1.0);
-    double *ranges = values(&in, 2 * (size_t)(C > 0 ? C : 0), 0.0);
-    for (int c = 0; c < C && small(&in, 2, 1); c++) { /* ordered ranges, most of the time */
+/* META's counts, parameter and DTW options. */
+static void make_meta(bytes_in *in, sw_model_data *d) {
+    d->frame_count = 2 + small(in, 10, 4);
+    d->sample_count = 1 + small(in, 16, 5);
+    if (small(in, 64, 0) == 63) d->sample_count = 2000000;
+    d->people_count = small(in, 8, 2);
+    d->parameter = small(in, 16, 0) == 15 ? "a parameter" : "slope_deg";
+    d->parameter_min = value(in, 0.0);
+    d->parameter_max = value(in, 20.0);
+    d->reference_duration = value(in, 1.1);
+    d->dtw_band = value(in, 0.2);
+    d->dtw_slope_factor = value(in, 2.0);
+    d->dtw_max_run = small(in, 64, 0) == 63 ? 5000 : small(in, 8, 0);
+}
+
+/* The reference, mean, weights and ranges (C channels, mc values a cycle) into owned[0..3]. */
+static void make_arrays(bytes_in *in, sw_model_data *d, int C, size_t mc, double *owned[4]) {
+    double *reference = values(in, mc, 1.0), *mean = values(in, mc, 0.5);
+    double *weights = values(in, (size_t)(C > 0 ? C : 0), 1.0);
+    double *ranges = values(in, 2 * (size_t)(C > 0 ? C : 0), 0.0);
+    for (int c = 0; c < C && small(in, 2, 1); c++) { /* ordered ranges, most of the time */
         double lo = ranges[2 * c], hi = ranges[2 * c + 1];
         if (lo > hi) {
             ranges[2 * c] = hi;
             ranges[2 * c + 1] = lo;
         }
     }
-    d.reference = reference;
-    d.mean = mean;
-    d.weights = weights;
-    d.ranges = ranges;
-    d.side_count = 1 + small(&in, 2, 0);
-    int pca_index[2][4];
-    double *side_arrays[2][4] = {{NULL}};
-    for (int s = 0; s < d.side_count; s++) {
-        sw_model_side_data *side = &d.sides[s];
-        side->side = small(&in, 16, 0) == 15 ? 1 - s : s;
-        int K = side->component_count = 1 + small(&in, 4, 1);
-        for (int q = 0; q < K; q++) pca_index[s][q] = small(&in, 16, q);
-        side->pca_index = pca_index[s];
-        side->r = side_arrays[s][0] = values(&in, (size_t)K, 0.9);
-        side->intercept = side_arrays[s][1] = values(&in, (size_t)K, 0.0);
-        side->slope = side_arrays[s][2] = values(&in, (size_t)K, 0.1);
-        side->components = side_arrays[s][3] = values(&in, (size_t)K * mc, 0.01);
-        side->cycle_intercept = value(&in, 1.1);
-        side->cycle_slope = value(&in, 0.01);
-        side->stride_intercept = small(&in, 4, 1) ? value(&in, 1.3) : 0.0; /* 0: no gait lines */
-        side->stride_slope = value(&in, 0.005);
-        side->ground_linear = value(&in, -0.002);
-        side->ground_square = value(&in, -0.0001);
-    }
+    d->reference = owned[0] = reference;
+    d->mean = owned[1] = mean;
+    d->weights = owned[2] = weights;
+    d->ranges = owned[3] = ranges;
+}
 
+/* Side s: its components and lines; its arrays into owned[0..3]. */
+static void make_side(bytes_in *in, sw_model_side_data *side, int s, size_t mc, int pca_index[4], double *owned[4]) {
+    side->side = small(in, 16, 0) == 15 ? 1 - s : s;
+    int K = side->component_count = 1 + small(in, 4, 1);
+    for (int q = 0; q < K; q++) pca_index[q] = small(in, 16, q);
+    side->pca_index = pca_index;
+    side->r = owned[0] = values(in, (size_t)K, 0.9);
+    side->intercept = owned[1] = values(in, (size_t)K, 0.0);
+    side->slope = owned[2] = values(in, (size_t)K, 0.1);
+    side->components = owned[3] = values(in, (size_t)K * mc, 0.01);
+    side->cycle_intercept = value(in, 1.1);
+    side->cycle_slope = value(in, 0.01);
+    side->stride_intercept = small(in, 4, 1) ? value(in, 1.3) : 0.0; /* 0: no gait lines */
+    side->stride_slope = value(in, 0.005);
+    side->ground_linear = value(in, -0.002);
+    side->ground_square = value(in, -0.0001);
+}
+
+/* What the writer accepts, the loader must load and give back, and writing it twice must give
+ * the same bytes. */
+static void round_trip(const sw_model_data *d) {
     unsigned char *file = NULL, *again = NULL;
     size_t file_size = 0, again_size = 0;
     sw_error err;
-    if (C > 0 && sw_model_write_memory(&d, &file, &file_size, &err) == SW_OK) {
+    if (sw_model_write_memory(d, &file, &file_size, &err) == SW_OK) {
         sw_model *model = NULL;
         sw_result r = sw_model_load_memory(file, file_size, NULL, &model);
         if (r != SW_OK) FAIL("the writer wrote a model the loader refuses: %s", sw_result_string(r));
-        compare(model, &d);
+        compare(model, d);
         sw_model_destroy(model);
-        if (sw_model_write_memory(&d, &again, &again_size, &err) != SW_OK || again_size != file_size ||
+        if (sw_model_write_memory(d, &again, &again_size, &err) != SW_OK || again_size != file_size ||
             memcmp(again, file, file_size) != 0)
             FAIL("writing the same data twice gave different bytes");
     }
     free(file);
     free(again);
-    free(reference);
-    free(mean);
-    free(weights);
-    free(ranges);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    bytes_in in = {data, size};
+    sw_joint joints[8];
+    sw_skeleton skeleton = make_skeleton(&in, joints);
+    int C = skeleton.channel_count;
+    sw_model_data d;
+    memset(&d, 0, sizeof d);
+    d.skeleton = &skeleton;
+    make_meta(&in, &d);
+    size_t mc = (size_t)d.frame_count * (size_t)(C > 0 ? C : 0);
+    double *arrays[4], *side_arrays[2][4] = {{NULL}};
+    make_arrays(&in, &d, C, mc, arrays);
+    d.side_count = 1 + small(&in, 2, 0);
+    int pca_index[2][4];
+    for (int s = 0; s < d.side_count; s++) make_side(&in, &d.sides[s], s, mc, pca_index[s], side_arrays[s]);
+    if (C > 0) round_trip(&d);
+    for (int k = 0; k < 4; k++) free(arrays[k]);
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 4; k++) free(side_arrays[s][k]);
     return 0;
