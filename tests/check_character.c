@@ -1216,58 +1216,72 @@ static void count_free(void *ptr, void *user) {
     free(ptr);
 }
 
-START_TEST(test_no_allocation_per_frame) {
-    const int C = fx.C, J = fx.J;
-    counting own = {0}, shared = {0}, walk_count = {0};
+/* A character binding its own walk through the counting allocator `own`: two blocks, the
+ * character (with its walk) and the DTW scratch, freed before returning; the sizes are what
+ * sw_character_memory_size says. */
+static sw_character *create_own_character(counting *own) {
     sw_walk_desc bind = bind_desc(&fx.own);
     sw_character_desc cd = {0};
     cd.bind = &bind;
     cd.limits = 1;
     cd.smoothing_time = 0.1f;
-    cd.allocator = (sw_allocator){count_alloc, count_free, &own};
-    sw_character *a = NULL, *b = NULL;
+    cd.allocator = (sw_allocator){count_alloc, count_free, own};
+    sw_character *a = NULL;
     ck_assert_int_eq(sw_character_create(fx.up, &cd, &a), SW_OK);
-    /* The character block (with its walk) and the DTW scratch, freed before returning; the
-     * sizes are what sw_character_memory_size says. */
-    ck_assert_int_eq(own.allocs, 2);
-    ck_assert_int_eq(own.frees, 1);
+    ck_assert_int_eq(own->allocs, 2);
+    ck_assert_int_eq(own->frees, 1);
     size_t bytes = 0, scratch = 0;
     ck_assert_int_eq(sw_character_memory_size(fx.up, &cd, &bytes, &scratch), SW_OK);
-    ck_assert_uint_eq(bytes, own.sizes[0]);
-    ck_assert_uint_eq(scratch, own.sizes[1]);
+    ck_assert_uint_eq(bytes, own->sizes[0]);
+    ck_assert_uint_eq(scratch, own->sizes[1]);
+    return a;
+}
 
+/* A walk through the counting allocator `count`: the block and the scratch sw_walk_memory_size
+ * says, the block within a kilobyte above the header's formula. */
+static sw_walk *create_counted_walk(counting *count) {
     sw_walk_desc wd = bind_desc(&fx.own);
     wd.ground_speed = 100.0f;
-    wd.allocator = (sw_allocator){count_alloc, count_free, &walk_count};
+    wd.allocator = (sw_allocator){count_alloc, count_free, count};
     sw_walk *walk = NULL;
     ck_assert_int_eq(sw_walk_create(fx.up, &wd, &walk), SW_OK);
-    ck_assert_int_eq(walk_count.allocs, 2);
-    ck_assert_int_eq(walk_count.frees, 1);
+    ck_assert_int_eq(count->allocs, 2);
+    ck_assert_int_eq(count->frees, 1);
+    size_t bytes = 0, scratch = 0;
     ck_assert_int_eq(sw_walk_memory_size(fx.up, fx.own.frames, &bytes, &scratch), SW_OK);
-    ck_assert_uint_eq(bytes, walk_count.sizes[0]);
-    ck_assert_uint_eq(scratch, walk_count.sizes[1]);
+    ck_assert_uint_eq(bytes, count->sizes[0]);
+    ck_assert_uint_eq(scratch, count->sizes[1]);
     /* The header's formula: 4 (N + 2) C + 8 M + 8 N + 8 C + 12 J, each array rounded up to 16,
      * plus the walk's own struct with its legs (under a kilobyte). */
-    {
-        size_t N = (size_t)fx.own.frames, Cs = (size_t)C, M = (size_t)fx.up_info.frame_count;
+    size_t N = (size_t)fx.own.frames, Cs = (size_t)fx.C, M = (size_t)fx.up_info.frame_count;
 #define UP16(n) (((n) + 15u) & ~(size_t)15u)
-        size_t arrays = UP16(4 * (N + 2) * Cs) + UP16(8 * M) + 2 * UP16(4 * N) + UP16(8 * Cs) + UP16(12 * (size_t)J);
+    size_t arrays = UP16(4 * (N + 2) * Cs) + UP16(8 * M) + 2 * UP16(4 * N) + UP16(8 * Cs) + UP16(12 * (size_t)fx.J);
 #undef UP16
-        ck_assert_uint_gt(bytes, arrays);
-        ck_assert_uint_lt(bytes, arrays + 1024);
-    }
+    ck_assert_uint_gt(bytes, arrays);
+    ck_assert_uint_lt(bytes, arrays + 1024);
+    return walk;
+}
 
+/* A character sharing `walk`, through the counting allocator `shared`: one block, no scratch. */
+static sw_character *create_shared_character(const sw_walk *walk, counting *shared) {
     sw_character_desc sd = {0};
     sd.walk = walk;
     sd.limits = 1;
-    sd.allocator = (sw_allocator){count_alloc, count_free, &shared};
+    sd.allocator = (sw_allocator){count_alloc, count_free, shared};
+    sw_character *b = NULL;
     ck_assert_int_eq(sw_character_create(fx.up, &sd, &b), SW_OK);
-    ck_assert_int_eq(shared.allocs, 1);
-    ck_assert_int_eq(shared.frees, 0);
+    ck_assert_int_eq(shared->allocs, 1);
+    ck_assert_int_eq(shared->frees, 0);
+    size_t bytes = 0, scratch = 0;
     ck_assert_int_eq(sw_character_memory_size(fx.up, &sd, &bytes, &scratch), SW_OK);
-    ck_assert_uint_eq(bytes, shared.sizes[0]);
+    ck_assert_uint_eq(bytes, shared->sizes[0]);
     ck_assert_uint_eq(scratch, 0);
+    return b;
+}
 
+/* 10000 frames of every per-frame call on a and b, and a pose job over both every 100th. */
+static void play_every_per_frame_call(sw_character *a, sw_character *b) {
+    const int C = fx.C, J = fx.J;
     float *pose = malloc(2 * (size_t)C * sizeof *pose);
     float (*q)[4] = malloc((size_t)J * sizeof *q);
     sw_character *both[2] = {a, b};
@@ -1299,6 +1313,16 @@ START_TEST(test_no_allocation_per_frame) {
         slopes[1] = slope * 0.5f;
         if (i % 100 == 0) ck_assert_int_eq(sw_pose_job_run(&job), SW_OK);
     }
+    free(pose);
+    free(q);
+}
+
+START_TEST(test_no_allocation_per_frame) {
+    counting own = {0}, shared = {0}, walk_count = {0};
+    sw_character *a = create_own_character(&own);
+    sw_walk *walk = create_counted_walk(&walk_count);
+    sw_character *b = create_shared_character(walk, &shared);
+    play_every_per_frame_call(a, b);
     ck_assert_int_eq(own.allocs, 2);
     ck_assert_int_eq(own.frees, 1);
     ck_assert_int_eq(shared.allocs, 1);
@@ -1310,8 +1334,6 @@ START_TEST(test_no_allocation_per_frame) {
     ck_assert_int_eq(own.frees, 2);
     ck_assert_int_eq(shared.frees, 1);
     ck_assert_int_eq(walk_count.frees, 2);
-    free(pose);
-    free(q);
 }
 END_TEST
 
