@@ -680,6 +680,35 @@ static double mean_cycle(const sw_gen_contacts *c, double fps) {
     return (c->frames[c->count - 1] - c->frames[0]) / fps / (c->count - 1);
 }
 
+/* The synthesized walk's first cycle (frames 0 to its duration at 120 Hz, inclusive)
+ * resampled onto COMMON_FRAMES x 66 in out. */
+static void first_cycle_of(const sw_bvh *synth, double cycle_duration, double *out) {
+    int n = (int)floor(cycle_duration * 120.0 + 0.5) + 1; /* frames 0..n-1: one cycle, inclusive */
+    ck_assert_int_lt(n, synth->frame_count);
+    float *first_cycle = malloc((size_t)n * 66 * sizeof *first_cycle);
+    ck_assert_ptr_nonnull(first_cycle);
+    for (size_t i = 0; i < (size_t)n * 66; i++) first_cycle[i] = (float)synth->values[i];
+    resample(first_cycle, n, out);
+    free(first_cycle);
+}
+
+/* The fitted people's mean ratio of their true clip-mean cycle at `slope` to their level one. */
+static double fitted_people_stretch(double slope) {
+    double ratio = 0.0;
+    for (int p = 0; p < SET_PEOPLE; p++) {
+        sw_bvh a, b;
+        sw_gen_contacts ca, cb;
+        ck_assert_int_eq(sw_gen_walk(&g_desc, p, 0.0, &a, &ca), SW_OK);
+        ck_assert_int_eq(sw_gen_walk(&g_desc, p, slope, &b, &cb), SW_OK);
+        ratio += mean_cycle(&cb, 120.0) / mean_cycle(&ca, 120.0) / SET_PEOPLE;
+        sw_gen_contacts_free(&ca);
+        sw_gen_contacts_free(&cb);
+        sw_bvh_free(&a);
+        sw_bvh_free(&b);
+    }
+    return ratio;
+}
+
 /*
  * The method's claim for people outside the fitted set: a person the fit never saw (generator person 6, 7, 8, 9: past the
  * set's 6) gets, from their own level walk, a 20-degree walk whose leg angles are closer to
@@ -721,13 +750,7 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
     double *c_true = c_level + COMMON_FRAMES * 66, *c_synth = c_true + COMMON_FRAMES * 66;
     cycle_of(&level, &level_truth, c_level);
     cycle_of(&true20, &true20_truth, c_true);
-    int n = (int)floor(res.cycle_duration * 120.0 + 0.5) + 1; /* frames 0..n-1: one cycle, inclusive */
-    ck_assert_int_lt(n, synth.frame_count);
-    float *first_cycle = malloc((size_t)n * 66 * sizeof *first_cycle);
-    ck_assert_ptr_nonnull(first_cycle);
-    for (size_t i = 0; i < (size_t)n * 66; i++) first_cycle[i] = (float)synth.values[i];
-    resample(first_cycle, n, c_synth);
-    free(first_cycle);
+    first_cycle_of(&synth, res.cycle_duration, c_synth);
     double w[66];
     ck_assert_int_eq(sw_leg_weights(&level.skeleton, sw_skeleton_find_foot(&level.skeleton, 1),
                                     sw_skeleton_find_foot(&level.skeleton, 0), w),
@@ -753,18 +776,7 @@ START_TEST(a_person_left_out_gets_their_slope_walk) {
      * (the line is fitted to one representative cycle per clip, whose 0.8-1.8 % variation
      * the clip means do not have). */
     ck_assert_double_gt(res.cycle_duration, res.own_duration);
-    double ratio = 0.0;
-    for (int p = 0; p < SET_PEOPLE; p++) {
-        sw_bvh a, b;
-        sw_gen_contacts ca, cb;
-        ck_assert_int_eq(sw_gen_walk(&g_desc, p, 0.0, &a, &ca), SW_OK);
-        ck_assert_int_eq(sw_gen_walk(&g_desc, p, 20.0, &b, &cb), SW_OK);
-        ratio += mean_cycle(&cb, 120.0) / mean_cycle(&ca, 120.0) / SET_PEOPLE;
-        sw_gen_contacts_free(&ca);
-        sw_gen_contacts_free(&cb);
-        sw_bvh_free(&a);
-        sw_bvh_free(&b);
-    }
+    double ratio = fitted_people_stretch(20.0);
     printf("person %d: stretch at 20 deg %.4f, the fitted people's mean ratio %.4f\n", person,
            res.cycle_duration / res.own_duration, ratio);
     ck_assert_double_lt(fabs(res.cycle_duration / res.own_duration - ratio), 0.02 * ratio);
