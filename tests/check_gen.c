@@ -837,77 +837,70 @@ START_TEST(test_bad_walk_args) {
 }
 END_TEST
 
-/* The other layouts (gen --skeleton): their counts and Euler orders as stated
- * (docs/generator.md), and the same motion in the world as the standard character's, uphill
- * and downhill: the thigh, shin, upper arm and forearm bones point where the standard's do in
- * every frame, to the float rounding of the forward kinematics; the known contacts are the
- * standard walk's, one frame later past a rest frame. */
-START_TEST(test_other_layouts) {
-    static const struct {
-        const char *name;
-        int joints, channels, rest_frame;
-        const char *bones[4][2]; /* the layout's joints at each end of: left thigh, shin, upper arm, forearm */
-    } layouts[] = {
-        {"cmu", 43, 132, 0, {{"lThigh", "lShin"}, {"lShin", "lFoot"}, {"lShldr", "lForeArm"}, {"lForeArm", "lHand"}}},
-        {"mixamo", 29, 90, 1,
-         {{"mixamorig:LeftUpLeg", "mixamorig:LeftLeg"}, {"mixamorig:LeftLeg", "mixamorig:LeftFoot"},
-          {"mixamorig:LeftArm", "mixamorig:LeftForeArm"}, {"mixamorig:LeftForeArm", "mixamorig:LeftHand"}}},
-        {"max", 31, 96, 0, {{"LeftHip", "LeftKnee"}, {"LeftKnee", "LeftAnkle"}, {"LeftShoulder", "LeftElbow"}, {"LeftElbow", "LeftWrist"}}},
-    };
+/* One of the other layouts (gen --skeleton) as docs/generator.md states it. */
+typedef struct gen_layout {
+    const char *name;
+    int joints, channels, rest_frame;
+    const char *bones[4][2]; /* the layout's joints at each end of: left thigh, shin, upper arm, forearm */
+} gen_layout;
+
+static const gen_layout other_layouts[] = {
+    {"cmu", 43, 132, 0, {{"lThigh", "lShin"}, {"lShin", "lFoot"}, {"lShldr", "lForeArm"}, {"lForeArm", "lHand"}}},
+    {"mixamo", 29, 90, 1,
+     {{"mixamorig:LeftUpLeg", "mixamorig:LeftLeg"}, {"mixamorig:LeftLeg", "mixamorig:LeftFoot"},
+      {"mixamorig:LeftArm", "mixamorig:LeftForeArm"}, {"mixamorig:LeftForeArm", "mixamorig:LeftHand"}}},
+    {"max", 31, 96, 0, {{"LeftHip", "LeftKnee"}, {"LeftKnee", "LeftAnkle"}, {"LeftShoulder", "LeftElbow"}, {"LeftElbow", "LeftWrist"}}},
+};
+
+/* The layout's walk has its stated counts, and the standard walk's contacts one frame later
+ * past a rest frame. */
+static void same_counts_and_contacts(const gen_layout *l, const sw_bvh *walk, const sw_gen_contacts *contacts,
+                                     const sw_bvh *standard, const sw_gen_contacts *standard_contacts) {
+    ck_assert_int_eq(walk->skeleton.joint_count, l->joints);
+    ck_assert_int_eq(walk->skeleton.channel_count, l->channels);
+    ck_assert_int_eq(walk->frame_count, standard->frame_count + l->rest_frame);
+    ck_assert_int_eq(contacts->count, standard_contacts->count);
+    for (int i = 0; i < contacts->count; i++) ck_assert_int_eq(contacts->frames[i], standard_contacts->frames[i] + l->rest_frame);
+    sw_skeleton named;
+    ck_assert_int_eq(sw_gen_skeleton(l->name, &named), SW_OK);
+    ck_assert_int_eq(named.channel_count, l->channels);
+    sw_skeleton_free(&named);
+}
+
+/* The layout's thigh, shin, upper arm and forearm point where the standard's do in every frame
+ * (ws: the standard walk's world joints, frame by frame). */
+static void same_bone_directions(const gen_layout *l, const sw_bvh *walk, const sw_bvh *standard, const sw_joint_world *ws) {
     static const int standard_bones[4][2] = {
         {SW__J_LUPLEG, SW__J_LLEG}, {SW__J_LLEG, SW__J_LFOOT}, {SW__J_LARM, SW__J_LFOREARM},
         {SW__J_LFOREARM, SW__J_LHAND}};
-    ck_assert_str_eq(sw_gen_skeleton_name(0), "builtin");
-    ck_assert_ptr_null(sw_gen_skeleton_name(4));
-    sw_gen_desc desc = {0};
-    desc.duration_s = 2;
-    sw_bvh standard;
-    sw_gen_contacts standard_contacts;
-    const double slope = _i ? -15.0 : 10.0; /* uphill, and downhill where the calibrated legs differ most */
-    ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &standard, &standard_contacts), SW_OK);
-    sw_joint_world *ws;
-    ck_assert_int_eq(sw_fk_bvh(&standard, &ws), SW_OK);
-    for (size_t v = 0; v < sizeof layouts / sizeof layouts[0]; v++) {
-        desc.skeleton = layouts[v].name;
-        sw_bvh walk;
-        sw_gen_contacts contacts;
-        ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &walk, &contacts), SW_OK);
-        ck_assert_int_eq(walk.skeleton.joint_count, layouts[v].joints);
-        ck_assert_int_eq(walk.skeleton.channel_count, layouts[v].channels);
-        ck_assert_int_eq(walk.frame_count, standard.frame_count + layouts[v].rest_frame);
-        ck_assert_int_eq(contacts.count, standard_contacts.count);
-        for (int i = 0; i < contacts.count; i++) ck_assert_int_eq(contacts.frames[i], standard_contacts.frames[i] + layouts[v].rest_frame);
-        sw_skeleton named;
-        ck_assert_int_eq(sw_gen_skeleton(layouts[v].name, &named), SW_OK);
-        ck_assert_int_eq(named.channel_count, layouts[v].channels);
-        sw_skeleton_free(&named);
-        sw_joint_world *wv;
-        ck_assert_int_eq(sw_fk_bvh(&walk, &wv), SW_OK);
-        const int J = walk.skeleton.joint_count;
-        for (int b = 0; b < 4; b++) {
-            int a0 = sw_skeleton_find_joint(&walk.skeleton, layouts[v].bones[b][0]);
-            int a1 = sw_skeleton_find_joint(&walk.skeleton, layouts[v].bones[b][1]);
-            ck_assert(a0 >= 0 && a1 >= 0);
-            for (int f = 0; f < standard.frame_count; f++) {
-                const sw_joint_world *p = ws + (size_t)f * SW__J_COUNT, *q = wv + (size_t)(f + layouts[v].rest_frame) * (size_t)J;
-                double u[3], w[3], uu = 0, ww = 0, uw = 0;
-                for (int k = 0; k < 3; k++) {
-                    u[k] = p[standard_bones[b][1]].position[k] - p[standard_bones[b][0]].position[k];
-                    w[k] = q[a1].position[k] - q[a0].position[k];
-                    uu += u[k] * u[k];
-                    ww += w[k] * w[k];
-                    uw += u[k] * w[k];
-                }
-                /* float positions of bones 25-45 cm long: 1e-5 rad is a thousand times their rounding */
-                ck_assert_msg(1.0 - uw / sqrt(uu * ww) < 1e-10, "%s bone %d frame %d: cos %.12f", layouts[v].name, b, f,
-                              uw / sqrt(uu * ww));
+    sw_joint_world *wv;
+    ck_assert_int_eq(sw_fk_bvh(walk, &wv), SW_OK);
+    const int J = walk->skeleton.joint_count;
+    for (int b = 0; b < 4; b++) {
+        int a0 = sw_skeleton_find_joint(&walk->skeleton, l->bones[b][0]);
+        int a1 = sw_skeleton_find_joint(&walk->skeleton, l->bones[b][1]);
+        ck_assert(a0 >= 0 && a1 >= 0);
+        for (int f = 0; f < standard->frame_count; f++) {
+            const sw_joint_world *p = ws + (size_t)f * SW__J_COUNT, *q = wv + (size_t)(f + l->rest_frame) * (size_t)J;
+            double u[3], w[3], uu = 0, ww = 0, uw = 0;
+            for (int k = 0; k < 3; k++) {
+                u[k] = p[standard_bones[b][1]].position[k] - p[standard_bones[b][0]].position[k];
+                w[k] = q[a1].position[k] - q[a0].position[k];
+                uu += u[k] * u[k];
+                ww += w[k] * w[k];
+                uw += u[k] * w[k];
             }
+            /* float positions of bones 25-45 cm long: 1e-5 rad is a thousand times their rounding */
+            ck_assert_msg(1.0 - uw / sqrt(uu * ww) < 1e-10, "%s bone %d frame %d: cos %.12f", l->name, b, f,
+                          uw / sqrt(uu * ww));
         }
-        free(wv);
-        sw_gen_contacts_free(&contacts);
-        sw_bvh_free(&walk);
     }
-    /* the layout's own orders: CMU's root Z Y X, the rest Z X Y; 131's legs Z Y X, arms Z X Y */
+    free(wv);
+}
+
+/* The layout's own orders: CMU's root Z Y X, the rest Z X Y; 131's legs Z Y X, arms Z X Y; and
+ * an unknown layout refused. */
+static void layout_orders_and_unknown_name(void) {
     sw_skeleton cmu, max;
     ck_assert_int_eq(sw_gen_skeleton("cmu", &cmu), SW_OK);
     ck_assert_int_eq(sw_gen_skeleton("max", &max), SW_OK);
@@ -919,10 +912,42 @@ START_TEST(test_other_layouts) {
     sw_skeleton_free(&cmu);
     ck_assert_int_eq(sw_gen_skeleton("bogus", &cmu), SW_ERROR_INVALID_ARGUMENT);
     ck_assert_ptr_null(cmu.joints);
+    sw_gen_desc desc = {0};
+    desc.duration_s = 2;
     desc.skeleton = "bogus";
     sw_bvh none;
     ck_assert_int_eq(sw_gen_walk(&desc, 0, 0.0, &none, NULL), SW_ERROR_INVALID_ARGUMENT);
     sw_skeleton_free(&max);
+}
+
+/* The other layouts (gen --skeleton): their counts and Euler orders as stated
+ * (docs/generator.md), and the same motion in the world as the standard character's, uphill
+ * and downhill: the thigh, shin, upper arm and forearm bones point where the standard's do in
+ * every frame, to the float rounding of the forward kinematics; the known contacts are the
+ * standard walk's, one frame later past a rest frame. */
+START_TEST(test_other_layouts) {
+    ck_assert_str_eq(sw_gen_skeleton_name(0), "builtin");
+    ck_assert_ptr_null(sw_gen_skeleton_name(4));
+    sw_gen_desc desc = {0};
+    desc.duration_s = 2;
+    sw_bvh standard;
+    sw_gen_contacts standard_contacts;
+    const double slope = _i ? -15.0 : 10.0; /* uphill, and downhill where the calibrated legs differ most */
+    ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &standard, &standard_contacts), SW_OK);
+    sw_joint_world *ws;
+    ck_assert_int_eq(sw_fk_bvh(&standard, &ws), SW_OK);
+    for (size_t v = 0; v < sizeof other_layouts / sizeof other_layouts[0]; v++) {
+        const gen_layout *l = &other_layouts[v];
+        desc.skeleton = l->name;
+        sw_bvh walk;
+        sw_gen_contacts contacts;
+        ck_assert_int_eq(sw_gen_walk(&desc, 0, slope, &walk, &contacts), SW_OK);
+        same_counts_and_contacts(l, &walk, &contacts, &standard, &standard_contacts);
+        same_bone_directions(l, &walk, &standard, ws);
+        sw_gen_contacts_free(&contacts);
+        sw_bvh_free(&walk);
+    }
+    layout_orders_and_unknown_name();
     free(ws);
     sw_gen_contacts_free(&standard_contacts);
     sw_bvh_free(&standard);
