@@ -477,27 +477,10 @@ static unsigned char *write_gait_model(int downhill, size_t *size) {
     return bytes;
 }
 
-START_TEST(gait_lines) {
-    size_t size;
-    unsigned char *b = write_gait_model(1, &size);
+/* The two-sided gait model b (size bytes) with each GAIT field corrupted behind a valid CRC:
+ * refused by the loader with the case's code, and by sw_model_check_memory with its sentence. */
+static void gait_corruptions_refused(const unsigned char *b, size_t size) {
     sw_model *model;
-    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_OK);
-    sw_model_gait g;
-    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_OK);
-    ck_assert(g.stride_intercept == 131.25 && g.stride_slope == 0.5 && g.ground_linear == -0.0625 &&
-              g.ground_square == -0.03125);
-    ck_assert_int_eq(sw_model_get_gait(model, 1, &g), SW_OK);
-    ck_assert(g.stride_intercept == 129.5 && g.stride_slope == -1.25 && g.ground_linear == 0.125 &&
-              g.ground_square == -0.015625);
-    ck_assert_int_eq(sw_model_get_gait(model, 2, &g), SW_ERROR_INDEX_OUT_OF_RANGE);
-    ck_assert_int_eq(sw_model_get_gait(NULL, 0, &g), SW_ERROR_INVALID_ARGUMENT);
-    ck_assert_int_eq(sw_model_get_gait(model, 0, NULL), SW_ERROR_INVALID_ARGUMENT);
-    sw_model_destroy(model);
-    /* the fixture, written before the section: no gait lines, and characters keep their stride */
-    ck_assert_int_eq(sw_model_load_file(SW_TEST_DATA_DIR "/model_v1.swm", NULL, &model), SW_OK);
-    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_ERROR_MISSING_SECTION);
-    sw_model_destroy(model);
-    /* corruptions behind a valid CRC */
     size_t at = find_section(b, size, SW_TAG_GAIT);
     const struct {
         const char *what;
@@ -536,10 +519,14 @@ START_TEST(gait_lines) {
                       cases[k].says);
     }
     free(c);
-    free(b);
-    /* a line for a side the file lacks */
-    b = write_gait_model(0, &size);
-    at = find_section(b, size, SW_TAG_GAIT);
+}
+
+/* A GAIT line for a side the file lacks. */
+static void gait_line_for_a_missing_side_refused(void) {
+    size_t size;
+    sw_model *model;
+    unsigned char *b = write_gait_model(0, &size);
+    size_t at = find_section(b, size, SW_TAG_GAIT);
     sw__wr_u32(b + at + 4, 1);
     fix_crc(b, size);
     ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_ERROR_INDEX_OUT_OF_RANGE);
@@ -549,7 +536,11 @@ START_TEST(gait_lines) {
         ck_assert_msg(strstr(err.message, "GAIT, line 0 side: 1, and the file has no SIDE 1"), "%s", err.message);
     }
     free(b);
-    /* the writer refuses what the loader would */
+}
+
+/* The writer refuses the gait lines the loader would. */
+static void writer_refuses_bad_gait_lines(void) {
+    size_t size;
     test_model t;
     make_test_model(&t, 0);
     t.data.sides[0].stride_intercept = -1.0;
@@ -559,6 +550,32 @@ START_TEST(gait_lines) {
     t.data.sides[0].stride_intercept = 130.0;
     t.data.sides[0].ground_square = NAN;
     ck_assert_int_eq(sw_model_write_memory(&t.data, &bytes, &size, &err), SW_ERROR_INVALID_ARGUMENT);
+}
+
+START_TEST(gait_lines) {
+    size_t size;
+    unsigned char *b = write_gait_model(1, &size);
+    sw_model *model;
+    ck_assert_int_eq(sw_model_load_memory(b, size, NULL, &model), SW_OK);
+    sw_model_gait g;
+    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_OK);
+    ck_assert(g.stride_intercept == 131.25 && g.stride_slope == 0.5 && g.ground_linear == -0.0625 &&
+              g.ground_square == -0.03125);
+    ck_assert_int_eq(sw_model_get_gait(model, 1, &g), SW_OK);
+    ck_assert(g.stride_intercept == 129.5 && g.stride_slope == -1.25 && g.ground_linear == 0.125 &&
+              g.ground_square == -0.015625);
+    ck_assert_int_eq(sw_model_get_gait(model, 2, &g), SW_ERROR_INDEX_OUT_OF_RANGE);
+    ck_assert_int_eq(sw_model_get_gait(NULL, 0, &g), SW_ERROR_INVALID_ARGUMENT);
+    ck_assert_int_eq(sw_model_get_gait(model, 0, NULL), SW_ERROR_INVALID_ARGUMENT);
+    sw_model_destroy(model);
+    /* the fixture, written before the section: no gait lines, and characters keep their stride */
+    ck_assert_int_eq(sw_model_load_file(SW_TEST_DATA_DIR "/model_v1.swm", NULL, &model), SW_OK);
+    ck_assert_int_eq(sw_model_get_gait(model, 0, &g), SW_ERROR_MISSING_SECTION);
+    sw_model_destroy(model);
+    gait_corruptions_refused(b, size);
+    free(b);
+    gait_line_for_a_missing_side_refused();
+    writer_refuses_bad_gait_lines();
 }
 END_TEST
 
