@@ -26,6 +26,10 @@ static double seam_excess(const double x[3], const double e[3], double a, double
 void sw__loop_close(float *x, int frames, int channels, size_t stride, const unsigned char *angle) {
     if (frames < 4) return;
     const int F = frames, W = (F - 1 + 5) / 10 > 2 ? (F - 1 + 5) / 10 : 2;
+    /* The excess per unit of b, from no data at all (the excess is linear in the rows, a and
+     * b): taken from a channel's own rows it would cancel to 0 for values near the caps. */
+    static const double none[3] = {0.0, 0.0, 0.0};
+    const double per_b = seam_excess(none, none, 0.0, 1.0, W);
     for (int c = 0; c < channels; c++) {
         float *v = x + c;
         const double start[3] = {v[0], v[stride], v[2 * stride]};
@@ -36,7 +40,6 @@ void sw__loop_close(float *x, int frames, int channels, size_t stride, const uns
          * and the slope term b, the same at both ends, that leaves the seam's second
          * difference at the mean of its neighbours': the excess is linear in b. */
         const double a = 0.5 * e0, base = seam_excess(start, end, a, 0.0, W);
-        const double per_b = seam_excess(start, end, a, 1.0, W) - base;
         const double b = -base / per_b;
         if (a == 0.0 && b == 0.0) continue;
         for (int n = 0; n <= W && n < F; n++) {

@@ -385,6 +385,31 @@ START_TEST(test_cycle_closed_at_seam) {
 }
 END_TEST
 
+/* Closing a cycle whose values lie near the cap (+-SW_WALK_MAX_VALUE) keeps it finite: the
+ * closing's slope term must not come from differences of such values, which cancel to 0 (a
+ * fuzzed cycle gave NaN so, tests/data/fuzz/bind). */
+START_TEST(test_cycle_near_the_cap_closes_finite) {
+    const int C = fx.C, N = fx.own.frames;
+    cycle_data big = {N, fx.own.rate, malloc((size_t)N * C * sizeof(float))};
+    memcpy(big.values, fx.own.values, (size_t)N * C * sizeof(float));
+    for (int f = 0; f < N; f++) big.values[(size_t)f * C + 7] = SW_WALK_MAX_VALUE * (1.0f - 1e-3f * (float)f / (float)N);
+    sw_walk *walk = make_walk(fx.up, &big);
+    const float *closed = sw_walk_cycle(walk);
+    for (size_t i = 0; i < (size_t)N * C; i++) ck_assert_msg(isfinite(closed[i]), "value %zu of the closed cycle", i);
+    sw_character *ch = make_character(fx.up, walk, 0.0f, 10.0f);
+    float *pose = malloc((size_t)C * sizeof *pose);
+    for (int f = 0; f < 2 * N; f++) {
+        sw_character_update(ch, (float)(1.0 / fx.own.rate), 10.0f);
+        ck_assert_int_eq(sw_character_pose(ch, pose, (size_t)C), SW_OK);
+        for (int c = 0; c < C; c++) ck_assert_msg(isfinite(pose[c]), "frame %d channel %d", f, c);
+    }
+    free(pose);
+    sw_character_destroy(ch);
+    sw_walk_destroy(walk);
+    free(big.values);
+}
+END_TEST
+
 /* The loop has no hitch at any slope: played at its own frame rate for three cycles, the
  * largest second difference of any leg channel at a seam (the frames on both sides of each
  * wrap) is no larger than the largest anywhere else (issue 9, goal 1). Uphill 0 to 30 (30
@@ -2157,6 +2182,7 @@ Suite *sw_character_suite(void) {
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_level_is_own_walk);
     tcase_add_test(tc, test_cycle_closed_at_seam);
+    tcase_add_test(tc, test_cycle_near_the_cap_closes_finite);
     tcase_add_test(tc, test_seamless_at_every_slope);
     tcase_add_test(tc, test_agrees_with_method);
     tcase_add_test(tc, test_whole_turns_bind_alike);
