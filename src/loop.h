@@ -36,16 +36,4 @@ static inline void sw__catmull_rom(float f, float w[4]) {
     w[3] = 0.5f * (f3 - f2);
 }
 
-/* The weights of the uniform cubic B-spline at fraction f in [0, 1] of the interval between
- * control points 1 and 2 of four consecutive ones: C2, and it does not pass through its
- * control points but smooths them (at a control point: 1/6, 2/3, 1/6 of it and its
- * neighbours), so a zig-zag between neighbouring samples is damped to a third. */
-static inline void sw__bspline(float f, float w[4]) {
-    float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
-    w[0] = g * g * g * (1.0f / 6.0f);
-    w[1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-    w[2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-    w[3] = f3 * (1.0f / 6.0f);
-}
-
 #endif

@@ -122,14 +122,6 @@ sw_result sw__walk_read_desc(const sw_model *model, const sw_walk_desc *desc, sw
     return SW_OK;
 }
 
-/* The feet the walk uses: the desc's (0: none). The feet a model's ALGN section names serve
- * its alignment only; a walk has legs for the IK and contacts when its desc names them. */
-static void feet_of(const sw_model *model, const sw_walk_desc *desc, int feet[2]) {
-    (void)model;
-    feet[0] = desc->right_foot;
-    feet[1] = desc->left_foot;
-}
-
 sw_result sw__walk_check_values(const sw_model *model, const sw_walk_desc *desc) {
     size_t count = (size_t)desc->frame_count * desc->channel_count;
     for (size_t i = 0; i < count; i++) {
@@ -174,8 +166,8 @@ static void bind_legs(const sw_model *model, const sw_walk_desc *desc, sw_walk *
     const size_t J = (size_t)model->info.joint_count;
     for (size_t i = 0; i < 3 * J; i++)
         walk->offsets[i] = desc->joint_offsets ? desc->joint_offsets[i] : (float)model->joints[i / 3].offset[i % 3];
-    int feet[2];
-    feet_of(model, desc, feet);
+    /* the desc's feet (0: none); the feet a model's ALGN section names serve its alignment only */
+    const int feet[2] = {desc->right_foot, desc->left_foot};
     walk->has_legs = feet[0] > 0 && feet[1] > 0;
     for (int side = 0; side < 2 && walk->has_legs; side++) {
         walk->has_legs = sw__leg_build(model, walk->offsets, feet[side], &walk->legs[side]);

@@ -645,8 +645,9 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
     double *phase = out->has_phase ? fc->predicted + (size_t)M * (size_t)C : NULL;
     const level_input in = fold_level(fc);
     /* The change each predictor adds is measured from the level walk as the runtime plays it
-     * (its slope-0 prediction: the own cycle closed at its seam, docs/runtime.md), so the
-     * closing, which is no part of any slope's change, stays out of the change's shape. */
+     * (the unchanged baseline's prediction: the own cycle closed at its seam, docs/runtime.md),
+     * so the closing, which is no part of any slope's change, stays out of the change's shape.
+     * That baseline goes first and keeps its prediction in `played`. */
     double *played = malloc(((size_t)M + 2 * SW_EVAL_PHASES) * (size_t)C * sizeof *played), *played_phases = NULL,
            *changed = NULL;
     if (r == SW_OK && !played) r = SW_ERROR_OUT_OF_MEMORY;
@@ -654,29 +655,30 @@ sw_result sw_eval_fold_predict(sw_eval_fold *fc, const char *captured_path, cons
         played_phases = played + (size_t)M * (size_t)C;
         changed = played_phases + SW_EVAL_PHASES * (size_t)C;
     }
-    double t_played = 0;
-    if (r == SW_OK) r = predict(fc, fc->method, &in, 0.0, played, NULL, played_phases, &t_played, err);
-    for (int k = 0; r == SW_OK && k < SW_EVAL_KIND_COUNT; k++) {
+    for (int i = 0; r == SW_OK && i < SW_EVAL_KIND_COUNT; i++) {
+        const int k = i == 0 ? SW_EVAL_UNCHANGED : i == SW_EVAL_UNCHANGED ? 0 : i;
+        double *aligned = k == SW_EVAL_UNCHANGED ? played : fc->predicted;
+        double *phases = k == SW_EVAL_UNCHANGED ? played_phases : predicted;
         sw_model *mean = NULL;
-        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, &in, value, fc->predicted, phase, predicted, &t, err);
-        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, &in, 0.0, fc->predicted, phase, predicted, &t, err);
-        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, &in, value, fc->predicted, phase, predicted, &t, err);
+        if (k == SW_EVAL_METHOD) r = predict(fc, fc->method, &in, value, aligned, phase, phases, &t, err);
+        else if (k == SW_EVAL_UNCHANGED) r = predict(fc, fc->method, &in, 0.0, aligned, phase, phases, &t, err);
+        else if (k == SW_EVAL_ALL_COMPONENTS) r = predict(fc, fc->all, &in, value, aligned, phase, phases, &t, err);
         else if ((r = load_mean_delta(fc->fit, value, &mean, err)) == SW_OK)
-            r = predict(fc, mean, &in, value, fc->predicted, phase, predicted, &t, err);
+            r = predict(fc, mean, &in, value, aligned, phase, phases, &t, err);
         sw_model_destroy(mean);
         if (r != SW_OK) break;
-        compare(fc, fc->predicted, fc->captured, t, t_captured, &out->errors[k]);
+        compare(fc, aligned, fc->captured, t, t_captured, &out->errors[k]);
         if (phase) compare(fc, phase, fc->phase_captured, t, t_captured, &out->phase[k]);
         if (truth_path) {
             /* the predicted change put on the captured level walk, against the truth (the same
              * walk changed exactly): what the predictor misses of the slope's effect */
-            for (size_t i = 0; i < SW_EVAL_PHASES * (size_t)C; i++)
-                changed[i] = level_phases[i] + sw__angle_wrap(predicted[i] - played_phases[i]);
+            for (size_t n = 0; n < SW_EVAL_PHASES * (size_t)C; n++)
+                changed[n] = level_phases[n] + sw__angle_wrap(phases[n] - played_phases[n]);
             out->truth_legs_deg[k] = sw__eval_rms(changed, truth, SW_EVAL_PHASES, C, fc->leg_channels, fc->leg_count);
-            sw__eval_shape(predicted, played_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
+            sw__eval_shape(phases, played_phases, truth, level_phases, SW_EVAL_PHASES, C, fc->leg_channels,
                            fc->leg_count, out->shape[k]);
         } else {
-            sw__eval_shape(fc->predicted, played, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
+            sw__eval_shape(aligned, played, fc->captured, fc->level, M, C, fc->leg_channels, fc->leg_count,
                            out->shape[k]);
         }
     }
